@@ -1,0 +1,18 @@
+add_library(cpm_codec
+  src/uper_v1.cpp
+  src/uper_v2.cpp
+  src/codec.cpp
+  src/semantics.cpp
+  src/xer.cpp
+  src/view.cpp)
+add_library(cpm::codec ALIAS cpm_codec)
+add_dependencies(cpm_codec cpm_model_v1 cpm_model_v2)
+target_include_directories(cpm_codec PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<BUILD_INTERFACE:${CPM_GENERATED_INCLUDE}>
+  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_compile_options(cpm_codec PRIVATE -Wall -Wextra)
+
+if(CPM_BUILD_TESTS)
+  add_subdirectory(test)
+endif()

@@ -1,0 +1,43 @@
+// The one error/warning type of the codec: what went wrong, and where.
+#pragma once
+#include <cstddef>
+#include <string>
+#include <vector>
+
+namespace cpm {
+
+enum class Severity { Warning, Error };
+
+enum class Code {
+  Truncated,            ///< the input ended inside the PDU
+  TrailingData,         ///< whole octets follow the end of the PDU (or of an open type's value)
+  ConstraintViolation,  ///< a value or size outside its ASN.1 constraint (incl. WITH COMPONENTS rules)
+  InvalidEncoding,      ///< bits that no valid encoding has (e.g. a zero-length integer)
+  UnsupportedVersion,   ///< header.protocolVersion is neither 1 (TR 103 562) nor 2 (TS 103 324)
+  LimitExceeded,        ///< the decoder's own resource caps (DecodeOptions)
+  NonCanonical,         ///< decodes, but is not the canonical X.691 encoding
+  SemanticRule,         ///< the bytes are valid ASN.1 but break a rule of the standard's text
+  MismatchedOpenType,   ///< e.g. a v2 containerId that does not name the container given
+};
+
+const char* to_string(Code c);
+
+/// A finding with the field path it concerns, in the ASN.1 identifiers of the
+/// standard: "payload.cpmContainers[2].containerData.perceivedObjects[5].objectId".
+/// `bit_offset` is the position in the input where decoding noticed it (npos
+/// when it does not come from decoding bytes).
+struct Diagnostic {
+  Severity severity = Severity::Error;
+  Code code = Code::InvalidEncoding;
+  std::string path;
+  std::string message;
+  std::size_t bit_offset = npos;
+
+  static constexpr std::size_t npos = static_cast<std::size_t>(-1);
+  /// "error: payload.cpmContainers[0].containerId: value 17 outside (1..16) [constraint-violation, bit 95]"
+  std::string to_string() const;
+};
+
+using Diagnostics = std::vector<Diagnostic>;
+
+}  // namespace cpm

@@ -1,0 +1,16 @@
+// Entry points shared by the codec's translation units (not installed).
+#pragma once
+#include "cpm/codec.hpp"
+#include "uper.hpp"
+
+namespace cpm::detail {
+
+void decode_v1(uper::DecodeState& s, v1::CPM& out);
+void encode_v1(uper::EncodeState& s, const v1::CPM& in);
+void decode_v2(uper::DecodeState& s, v2::CollectivePerceptionMessage& out);
+void encode_v2(uper::EncodeState& s, const v2::CollectivePerceptionMessage& in);
+
+void validate_v1(const v1::CPM& m, Diagnostics& out);
+void validate_v2(const v2::CollectivePerceptionMessage& m, Diagnostics& out);
+
+}  // namespace cpm::detail

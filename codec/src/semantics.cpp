@@ -1,0 +1,190 @@
+// Rules that PER cannot see. Errors: the modules' WITH COMPONENTS and other
+// non-PER-visible constraints (asn1c does not check them, ASN1C-NOTES point 7).
+// Warnings: the standards' textual rules that the bytes can still carry; a
+// conformance tool must report them rather than refuse the message.
+#include <map>
+#include <set>
+#include <type_traits>
+
+#include "cpm/v1/schema.hpp"
+#include "cpm/v2/schema.hpp"
+#include "internal.hpp"
+#include "walk.hpp"
+
+namespace cpm::detail {
+namespace {
+
+constexpr std::int64_t kMessageIdCpm = 14;
+
+struct Sink {
+  Diagnostics& out;
+  void error(const uper::Path& p, const std::string& field, std::string msg, Code code = Code::ConstraintViolation) {
+    out.push_back({Severity::Error, code, join(p, field), std::move(msg), Diagnostic::npos});
+  }
+  void warn(const uper::Path& p, const std::string& field, std::string msg) {
+    out.push_back({Severity::Warning, Code::SemanticRule, join(p, field), std::move(msg), Diagnostic::npos});
+  }
+  static std::string join(const uper::Path& p, const std::string& field) {
+    std::string s = p.str();
+    if (!field.empty()) s += (s.empty() || field[0] == '[' ? "" : ".") + field;
+    return s;
+  }
+};
+
+template <class List, class IdOf>
+void unique_ids(Sink& sink, const uper::Path& p, const List& list, const char* field, IdOf id_of) {
+  std::map<std::int64_t, std::size_t> seen;
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    auto id = id_of(list[i]);
+    if (!id) continue;
+    auto [it, fresh] = seen.emplace(*id, i);
+    if (!fresh)
+      sink.warn(p, "[" + std::to_string(i) + "]." + field,
+                std::string(field) + " " + std::to_string(*id) + " repeats that of element " + std::to_string(it->second));
+  }
+}
+
+struct V1Rules {
+  Sink sink;
+  template <class D>
+  void node(const typename D::value_type& v, const uper::Path& p) {
+    namespace s = v1::schema;
+    if constexpr (std::is_same_v<D, s::OffsetPoint>) {
+      // OffsetPoint: nodeOffsetPointxy (WITH COMPONENTS {..., node-LatLon ABSENT, regional ABSENT})
+      auto i = v.nodeOffsetPointxy.index();
+      if (i == 6 || i == 7)
+        sink.error(p, i == 6 ? "nodeOffsetPointxy.node-LatLon" : "nodeOffsetPointxy.regional",
+                   "must be ABSENT (WITH COMPONENTS constraint of OffsetPoint)");
+    } else if constexpr (std::is_same_v<D, s::CpmParameters>) {
+      if (v.perceivedObjectContainer) {
+        auto n = v.perceivedObjectContainer->size();
+        if (static_cast<std::size_t>(v.numberOfPerceivedObjects) < n)
+          sink.warn(p, "numberOfPerceivedObjects",
+                    std::to_string(v.numberOfPerceivedObjects) + " is smaller than the " + std::to_string(n) +
+                        " objects listed in perceivedObjectContainer");
+        unique_ids(sink, uper_path(p, "perceivedObjectContainer"), *v.perceivedObjectContainer, "objectID",
+                   [](auto& o) { return std::optional<std::int64_t>(o.objectID); });
+      }
+      if (v.sensorInformationContainer)
+        unique_ids(sink, uper_path(p, "sensorInformationContainer"), *v.sensorInformationContainer, "sensorID",
+                   [](auto& o) { return std::optional<std::int64_t>(o.sensorID); });
+    } else if constexpr (std::is_same_v<D, s::PerceivedObjectContainerSegmentInfo>) {
+      if (v.thisSegmentNum > v.totalMsgSegments)
+        sink.warn(p, "thisSegmentNum",
+                  std::to_string(v.thisSegmentNum) + " exceeds totalMsgSegments " + std::to_string(v.totalMsgSegments));
+    }
+  }
+  static uper::Path uper_path(const uper::Path& p, const char* name) {
+    uper::Path q = p;
+    q.push(name);
+    return q;
+  }
+};
+
+struct V2Rules {
+  Sink sink;
+  template <class D>
+  void node(const typename D::value_type& v, const uper::Path& p) {
+    namespace s = v2::schema;
+    using T = typename D::value_type;
+    if constexpr (std::is_same_v<D, s::CpmPayload>) {
+      std::map<std::int64_t, std::size_t> seen;
+      bool vehicle = false, rsu = false;
+      for (std::size_t i = 0; i < v.cpmContainers.size(); ++i) {
+        auto id = v.cpmContainers[i].containerId;
+        vehicle |= id == 1;
+        rsu |= id == 2;
+        auto [it, fresh] = seen.emplace(id, i);
+        if (!fresh)
+          sink.warn(p, "cpmContainers[" + std::to_string(i) + "].containerId",
+                    "containerId " + std::to_string(id) + " repeats that of cpmContainers[" + std::to_string(it->second) + "]");
+      }
+      if (vehicle && rsu)
+        sink.warn(p, "cpmContainers",
+                  "both an originating vehicle (1) and an originating RSU (2) container (ConstraintWrappedCpmContainers)");
+    } else if constexpr (std::is_same_v<D, s::PerceivedObjectContainer>) {
+      auto n = v.perceivedObjects.size();
+      if (static_cast<std::size_t>(v.numberOfPerceivedObjects) < n)
+        sink.warn(p, "numberOfPerceivedObjects",
+                  std::to_string(v.numberOfPerceivedObjects) + " is smaller than the " + std::to_string(n) +
+                      " objects listed in perceivedObjects");
+      for (std::size_t i = 0; i < n; ++i)
+        if (!v.perceivedObjects[i].objectId)
+          sink.error(p, "perceivedObjects[" + std::to_string(i) + "].objectId",
+                     "must be PRESENT (WITH COMPONENTS constraint of PerceivedObjects)");
+      uper::Path q = p;
+      q.push("perceivedObjects");
+      unique_ids(sink, q, v.perceivedObjects, "objectId", [](auto& o) {
+        return o.objectId ? std::optional<std::int64_t>(*o.objectId) : std::nullopt;
+      });
+    } else if constexpr (std::is_same_v<D, s::SensorInformationContainer>) {
+      unique_ids(sink, p, v, "sensorId", [](auto& o) { return std::optional<std::int64_t>(o.sensorId); });
+    } else if constexpr (std::is_same_v<D, s::TrailerDataSet>) {
+      for (std::size_t i = 0; i < v.size(); ++i) {
+        std::string at = "[" + std::to_string(i) + "].";
+        if (v[i].frontOverhang) sink.error(p, at + "frontOverhang", "must be ABSENT (WITH COMPONENTS constraint of TrailerDataSet)");
+        if (v[i].rearOverhang) sink.error(p, at + "rearOverhang", "must be ABSENT (WITH COMPONENTS constraint of TrailerDataSet)");
+        if (v[i].trailerWidth) sink.error(p, at + "trailerWidth", "must be ABSENT (WITH COMPONENTS constraint of TrailerDataSet)");
+      }
+    } else if constexpr (std::is_same_v<T, v2::MapPosition>) {
+      if (v.laneId.has_value() == v.connectionId.has_value())
+        sink.error(p, v.laneId ? "connectionId" : "laneId",
+                   "exactly one of laneId and connectionId must be PRESENT (constraint of MapPosition)");
+    } else if constexpr (std::is_same_v<T, v2::VruClusterInformation>) {
+      if (v.clusterBoundingBoxShape) {
+        auto i = v.clusterBoundingBoxShape->index();  // Shape: rectangular, circular, polygonal, elliptical, radial, radialShapes
+        if (i == 3 || i == 4 || i == 5)
+          sink.error(p, "clusterBoundingBoxShape",
+                     "only a rectangular, circular or polygonal shape is allowed (constraint of VruClusterInformation)");
+      }
+    } else if constexpr (std::is_same_v<D, s::ObjectClass>) {
+      if (auto* cluster = std::get_if<2>(&v); cluster && cluster->clusterBoundingBoxShape)
+        sink.error(p, "groupSubClass.clusterBoundingBoxShape", "must be ABSENT (constraint of ObjectClass)");
+      if (v.index() == 0) {
+        auto t = std::get<0>(v);  // (unknown|passengerCar..tram|agricultural)
+        if (!(t == 0 || (t >= 5 && t <= 11) || t == 14))
+          sink.error(p, "vehicleSubClass",
+                     "TrafficParticipantType " + std::to_string(t) + " is not a vehicle (unknown|passengerCar..tram|agricultural)");
+      }
+    } else if constexpr (std::is_same_v<T, v2::MessageSegmentationInfo>) {
+      if (v.thisMsgNo > v.totalMsgNo)
+        sink.warn(p, "thisMsgNo", std::to_string(v.thisMsgNo) + " exceeds totalMsgNo " + std::to_string(v.totalMsgNo));
+    }
+  }
+};
+
+}  // namespace
+
+void validate_v1(const v1::CPM& m, Diagnostics& out) {
+  Sink sink{out};
+  uper::Path root;
+  if (m.header.protocolVersion != 1)
+    sink.error(root, "header.protocolVersion",
+               "must be 1 in a TR 103 562 CPM (decoders pick the version from it)", Code::ConstraintViolation);
+  if (m.header.messageID != kMessageIdCpm)
+    sink.warn(root, "header.messageID", "messageID " + std::to_string(m.header.messageID) + " is not cpm(14)");
+  V1Rules rules{sink};
+  walk::walk<v1::schema::CPM>(m, root, rules);
+}
+
+void validate_v2(const v2::CollectivePerceptionMessage& m, Diagnostics& out) {
+  Sink sink{out};
+  uper::Path root;
+  if (m.header.protocolVersion != 2)
+    sink.error(root, "header.protocolVersion", "must be 2 (WITH COMPONENTS constraint of CollectivePerceptionMessage)");
+  if (m.header.messageId != kMessageIdCpm)
+    sink.warn(root, "header.messageId", "messageId " + std::to_string(m.header.messageId) + " is not cpm(14)");
+  // The containerData type must be the one its containerId names.
+  for (std::size_t i = 0; i < m.payload.cpmContainers.size(); ++i) {
+    auto& c = m.payload.cpmContainers[i];
+    std::size_t want = c.containerId >= 1 && c.containerId <= 5 ? static_cast<std::size_t>(c.containerId - 1) : 5;
+    if (c.containerData.index() != want)
+      sink.error(root, "payload.cpmContainers[" + std::to_string(i) + "].containerData",
+                 "does not hold the container that containerId " + std::to_string(c.containerId) + " names",
+                 Code::MismatchedOpenType);
+  }
+  V2Rules rules{sink};
+  walk::walk<v2::schema::CollectivePerceptionMessage>(m, root, rules);
+}
+
+}  // namespace cpm::detail

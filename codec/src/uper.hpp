@@ -1,0 +1,815 @@
+// Generic X.691 unaligned PER over the generated compile-time schema.
+// One implementation for every type of both CPM versions: the schema says what
+// each type is (cpm/schema_support.hpp), this file says how PER encodes it.
+// Internal header: failures are thrown as CodecFailure and turned into a
+// Diagnostic at the API boundary (codec.cpp), so nothing half-built escapes.
+#pragma once
+#include <algorithm>
+#include <bit>
+#include <cstdint>
+#include <cstring>
+#include <optional>
+#include <string>
+#include <tuple>
+#include <utility>
+#include <variant>
+#include <vector>
+
+#include "cpm/diagnostic.hpp"
+#include "cpm/model_support.hpp"
+#include "cpm/schema_support.hpp"
+
+namespace cpm::uper {
+
+using schema::Kind;
+using schema::Presence;
+using schema::Range;
+
+// ------------------------------------------------------------------ paths
+class Path {
+ public:
+  void push(const char* name) { segs_.push_back({name, -1}); }
+  void push(std::size_t index) { segs_.push_back({nullptr, static_cast<long long>(index)}); }
+  void pop() { segs_.pop_back(); }
+  std::string str() const {
+    std::string s;
+    for (auto& seg : segs_) {
+      if (seg.name) {
+        if (!s.empty()) s += '.';
+        s += seg.name;
+      } else {
+        s += '[';
+        s += std::to_string(seg.index);
+        s += ']';
+      }
+    }
+    return s;
+  }
+
+ private:
+  struct Seg {
+    const char* name;
+    long long index;
+  };
+  std::vector<Seg> segs_;
+};
+
+struct PathGuard {
+  Path& p;
+  template <class T>
+  PathGuard(Path& path, T seg) : p(path) { p.push(seg); }
+  ~PathGuard() { p.pop(); }
+};
+
+struct CodecFailure {
+  Diagnostic diag;
+};
+
+// ------------------------------------------------------------------ helpers
+inline unsigned bits_for_range(unsigned long long range_minus_one) {
+  return range_minus_one == 0 ? 0u : static_cast<unsigned>(std::bit_width(range_minus_one));
+}
+inline unsigned long long span_of(const Range& r) {
+  return static_cast<unsigned long long>(r.upper) - static_cast<unsigned long long>(r.lower);
+}
+inline std::string range_text(const Range& r) {
+  std::string t = "(";
+  if (r.constrained) t += std::to_string(r.lower) + ".." + std::to_string(r.upper);
+  else if (r.semi) t += std::to_string(r.lower) + "..MAX";
+  else t += "MIN..MAX";
+  if (r.extensible) t += ", ...";
+  return t + ")";
+}
+
+template <std::size_t I, class L>
+struct At;
+template <std::size_t I, class... T>
+struct At<I, schema::List<T...>> {
+  using type = std::tuple_element_t<I, std::tuple<T...>>;
+};
+
+// Calls f(std::integral_constant<size_t, I>) for the I == index (compile-time dispatch on a runtime index).
+template <std::size_t N, class F>
+void with_index(std::size_t index, F&& f) {
+  [&]<std::size_t... I>(std::index_sequence<I...>) {
+    ((I == index ? (f(std::integral_constant<std::size_t, I>{}), 0) : 0), ...);
+  }(std::make_index_sequence<N>{});
+}
+
+// ------------------------------------------------------------------ decoder
+struct DecodeState {
+  const std::uint8_t* data = nullptr;
+  std::size_t nbits = 0;
+  std::size_t pos = 0;
+  std::size_t base = 0;  // bit offset of `data` within the whole input (for messages)
+  Path* path = nullptr;
+  Diagnostics* warnings = nullptr;
+  bool cpm_containers_ext_bit = false;
+  std::size_t max_elements = 4096;
+
+  [[noreturn]] void fail(Code code, std::string msg) const {
+    throw CodecFailure{Diagnostic{Severity::Error, code, path->str(), std::move(msg), base + pos}};
+  }
+  void warn(Code code, std::string msg) const {
+    warnings->push_back(Diagnostic{Severity::Warning, code, path->str(), std::move(msg), base + pos});
+  }
+  void need(std::size_t n) const {
+    if (nbits - pos < n)
+      fail(Code::Truncated, "input ends after " + std::to_string(nbits) + " bits; " + std::to_string(n) +
+                                " more needed here");
+  }
+  std::uint64_t bits(unsigned n) {
+    need(n);
+    std::uint64_t v = 0;
+    while (n > 0) {
+      std::size_t byte = pos >> 3;
+      unsigned off = pos & 7;
+      unsigned take = std::min(8u - off, n);
+      unsigned chunk = (data[byte] >> (8 - off - take)) & ((1u << take) - 1);
+      v = (v << take) | chunk;
+      pos += take;
+      n -= take;
+    }
+    return v;
+  }
+  bool bit() { return bits(1) != 0; }
+};
+
+struct Length {
+  std::size_t n;
+  bool more;  // a fragment of 16K multiples: another length follows
+};
+
+// X.691 11.9: unconstrained length determinant (unaligned).
+inline Length read_length(DecodeState& s) {
+  if (!s.bit()) return {static_cast<std::size_t>(s.bits(7)), false};
+  if (!s.bit()) {
+    auto n = static_cast<std::size_t>(s.bits(14));
+    if (n < 128) s.warn(Code::NonCanonical, "length " + std::to_string(n) + " in the two-octet form");
+    return {n, false};
+  }
+  auto m = s.bits(6);
+  if (m < 1 || m > 4) s.fail(Code::InvalidEncoding, "fragment length multiplier " + std::to_string(m) + " (1..4)");
+  return {static_cast<std::size_t>(m) * 16384, true};
+}
+
+// X.691 11.6: normally small non-negative whole number.
+inline std::size_t read_nsnnwn(DecodeState& s) {
+  if (!s.bit()) return static_cast<std::size_t>(s.bits(6));
+  Length len = read_length(s);
+  if (len.more || len.n == 0 || len.n > 8) s.fail(Code::LimitExceeded, "normally small number of " + std::to_string(len.n) + " octets");
+  std::uint64_t v = s.bits(static_cast<unsigned>(8 * len.n));
+  if (v < 64) s.warn(Code::NonCanonical, "small number " + std::to_string(v) + " not in the 6-bit form");
+  if (v > (1u << 20)) s.fail(Code::LimitExceeded, "index " + std::to_string(v) + " too large");
+  return static_cast<std::size_t>(v);
+}
+
+inline long long read_constrained(DecodeState& s, long long lb, long long ub) {
+  auto span = static_cast<unsigned long long>(ub) - static_cast<unsigned long long>(lb);
+  unsigned n = bits_for_range(span);
+  std::uint64_t v = s.bits(n);
+  if (v > span) {
+    s.pos -= n;
+    s.fail(Code::ConstraintViolation, "value " + std::to_string(static_cast<long long>(lb + v)) + " outside (" +
+                                          std::to_string(lb) + ".." + std::to_string(ub) + ")");
+  }
+  return static_cast<long long>(static_cast<unsigned long long>(lb) + v);
+}
+
+// Octet-aligned count of a non-negative or 2's complement integer.
+inline long long read_octets_integer(DecodeState& s, bool is_signed, long long lb) {
+  Length len = read_length(s);
+  if (len.more) s.fail(Code::LimitExceeded, "integer longer than 16K octets");
+  if (len.n == 0) s.fail(Code::InvalidEncoding, "integer encoded in zero octets");
+  if (len.n > 8) s.fail(Code::LimitExceeded, "integer of " + std::to_string(len.n) + " octets (at most 8 supported)");
+  std::uint64_t raw = s.bits(static_cast<unsigned>(8 * len.n));
+  if (len.n > 1) {
+    unsigned top9 = static_cast<unsigned>(raw >> (8 * len.n - 9));
+    bool redundant = is_signed ? (top9 == 0 || top9 == 0x1ff) : ((top9 >> 1) == 0);
+    if (redundant) s.warn(Code::NonCanonical, "integer not in the minimum number of octets");
+  }
+  if (is_signed) {
+    unsigned shift = static_cast<unsigned>(64 - 8 * len.n);
+    return shift == 0 ? static_cast<long long>(raw) : (static_cast<long long>(raw << shift) >> shift);
+  }
+  return static_cast<long long>(static_cast<unsigned long long>(lb) + raw);
+}
+
+// Size of a string / SEQUENCE OF: returns the count, or reads fragments through `more`.
+inline Length read_size(DecodeState& s, const Range& r, bool extensible) {
+  if (extensible && s.bit()) {
+    Length len = read_length(s);
+    if (!len.more && r.contains(static_cast<long long>(len.n)))
+      s.warn(Code::NonCanonical, "size " + std::to_string(len.n) + " inside the root " + range_text(r) +
+                                     " encoded as an extension");
+    return len;
+  }
+  if (r.constrained && r.upper < 65536) {
+    if (r.lower == r.upper) return {static_cast<std::size_t>(r.lower), false};
+    return {static_cast<std::size_t>(read_constrained(s, r.lower, r.upper)), false};
+  }
+  Length len = read_length(s);
+  if (!len.more && !r.contains(static_cast<long long>(len.n)))
+    s.fail(Code::ConstraintViolation, "size " + std::to_string(len.n) + " outside " + range_text(r));
+  return len;
+}
+
+// Open type / extension addition: a length-prefixed octet string.
+inline Bytes read_open(DecodeState& s) {
+  Bytes out;
+  for (;;) {
+    Length len = read_length(s);
+    s.need(len.n * 8);
+    std::size_t start = out.size();
+    out.resize(start + len.n);
+    if ((s.pos & 7) == 0) {
+      std::memcpy(out.data() + start, s.data + (s.pos >> 3), len.n);
+      s.pos += len.n * 8;
+    } else {
+      for (std::size_t i = 0; i < len.n; ++i) out[start + i] = static_cast<std::uint8_t>(s.bits(8));
+    }
+    if (!len.more) break;
+  }
+  return out;
+}
+
+template <class D>
+void decode(DecodeState& s, typename D::value_type& v);
+
+// Decodes a complete inner encoding (open type contents) as type D.
+template <class D>
+void decode_contained(DecodeState& outer, const Bytes& bytes, typename D::value_type& v) {
+  DecodeState in = outer;
+  in.data = bytes.data();
+  in.nbits = bytes.size() * 8;
+  in.pos = 0;
+  in.base = outer.base + outer.pos - bytes.size() * 8;
+  if (bytes.empty()) outer.fail(Code::InvalidEncoding, "open type of zero octets (at least one is required)");
+  decode<D>(in, v);
+  std::size_t rest = in.nbits - in.pos;
+  if (rest >= 8)
+    in.fail(Code::TrailingData, std::to_string(rest / 8) + " octet(s) after the value inside its open type");
+  if (rest > 0 && in.bits(static_cast<unsigned>(rest)) != 0)
+    outer.warn(Code::NonCanonical, "non-zero padding bits at the end of an open type");
+}
+
+template <class D, class Parent>
+void decode_open_member(DecodeState& s, typename D::value_type& v, std::int64_t key) {
+  Bytes bytes = read_open(s);
+  std::size_t index = D::alternatives::size;
+  [&]<class... A>(schema::List<A...>) {
+    std::size_t i = 0;
+    ((index = (index == D::alternatives::size && A::id == key) ? i : index, ++i), ...);
+  }(typename D::alternatives{});
+  if (index == D::alternatives::size) {
+    v = OpaqueValue{std::move(bytes)};
+    return;
+  }
+  with_index<D::alternatives::size>(index, [&](auto I) {
+    using A = typename At<I(), typename D::alternatives>::type;
+    decode_contained<typename A::type>(s, bytes, v.template emplace<I()>());
+  });
+}
+
+template <class D>
+void decode_extensions(DecodeState& s, typename D::value_type& v);
+
+template <class D>
+void decode_sequence(DecodeState& s, typename D::value_type& v) {
+  bool ext = false;
+  if constexpr (D::extensible) ext = s.bit();
+  // Preamble: one bit per OPTIONAL/DEFAULT root member.
+  std::uint64_t preamble = 0;
+  unsigned optional_count = 0;
+  [&]<class... M>(schema::List<M...>) {
+    ((optional_count += (!M::extension && M::presence != Presence::Required) ? 1 : 0), ...);
+  }(typename D::members{});
+  if (optional_count > 64) s.fail(Code::LimitExceeded, "more than 64 optional members");
+  preamble = s.bits(optional_count);
+  unsigned bit_index = optional_count;
+  [&]<class... M>(schema::List<M...>) {
+    (
+        [&] {
+          if constexpr (!M::extension) {
+            using T = typename M::type;
+            auto& field = M::get(v);
+            PathGuard g(*s.path, M::name);
+            if constexpr (M::presence == Presence::Required) {
+              if constexpr (T::kind == Kind::OpenType)
+                decode_open_member<T, typename D::value_type>(s, field, M::key(v));
+              else
+                decode<T>(s, field);
+            } else {
+              --bit_index;
+              if ((preamble >> bit_index) & 1) {
+                field.emplace();
+                decode<T>(s, *field);
+                if constexpr (M::presence == Presence::Default) {
+                  if (*field == M::default_value())
+                    s.warn(Code::NonCanonical, "encodes its DEFAULT value explicitly");
+                }
+              }
+            }
+          }
+        }(),
+        ...);
+  }(typename D::members{});
+  if constexpr (D::extensible) {
+    if (ext) decode_extensions<D>(s, v);
+  }
+}
+
+// Extension additions: a bitmap, then one open type per present addition.
+template <class D>
+void decode_extensions(DecodeState& s, typename D::value_type& v) {
+  std::size_t n;
+  if (!s.bit()) {
+    n = static_cast<std::size_t>(s.bits(6)) + 1;
+  } else {
+    Length len = read_length(s);
+    if (len.more || len.n == 0) s.fail(Code::LimitExceeded, "extension bitmap length");
+    n = len.n;
+  }
+  s.need(n);
+  std::vector<bool> present(n);
+  bool any = false;
+  for (std::size_t i = 0; i < n; ++i) any |= (present[i] = s.bit());
+  if (!any) s.warn(Code::NonCanonical, "extension bit set but no extension addition present");
+  std::size_t known = 0;
+  [&]<class... M>(schema::List<M...>) { ((known += M::extension ? 1 : 0), ...); }(typename D::members{});
+  std::size_t idx = 0;
+  [&]<class... M>(schema::List<M...>) {
+    (
+        [&] {
+          if constexpr (M::extension) {
+            if (idx < n && present[idx]) {
+              PathGuard g(*s.path, M::name);
+              Bytes bytes = read_open(s);
+              auto& field = M::get(v);
+              field.emplace();
+              decode_contained<typename M::type>(s, bytes, *field);
+            }
+            ++idx;
+          }
+        }(),
+        ...);
+  }(typename D::members{});
+  if (n > known) {
+    v.unknown_extensions.count = n - known;
+    for (std::size_t i = known; i < n; ++i)
+      if (present[i]) v.unknown_extensions.present.emplace_back(i - known, read_open(s));
+  }
+}
+
+template <class D>
+void decode_choice(DecodeState& s, typename D::value_type& v) {
+  constexpr std::size_t total = D::alternatives::size;
+  std::size_t nroot = 0;
+  [&]<class... A>(schema::List<A...>) { ((nroot += A::extension ? 0 : 1), ...); }(typename D::alternatives{});
+  bool ext = false;
+  if constexpr (D::extensible) ext = s.bit();
+  std::size_t index;
+  Bytes bytes;
+  if (!ext) {
+    index = static_cast<std::size_t>(read_constrained(s, 0, static_cast<long long>(nroot) - 1));
+  } else {
+    std::size_t e = read_nsnnwn(s);
+    bytes = read_open(s);
+    if (nroot + e >= total) {
+      if constexpr (D::extensible) v = UnknownAlternative{e, std::move(bytes)};
+      return;
+    }
+    index = nroot + e;
+  }
+  with_index<total>(index, [&](auto I) {
+    using A = typename At<I(), typename D::alternatives>::type;
+    PathGuard g(*s.path, A::name);
+    auto& alt = v.template emplace<I()>();
+    if (ext)
+      decode_contained<typename A::type>(s, bytes, alt);
+    else
+      decode<typename A::type>(s, alt);
+  });
+}
+
+template <class D>
+void decode(DecodeState& s, typename D::value_type& v) {
+  if constexpr (D::kind == Kind::Integer) {
+    constexpr Range r = D::value;
+    if (r.extensible && s.bit()) {
+      v = read_octets_integer(s, true, 0);
+      if (r.contains(v)) s.warn(Code::NonCanonical, "value " + std::to_string(v) + " inside the root " + range_text(r) + " encoded as an extension");
+      return;
+    }
+    if constexpr (r.constrained) {
+      v = read_constrained(s, r.lower, r.upper);
+    } else if constexpr (r.semi) {
+      v = read_octets_integer(s, false, r.lower);
+    } else {
+      v = read_octets_integer(s, true, 0);
+    }
+  } else if constexpr (D::kind == Kind::Enumerated) {
+    using E = typename D::value_type;
+    if (D::extensible && s.bit()) {
+      std::size_t k = read_nsnnwn(s);
+      if (k < D::additions.size())
+        v = static_cast<E>(D::additions[k].value);
+      else
+        v = static_cast<E>(unknown_enumerator(k));
+      return;
+    }
+    auto k = read_constrained(s, 0, static_cast<long long>(D::root.size()) - 1);
+    v = static_cast<E>(D::root[static_cast<std::size_t>(k)].value);
+  } else if constexpr (D::kind == Kind::Boolean) {
+    v = s.bit();
+  } else if constexpr (D::kind == Kind::Null) {
+    (void)v;
+  } else if constexpr (D::kind == Kind::BitString) {
+    v = BitString{};
+    for (;;) {
+      Length len = read_size(s, D::size, D::size.extensible);
+      s.need(len.n);
+      for (std::size_t i = 0; i < len.n; ++i) v.set(v.size, s.bit());
+      if (!len.more) break;
+    }
+  } else if constexpr (D::kind == Kind::OctetString || D::kind == Kind::Utf8String) {
+    v.clear();
+    for (;;) {
+      Length len = read_size(s, D::size, D::size.extensible);
+      s.need(len.n * 8);
+      for (std::size_t i = 0; i < len.n; ++i) v.push_back(static_cast<typename D::value_type::value_type>(s.bits(8)));
+      if (!len.more) break;
+    }
+  } else if constexpr (D::kind == Kind::Ia5String) {
+    v.clear();
+    for (;;) {
+      Length len = read_size(s, D::size, D::size.extensible);
+      s.need(len.n * 7);
+      for (std::size_t i = 0; i < len.n; ++i) v.push_back(static_cast<char>(s.bits(7)));
+      if (!len.more) break;
+    }
+  } else if constexpr (D::kind == Kind::SequenceOf) {
+    bool extensible = D::size.extensible;
+    if constexpr (D::interop_size_split) extensible = s.cpm_containers_ext_bit;
+    v.clear();
+    for (;;) {
+      Length len = read_size(s, D::size, extensible);
+      if (v.size() + len.n > s.max_elements)
+        s.fail(Code::LimitExceeded, std::to_string(v.size() + len.n) + " elements (the cap is " +
+                                        std::to_string(s.max_elements) + ")");
+      std::size_t start = v.size();
+      v.reserve(start + std::min<std::size_t>(len.n, s.nbits - s.pos + 1));
+      for (std::size_t i = 0; i < len.n; ++i) {
+        PathGuard g(*s.path, start + i);
+        v.emplace_back();
+        decode<typename D::element>(s, v.back());
+      }
+      if (!len.more) break;
+    }
+  } else if constexpr (D::kind == Kind::Sequence) {
+    decode_sequence<D>(s, v);
+  } else if constexpr (D::kind == Kind::Choice) {
+    decode_choice<D>(s, v);
+  } else {
+    static_assert(D::kind != D::kind, "unsupported kind");
+  }
+}
+
+// ------------------------------------------------------------------ encoder
+struct EncodeState {
+  Bytes out;
+  std::size_t nbits = 0;
+  Path* path = nullptr;
+  bool cpm_containers_ext_bit = false;
+
+  [[noreturn]] void fail(Code code, std::string msg) const {
+    throw CodecFailure{Diagnostic{Severity::Error, code, path->str(), std::move(msg), Diagnostic::npos}};
+  }
+  void put(std::uint64_t v, unsigned n) {
+    while (n > 0) {
+      unsigned off = nbits & 7;
+      if (off == 0) out.push_back(0);
+      unsigned take = std::min(8u - off, n);
+      unsigned chunk = static_cast<unsigned>((v >> (n - take)) & ((1u << take) - 1));
+      out.back() |= static_cast<std::uint8_t>(chunk << (8 - off - take));
+      nbits += take;
+      n -= take;
+    }
+  }
+  void put_bit(bool b) { put(b ? 1 : 0, 1); }
+  void put_bytes(const std::uint8_t* p, std::size_t n) {
+    if ((nbits & 7) == 0) {
+      out.insert(out.end(), p, p + n);
+      nbits += n * 8;
+    } else {
+      for (std::size_t i = 0; i < n; ++i) put(p[i], 8);
+    }
+  }
+  // The complete encoding of a value: octet-padded, at least one octet.
+  Bytes complete() {
+    if (out.empty()) out.push_back(0);
+    return std::move(out);
+  }
+};
+
+// Writes a length; returns how many items to write now (< n when fragmenting).
+inline std::size_t write_length(EncodeState& s, std::size_t n) {
+  if (n < 128) {
+    s.put(n, 8);
+    return n;
+  }
+  if (n < 16384) {
+    s.put(0x8000 | n, 16);
+    return n;
+  }
+  std::size_t m = std::min<std::size_t>(n / 16384, 4);
+  s.put(0xC0 | m, 8);
+  return m * 16384;
+}
+
+inline void write_nsnnwn(EncodeState& s, std::size_t n) {
+  if (n < 64) {
+    s.put(n, 7);
+    return;
+  }
+  s.put_bit(true);
+  unsigned octets = (std::bit_width(static_cast<std::uint64_t>(n)) + 7) / 8;
+  write_length(s, octets);
+  s.put(n, 8 * octets);
+}
+
+inline void write_octets_integer(EncodeState& s, long long v, bool is_signed, long long lb) {
+  unsigned octets;
+  std::uint64_t raw;
+  if (is_signed) {
+    raw = static_cast<std::uint64_t>(v);
+    octets = 1;
+    while (octets < 8) {
+      long long lo = -(1LL << (8 * octets - 1)), hi = (1LL << (8 * octets - 1)) - 1;
+      if (v >= lo && v <= hi) break;
+      ++octets;
+    }
+  } else {
+    raw = static_cast<std::uint64_t>(v) - static_cast<std::uint64_t>(lb);
+    octets = std::max(1u, static_cast<unsigned>((std::bit_width(raw) + 7) / 8));
+  }
+  write_length(s, octets);
+  s.put(octets == 8 ? raw : (raw & ((1ULL << (8 * octets)) - 1)), 8 * octets);
+}
+
+// Size of a string / SEQUENCE OF (not fragmenting: CPM sizes are far below 16K).
+inline void write_size(EncodeState& s, std::size_t n, const Range& r, bool extensible, const char* what) {
+  bool in_root = r.contains(static_cast<long long>(n));
+  if (extensible) s.put_bit(!in_root);
+  if (!in_root) {
+    if (!extensible) s.fail(Code::ConstraintViolation, std::string(what) + " " + std::to_string(n) + " outside " + range_text(r));
+    if (n >= 16384) s.fail(Code::LimitExceeded, std::string(what) + " of 16K or more");
+    write_length(s, n);
+    return;
+  }
+  if (r.constrained && r.upper < 65536) {
+    if (r.lower != r.upper)
+      s.put(static_cast<std::uint64_t>(static_cast<long long>(n) - r.lower), bits_for_range(span_of(r)));
+    return;
+  }
+  if (n >= 16384) s.fail(Code::LimitExceeded, std::string(what) + " of 16K or more");
+  write_length(s, n);
+}
+
+inline void write_open(EncodeState& s, const Bytes& b) {
+  std::size_t done = 0;
+  do {
+    std::size_t now = write_length(s, b.size() - done);
+    s.put_bytes(b.data() + done, now);
+    done += now;
+    if (now >= 16384 && done == b.size()) write_length(s, 0);  // a fragmented length ends with a final part
+  } while (done < b.size());
+}
+
+template <class D>
+void encode(EncodeState& s, const typename D::value_type& v);
+
+template <class D>
+Bytes encode_contained(EncodeState& outer, const typename D::value_type& v) {
+  EncodeState in;
+  in.path = outer.path;
+  in.cpm_containers_ext_bit = outer.cpm_containers_ext_bit;
+  encode<D>(in, v);
+  return in.complete();
+}
+
+template <class D>
+void encode_open_member(EncodeState& s, const typename D::value_type& v, std::int64_t key, const char* key_name) {
+  if (auto* opaque = std::get_if<OpaqueValue>(&v)) {
+    bool known = false;
+    [&]<class... A>(schema::List<A...>) { ((known |= A::id == key), ...); }(typename D::alternatives{});
+    if (known)
+      s.fail(Code::MismatchedOpenType, std::string(key_name) + " " + std::to_string(key) +
+                                           " names a known type, but the value is opaque bytes");
+    if (opaque->bytes.empty()) s.fail(Code::InvalidEncoding, "opaque open type of zero octets");
+    write_open(s, opaque->bytes);
+    return;
+  }
+  with_index<D::alternatives::size>(v.index(), [&](auto I) {
+    using A = typename At<I(), typename D::alternatives>::type;
+    if (A::id != key)
+      s.fail(Code::MismatchedOpenType, std::string(key_name) + " is " + std::to_string(key) + " but the value is " +
+                                           A::name + " (" + key_name + " " + std::to_string(A::id) + ")");
+    write_open(s, encode_contained<typename A::type>(s, std::get<I()>(v)));
+  });
+}
+
+template <class D>
+void encode_sequence(EncodeState& s, const typename D::value_type& v) {
+  bool ext = false;
+  if constexpr (D::extensible) {
+    [&]<class... M>(schema::List<M...>) {
+      (
+          [&] {
+            if constexpr (M::extension) ext |= M::get(v).has_value();
+          }(),
+          ...);
+    }(typename D::members{});
+    ext |= !v.unknown_extensions.empty();
+    s.put_bit(ext);
+  }
+  [&]<class... M>(schema::List<M...>) {
+    (
+        [&] {
+          if constexpr (!M::extension && M::presence != Presence::Required) s.put_bit(M::get(v).has_value());
+        }(),
+        ...);
+  }(typename D::members{});
+  [&]<class... M>(schema::List<M...>) {
+    (
+        [&] {
+          if constexpr (!M::extension) {
+            using T = typename M::type;
+            PathGuard g(*s.path, M::name);
+            if constexpr (M::presence == Presence::Required) {
+              if constexpr (T::kind == Kind::OpenType)
+                encode_open_member<T>(s, M::get(v), M::key(v), M::key_name);
+              else
+                encode<T>(s, M::get(v));
+            } else if (M::get(v)) {
+              encode<T>(s, *M::get(v));
+            }
+          }
+        }(),
+        ...);
+  }(typename D::members{});
+  if constexpr (D::extensible) {
+    if (!ext) return;
+    std::size_t known = 0;
+    [&]<class... M>(schema::List<M...>) { ((known += M::extension ? 1 : 0), ...); }(typename D::members{});
+    std::size_t n = known + v.unknown_extensions.count;
+    for (auto& [i, b] : v.unknown_extensions.present)
+      if (i >= v.unknown_extensions.count) s.fail(Code::InvalidEncoding, "unknown extension index beyond its count");
+    if (n <= 64) {
+      s.put(n - 1, 7);
+    } else {
+      s.put_bit(true);
+      write_length(s, n);
+    }
+    [&]<class... M>(schema::List<M...>) {
+      (
+          [&] {
+            if constexpr (M::extension) s.put_bit(M::get(v).has_value());
+          }(),
+          ...);
+    }(typename D::members{});
+    for (std::size_t i = 0; i < v.unknown_extensions.count; ++i) {
+      bool p = false;
+      for (auto& [k, b] : v.unknown_extensions.present) p |= (k == i);
+      s.put_bit(p);
+    }
+    [&]<class... M>(schema::List<M...>) {
+      (
+          [&] {
+            if constexpr (M::extension) {
+              if (M::get(v)) {
+                PathGuard g(*s.path, M::name);
+                write_open(s, encode_contained<typename M::type>(s, *M::get(v)));
+              }
+            }
+          }(),
+          ...);
+    }(typename D::members{});
+    auto present = v.unknown_extensions.present;
+    std::sort(present.begin(), present.end(), [](auto& a, auto& b) { return a.first < b.first; });
+    for (auto& [k, b] : present) write_open(s, b);
+  }
+}
+
+template <class D>
+void encode_choice(EncodeState& s, const typename D::value_type& v) {
+  constexpr std::size_t total = D::alternatives::size;
+  std::size_t nroot = 0;
+  [&]<class... A>(schema::List<A...>) { ((nroot += A::extension ? 0 : 1), ...); }(typename D::alternatives{});
+  std::size_t index = v.index();
+  if constexpr (D::extensible) {
+    if (index == total) {
+      auto& u = std::get<UnknownAlternative>(v);
+      if (nroot + u.index < total)
+        s.fail(Code::InvalidEncoding, "unknown alternative with the index of a known one");
+      if (u.bytes.empty()) s.fail(Code::InvalidEncoding, "unknown alternative of zero octets");
+      s.put_bit(true);
+      write_nsnnwn(s, u.index);
+      write_open(s, u.bytes);
+      return;
+    }
+  }
+  with_index<total>(index, [&](auto I) {
+    using A = typename At<I(), typename D::alternatives>::type;
+    PathGuard g(*s.path, A::name);
+    const auto& alt = std::get<I()>(v);
+    if constexpr (A::extension) {
+      s.put_bit(true);
+      write_nsnnwn(s, I() - nroot);
+      write_open(s, encode_contained<typename A::type>(s, alt));
+    } else {
+      if constexpr (D::extensible) s.put_bit(false);
+      s.put(I(), bits_for_range(nroot - 1));
+      encode<typename A::type>(s, alt);
+    }
+  });
+}
+
+template <class D>
+void encode(EncodeState& s, const typename D::value_type& v) {
+  if constexpr (D::kind == Kind::Integer) {
+    constexpr Range r = D::value;
+    bool in_root = r.contains(v);
+    if constexpr (r.extensible) {
+      s.put_bit(!in_root);
+      if (!in_root) {
+        write_octets_integer(s, v, true, 0);
+        return;
+      }
+    }
+    if (!in_root) s.fail(Code::ConstraintViolation, "value " + std::to_string(v) + " outside " + range_text(r));
+    if constexpr (r.constrained) {
+      s.put(static_cast<std::uint64_t>(v) - static_cast<std::uint64_t>(r.lower), bits_for_range(span_of(r)));
+    } else if constexpr (r.semi) {
+      write_octets_integer(s, v, false, r.lower);
+    } else {
+      write_octets_integer(s, v, true, 0);
+    }
+  } else if constexpr (D::kind == Kind::Enumerated) {
+    auto value = static_cast<long long>(v);
+    for (std::size_t k = 0; k < D::root.size(); ++k)
+      if (D::root[k].value == value) {
+        if constexpr (D::extensible) s.put_bit(false);
+        s.put(k, bits_for_range(D::root.size() - 1));
+        return;
+      }
+    if constexpr (D::extensible) {
+      for (std::size_t k = 0; k < D::additions.size(); ++k)
+        if (D::additions[k].value == value) {
+          s.put_bit(true);
+          write_nsnnwn(s, k);
+          return;
+        }
+      long long k = value - unknown_enumerator(0);
+      if (k >= static_cast<long long>(D::additions.size()) && k < (1 << 20)) {
+        s.put_bit(true);
+        write_nsnnwn(s, static_cast<std::size_t>(k));
+        return;
+      }
+    }
+    s.fail(Code::ConstraintViolation, "value " + std::to_string(value) + " is not an enumerator of " + D::name);
+  } else if constexpr (D::kind == Kind::Boolean) {
+    s.put_bit(v);
+  } else if constexpr (D::kind == Kind::Null) {
+    (void)v;
+  } else if constexpr (D::kind == Kind::BitString) {
+    if (v.bytes.size() < (v.size + 7) / 8) s.fail(Code::InvalidEncoding, "bit string shorter than its size");
+    write_size(s, v.size, D::size, D::size.extensible, "size");
+    for (std::size_t i = 0; i < v.size; ++i) s.put_bit(v.bit(i));
+  } else if constexpr (D::kind == Kind::OctetString || D::kind == Kind::Utf8String) {
+    write_size(s, v.size(), D::size, D::size.extensible, "size");
+    s.put_bytes(reinterpret_cast<const std::uint8_t*>(v.data()), v.size());
+  } else if constexpr (D::kind == Kind::Ia5String) {
+    write_size(s, v.size(), D::size, D::size.extensible, "size");
+    for (char c : v) {
+      if (static_cast<unsigned char>(c) > 127) s.fail(Code::ConstraintViolation, "character outside IA5String");
+      s.put(static_cast<unsigned char>(c), 7);
+    }
+  } else if constexpr (D::kind == Kind::SequenceOf) {
+    bool extensible = D::size.extensible;
+    if constexpr (D::interop_size_split) extensible = s.cpm_containers_ext_bit;
+    write_size(s, v.size(), D::size, extensible, "number of elements");
+    for (std::size_t i = 0; i < v.size(); ++i) {
+      PathGuard g(*s.path, i);
+      encode<typename D::element>(s, v[i]);
+    }
+  } else if constexpr (D::kind == Kind::Sequence) {
+    encode_sequence<D>(s, v);
+  } else if constexpr (D::kind == Kind::Choice) {
+    encode_choice<D>(s, v);
+  } else {
+    static_assert(D::kind != D::kind, "unsupported kind");
+  }
+}
+
+}  // namespace cpm::uper
