@@ -570,6 +570,7 @@ class Generator {
               o << "    static constexpr const char* key_name = " << str(m.type->open_key) << ";\n";
               o << "    template <class T> static constexpr std::int64_t key(const T& v) { return static_cast<std::int64_t>(v."
                 << key_cpp << "); }\n";
+              o << "    template <class T> static constexpr auto& key_ref(T& v) { return v." << key_cpp << "; }\n";
             }
             o << "  };\n";
             ++idx;

@@ -1,0 +1,113 @@
+// Properties over random valid messages of both versions (support/random_message.hpp
+// reaches every optional member, alternative, enumerator and SIZE bound).
+#include <gtest/gtest.h>
+#include <rapidcheck.h>
+#include <rapidcheck/gtest.h>
+
+#include <random>
+
+#include "cpm/codec.hpp"
+#include "support/asn1c_oracle.hpp"
+#include "support/files.hpp"
+#include "support/random_message.hpp"
+
+using namespace cpm;
+
+namespace {
+
+Message gen_message(int version, const testkit::GenConfig& cfg = {}) {
+  auto seed = *rc::gen::arbitrary<std::uint64_t>();
+  RC_TAG(version);
+  std::mt19937_64 rng(seed);
+  return testkit::random_message(rng, version, cfg);
+}
+
+void roundtrip(int version, CpmContainersLength form) {
+  Message m = gen_message(version);
+  auto e = encode(m, EncodeOptions{.cpm_containers_length = form});
+  RC_ASSERT(e.bytes.has_value());
+  auto d = decode(*e.bytes);
+  if (!d) RC_FAIL(d.error->to_string() + " in " + testkit::hex(*e.bytes));
+  RC_ASSERT(*d.message == m);
+  if (version == 2) RC_ASSERT(d.cpm_containers_length == form);
+  for (auto& w : d.warnings) RC_ASSERT(w.code != Code::NonCanonical);
+  auto again = encode(*d.message, EncodeOptions{.cpm_containers_length = form});
+  RC_ASSERT(again.bytes == e.bytes);
+}
+
+}  // namespace
+
+RC_GTEST_PROP(Properties, V1EncodeDecodeIsIdentity, ()) { roundtrip(1, CpmContainersLength::WithoutExtensionBit); }
+RC_GTEST_PROP(Properties, V2EncodeDecodeIsIdentityWithoutExtensionBit, ()) {
+  roundtrip(2, CpmContainersLength::WithoutExtensionBit);
+}
+RC_GTEST_PROP(Properties, V2EncodeDecodeIsIdentityWithExtensionBit, ()) {
+  roundtrip(2, CpmContainersLength::WithExtensionBit);
+}
+
+// asn1c (the patched schema, with the cpmContainers extension bit) decodes our
+// encoding and re-encodes the same bits.
+RC_GTEST_PROP(Properties, Asn1cAgreesBitForBit, ()) {
+  int version = *rc::gen::inRange(1, 3);
+  testkit::GenConfig cfg;
+  cfg.unknown_extensions = false;  // asn1c 0.9.28 drops what it does not know
+  Message m = gen_message(version, cfg);
+  auto e = encode(m, EncodeOptions{.cpm_containers_length = CpmContainersLength::WithExtensionBit});
+  RC_ASSERT(e.bytes.has_value());
+  auto theirs = testkit::Asn1cOracle::get(version).reencode(*e.bytes);
+  if (!theirs) RC_FAIL("asn1c cannot decode " + testkit::hex(*e.bytes));
+  RC_ASSERT(testkit::hex(*theirs) == testkit::hex(*e.bytes));
+}
+
+// Bytes that decode without a non-canonical warning come back unchanged.
+RC_GTEST_PROP(Properties, CanonicalInputReencodesIdentically, ()) {
+  int version = *rc::gen::inRange(1, 3);
+  Message m = gen_message(version);
+  auto e = encode(m);
+  RC_ASSERT(e.bytes.has_value());
+  Bytes b = *e.bytes;
+  auto flips = *rc::gen::inRange<std::size_t>(1, 4);
+  for (std::size_t i = 0; i < flips; ++i) {
+    auto bit = *rc::gen::inRange<std::size_t>(0, b.size() * 8);
+    b[bit / 8] ^= static_cast<std::uint8_t>(0x80 >> (bit % 8));
+  }
+  auto d = decode(b);
+  if (!d) return;  // rejected: fine, as long as it did not crash
+  bool canonical = std::none_of(d.warnings.begin(), d.warnings.end(), [](auto& w) { return w.code == Code::NonCanonical; });
+  EncodeOptions eo;
+  if (d.cpm_containers_length) eo.cpm_containers_length = *d.cpm_containers_length;
+  auto again = encode(*d.message, eo);
+  RC_ASSERT(again.bytes.has_value());
+  if (canonical) RC_ASSERT(*again.bytes == b);
+}
+
+// The encoder refuses what its decoder would reject, even for values outside
+// every constraint: whatever it does emit decodes to the same message.
+RC_GTEST_PROP(Properties, EncoderNeverEmitsWhatTheDecoderRejects, ()) {
+  int version = *rc::gen::inRange(1, 3);
+  Message m = gen_message(version);
+  // Corrupt a few integers through a raw re-decode of mutated bytes is not
+  // possible, so mutate the model directly: header values and counts.
+  auto mutate = *rc::gen::inRange(0, 4);
+  if (auto* m1 = std::get_if<v1::CPM>(&m)) {
+    if (mutate == 0) m1->header.stationID = *rc::gen::arbitrary<std::int64_t>();
+    if (mutate == 1) m1->cpm.cpmParameters.numberOfPerceivedObjects = *rc::gen::inRange<std::int64_t>(-5, 300);
+    if (mutate == 2) m1->header.protocolVersion = *rc::gen::inRange<std::int64_t>(0, 4);
+    if (mutate == 3) m1->cpm.generationDeltaTime = *rc::gen::inRange<std::int64_t>(-2, 70000);
+  } else {
+    auto& m2 = std::get<v2::CollectivePerceptionMessage>(m);
+    if (mutate == 0) m2.header.stationId = *rc::gen::arbitrary<std::int64_t>();
+    if (mutate == 1 && !m2.payload.cpmContainers.empty())
+      m2.payload.cpmContainers[0].containerId = *rc::gen::inRange<std::int64_t>(0, 20);
+    if (mutate == 2) m2.header.protocolVersion = *rc::gen::inRange<std::int64_t>(0, 4);
+    if (mutate == 3) m2.payload.cpmContainers.resize(*rc::gen::inRange<std::size_t>(0, 10));
+  }
+  auto e = encode(m);
+  if (!e) {
+    RC_ASSERT(!e.error->path.empty());
+    return;
+  }
+  auto d = decode(*e.bytes);
+  if (!d) RC_FAIL("encoder emitted bytes its decoder rejects: " + d.error->to_string());
+  RC_ASSERT(*d.message == m);
+}

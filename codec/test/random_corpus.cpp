@@ -1,0 +1,68 @@
+// cpm-random-corpus: writes random valid CPMs (one bare UPER PDU per file) for
+// the external oracles and as fuzz seeds. Test tool; not installed.
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <random>
+#include <string>
+
+#include "support/random_message.hpp"
+
+int main(int argc, char** argv) {
+  int version = 1;
+  std::size_t count = 100;
+  std::uint64_t seed = 1;
+  std::string out;
+  cpm::CpmContainersLength form = cpm::CpmContainersLength::WithoutExtensionBit;
+  cpm::testkit::GenConfig cfg;
+  cfg.unknown_extensions = false;
+  for (int i = 1; i < argc; ++i) {
+    std::string a = argv[i];
+    auto next = [&]() -> std::string {
+      if (i + 1 >= argc) {
+        std::cerr << "cpm-random-corpus: " << a << " needs a value\n";
+        std::exit(2);
+      }
+      return argv[++i];
+    };
+    if (a == "--version") version = std::stoi(next());
+    else if (a == "--count") count = std::stoul(next());
+    else if (a == "--seed") seed = std::stoull(next());
+    else if (a == "--out") out = next();
+    else if (a == "--unknown-extensions") cfg.unknown_extensions = true;
+    else if (a == "--no-extension-values") cfg.extension_values = false;
+    else if (a == "--cpm-containers-length") {
+      std::string f = next();
+      if (f == "with-extension-bit") form = cpm::CpmContainersLength::WithExtensionBit;
+      else if (f == "without-extension-bit") form = cpm::CpmContainersLength::WithoutExtensionBit;
+      else { std::cerr << "cpm-random-corpus: unknown form " << f << "\n"; return 2; }
+    } else if (a == "--help") {
+      std::cout << "usage: cpm-random-corpus --version 1|2 --count N --seed S --out DIR\n"
+                   "       [--cpm-containers-length with-extension-bit|without-extension-bit]\n"
+                   "       [--unknown-extensions] [--no-extension-values]\n";
+      return 0;
+    } else { std::cerr << "cpm-random-corpus: unknown argument " << a << "\n"; return 2; }
+  }
+  if (out.empty() || (version != 1 && version != 2)) {
+    std::cerr << "cpm-random-corpus: --out DIR and --version 1|2 are required\n";
+    return 2;
+  }
+  std::filesystem::create_directories(out);
+  std::mt19937_64 rng(seed);
+  for (std::size_t i = 0; i < count; ++i) {
+    auto m = cpm::testkit::random_message(rng, version, cfg);
+    auto e = cpm::encode(m, cpm::EncodeOptions{.cpm_containers_length = form});
+    if (!e) {
+      std::cerr << "cpm-random-corpus: message " << i << ": " << e.error->to_string() << "\n";
+      return 1;
+    }
+    char name[32];
+    std::snprintf(name, sizeof name, "%04zu.uper", i);
+    std::ofstream f(std::filesystem::path(out) / name, std::ios::binary);
+    f.write(reinterpret_cast<const char*>(e.bytes->data()), static_cast<std::streamsize>(e.bytes->size()));
+  }
+  std::cout << "cpm-random-corpus: wrote " << count << " v" << version << " messages to " << out << "\n";
+  return 0;
+}

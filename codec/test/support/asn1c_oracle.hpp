@@ -1,0 +1,47 @@
+// The asn1c-generated codec as an independent second implementation, behind
+// RAII (asn1c types stay inside the shim). Tests only.
+#pragma once
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "asn1c_shim.h"
+#include "cpm/model_support.hpp"
+
+namespace cpm::testkit {
+
+class Asn1cOracle {
+ public:
+  /// version 1: root CPM; version 2: root CollectivePerceptionMessage. The v2
+  /// schema is patched with the extension bit on cpmContainers (as written).
+  static const Asn1cOracle& get(int version);
+
+  /// asn1c decode + re-encode; nullopt when asn1c cannot decode the bytes.
+  std::optional<Bytes> reencode(const Bytes& in) const;
+  /// asn1c's X.693 XER of the bytes; nullopt when it cannot decode them.
+  std::optional<std::string> xer(const Bytes& in) const;
+  /// asn_check_constraints message, empty when the value satisfies them.
+  std::optional<std::string> constraint_error(const Bytes& in) const;
+
+ private:
+  struct Api {
+    const void* (*type)(const char*);
+    int (*decode)(const void*, const std::uint8_t*, std::size_t, void**, std::size_t*);
+    long (*encode)(const void*, const void*, std::uint8_t**);
+    int (*check)(const void*, const void*, char*, std::size_t);
+    long (*xer)(const void*, const void*, char**);
+    void (*free)(const void*, void*);
+  };
+  struct Value {  // owns one decoded asn1c structure
+    const Api* api;
+    const void* td;
+    void* p;
+    ~Value() { if (p) api->free(td, p); }
+  };
+  Asn1cOracle(Api api, const char* root);
+  std::unique_ptr<Value> decode(const Bytes& in) const;
+  Api api_;
+  const void* td_;
+};
+
+}  // namespace cpm::testkit
