@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include "cpm/codec.hpp"
+#include "cpm/xer.hpp"
+#include "support/asn1c_oracle.hpp"
 #include "support/files.hpp"
 
 using namespace cpm;
@@ -205,4 +207,25 @@ TEST(Golden, SingleBitFlipsNeverCrashAndStayConsistent) {
   }
   EXPECT_GT(decoded, 0u);
   EXPECT_GT(rejected, 0u);
+}
+
+TEST(Golden, XerOfV1VectorsMatchesAsn1c) {
+  for (const char* name : {"vanetza_cpm_v1_plain.uper", "vanetza_cpm_v1_one_object.uper",
+                           "erlang-checked-v1-2objects.uper", "tshark-checked-v1-empty.uper"}) {
+    SCOPED_TRACE(name);
+    auto r = decode(interop(name));
+    ASSERT_TRUE(r);
+    auto theirs = cpm::testkit::Asn1cOracle::get(1).xer(interop(name));
+    ASSERT_TRUE(theirs);
+    EXPECT_EQ(to_xer(*r.message), *theirs);
+  }
+}
+
+TEST(Golden, XerPrintsV2ContainersAsTheirDecodedValue) {
+  auto r = decode(interop("tshark-checked-v2-vehicle.uper"));
+  ASSERT_TRUE(r);
+  std::string x = to_xer(*r.message);
+  EXPECT_NE(x.find("<containerData>\n                    <OriginatingVehicleContainer>"), std::string::npos) << x;
+  EXPECT_NE(x.find("<PerceivedObjectContainer>"), std::string::npos) << x;
+  EXPECT_NE(x.find("<stationId>12345</stationId>"), std::string::npos) << x;
 }

@@ -7,6 +7,7 @@
 #include <random>
 
 #include "cpm/codec.hpp"
+#include "cpm/xer.hpp"
 #include "support/asn1c_oracle.hpp"
 #include "support/files.hpp"
 #include "support/random_message.hpp"
@@ -110,4 +111,17 @@ RC_GTEST_PROP(Properties, EncoderNeverEmitsWhatTheDecoderRejects, ()) {
   auto d = decode(*e.bytes);
   if (!d) RC_FAIL("encoder emitted bytes its decoder rejects: " + d.error->to_string());
   RC_ASSERT(*d.message == m);
+}
+
+// Our XER of a v1 message is asn1c's XER, text for text (v2 cannot be compared:
+// asn1c sees containerData as an OCTET STRING and prints hex).
+RC_GTEST_PROP(Properties, V1XerMatchesAsn1c, ()) {
+  testkit::GenConfig cfg;
+  cfg.unknown_extensions = false;
+  Message m = gen_message(1, cfg);
+  auto e = encode(m);
+  RC_ASSERT(e.bytes.has_value());
+  auto theirs = testkit::Asn1cOracle::get(1).xer(*e.bytes);
+  RC_ASSERT(theirs.has_value());
+  RC_ASSERT(to_xer(m) == *theirs);
 }
