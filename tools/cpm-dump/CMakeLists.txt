@@ -1,1 +1,9 @@
+find_package(CLI11 REQUIRED)
+add_executable(cpm-dump main.cpp)
+target_link_libraries(cpm-dump PRIVATE cpm_codec CLI11::CLI11)
+install(TARGETS cpm-dump)
 
+if(CPM_BUILD_TESTS)
+  add_test(NAME cpm_dump_cli
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_cpm_dump.sh $<TARGET_FILE:cpm-dump> ${CPM_INTEROP_DIR})
+endif()
