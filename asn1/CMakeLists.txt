@@ -31,3 +31,7 @@ foreach(v v1 v2)
 endforeach()
 
 add_subdirectory(modelgen)
+
+if(CPM_BUILD_TESTS)
+  add_subdirectory(test)
+endif()

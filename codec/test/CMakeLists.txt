@@ -9,7 +9,8 @@ target_compile_definitions(cpm_test_support PUBLIC CPM_INTEROP_DIR="${CPM_INTERO
 add_executable(cpm_codec_tests golden_test.cpp container_test.cpp property_test.cpp)
 target_link_libraries(cpm_codec_tests PRIVATE cpm_test_support GTest::gtest GTest::gtest_main rapidcheck rapidcheck_gtest)
 include(GoogleTest)
-gtest_discover_tests(cpm_codec_tests DISCOVERY_TIMEOUT 60)
+# RapidCheck runs 100 cases by default; CI runs more.
+gtest_discover_tests(cpm_codec_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "RC_PARAMS=max_success=1000")
 
 # Random valid CPMs as files, for the external oracles (Erlang) and fuzz seeds.
 add_executable(cpm-random-corpus random_corpus.cpp)

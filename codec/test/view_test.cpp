@@ -8,6 +8,7 @@
 #include <fstream>
 #include <iterator>
 #include <limits>
+#include <numbers>
 
 #ifndef CPM_INTEROP_DIR
 #error "define CPM_INTEROP_DIR (the folder with interop/SOURCES.md's .uper files)"
@@ -288,7 +289,7 @@ cpm::v2::CollectivePerceptionMessage v2_message() {
   polar.objectPerceptionQuality = 12;
   polar.sensorIdList = SequenceOfIdentifier1B{1, 2};
   ObjectClassDescription cls;
-  cls.push_back({ObjectClass{TrafficParticipantType{5}}, 60});
+  cls.push_back({ObjectClass{std::in_place_index<0>, 5}, 60});
   cls.push_back({ObjectClass{VruProfileAndSubprofile{VruSubProfilePedestrian::unavailable}}, 30});
   cls.push_back({ObjectClass{VruProfileAndSubprofile{VruSubProfileBicyclist::e_scooter}}, 5});
   cls.push_back({ObjectClass{VruClusterInformation{}}, 101});
@@ -349,7 +350,7 @@ TEST(ViewV2, PolarVelocityBecomesCartesian) {
   const auto& o = v.objects[0];
   expect_measured(o.speed_mps, 10.0, 0.2);
   expect_measured(o.velocity_direction_deg, 30.0, 2.0);
-  const double th = 30.0 * M_PI / 180.0, dth = 2.0 * M_PI / 180.0;
+  const double th = 30.0 * std::numbers::pi / 180.0, dth = 2.0 * std::numbers::pi / 180.0;
   expect_measured(o.vx_mps, 10.0 * std::cos(th), std::hypot(std::cos(th) * 0.2, 10.0 * std::sin(th) * dth));
   expect_measured(o.vy_mps, 10.0 * std::sin(th), std::hypot(std::sin(th) * 0.2, 10.0 * std::cos(th) * dth));
   expect_measured(o.vz_mps, -163.83, kInf, true);

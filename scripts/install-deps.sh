@@ -1,0 +1,28 @@
+#!/usr/bin/env bash
+# Installs the Debian 12 packages the build and the tests need (idempotent:
+# does nothing when they are all present). Run as root.
+set -euo pipefail
+packages=(
+  cmake make g++ patch pkg-config  # toolchain; patch applies asn1/patches at configure time
+  asn1c                            # compiles the ETSI modules (schema front end + test oracle)
+  libgtest-dev librapidcheck-dev   # unit and property tests
+  libcli11-dev                     # command-line parsing of the tools
+  nlohmann-json3-dev               # JSON (JER, physical input; next issues)
+  libbenchmark-dev valgrind        # benchmarks: Google Benchmark, callgrind instruction counts
+  erlang-base erlang-asn1          # independent UPER implementation for cross-checks
+)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "install-deps: all ${#packages[@]} packages present"
+  exit 0
+fi
+if [ "$(id -u)" -ne 0 ]; then
+  echo "install-deps: missing packages: ${missing[*]}; run as root (sudo $0)" >&2
+  exit 2
+fi
+echo "install-deps: installing ${missing[*]}"
+apt-get update -qq
+DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends "${missing[@]}"
