@@ -225,6 +225,48 @@ class Generator {
   std::vector<OpenTypeSpec> open_types;
   std::set<std::string> interop_size_types;
   std::set<std::string> used_names;
+  // (Type, member) -> DEFAULT value as written, from the patched modules:
+  // asn1c 0.9.28 emits no default_value for a BOOLEAN DEFAULT.
+  std::map<std::pair<std::string, std::string>, std::string> text_defaults;
+
+  void read_defaults(const std::vector<std::string>& files) {
+    std::regex assign(R"(^([A-Za-z][A-Za-z0-9-]*)\s*::=)");
+    std::regex member(R"(^\s*([a-z][A-Za-z0-9-]*)\s+.*\bDEFAULT\s+([A-Za-z0-9-]+))");
+    for (auto& f : files) {
+      std::ifstream in(f);
+      std::string line, current;
+      while (std::getline(in, line)) {
+        auto c = line.find("--");
+        if (c != std::string::npos) line = line.substr(0, c);
+        std::smatch m;
+        if (std::regex_search(line, m, assign)) current = m[1];
+        if (std::regex_search(line, m, member) && !current.empty()) text_defaults[{current, m[1]}] = m[2];
+      }
+    }
+  }
+
+  std::string default_from_text(const std::string& type, const std::string& member, Node* t) {
+    auto it = text_defaults.find({type, member});
+    if (it == text_defaults.end()) return "";
+    const std::string& v = it->second;
+    switch (t->kind) {
+      case Kind::Boolean:
+        if (v == "TRUE") return "true";
+        if (v == "FALSE") return "false";
+        break;
+      case Kind::Integer:
+        if (std::regex_match(v, std::regex("-?[0-9]+"))) return v + "LL";
+        break;
+      case Kind::Enumerated:
+        for (auto* list : {&t->root_enum, &t->ext_enum})
+          for (auto& [num, name] : *list)
+            if (name == v) return t->cpp_model + "{" + std::to_string(num) + "}";
+        break;
+      default:
+        break;
+    }
+    die("cannot use DEFAULT " + v + " of " + type + "." + member);
+  }
 
   Generator() {
     for (asn_TYPE_descriptor_t** td = asn_pdu_collection; *td; ++td) named[*td] = (*td)->name;
@@ -338,6 +380,9 @@ class Generator {
       if (m.default_value) {
         mm.has_default = true;
         mm.default_expr = default_of(m, mm.type);
+      } else if (auto d = default_from_text(name, m.name, mm.type); !d.empty()) {
+        mm.has_default = true;
+        mm.default_expr = d;
       }
       p->members.push_back(mm);
     }
@@ -734,6 +779,7 @@ int main(int argc, char** argv) {
     } else die("unknown argument " + a);
   }
   if (!size_files.empty() && g.check_sizes(size_files) != 0) return 1;
+  g.read_defaults(size_files);
   if (ns.empty() || roots.empty() || model_out.empty() || schema_out.empty()) {
     if (!size_files.empty()) return 0;
     die("usage: cpm-modelgen --namespace NS --root TYPE... --model FILE --model-include NAME --schema FILE");

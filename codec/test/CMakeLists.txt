@@ -6,7 +6,7 @@ target_include_directories(cpm_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} $
 target_link_libraries(cpm_test_support PUBLIC cpm_codec cpm_asn1c_v1 cpm_asn1c_v2)
 target_compile_definitions(cpm_test_support PUBLIC CPM_INTEROP_DIR="${CPM_INTEROP_DIR}")
 
-add_executable(cpm_codec_tests golden_test.cpp container_test.cpp property_test.cpp)
+add_executable(cpm_codec_tests golden_test.cpp container_test.cpp property_test.cpp view_test.cpp)
 target_link_libraries(cpm_codec_tests PRIVATE cpm_test_support GTest::gtest GTest::gtest_main rapidcheck rapidcheck_gtest)
 include(GoogleTest)
 # RapidCheck runs 100 cases by default; CI runs more.
@@ -15,3 +15,9 @@ gtest_discover_tests(cpm_codec_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT
 # Random valid CPMs as files, for the external oracles (Erlang) and fuzz seeds.
 add_executable(cpm-random-corpus random_corpus.cpp)
 target_link_libraries(cpm-random-corpus PRIVATE cpm_test_support)
+
+# Erlang/OTP asn1 as an independent UPER implementation (where erl is installed).
+add_subdirectory(erlang)
+cpm_add_erlang_random_test(erlang_random_v1 1 cpm-random-corpus without-extension-bit)
+cpm_add_erlang_random_test(erlang_random_v2_with_extension_bit 2 cpm-random-corpus with-extension-bit)
+cpm_add_erlang_random_test(erlang_random_v2_without_extension_bit 2 cpm-random-corpus without-extension-bit)

@@ -123,5 +123,15 @@ RC_GTEST_PROP(Properties, V1XerMatchesAsn1c, ()) {
   RC_ASSERT(e.bytes.has_value());
   auto theirs = testkit::Asn1cOracle::get(1).xer(*e.bytes);
   RC_ASSERT(theirs.has_value());
-  RC_ASSERT(to_xer(m) == *theirs);
+  // asn1c 0.9.28 has no default for a BOOLEAN DEFAULT (FreeSpaceAddendum.shadowingApplies
+  // DEFAULT TRUE): it leaves the absent member out, where we print its default.
+  auto strip = [](std::string x) {
+    const std::string line = "<shadowingApplies><true/></shadowingApplies>";
+    for (auto p = x.find(line); p != std::string::npos; p = x.find(line)) {
+      auto start = x.rfind('\n', p);
+      x.erase(start, p + line.size() - start);
+    }
+    return x;
+  };
+  RC_ASSERT(strip(to_xer(m)) == strip(*theirs));
 }

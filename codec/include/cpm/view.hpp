@@ -16,9 +16,9 @@
 //  * Confidences are the standards' 95 % half-widths, taken as the upper bound
 //    of the DE's bin (AltitudeConfidence alt-000-50 -> 0.5 m).
 //  * Object coordinates keep the sender's frame; the view does not rotate or
-//    georeference them. v1 (TR 103 562): the originating vehicle's frame
-//    (x forward) or, for an RSU, x East / y North; v2 (TS 103 324): x East,
-//    y North, z up, origin at the reference position.
+//    georeference them. v1: the frame TR 103 562 gives the originating
+//    station (for a vehicle ISO 8855: x forward, y left); v2: x East, y North,
+//    z up, relative to the reference position.
 #pragma once
 #include <cstdint>
 #include <optional>
@@ -63,7 +63,7 @@ struct PerceptionView {
     std::optional<double> semi_major_orientation_deg;  ///< from WGS84 North, clockwise
   } reference_position;
 
-  /// Originating vehicle's heading from WGS84 North: v1 heading, v2 orientationAngle.
+  /// Originating vehicle's heading, clockwise from WGS84 North: v1 heading, v2 orientationAngle.
   std::optional<Measured> heading_deg;
 
   struct Sensor {

@@ -1,0 +1,212 @@
+// Benchmarks of cpm::encode / cpm::decode on the RSU scenario of messages.hpp
+// (v1 and v2, 1/8/32/128 perceived objects). See docs/benchmarks.md.
+//
+// This one source builds two programs (codec/bench/CMakeLists.txt):
+//   cpm_codec_bench      Google Benchmark. Counters per benchmark:
+//                          bytes                 wire size of the message
+//                          allocs_per_call       heap allocations (operator new) per call
+//                          alloc_bytes_per_call  bytes requested from operator new per call
+//                          objects               perceived objects in the message
+//   cpm_codec_callgrind  (built with CPM_BENCH_CALLGRIND) no Google Benchmark:
+//                          cpm_codec_callgrind encode|decode 1|2 OBJECTS N
+//                        prepares the message (and its encoding), then runs
+//                        exactly one encode or decode N times. Instructions per
+//                        call = (Ir(N) - Ir(0)) / N under callgrind; each call
+//                        also goes through the non-inlined extern "C" function
+//                        cpm_bench_encode_call / cpm_bench_decode_call, so
+//                        --toggle-collect=cpm_bench_encode_call works as well.
+#include <cstdio>
+#include <cstdlib>
+#include <exception>
+#include <string>
+
+#include "messages.hpp"
+
+#ifndef CPM_BENCH_CALLGRIND
+// ================================================================ Google Benchmark
+#include <benchmark/benchmark.h>
+
+#include <atomic>
+#include <new>
+
+// ---------------------------------------------------------------- counting operator new/delete
+// The codec allocates only through operator new (std::vector, std::string,
+// std::optional payloads live inline), so replacing the global operators in
+// this binary counts every heap allocation the codec makes.
+namespace {
+std::atomic<std::uint64_t> g_allocs{0};
+std::atomic<std::uint64_t> g_alloc_bytes{0};
+
+void* counted_alloc(std::size_t size) {
+  g_allocs.fetch_add(1, std::memory_order_relaxed);
+  g_alloc_bytes.fetch_add(size, std::memory_order_relaxed);
+  return std::malloc(size == 0 ? 1 : size);
+}
+void* counted_alloc_aligned(std::size_t size, std::align_val_t al) {
+  g_allocs.fetch_add(1, std::memory_order_relaxed);
+  g_alloc_bytes.fetch_add(size, std::memory_order_relaxed);
+  auto a = static_cast<std::size_t>(al);
+  std::size_t rounded = (size + a - 1) / a * a;
+  return std::aligned_alloc(a, rounded == 0 ? a : rounded);
+}
+// Out of line: if GCC inlines free() into operator delete, it sees
+// "new paired with free" and warns (-Wmismatched-new-delete).
+[[gnu::noinline]] void counted_free(void* p) noexcept { std::free(p); }
+}  // namespace
+
+void* operator new(std::size_t size) {
+  if (void* p = counted_alloc(size)) return p;
+  throw std::bad_alloc();
+}
+void* operator new[](std::size_t size) {
+  if (void* p = counted_alloc(size)) return p;
+  throw std::bad_alloc();
+}
+void* operator new(std::size_t size, const std::nothrow_t&) noexcept { return counted_alloc(size); }
+void* operator new[](std::size_t size, const std::nothrow_t&) noexcept { return counted_alloc(size); }
+void* operator new(std::size_t size, std::align_val_t al) {
+  if (void* p = counted_alloc_aligned(size, al)) return p;
+  throw std::bad_alloc();
+}
+void* operator new[](std::size_t size, std::align_val_t al) {
+  if (void* p = counted_alloc_aligned(size, al)) return p;
+  throw std::bad_alloc();
+}
+void* operator new(std::size_t size, std::align_val_t al, const std::nothrow_t&) noexcept {
+  return counted_alloc_aligned(size, al);
+}
+void* operator new[](std::size_t size, std::align_val_t al, const std::nothrow_t&) noexcept {
+  return counted_alloc_aligned(size, al);
+}
+void operator delete(void* p) noexcept { counted_free(p); }
+void operator delete[](void* p) noexcept { counted_free(p); }
+void operator delete(void* p, std::size_t) noexcept { counted_free(p); }
+void operator delete[](void* p, std::size_t) noexcept { counted_free(p); }
+void operator delete(void* p, const std::nothrow_t&) noexcept { counted_free(p); }
+void operator delete[](void* p, const std::nothrow_t&) noexcept { counted_free(p); }
+void operator delete(void* p, std::align_val_t) noexcept { counted_free(p); }
+void operator delete[](void* p, std::align_val_t) noexcept { counted_free(p); }
+void operator delete(void* p, std::size_t, std::align_val_t) noexcept { counted_free(p); }
+void operator delete[](void* p, std::size_t, std::align_val_t) noexcept { counted_free(p); }
+void operator delete(void* p, std::align_val_t, const std::nothrow_t&) noexcept { counted_free(p); }
+void operator delete[](void* p, std::align_val_t, const std::nothrow_t&) noexcept { counted_free(p); }
+
+namespace {
+
+// Setup: the scenario must encode without warnings and round-trip cleanly;
+// anything else is a broken benchmark, so stop loudly (not only in Debug).
+cpm::Bytes checked_wire(const cpm::Message& m) {
+  try {
+    return cpm_bench::encode_checked(m);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "benchmark setup: %s\n", e.what());
+    std::abort();
+  }
+}
+
+void report(benchmark::State& state, std::size_t objects, std::size_t wire_size, std::uint64_t allocs,
+            std::uint64_t alloc_bytes) {
+  auto iters = static_cast<double>(state.iterations());
+  state.counters["bytes"] = static_cast<double>(wire_size);
+  state.counters["objects"] = static_cast<double>(objects);
+  state.counters["allocs_per_call"] = iters > 0 ? static_cast<double>(allocs) / iters : 0.0;
+  state.counters["alloc_bytes_per_call"] = iters > 0 ? static_cast<double>(alloc_bytes) / iters : 0.0;
+}
+
+template <int Version>
+void BM_Encode(benchmark::State& state) {
+  auto objects = static_cast<std::size_t>(state.range(0));
+  const cpm::Message message = cpm_bench::make_message(Version, objects);
+  const cpm::Bytes wire = checked_wire(message);
+  std::uint64_t a0 = g_allocs.load(), b0 = g_alloc_bytes.load();
+  for (auto _ : state) {
+    cpm::EncodeResult r = cpm::encode(message);
+    benchmark::DoNotOptimize(r);
+  }
+  std::uint64_t a1 = g_allocs.load(), b1 = g_alloc_bytes.load();
+  report(state, objects, wire.size(), a1 - a0, b1 - b0);
+}
+
+template <int Version>
+void BM_Decode(benchmark::State& state) {
+  auto objects = static_cast<std::size_t>(state.range(0));
+  const cpm::Message message = cpm_bench::make_message(Version, objects);
+  const cpm::Bytes wire = checked_wire(message);
+  std::uint64_t a0 = g_allocs.load(), b0 = g_alloc_bytes.load();
+  for (auto _ : state) {
+    cpm::DecodeResult r = cpm::decode(wire);
+    benchmark::DoNotOptimize(r);
+  }
+  std::uint64_t a1 = g_allocs.load(), b1 = g_alloc_bytes.load();
+  report(state, objects, wire.size(), a1 - a0, b1 - b0);
+}
+
+void object_counts(benchmark::internal::Benchmark* b) {
+  b->ArgName("objects");
+  for (int n : {1, 8, 32, 128}) b->Arg(n);
+}
+
+}  // namespace
+
+BENCHMARK_TEMPLATE(BM_Encode, 1)->Apply(object_counts);
+BENCHMARK_TEMPLATE(BM_Encode, 2)->Apply(object_counts);
+BENCHMARK_TEMPLATE(BM_Decode, 1)->Apply(object_counts);
+BENCHMARK_TEMPLATE(BM_Decode, 2)->Apply(object_counts);
+
+BENCHMARK_MAIN();
+
+#else
+// ================================================================ callgrind driver
+// Kept out of line and with C linkage so that callgrind names them plainly.
+extern "C" __attribute__((noinline)) std::size_t cpm_bench_encode_call(const cpm::Message* m) {
+  cpm::EncodeResult r = cpm::encode(*m);
+  return r.bytes ? r.bytes->size() : 0;
+}
+extern "C" __attribute__((noinline)) std::size_t cpm_bench_decode_call(const cpm::Bytes* wire) {
+  cpm::DecodeResult r = cpm::decode(*wire);
+  return r.message ? 1 : 0;
+}
+
+namespace {
+[[noreturn]] void usage() {
+  std::fprintf(stderr,
+               "usage: cpm_codec_callgrind encode|decode 1|2 OBJECTS N\n"
+               "  prepares the RSU scenario message with OBJECTS perceived objects (CPM v1 or v2),\n"
+               "  then runs exactly one encode or one decode of it N times.\n");
+  std::exit(2);
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc != 5) usage();
+  std::string op = argv[1];
+  std::string ver = argv[2];
+  if (!ver.empty() && (ver[0] == 'v' || ver[0] == 'V')) ver.erase(0, 1);  // accept "v2" as well as "2"
+  if ((op != "encode" && op != "decode") || (ver != "1" && ver != "2")) usage();
+  char* end = nullptr;
+  unsigned long objects = std::strtoul(argv[3], &end, 10);
+  if (*end != '\0') usage();
+  unsigned long n = std::strtoul(argv[4], &end, 10);
+  if (*end != '\0') usage();
+
+  cpm::Message message;
+  cpm::Bytes wire;
+  try {
+    message = cpm_bench::make_message(std::stoi(ver), objects);
+    wire = cpm_bench::encode_checked(message);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "setup: %s\n", e.what());
+    return 1;
+  }
+
+  volatile std::size_t sink = 0;
+  if (op == "encode") {
+    for (unsigned long i = 0; i < n; ++i) sink = sink + cpm_bench_encode_call(&message);
+  } else {
+    for (unsigned long i = 0; i < n; ++i) sink = sink + cpm_bench_decode_call(&wire);
+  }
+  std::printf("%s v%s objects=%lu calls=%lu wire=%zu bytes sink=%zu\n", op.c_str(), ver.c_str(), objects, n,
+              wire.size(), static_cast<std::size_t>(sink));
+  return 0;
+}
+#endif
