@@ -39,7 +39,7 @@ execute_process(COMMAND ${CMAKE_COMMAND} -DSRC=${SRC} -DMODE=fetch -DMIRROR=file
 if(rc EQUAL 0)
   message(FATAL_ERROR "fetch accepted an altered module")
 endif()
-if(NOT out MATCHES "ETSI-ITS-CDD.asn: sha256")
+if(NOT out MATCHES "ETSI-ITS-CDD.asn" OR NOT out MATCHES "expected[ \n]+13d6893406459a7b")
   message(FATAL_ERROR "the failure does not name the file and its sha256:\n${out}")
 endif()
 if(EXISTS "${WORK}/bad-out/v2/ETSI-ITS-CDD.asn")

@@ -7,3 +7,8 @@ if(CPM_BUILD_TESTS)
   add_test(NAME cpm_dump_cli
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_cpm_dump.sh $<TARGET_FILE:cpm-dump> ${CPM_INTEROP_DIR})
 endif()
+
+if(CPM_BUILD_TESTS)
+  file(GLOB _examples ${PROJECT_SOURCE_DIR}/examples/*.uper)
+  add_test(NAME cpm_dump_examples COMMAND cpm-dump --strict ${_examples})
+endif()
