@@ -4,6 +4,7 @@ add_library(cpm_codec
   src/codec.cpp
   src/semantics.cpp
   src/xer.cpp
+  src/jer.cpp
   src/view.cpp)
 add_library(cpm::codec ALIAS cpm_codec)
 add_dependencies(cpm_codec cpm_model_v1 cpm_model_v2)
@@ -12,6 +13,9 @@ target_include_directories(cpm_codec PUBLIC
   $<BUILD_INTERFACE:${CPM_GENERATED_INCLUDE}>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_compile_options(cpm_codec PRIVATE -Wall -Wextra)
+# JER reads and writes JSON; the public header only needs nlohmann's forward declarations.
+find_package(nlohmann_json 3.10 REQUIRED)
+target_link_libraries(cpm_codec PUBLIC nlohmann_json::nlohmann_json)
 
 if(CPM_BUILD_TESTS)
   add_subdirectory(test)

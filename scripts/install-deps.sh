@@ -10,6 +10,10 @@ packages=(
   nlohmann-json3-dev               # JSON (JER, physical input; next issues)
   libbenchmark-dev valgrind        # benchmarks: Google Benchmark, callgrind instruction counts
   erlang-base erlang-asn1          # independent UPER implementation for cross-checks
+  libpcap-dev                      # reading pcap/pcapng captures (cpm-dump)
+  libeigen3-dev                    # eigen-decomposition of covariances (confidence ellipses)
+  tshark                           # Wireshark's dissector: agreement tests (CPM v1 in Debian 12's 4.0)
+  python3 xz-utils ca-certificates # test scripts; unpacking Debian 13's tshark 4.4 for the v2 agreement test
 )
 missing=()
 for p in "${packages[@]}"; do

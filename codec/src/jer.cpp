@@ -1,0 +1,582 @@
+// Generic X.697 JER over the compile-time schema (see cpm/jer.hpp for the
+// mapping). The writer appends to a string directly, without a JSON DOM,
+// because cpm-dump prints one line per frame of long captures; the reader
+// walks an nlohmann::json value, which is what cpm-craft has in hand.
+#include "cpm/jer.hpp"
+
+#include <charconv>
+#include <nlohmann/json.hpp>
+
+#include "cpm/v1/schema.hpp"
+#include "cpm/v2/schema.hpp"
+#include "uper.hpp"
+
+namespace cpm {
+namespace {
+
+using nlohmann::json;
+using schema::Kind;
+using schema::Presence;
+
+constexpr const char* kHex = "0123456789ABCDEF";
+
+// ------------------------------------------------------------------ writer
+class Writer {
+ public:
+  explicit Writer(std::string& out) : out_(out) {}
+
+  template <class D>
+  void value(const typename D::value_type& v) {
+    if constexpr (D::kind == Kind::Integer) {
+      number(static_cast<long long>(v));
+    } else if constexpr (D::kind == Kind::Enumerated) {
+      auto x = static_cast<long long>(v);
+      const char* name = nullptr;
+      for (auto& e : D::root)
+        if (e.value == x) name = e.name;
+      for (auto& e : D::additions)
+        if (e.value == x) name = e.name;
+      out_ += '"';
+      if (name) {
+        out_ += name;
+      } else {
+        out_ += "_unknownEnumerator";
+        number(x - unknown_enumerator(0));
+      }
+      out_ += '"';
+    } else if constexpr (D::kind == Kind::Boolean) {
+      out_ += v ? "true" : "false";
+    } else if constexpr (D::kind == Kind::Null) {
+      (void)v;
+      out_ += "null";
+    } else if constexpr (D::kind == Kind::BitString) {
+      constexpr bool fixed = D::size.constrained && D::size.lower == D::size.upper && !D::size.extensible;
+      if constexpr (fixed) {
+        hex_string(v.bytes.data(), (v.size + 7) / 8);
+      } else {
+        out_ += "{\"value\":";
+        hex_string(v.bytes.data(), (v.size + 7) / 8);
+        out_ += ",\"length\":";
+        number(static_cast<long long>(v.size));
+        out_ += '}';
+      }
+    } else if constexpr (D::kind == Kind::OctetString) {
+      hex_string(v.data(), v.size());
+    } else if constexpr (D::kind == Kind::Ia5String || D::kind == Kind::Utf8String) {
+      string(v);
+    } else if constexpr (D::kind == Kind::SequenceOf) {
+      out_ += '[';
+      bool first = true;
+      for (auto& e : v) {
+        if (!first) out_ += ',';
+        first = false;
+        value<typename D::element>(e);
+      }
+      out_ += ']';
+    } else if constexpr (D::kind == Kind::Sequence) {
+      out_ += '{';
+      bool first = true;
+      [&]<class... M>(schema::List<M...>) {
+        (
+            [&] {
+              using T = typename M::type;
+              const auto& field = M::get(v);
+              if constexpr (M::presence == Presence::Required && !M::extension) {
+                key(M::name, first);
+                value<T>(field);
+              } else if (field) {
+                key(M::name, first);
+                value<T>(*field);
+              }
+            }(),
+            ...);
+      }(typename D::members{});
+      if constexpr (D::extensible) {
+        if (!v.unknown_extensions.empty()) {
+          key("_unknownExtensions", first);
+          out_ += "{\"count\":";
+          number(static_cast<long long>(v.unknown_extensions.count));
+          out_ += ",\"present\":[";
+          bool f2 = true;
+          for (auto& [i, b] : v.unknown_extensions.present) {
+            if (!f2) out_ += ',';
+            f2 = false;
+            out_ += "{\"index\":";
+            number(static_cast<long long>(i));
+            out_ += ",\"uper\":";
+            hex_string(b.data(), b.size());
+            out_ += '}';
+          }
+          out_ += "]}";
+        }
+      }
+      out_ += '}';
+    } else if constexpr (D::kind == Kind::Choice) {
+      constexpr std::size_t total = D::alternatives::size;
+      if constexpr (D::extensible) {
+        if (v.index() == total) {
+          auto& u = std::get<UnknownAlternative>(v);
+          out_ += "{\"_unknownAlternative\":{\"index\":";
+          number(static_cast<long long>(u.index));
+          out_ += ",\"uper\":";
+          hex_string(u.bytes.data(), u.bytes.size());
+          out_ += "}}";
+          return;
+        }
+      }
+      uper::with_index<total>(v.index(), [&](auto I) {
+        using A = typename uper::At<I(), typename D::alternatives>::type;
+        out_ += "{\"";
+        out_ += A::name;
+        out_ += "\":";
+        value<typename A::type>(std::get<I()>(v));
+        out_ += '}';
+      });
+    } else if constexpr (D::kind == Kind::OpenType) {
+      if (auto* opaque = std::get_if<OpaqueValue>(&v)) {
+        out_ += "{\"_opaque\":";
+        hex_string(opaque->bytes.data(), opaque->bytes.size());
+        out_ += '}';
+        return;
+      }
+      uper::with_index<D::alternatives::size>(v.index(), [&](auto I) {
+        using A = typename uper::At<I(), typename D::alternatives>::type;
+        value<typename A::type>(std::get<I()>(v));
+      });
+    } else {
+      static_assert(D::kind != D::kind, "unsupported kind");
+    }
+  }
+
+ private:
+  std::string& out_;
+
+  void key(const char* name, bool& first) {
+    if (!first) out_ += ',';
+    first = false;
+    out_ += '"';
+    out_ += name;
+    out_ += "\":";
+  }
+  void number(long long x) {
+    char buf[24];
+    auto r = std::to_chars(buf, buf + sizeof buf, x);
+    out_.append(buf, r.ptr);
+  }
+  void hex_string(const std::uint8_t* p, std::size_t n) {
+    out_ += '"';
+    for (std::size_t i = 0; i < n; ++i) {
+      out_ += kHex[p[i] >> 4];
+      out_ += kHex[p[i] & 15];
+    }
+    out_ += '"';
+  }
+  void string(const std::string& s) {
+    out_ += '"';
+    for (unsigned char c : s) {
+      if (c == '"' || c == '\\') {
+        out_ += '\\';
+        out_ += static_cast<char>(c);
+      } else if (c < 0x20 || c == 0x7f) {
+        out_ += "\\u00";
+        out_ += kHex[c >> 4];
+        out_ += kHex[c & 15];
+      } else {
+        out_ += static_cast<char>(c);
+      }
+    }
+    out_ += '"';
+  }
+};
+
+// ------------------------------------------------------------------ reader
+class Reader {
+ public:
+  uper::Path path;
+  std::size_t max_elements = 4096;
+
+  template <class D>
+  void value(const json& j, typename D::value_type& v) {
+    if constexpr (D::kind == Kind::Integer) {
+      long long x = integer(j);
+      constexpr schema::Range r = D::value;
+      if (!r.extensible && !r.contains(x))
+        fail(Code::ConstraintViolation, "value " + std::to_string(x) + " outside " + uper::range_text(r));
+      v = static_cast<typename D::value_type>(x);
+    } else if constexpr (D::kind == Kind::Enumerated) {
+      if (!j.is_string()) fail(Code::InvalidEncoding, "expected an enumerator name (a string), got " + kind_of(j));
+      const auto& name = j.get_ref<const std::string&>();
+      for (auto& e : D::root)
+        if (name == e.name) return void(v = static_cast<typename D::value_type>(e.value));
+      for (auto& e : D::additions)
+        if (name == e.name) return void(v = static_cast<typename D::value_type>(e.value));
+      constexpr std::string_view unknown = "_unknownEnumerator";
+      if (D::extensible && name.starts_with(unknown)) {
+        long long k = -1;
+        auto digits = std::string_view(name).substr(unknown.size());
+        auto r = std::from_chars(digits.data(), digits.data() + digits.size(), k);
+        if (r.ec == std::errc{} && r.ptr == digits.data() + digits.size() && k >= 0 &&
+            static_cast<std::size_t>(k) >= D::additions.size() && k < (1 << 20))
+          return void(v = static_cast<typename D::value_type>(unknown_enumerator(static_cast<std::size_t>(k))));
+      }
+      std::string names;
+      for (auto& e : D::root) names += std::string(names.empty() ? "" : ", ") + e.name;
+      for (auto& e : D::additions) names += std::string(", ") + e.name;
+      fail(Code::ConstraintViolation, "\"" + name + "\" is not one of " + names);
+    } else if constexpr (D::kind == Kind::Boolean) {
+      if (!j.is_boolean()) fail(Code::InvalidEncoding, "expected true or false, got " + kind_of(j));
+      v = j.get<bool>();
+    } else if constexpr (D::kind == Kind::Null) {
+      if (!j.is_null()) fail(Code::InvalidEncoding, "expected null, got " + kind_of(j));
+    } else if constexpr (D::kind == Kind::BitString) {
+      constexpr bool fixed = D::size.constrained && D::size.lower == D::size.upper && !D::size.extensible;
+      std::size_t nbits;
+      const json* hex = &j;
+      if constexpr (fixed) {
+        nbits = static_cast<std::size_t>(D::size.lower);
+      } else {
+        if (!j.is_object() || !j.contains("value") || !j.contains("length") || j.size() != 2)
+          fail(Code::InvalidEncoding, "expected {\"value\": hex, \"length\": bits}, got " + kind_of(j));
+        uper::PathGuard g(path, "length");
+        long long n = integer(j["length"]);
+        if (n < 0 || n > (1 << 20)) fail(Code::LimitExceeded, "bit string length " + std::to_string(n));
+        nbits = static_cast<std::size_t>(n);
+        hex = &j["value"];
+      }
+      v.bytes = hex_bytes(*hex);
+      v.size = nbits;
+      if (v.bytes.size() != (nbits + 7) / 8)
+        fail(Code::InvalidEncoding, std::to_string(v.bytes.size()) + " octet(s) of hex for " + std::to_string(nbits) +
+                                        " bit(s) (needs " + std::to_string((nbits + 7) / 8) + ")");
+      if (nbits % 8 && (v.bytes.back() & ((1u << (8 - nbits % 8)) - 1)))
+        fail(Code::InvalidEncoding, "bits set beyond the bit string's length");
+      check_size(D::size, nbits, "bits");
+    } else if constexpr (D::kind == Kind::OctetString) {
+      v = hex_bytes(j);
+      check_size(D::size, v.size(), "octets");
+    } else if constexpr (D::kind == Kind::Ia5String || D::kind == Kind::Utf8String) {
+      if (!j.is_string()) fail(Code::InvalidEncoding, "expected a string, got " + kind_of(j));
+      const auto& s = j.get_ref<const std::string&>();
+      if constexpr (D::kind == Kind::Ia5String) {
+        for (unsigned char c : s)
+          if (c > 127) fail(Code::ConstraintViolation, "IA5String with a character outside ASCII");
+        check_size(D::size, s.size(), "characters");
+      } else {
+        check_size(D::size, s.size(), "octets");
+      }
+      v.assign(s.begin(), s.end());
+    } else if constexpr (D::kind == Kind::SequenceOf) {
+      if (!j.is_array()) fail(Code::InvalidEncoding, "expected an array, got " + kind_of(j));
+      if (j.size() > max_elements)
+        fail(Code::LimitExceeded, std::to_string(j.size()) + " elements (limit " + std::to_string(max_elements) + ")");
+      check_size(D::size, j.size(), "elements");
+      v.clear();
+      v.resize(j.size());
+      for (std::size_t i = 0; i < j.size(); ++i) {
+        uper::PathGuard g(path, i);
+        value<typename D::element>(j[i], v[i]);
+      }
+    } else if constexpr (D::kind == Kind::Sequence) {
+      sequence<D>(j, v);
+    } else if constexpr (D::kind == Kind::Choice) {
+      if (!j.is_object() || j.size() != 1)
+        fail(Code::InvalidEncoding, "expected an object with exactly one member (the chosen alternative), got " +
+                                        (j.is_object() ? std::to_string(j.size()) + " members" : kind_of(j)));
+      // Iterators rather than items(): GCC 12 warns falsely on nlohmann's iteration_proxy.
+      auto only = j.begin();
+      const std::string& name = only.key();
+      const json& inner = only.value();
+      bool found = false;
+      [&]<class... A>(schema::List<A...>) {
+        std::size_t i = 0;
+        (
+            [&] {
+              if (!found && name == A::name) {
+                found = true;
+                uper::PathGuard g(path, A::name);
+                uper::with_index<sizeof...(A)>(i, [&](auto K) {
+                  value<typename uper::At<K(), typename D::alternatives>::type::type>(inner, v.template emplace<K()>());
+                });
+              }
+              ++i;
+            }(),
+            ...);
+      }(typename D::alternatives{});
+      if (found) return;
+      if constexpr (D::extensible) {
+        if (name == "_unknownAlternative") {
+          uper::PathGuard g(path, "_unknownAlternative");
+          UnknownAlternative u;
+          u.index = static_cast<std::size_t>(member_integer(inner, "index", 0, 1 << 20));
+          u.bytes = member_hex(inner, "uper");
+          v = std::move(u);
+          return;
+        }
+      }
+      std::string names;
+      [&]<class... A>(schema::List<A...>) {
+        ((names += std::string(names.empty() ? "" : ", ") + A::name), ...);
+      }(typename D::alternatives{});
+      fail(Code::InvalidEncoding, "\"" + name + "\" is not an alternative (" + names + ")");
+    } else {
+      static_assert(D::kind != D::kind, "unsupported kind");
+    }
+  }
+
+  [[noreturn]] void fail(Code code, std::string msg) const {
+    throw uper::CodecFailure{Diagnostic{Severity::Error, code, path.str(), std::move(msg), Diagnostic::npos}};
+  }
+
+ private:
+  template <class D>
+  void sequence(const json& j, typename D::value_type& v) {
+    if (!j.is_object()) fail(Code::InvalidEncoding, "expected an object, got " + kind_of(j));
+    std::size_t used = 0;
+    [&]<class... M>(schema::List<M...>) {
+      (
+          [&] {
+            using T = typename M::type;
+            auto& field = M::get(v);
+            auto it = j.find(M::name);
+            uper::PathGuard g(path, M::name);
+            if constexpr (M::presence == Presence::Required && !M::extension) {
+              if (it == j.end()) fail(Code::InvalidEncoding, "required member missing");
+              ++used;
+              if constexpr (T::kind == Kind::OpenType)
+                open<T>(*it, field, M::key(v), M::key_name);
+              else
+                value<T>(*it, field);
+            } else {
+              if (it == j.end()) return;
+              ++used;
+              field.emplace();
+              value<T>(*it, *field);
+              if constexpr (M::presence == Presence::Default) {
+                // X.697 lets the sender give a DEFAULT value; the model holds it as absent.
+                if (*field == M::default_value()) field.reset();
+              }
+            }
+          }(),
+          ...);
+    }(typename D::members{});
+    if constexpr (D::extensible) {
+      auto it = j.find("_unknownExtensions");
+      if (it != j.end()) {
+        ++used;
+        uper::PathGuard g(path, "_unknownExtensions");
+        auto& u = v.unknown_extensions;
+        u.count = static_cast<std::size_t>(member_integer(*it, "count", 1, 1 << 16));
+        auto p = it->find("present");
+        if (p == it->end() || !p->is_array()) fail(Code::InvalidEncoding, "\"present\" must be an array");
+        for (std::size_t i = 0; i < p->size(); ++i) {
+          uper::PathGuard gp(path, "present");
+          uper::PathGuard gi(path, i);
+          auto index = static_cast<std::size_t>(member_integer((*p)[i], "index", 0, static_cast<long long>(u.count) - 1));
+          if (!u.present.empty() && index <= u.present.back().first)
+            fail(Code::InvalidEncoding, "indexes must increase");
+          u.present.emplace_back(index, member_hex((*p)[i], "uper"));
+        }
+      }
+    }
+    if (used != j.size()) {
+      for (auto it = j.begin(); it != j.end(); ++it) {
+        const std::string& name = it.key();
+        bool known = name == "_unknownExtensions" && D::extensible;
+        [&]<class... M>(schema::List<M...>) { ((known |= name == M::name), ...); }(typename D::members{});
+        if (!known) {
+          std::string names;
+          [&]<class... M>(schema::List<M...>) {
+            ((names += std::string(names.empty() ? "" : ", ") + M::name), ...);
+          }(typename D::members{});
+          fail(Code::InvalidEncoding, "unknown member \"" + name + "\" (members: " + names + ")");
+        }
+      }
+    }
+  }
+
+  template <class D>
+  void open(const json& j, typename D::value_type& v, std::int64_t key, const char* key_name) {
+    if (j.is_object() && j.size() == 1 && j.contains("_opaque")) {
+      uper::PathGuard g(path, "_opaque");
+      bool known = false;
+      [&]<class... A>(schema::List<A...>) { ((known |= A::id == key), ...); }(typename D::alternatives{});
+      if (known)
+        fail(Code::MismatchedOpenType, std::string(key_name) + " " + std::to_string(key) +
+                                           " names a known type; give its value, not opaque bytes");
+      v = OpaqueValue{hex_bytes(j["_opaque"])};
+      if (std::get<OpaqueValue>(v).bytes.empty()) fail(Code::InvalidEncoding, "opaque value of zero octets");
+      return;
+    }
+    bool found = false;
+    [&]<class... A>(schema::List<A...>) {
+      std::size_t i = 0;
+      (
+          [&] {
+            if (!found && A::id == key) {
+              found = true;
+              uper::with_index<sizeof...(A)>(i, [&](auto K) {
+                value<typename uper::At<K(), typename D::alternatives>::type::type>(j, v.template emplace<K()>());
+              });
+            }
+            ++i;
+          }(),
+          ...);
+    }(typename D::alternatives{});
+    if (!found)
+      fail(Code::MismatchedOpenType, std::string(key_name) + " " + std::to_string(key) +
+                                         " is unknown to this schema; give the value as {\"_opaque\": hex of its UPER}");
+  }
+
+  static std::string kind_of(const json& j) {
+    switch (j.type()) {
+      case json::value_t::null: return "null";
+      case json::value_t::object: return "an object";
+      case json::value_t::array: return "an array";
+      case json::value_t::string: return "a string";
+      case json::value_t::boolean: return "a boolean";
+      case json::value_t::number_integer:
+      case json::value_t::number_unsigned: return "an integer";
+      case json::value_t::number_float: return "a non-integer number";
+      default: return "an unsupported value";
+    }
+  }
+
+  long long integer(const json& j) const {
+    if (j.is_number_integer() && !j.is_number_unsigned()) return j.get<long long>();
+    if (j.is_number_unsigned()) {
+      auto u = j.get<unsigned long long>();
+      if (u > static_cast<unsigned long long>(INT64_MAX)) fail(Code::LimitExceeded, "integer beyond 64 bits");
+      return static_cast<long long>(u);
+    }
+    fail(Code::InvalidEncoding, "expected an integer, got " + kind_of(j));
+  }
+
+  long long member_integer(const json& j, const char* name, long long lo, long long hi) {
+    if (!j.is_object() || !j.contains(name)) fail(Code::InvalidEncoding, std::string("missing \"") + name + "\"");
+    uper::PathGuard g(path, name);
+    long long x = integer(j[name]);
+    if (x < lo || x > hi) fail(Code::ConstraintViolation, "value " + std::to_string(x) + " outside its range");
+    return x;
+  }
+
+  Bytes member_hex(const json& j, const char* name) {
+    if (!j.is_object() || !j.contains(name)) fail(Code::InvalidEncoding, std::string("missing \"") + name + "\"");
+    uper::PathGuard g(path, name);
+    Bytes b = hex_bytes(j[name]);
+    if (b.empty()) fail(Code::InvalidEncoding, "zero octets");
+    return b;
+  }
+
+  Bytes hex_bytes(const json& j) const {
+    if (!j.is_string()) fail(Code::InvalidEncoding, "expected a hex string, got " + kind_of(j));
+    const auto& s = j.get_ref<const std::string&>();
+    if (s.size() % 2) fail(Code::InvalidEncoding, "hex string with an odd number of digits");
+    Bytes out(s.size() / 2);
+    for (std::size_t i = 0; i < s.size(); ++i) {
+      char c = s[i];
+      int d = c >= '0' && c <= '9' ? c - '0' : c >= 'a' && c <= 'f' ? c - 'a' + 10 : c >= 'A' && c <= 'F' ? c - 'A' + 10 : -1;
+      if (d < 0) fail(Code::InvalidEncoding, "'" + std::string(1, c) + "' is not a hex digit");
+      out[i / 2] = static_cast<std::uint8_t>(out[i / 2] | (i % 2 ? d : d << 4));
+    }
+    return out;
+  }
+
+  void check_size(const schema::Range& r, std::size_t n, const char* what) const {
+    if (!r.extensible && !r.contains(static_cast<long long>(n)))
+      fail(Code::ConstraintViolation, std::to_string(n) + " " + what + ", outside SIZE" + uper::range_text(r));
+  }
+};
+
+template <class R>
+void apply_findings(R& r, Diagnostics findings, bool strict) {
+  for (auto& d : findings) {
+    if (d.severity == Severity::Error || strict) {
+      if (!r.error) {
+        d.severity = Severity::Error;
+        r.error = d;
+      }
+    } else {
+      r.warnings.push_back(std::move(d));
+    }
+  }
+}
+
+}  // namespace
+
+void append_jer(std::string& out, const Message& message) {
+  Writer w(out);
+  if (auto* m1 = std::get_if<v1::CPM>(&message))
+    w.value<v1::schema::CPM>(*m1);
+  else
+    w.value<v2::schema::CollectivePerceptionMessage>(std::get<v2::CollectivePerceptionMessage>(message));
+}
+
+std::string to_jer(const Message& message) {
+  std::string s;
+  append_jer(s, message);
+  return s;
+}
+
+DecodeResult from_jer_json(const json& j, const DecodeOptions& options) {
+  DecodeResult r;
+  Reader rd;
+  rd.max_elements = options.max_elements;
+  try {
+    if (!j.is_object()) rd.fail(Code::InvalidEncoding, "a CPM is a JSON object");
+    long long version = -1;
+    {
+      auto h = j.find("header");
+      if (h == j.end() || !h->is_object() || !h->contains("protocolVersion") ||
+          !(*h)["protocolVersion"].is_number_integer()) {
+        uper::PathGuard g(rd.path, "header");
+        uper::PathGuard g2(rd.path, "protocolVersion");
+        rd.fail(Code::InvalidEncoding, "missing; it selects the version (1 or 2)");
+      }
+      version = (*h)["protocolVersion"].get<long long>();
+    }
+    if (version == 1) {
+      v1::CPM m{};
+      rd.value<v1::schema::CPM>(j, m);
+      r.message = std::move(m);
+    } else if (version == 2) {
+      v2::CollectivePerceptionMessage m{};
+      rd.value<v2::schema::CollectivePerceptionMessage>(j, m);
+      r.message = std::move(m);
+    } else {
+      r.error = Diagnostic{Severity::Error, Code::UnsupportedVersion, "header.protocolVersion",
+                           "protocolVersion " + std::to_string(version) +
+                               " is neither 1 (ETSI TR 103 562) nor 2 (ETSI TS 103 324)",
+                           Diagnostic::npos};
+      return r;
+    }
+  } catch (uper::CodecFailure& f) {
+    r.error = std::move(f.diag);
+    r.message.reset();
+    return r;
+  }
+  apply_findings(r, validate(*r.message), options.strict);
+  if (r.error) {
+    r.message.reset();
+    r.warnings.clear();
+  }
+  return r;
+}
+
+DecodeResult from_jer(std::string_view text, const DecodeOptions& options) {
+  json j;
+  try {
+    j = json::parse(text);
+  } catch (const json::parse_error& e) {
+    DecodeResult r;
+    // e.what() starts with "[json.exception.parse_error.101] parse error at line 1, column 5: ..."
+    std::string what = e.what();
+    auto p = what.find("] ");
+    r.error = Diagnostic{Severity::Error, Code::InvalidEncoding, "",
+                         "malformed JSON: " + (p == std::string::npos ? what : what.substr(p + 2)),
+                         Diagnostic::npos};
+    return r;
+  }
+  return from_jer_json(j, options);
+}
+
+}  // namespace cpm
