@@ -5,7 +5,11 @@ add_library(cpm_codec
   src/semantics.cpp
   src/xer.cpp
   src/jer.cpp
-  src/view.cpp)
+  src/text.cpp
+  src/hex.cpp
+  src/view.cpp
+  src/units.cpp
+  src/confidence.cpp)
 add_library(cpm::codec ALIAS cpm_codec)
 add_dependencies(cpm_codec cpm_model_v1 cpm_model_v2)
 target_include_directories(cpm_codec PUBLIC
@@ -16,6 +20,10 @@ target_compile_options(cpm_codec PRIVATE -Wall -Wextra)
 # JER reads and writes JSON; the public header only needs nlohmann's forward declarations.
 find_package(nlohmann_json 3.10 REQUIRED)
 target_link_libraries(cpm_codec PUBLIC nlohmann_json::nlohmann_json)
+
+# Confidence discretisation (src/confidence.cpp): eigen-decompositions; header-only, not in any public header.
+find_package(Eigen3 3.3 REQUIRED NO_MODULE GLOBAL)
+target_link_libraries(cpm_codec PRIVATE Eigen3::Eigen)
 
 if(CPM_BUILD_TESTS)
   add_subdirectory(test)

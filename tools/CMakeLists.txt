@@ -1,1 +1,6 @@
+add_subdirectory(common)
+add_subdirectory(capture)
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cpm-craft/CMakeLists.txt)
+  add_subdirectory(cpm-craft)
+endif()
 add_subdirectory(cpm-dump)

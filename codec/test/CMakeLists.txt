@@ -12,6 +12,16 @@ include(GoogleTest)
 # RapidCheck runs 100 cases by default; CI runs more.
 gtest_discover_tests(cpm_codec_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "RC_PARAMS=max_success=1000")
 
+# The physical-meaning table of cpm-dump --format text (codec/src/units.hpp). units.cpp is
+# compiled in directly: the test needs only it and the generated schemas, not the whole codec.
+add_executable(cpm_units_test units_test.cpp ${PROJECT_SOURCE_DIR}/codec/src/units.cpp)
+target_include_directories(cpm_units_test PRIVATE ${PROJECT_SOURCE_DIR}/codec/src ${PROJECT_SOURCE_DIR}/codec/include
+                           ${CPM_GENERATED_INCLUDE})
+add_dependencies(cpm_units_test cpm_model_v1 cpm_model_v2)
+target_compile_options(cpm_units_test PRIVATE -Wall -Wextra)
+target_link_libraries(cpm_units_test PRIVATE GTest::gtest GTest::gtest_main)
+gtest_discover_tests(cpm_units_test DISCOVERY_TIMEOUT 60)
+
 # Random valid CPMs as files, for the external oracles (Erlang) and fuzz seeds.
 add_executable(cpm-random-corpus random_corpus.cpp)
 target_link_libraries(cpm-random-corpus PRIVATE cpm_test_support)
@@ -21,3 +31,8 @@ add_subdirectory(erlang)
 cpm_add_erlang_random_test(erlang_random_v1 1 cpm-random-corpus without-extension-bit)
 cpm_add_erlang_random_test(erlang_random_v2_with_extension_bit 2 cpm-random-corpus with-extension-bit)
 cpm_add_erlang_random_test(erlang_random_v2_without_extension_bit 2 cpm-random-corpus without-extension-bit)
+
+# Confidence discretisation (cpm/confidence.hpp): DE table, view agreement, RapidCheck properties.
+add_executable(cpm_confidence_tests confidence_test.cpp)
+target_link_libraries(cpm_confidence_tests PRIVATE cpm_codec Eigen3::Eigen GTest::gtest GTest::gtest_main rapidcheck rapidcheck_gtest)
+gtest_discover_tests(cpm_confidence_tests TEST_PREFIX "confidence." DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "RC_PARAMS=max_success=1000")

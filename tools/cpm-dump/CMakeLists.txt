@@ -1,6 +1,6 @@
 find_package(CLI11 REQUIRED)
 add_executable(cpm-dump main.cpp)
-target_link_libraries(cpm-dump PRIVATE cpm_codec CLI11::CLI11)
+target_link_libraries(cpm-dump PRIVATE cpm_codec cpm_capture cpm_tools_common CLI11::CLI11)
 install(TARGETS cpm-dump)
 
 if(CPM_BUILD_TESTS)

@@ -1,74 +1,274 @@
-// cpm-dump: decode CPMs (v1 or v2, detected) and print them as XER, or
-// re-encode them (UPER or hex). Exit status: 0 decoded (warnings on stderr),
-// 1 invalid input (error with field path on stderr), 2 usage or I/O error.
+// cpm-dump: decode CPMs (v1 or v2, detected) from bare UPER, hex text or
+// pcap/pcapng captures and print them (JER, XER, text) or re-encode them (UPER,
+// hex). Exit status: 0 everything decoded (warnings on stderr); 1 invalid input
+// (an error naming the frame and field on stderr; every good frame is still
+// printed); 2 usage or I/O error.
+#include <unistd.h>
+
 #include <CLI/CLI.hpp>
+#include <cerrno>
+#include <chrono>
+#include <cstring>
 #include <cstdio>
-#include <fstream>
-#include <iostream>
-#include <iterator>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "cpm/capture/capture_reader.hpp"
+#include "cpm/capture/its_packet.hpp"
 #include "cpm/codec.hpp"
+#include "cpm/hex.hpp"
+#include "cpm/jer.hpp"
+#include "cpm/text.hpp"
 #include "cpm/xer.hpp"
+#include "io.hpp"
 
 namespace {
 
-constexpr int kOk = 0, kInvalid = 1, kUsage = 2;
+using namespace cpm::tools;
 
-std::optional<cpm::Bytes> read_input(const std::string& name, std::string& err) {
-  std::string data;
-  if (name == "-") {
-    data.assign(std::istreambuf_iterator<char>(std::cin), std::istreambuf_iterator<char>());
-  } else {
-    std::ifstream f(name, std::ios::binary);
-    if (!f) {
-      err = "cannot open";
-      return std::nullopt;
-    }
-    data.assign(std::istreambuf_iterator<char>(f), std::istreambuf_iterator<char>());
-    if (f.bad()) {
-      err = "read error";
-      return std::nullopt;
-    }
-  }
-  // A CPM starts with protocolVersion 1 or 2, never an ASCII hex digit, so
-  // text made only of hex digits and white space is hex.
-  bool is_hex = !data.empty();
-  std::size_t digits = 0;
-  for (unsigned char c : data) {
-    if (std::isxdigit(c)) ++digits;
-    else if (!std::isspace(c)) { is_hex = false; break; }
-  }
-  if (!is_hex || digits == 0) return cpm::Bytes(data.begin(), data.end());
-  if (digits % 2) {
-    err = "hex text with an odd number of digits";
-    return std::nullopt;
-  }
-  cpm::Bytes out;
-  int hi = -1;
-  for (unsigned char c : data) {
-    if (!std::isxdigit(c)) continue;
-    int v = std::isdigit(c) ? c - '0' : (std::tolower(c) - 'a' + 10);
-    if (hi < 0) hi = v;
-    else {
-      out.push_back(static_cast<std::uint8_t>(hi * 16 + v));
-      hi = -1;
-    }
-  }
-  return out;
-}
+struct Options {
+  std::string format = "jer";
+  bool strict = false;
+  std::string form = "without-extension-bit";
+  std::string btp_port = "2009";
+  std::string progress = "auto";
+  std::vector<std::string> files;
+};
 
-std::string hex(const cpm::Bytes& b) {
-  static const char* d = "0123456789abcdef";
-  std::string s;
-  for (auto x : b) {
-    s += d[x >> 4];
-    s += d[x & 15];
+// stdout through one large buffer: a long capture prints millions of lines.
+class Out {
+ public:
+  std::string buf;
+  bool failed = false;
+  void flush_if_full() {
+    if (buf.size() >= (1u << 20)) flush();
   }
-  return s;
-}
+  void flush() {
+    if (!buf.empty() && std::fwrite(buf.data(), 1, buf.size(), stdout) != buf.size()) failed = true;
+    buf.clear();
+  }
+};
+
+class Dumper {
+ public:
+  Dumper(const Options& o, Out& out) : opt_(o), out_(out) {
+    dopt_.strict = o.strict;
+    eopt_.cpm_containers_length = o.form == "with-extension-bit" ? cpm::CpmContainersLength::WithExtensionBit
+                                                                 : cpm::CpmContainersLength::WithoutExtensionBit;
+    if (o.btp_port == "any") filter_.btp_port.reset();
+    else filter_.btp_port = static_cast<std::uint16_t>(std::stoul(o.btp_port));
+    progress_ = o.progress == "always" || (o.progress == "auto" && ::isatty(2));
+  }
+
+  int status = kOk;
+
+  void file(const std::string& name) {
+    const std::string label = name == "-" ? "<stdin>" : name;
+    // Tell a capture from a message by its first bytes; stdin is read only once.
+    std::string head;
+    std::FILE* in = nullptr;
+    if (name == "-") {
+      head.resize(4);
+      head.resize(std::fread(head.data(), 1, 4, stdin));
+    } else {
+      in = std::fopen(name.c_str(), "rb");
+      if (!in) {
+        problem(kUsage, label + ": cannot open: " + std::strerror(errno));
+        return;
+      }
+      head.resize(4);
+      head.resize(std::fread(head.data(), 1, 4, in));
+      std::fclose(in);
+    }
+    if (is_capture_magic({reinterpret_cast<const unsigned char*>(head.data()), head.size()})) {
+      capture(name, label, head);
+      return;
+    }
+    std::string err;
+    std::optional<std::string> data;
+    if (name == "-") {
+      data = read_all("-", err);
+      if (data) data->insert(0, head);
+    } else {
+      data = read_all(name, err);
+    }
+    if (!data) {
+      problem(kUsage, label + ": " + err);
+      return;
+    }
+    message(label, *data);
+  }
+
+ private:
+  const Options& opt_;
+  Out& out_;
+  cpm::DecodeOptions dopt_;
+  cpm::EncodeOptions eopt_;
+  cpm::capture::Filter filter_;
+  bool progress_ = false;
+
+  void problem(int code, const std::string& text) {
+    out_.flush();  // keep stdout and stderr in order on a terminal
+    std::fflush(stdout);
+    std::fprintf(stderr, "cpm-dump: %s\n", text.c_str());
+    if (code == kUsage) status = kUsage;
+    else if (status == kOk) status = kInvalid;
+  }
+
+  // One bare message: UPER bytes, or the same as hex text.
+  void message(const std::string& label, const std::string& data) {
+    // A CPM starts with protocolVersion 1 or 2, never an ASCII hex digit, so
+    // text made only of hex digits and white space is hex.
+    bool is_hex = data.find_first_not_of("0123456789abcdefABCDEF \t\r\n") == std::string::npos &&
+                  data.find_first_of("0123456789abcdefABCDEF") != std::string::npos;
+    cpm::Bytes bytes;
+    if (is_hex) {
+      std::string err;
+      auto b = cpm::from_hex(data, &err);
+      if (!b) return problem(kUsage, label + ": " + err);
+      bytes = std::move(*b);
+    } else {
+      bytes.assign(data.begin(), data.end());
+    }
+    auto r = cpm::decode(bytes, dopt_);
+    for (auto& w : r.warnings) problem_warning(label, w);
+    if (!r) return problem(kInvalid, label + ": " + r.error->to_string());
+    print(r, label, nullptr);
+  }
+
+  void problem_warning(const std::string& where, const cpm::Diagnostic& w) {
+    out_.flush();
+    std::fprintf(stderr, "cpm-dump: %s: %s\n", where.c_str(), w.to_string().c_str());
+  }
+
+  struct FrameInfo {
+    const cpm::capture::Frame* frame;
+    const cpm::capture::ItsPacket* packet;
+  };
+
+  void print(const cpm::DecodeResult& r, const std::string& label, const FrameInfo* f) {
+    const cpm::Message& m = *r.message;
+    std::string& o = out_.buf;
+    if (opt_.format == "jer") {
+      if (f) {
+        o += "{\"frame\":";
+        o += std::to_string(f->frame->number);
+        o += ",\"time\":";
+        o += time_text(f->frame->time);
+        if (f->packet->gn) {
+          o += ",\"gnSource\":\"";
+          o += f->packet->gn->source.address.to_string();
+          o += "\",\"gnHeader\":\"";
+          o += f->packet->gn->header_name();
+          o += '"';
+        }
+        if (f->packet->btp) {
+          o += ",\"btpPort\":";
+          o += std::to_string(f->packet->btp->destination_port);
+        }
+        o += ",\"signed\":";
+        o += f->packet->is_signed ? "true" : "false";
+        if (r.cpm_containers_length) {
+          o += ",\"cpmContainersLength\":\"";
+          o += cpm::to_string(*r.cpm_containers_length);
+          o += '"';
+        }
+        o += ",\"cpm\":";
+        cpm::append_jer(o, m);
+        o += "}\n";
+      } else {
+        cpm::append_jer(o, m);
+        o += '\n';
+      }
+    } else if (opt_.format == "xer" || opt_.format == "text") {
+      int v = cpm::version_of(m);
+      std::string about = label;
+      if (f) about += ": " + frame_summary(*f);
+      about += std::string(": CPM v") + (v == 1 ? "1 (ETSI TR 103 562)" : "2 (ETSI TS 103 324)");
+      if (r.cpm_containers_length) about += std::string(", cpmContainers length ") + cpm::to_string(*r.cpm_containers_length);
+      if (opt_.format == "xer") {
+        o += "<!-- " + about + " -->\n";
+        o += cpm::to_xer(m);
+      } else {
+        o += "# " + about + "\n";
+        cpm::append_text(o, m);
+      }
+    } else {
+      auto e = cpm::encode(m, eopt_);
+      if (!e) return problem(kInvalid, label + ": re-encoding failed: " + e.error->to_string());
+      if (opt_.format == "hex") {
+        cpm::append_hex(o, *e.bytes);
+        o += '\n';
+      } else {
+        o.append(reinterpret_cast<const char*>(e.bytes->data()), e.bytes->size());
+      }
+    }
+    out_.flush_if_full();
+  }
+
+  static std::string time_text(const cpm::capture::Timestamp& t) {
+    char buf[40];
+    std::snprintf(buf, sizeof buf, "%lld.%09u", static_cast<long long>(t.seconds), t.nanoseconds);
+    return buf;
+  }
+
+  static std::string frame_summary(const FrameInfo& f) {
+    std::string s = "frame " + std::to_string(f.frame->number) + ", time " + time_text(f.frame->time);
+    if (f.packet->gn) s += ", GN " + f.packet->gn->header_name() + " from " + f.packet->gn->source.address.to_string();
+    if (f.packet->btp) s += ", BTP port " + std::to_string(f.packet->btp->destination_port);
+    if (f.packet->is_signed) s += ", signed (signature not checked)";
+    return s;
+  }
+
+  void capture(const std::string& name, const std::string& label, const std::string& head) {
+    if (opt_.format == "uper")
+      return problem(kUsage, label + ": --format uper writes one bare message; for a capture use hex, jer, xer or text");
+    auto opened = name == "-" ? cpm::capture::CaptureReader::open(stdin_with_prefix(head), "<stdin>")
+                              : cpm::capture::CaptureReader::open(name);
+    if (!opened) return problem(kUsage, opened.error);
+    auto& reader = *opened.reader;
+    auto size = reader.size();
+    auto last = std::chrono::steady_clock::now();
+    bool shown = false;
+    std::uint64_t cpms = 0;
+    while (auto frame = reader.next()) {
+      auto p = cpm::capture::parse_its_packet(frame->linktype, frame->bytes, filter_);
+      const std::string where = label + ": frame " + std::to_string(frame->number);
+      using S = cpm::capture::ItsPacketResult::Status;
+      if (p.status == S::Error) {
+        problem(kInvalid, where + ": " + p.message);
+      } else if (p.status == S::Packet) {
+        auto r = cpm::decode(p.packet->payload, dopt_);
+        for (auto& w : r.warnings) problem_warning(where, w);
+        if (!r) {
+          problem(kInvalid, where + ": " + r.error->to_string());
+        } else {
+          ++cpms;
+          FrameInfo info{&*frame, &*p.packet};
+          print(r, label, &info);
+        }
+      }
+      if (progress_ && (frame->number & 1023) == 0) {
+        auto now = std::chrono::steady_clock::now();
+        if (now - last > std::chrono::milliseconds(250)) {
+          last = now;
+          shown = true;
+          if (size && *size > 0)
+            std::fprintf(stderr, "\rcpm-dump: %s: %3.0f %% (%llu frames, %llu CPMs)", label.c_str(),
+                         100.0 * static_cast<double>(reader.bytes_read()) / static_cast<double>(*size),
+                         static_cast<unsigned long long>(frame->number), static_cast<unsigned long long>(cpms));
+          else
+            std::fprintf(stderr, "\rcpm-dump: %s: %llu frames, %llu CPMs", label.c_str(),
+                         static_cast<unsigned long long>(frame->number), static_cast<unsigned long long>(cpms));
+        }
+      }
+    }
+    if (shown) std::fprintf(stderr, "\r\033[K");
+    if (reader.error()) problem(kInvalid, label + ": capture damaged after frame " +
+                                              std::to_string(reader.frames_read()) + ": " + *reader.error());
+  }
+};
 
 }  // namespace
 
@@ -76,28 +276,36 @@ int main(int argc, char** argv) {
   CLI::App app{
       "Decode ETSI ITS Collective Perception Messages (CPM) and print or re-encode them.\n"
       "The version comes from header.protocolVersion: 1 = ETSI TR 103 562 V2.1.1, 2 = ETSI TS 103 324 V2.1.1.\n"
-      "Input: bare UPER (binary) or the same bytes as hex text, detected automatically.\n\n"
-      "Exit status: 0 every input decoded (warnings on stderr); 1 an input is not a valid CPM\n"
-      "(the error, with the field path, on stderr); 2 usage or I/O error.",
+      "Inputs, told apart by their content: bare UPER, the same bytes as hex text, or a pcap/pcapng\n"
+      "capture (Ethernet, Linux cooked, IEEE 802.11 with or without radiotap; GeoNetworking with any\n"
+      "header type, secured packets included; BTP-A/B to --btp-port; LINKTYPE_USER0 = a bare CPM).\n\n"
+      "Exit status: 0 every input decoded (warnings on stderr); 1 an input or frame is not a valid CPM\n"
+      "or a capture is damaged (the error, with frame and field path, on stderr; the rest is still\n"
+      "printed); 2 usage or I/O error.",
       "cpm-dump"};
-  std::string format = "xer";
-  bool strict = false;
-  std::string form = "without-extension-bit";
-  std::vector<std::string> files;
-  app.add_option("--format", format,
-                 "xer: X.693 XER, open types as their decoded value; uper: the re-encoded message (binary);\n"
-                 "hex: the re-encoded message as hex text. A canonical input re-encodes byte for byte.")
-      ->check(CLI::IsMember({"xer", "uper", "hex"}))
+  Options o;
+  app.add_option("--format", o.format,
+                 "jer: ITU-T X.697 JSON, one line per CPM (for a capture: {\"frame\", \"time\" (s since 1970),\n"
+                 "\"gnSource\", \"gnHeader\", \"btpPort\", \"signed\", \"cpm\": JER}); xer: X.693 XER;\n"
+                 "text: readable tree with each value's physical meaning; uper: the re-encoded message\n"
+                 "(binary, bare inputs only); hex: the re-encoded message as hex, one line per CPM.")
+      ->check(CLI::IsMember({"jer", "xer", "text", "uper", "hex"}))
       ->capture_default_str();
-  app.add_flag("--strict", strict, "Treat warnings (non-canonical encodings, semantic findings) as errors");
-  app.add_option("--cpm-containers-length", form,
+  app.add_flag("--strict", o.strict, "Treat warnings (non-canonical encodings, semantic findings) as errors");
+  app.add_option("--cpm-containers-length", o.form,
                  "v2 only: form of the cpmContainers length when re-encoding (uper, hex). Input in either form\n"
-                 "is accepted; the form it used is reported in the XER output.\n"
+                 "is accepted; the form it used is reported.\n"
                  "without-extension-bit: Wireshark and the deployed asn1c-based stacks (default);\n"
                  "with-extension-bit: X.691 as the schema is written (Erlang/OTP, rasn).")
       ->check(CLI::IsMember({"with-extension-bit", "without-extension-bit"}))
       ->capture_default_str();
-  app.add_option("FILE", files, "Input files; - for standard input")->required();
+  app.add_option("--btp-port", o.btp_port, "Captures: the BTP destination port of CPMs (2009, ETSI TS 103 248), or \"any\"")
+      ->check(CLI::IsMember({"any"}) | CLI::Range(0, 65535))
+      ->capture_default_str();
+  app.add_option("--progress", o.progress, "Progress of captures on stderr: auto (when stderr is a terminal), always, never")
+      ->check(CLI::IsMember({"auto", "always", "never"}))
+      ->capture_default_str();
+  app.add_option("FILE", o.files, "Input files; - for standard input")->required();
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -105,51 +313,13 @@ int main(int argc, char** argv) {
     return rc == 0 ? kOk : kUsage;
   }
 
-  cpm::DecodeOptions dopt;
-  dopt.strict = strict;
-  cpm::EncodeOptions eopt;
-  eopt.cpm_containers_length = form == "with-extension-bit" ? cpm::CpmContainersLength::WithExtensionBit
-                                                            : cpm::CpmContainersLength::WithoutExtensionBit;
-  int status = kOk;
-  for (const auto& name : files) {
-    const std::string label = name == "-" ? "<stdin>" : name;
-    std::string err;
-    auto bytes = read_input(name, err);
-    if (!bytes) {
-      std::cerr << "cpm-dump: " << label << ": " << err << "\n";
-      status = kUsage;
-      continue;
-    }
-    auto r = cpm::decode(*bytes, dopt);
-    for (auto& w : r.warnings) std::cerr << "cpm-dump: " << label << ": " << w.to_string() << "\n";
-    if (!r) {
-      std::cerr << "cpm-dump: " << label << ": " << r.error->to_string() << "\n";
-      if (status == kOk) status = kInvalid;
-      continue;
-    }
-    if (format == "xer") {
-      int v = cpm::version_of(*r.message);
-      std::cout << "<!-- " << label << ": CPM v" << v << (v == 1 ? " (ETSI TR 103 562)" : " (ETSI TS 103 324)");
-      if (r.cpm_containers_length) std::cout << ", cpmContainers length " << cpm::to_string(*r.cpm_containers_length);
-      std::cout << " -->\n" << cpm::to_xer(*r.message);
-      continue;
-    }
-    auto e = cpm::encode(*r.message, eopt);
-    if (!e) {  // cannot happen for a decoded message; reported rather than hidden
-      std::cerr << "cpm-dump: " << label << ": re-encoding failed: " << e.error->to_string() << "\n";
-      if (status == kOk) status = kInvalid;
-      continue;
-    }
-    if (format == "hex") {
-      std::cout << hex(*e.bytes) << "\n";
-    } else {
-      std::cout.write(reinterpret_cast<const char*>(e.bytes->data()), static_cast<std::streamsize>(e.bytes->size()));
-    }
-  }
-  std::cout.flush();
-  if (!std::cout) {
-    std::cerr << "cpm-dump: write error on standard output\n";
+  Out out;
+  Dumper d(o, out);
+  for (const auto& name : o.files) d.file(name);
+  out.flush();
+  if (std::fflush(stdout) != 0 || out.failed) {
+    std::fprintf(stderr, "cpm-dump: write error on standard output\n");
     return kUsage;
   }
-  return status;
+  return d.status;
 }

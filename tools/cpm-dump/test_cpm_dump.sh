@@ -30,12 +30,12 @@ check "messageID 255 warns" grep -q "warning: header.messageID" "$tmp/err"
 check "--strict turns the warning into exit 1" test "$(status "$dump" --strict "$plain")" = 1
 
 v2=$vectors/tshark-checked-v2-vehicle.uper
-"$dump" "$v2" >"$tmp/v2.xer"
+"$dump" --format xer "$v2" >"$tmp/v2.xer"
 check "v2 XER shows the decoded container" grep -q "<OriginatingVehicleContainer>" "$tmp/v2.xer"
 check "v2 XER names the cpmContainers form" grep -q "cpmContainers length without-extension-bit" "$tmp/v2.xer"
 "$dump" --format uper --cpm-containers-length with-extension-bit "$v2" >"$tmp/with.uper"
 check "with-extension-bit form differs" test "$(tohex "$tmp/with.uper")" != "$(tohex "$v2")"
-"$dump" "$tmp/with.uper" >"$tmp/with.xer"
+"$dump" --format xer "$tmp/with.uper" >"$tmp/with.xer"
 check "the other form is recognised" grep -q "cpmContainers length with-extension-bit" "$tmp/with.xer"
 "$dump" --format uper "$tmp/with.uper" >"$tmp/back.uper"
 check "and comes back in the configured form" cmp -s "$v2" "$tmp/back.uper"
@@ -51,7 +51,7 @@ check "and names header.protocolVersion" grep -q "header.protocolVersion" "$tmp/
 { cat "$plain"; printf '\000'; } >"$tmp/trail.uper"
 check "trailing octet exits 1" test "$(status "$dump" "$tmp/trail.uper")" = 1
 check "missing file exits 2" test "$(status "$dump" "$tmp/nonexistent.uper")" = 2
-check "bad option exits 2" test "$(status "$dump" --format json "$plain")" = 2
+check "bad option exits 2" test "$(status "$dump" --format yaml "$plain")" = 2
 check "no file exits 2" test "$(status "$dump")" = 2
 check "--help exits 0" test "$(status "$dump" --help)" = 0
 check "--help documents the cpmContainers option" sh -c "'$dump' --help | grep -q -- --cpm-containers-length"

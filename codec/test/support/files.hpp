@@ -4,6 +4,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "cpm/hex.hpp"
 #include "cpm/model_support.hpp"
 
 namespace cpm::testkit {
@@ -16,14 +17,6 @@ inline Bytes read_file(const std::string& path) {
 
 inline Bytes interop(const std::string& name) { return read_file(std::string(CPM_INTEROP_DIR) + "/" + name); }
 
-inline std::string hex(const Bytes& b) {
-  static const char* d = "0123456789abcdef";
-  std::string s;
-  for (auto x : b) {
-    s += d[x >> 4];
-    s += d[x & 15];
-  }
-  return s;
-}
+inline std::string hex(const Bytes& b) { return to_hex(b); }
 
 }  // namespace cpm::testkit

@@ -1,0 +1,210 @@
+// The text tree over the compile-time schema; units.cpp says what each INTEGER
+// DE means physically.
+#include "cpm/text.hpp"
+
+#include "cpm/v1/schema.hpp"
+#include "cpm/v2/schema.hpp"
+#include "units.hpp"
+#include "uper.hpp"
+
+namespace cpm {
+namespace {
+
+using schema::Kind;
+using schema::Presence;
+
+constexpr const char* kHex = "0123456789abcdef";
+
+class TextWriter {
+ public:
+  TextWriter(std::string& out, int version) : out_(out), version_(version) {}
+
+  // One member: "name: value" on a line, or "name" and its children below.
+  template <class D>
+  void member(const char* name, const typename D::value_type& v, int depth) {
+    line(depth);
+    out_ += name;
+    if constexpr (D::kind == Kind::Sequence) {
+      children<D>(v, depth + 1);
+    } else if constexpr (D::kind == Kind::SequenceOf) {
+      out_ += " [" + std::to_string(v.size()) + (v.size() == 1 ? " item]" : " items]");
+      for (std::size_t i = 0; i < v.size(); ++i) member<typename D::element>(index(i).c_str(), v[i], depth + 1);
+    } else if constexpr (D::kind == Kind::Choice) {
+      constexpr std::size_t total = D::alternatives::size;
+      if constexpr (D::extensible) {
+        if (v.index() == total) {
+          auto& u = std::get<UnknownAlternative>(v);
+          out_ += ": unknown extension alternative " + std::to_string(u.index) + " (UPER " + hex(u.bytes) + ")";
+          return;
+        }
+      }
+      uper::with_index<total>(v.index(), [&](auto I) {
+        using A = typename uper::At<I(), typename D::alternatives>::type;
+        out_ += ": ";
+        out_ += A::name;
+        if constexpr (is_leaf<typename A::type>()) {
+          out_ += " = ";
+          leaf<typename A::type>(std::get<I()>(v));
+        } else {
+          member_body<typename A::type>(std::get<I()>(v), depth + 1);
+        }
+      });
+    } else if constexpr (D::kind == Kind::OpenType) {
+      if (auto* opaque = std::get_if<OpaqueValue>(&v)) {
+        out_ += ": unknown container (UPER " + hex(opaque->bytes) + ")";
+        return;
+      }
+      uper::with_index<D::alternatives::size>(v.index(), [&](auto I) {
+        using A = typename uper::At<I(), typename D::alternatives>::type;
+        out_ += ": ";
+        out_ += A::name;
+        member_body<typename A::type>(std::get<I()>(v), depth + 1);
+      });
+    } else {
+      out_ += ": ";
+      leaf<D>(v);
+    }
+  }
+
+  template <class D>
+  void children(const typename D::value_type& v, int depth) {
+    [&]<class... M>(schema::List<M...>) {
+      (
+          [&] {
+            using T = typename M::type;
+            const auto& field = M::get(v);
+            if constexpr (M::presence == Presence::Required && !M::extension) {
+              member<T>(M::name, field, depth);
+            } else if (field) {
+              member<T>(M::name, *field, depth);
+            } else if constexpr (M::presence == Presence::Default) {
+              member<T>(M::name, M::default_value(), depth);
+              out_ += "  (DEFAULT, not sent)";
+            }
+          }(),
+          ...);
+    }(typename D::members{});
+    if constexpr (D::extensible) {
+      for (auto& [i, b] : v.unknown_extensions.present) {
+        line(depth);
+        out_ += "unknown extension addition " + std::to_string(i) + " (UPER " + hex(b) + ")";
+      }
+    }
+  }
+
+ private:
+  std::string& out_;
+  int version_;
+
+  template <class D>
+  static constexpr bool is_leaf() {
+    return D::kind != Kind::Sequence && D::kind != Kind::SequenceOf && D::kind != Kind::Choice &&
+           D::kind != Kind::OpenType;
+  }
+
+  // The part after the name for a value whose name is already printed.
+  template <class D>
+  void member_body(const typename D::value_type& v, int depth) {
+    if constexpr (D::kind == Kind::Sequence) {
+      children<D>(v, depth);
+    } else if constexpr (D::kind == Kind::SequenceOf) {
+      out_ += " [" + std::to_string(v.size()) + (v.size() == 1 ? " item]" : " items]");
+      for (std::size_t i = 0; i < v.size(); ++i) member<typename D::element>(index(i).c_str(), v[i], depth);
+    } else if constexpr (D::kind == Kind::Choice || D::kind == Kind::OpenType) {
+      // a CHOICE directly inside a CHOICE: print it as a child line
+      member<D>(D::xml_tag, v, depth);
+    } else {
+      out_ += " = ";
+      leaf<D>(v);
+    }
+  }
+
+  template <class D>
+  void leaf(const typename D::value_type& v) {
+    if constexpr (D::kind == Kind::Integer) {
+      auto x = static_cast<long long>(v);
+      out_ += std::to_string(x);
+      const units::Unit* u = units::find(version_, D::name);
+      if (!u && D::xml_tag) u = units::find(version_, D::xml_tag);
+      if (u) {
+        out_ += "  (";
+        out_ += units::describe(*u, x);
+        out_ += ')';
+      }
+    } else if constexpr (D::kind == Kind::Enumerated) {
+      auto x = static_cast<long long>(v);
+      const char* name = nullptr;
+      for (auto& e : D::root)
+        if (e.value == x) name = e.name;
+      for (auto& e : D::additions)
+        if (e.value == x) name = e.name;
+      if (name) {
+        out_ += name;
+        out_ += " (" + std::to_string(x) + ")";
+      } else {
+        out_ += "unknown extension enumerator " + std::to_string(x - unknown_enumerator(0));
+      }
+    } else if constexpr (D::kind == Kind::Boolean) {
+      out_ += v ? "true" : "false";
+    } else if constexpr (D::kind == Kind::Null) {
+      (void)v;
+      out_ += "(present)";
+    } else if constexpr (D::kind == Kind::BitString) {
+      for (std::size_t i = 0; i < v.size; ++i) out_ += v.bit(i) ? '1' : '0';
+      if (v.size == 0) out_ += "(empty)";
+      named_bits<D>(v);
+    } else if constexpr (D::kind == Kind::OctetString) {
+      out_ += v.empty() ? "(empty)" : hex(v);
+    } else if constexpr (D::kind == Kind::Ia5String || D::kind == Kind::Utf8String) {
+      out_ += '"';
+      out_.append(v.begin(), v.end());
+      out_ += '"';
+    }
+  }
+
+  template <class D>
+  void named_bits(const BitString& v) {
+    if constexpr (requires { D::named_bits; }) {
+      std::string set;
+      for (auto& nb : D::named_bits)
+        if (static_cast<std::size_t>(nb.value) < v.size && v.bit(static_cast<std::size_t>(nb.value)))
+          set += std::string(set.empty() ? "" : ", ") + nb.name;
+      if (!set.empty()) out_ += "  (" + set + ")";
+    }
+  }
+
+  void line(int depth) {
+    if (!out_.empty() && out_.back() != '\n') out_ += '\n';
+    out_.append(static_cast<std::size_t>(depth) * 2, ' ');
+  }
+  static std::string index(std::size_t i) { return "[" + std::to_string(i) + "]"; }
+  static std::string hex(const Bytes& b) {
+    std::string s;
+    for (auto x : b) {
+      s += kHex[x >> 4];
+      s += kHex[x & 15];
+    }
+    return s;
+  }
+};
+
+}  // namespace
+
+void append_text(std::string& out, const Message& message, int indent) {
+  std::string body;
+  TextWriter w(body, version_of(message));
+  if (auto* m1 = std::get_if<v1::CPM>(&message))
+    w.children<v1::schema::CPM>(*m1, indent);
+  else
+    w.children<v2::schema::CollectivePerceptionMessage>(std::get<v2::CollectivePerceptionMessage>(message), indent);
+  out += body;
+  out += '\n';
+}
+
+std::string to_text(const Message& message) {
+  std::string s;
+  append_text(s, message);
+  return s;
+}
+
+}  // namespace cpm
