@@ -5,8 +5,13 @@ set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
 "$here/scripts/install-deps.sh"
 cmake -S "$here" -B "$here/build" -DCMAKE_BUILD_TYPE=RelWithDebInfo
-cmake --build "$here/build" -j"$(nproc)" --target cpm-dump
-for f in "$here"/examples/*.uper; do
-  "$here/build/tools/cpm-dump/cpm-dump" "$f"
-done
-echo "quickstart: decoded $(ls "$here"/examples/*.uper | wc -l) example CPMs with build/tools/cpm-dump/cpm-dump"
+cmake --build "$here/build" -j"$(nproc)" --target cpm-dump cpm-craft
+dump=$here/build/tools/cpm-dump/cpm-dump craft=$here/build/tools/cpm-craft/cpm-craft
+examples=("$here"/examples/*.uper)
+# One example as a readable tree with physical units, then all of them as JER lines...
+"$dump" --format text "${examples[0]}"
+"$dump" --format jer "${examples[@]}" >"$here/build/examples.jsonl"
+# ...made into a capture of radio frames (Ethernet + GeoNetworking SHB + BTP-B) and read back.
+"$craft" --from jer "$here/build/examples.jsonl" --format pcap --output "$here/build/examples.pcap"
+"$dump" --format jer "$here/build/examples.pcap" | cut -c1-160
+echo "quickstart: ${#examples[@]} example CPMs decoded, written to build/examples.pcap (open it in Wireshark) and read back"

@@ -4,6 +4,8 @@
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
 "$here/scripts/install-deps.sh"
+# Debian 13's tshark 4.4 (unpacked, not installed) for the CPM v2 Wireshark agreement test.
+"$here/scripts/setup-tshark44.sh"
 cmake -S "$here" -B "$here/build" -DCMAKE_BUILD_TYPE=RelWithDebInfo
 cmake --build "$here/build" -j"$(nproc)"
 cd "$here/build"

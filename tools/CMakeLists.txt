@@ -1,6 +1,9 @@
 add_subdirectory(common)
 add_subdirectory(capture)
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cpm-craft/CMakeLists.txt)
-  add_subdirectory(cpm-craft)
-endif()
+add_subdirectory(cpm-craft)
 add_subdirectory(cpm-dump)
+# cpm-bench-capture writes the benchmark capture; the CLI tests use it too.
+add_subdirectory(bench)
+if(CPM_BUILD_TESTS)
+  add_subdirectory(test)
+endif()

@@ -18,6 +18,7 @@ int main(int argc, char** argv) {
   cpm::CpmContainersLength form = cpm::CpmContainersLength::WithoutExtensionBit;
   cpm::testkit::GenConfig cfg;
   cfg.unknown_extensions = false;
+  bool cpm_message_id = false;  // header message id cpm(14), which dissectors need to look further
   for (int i = 1; i < argc; ++i) {
     std::string a = argv[i];
     auto next = [&]() -> std::string {
@@ -33,6 +34,8 @@ int main(int argc, char** argv) {
     else if (a == "--out") out = next();
     else if (a == "--unknown-extensions") cfg.unknown_extensions = true;
     else if (a == "--no-extension-values") cfg.extension_values = false;
+    else if (a == "--cpm-message-id") cpm_message_id = true;
+    else if (a == "--max-list") cfg.max_list = std::stoul(next());
     else if (a == "--cpm-containers-length") {
       std::string f = next();
       if (f == "with-extension-bit") form = cpm::CpmContainersLength::WithExtensionBit;
@@ -41,7 +44,7 @@ int main(int argc, char** argv) {
     } else if (a == "--help") {
       std::cout << "usage: cpm-random-corpus --version 1|2 --count N --seed S --out DIR\n"
                    "       [--cpm-containers-length with-extension-bit|without-extension-bit]\n"
-                   "       [--unknown-extensions] [--no-extension-values]\n";
+                   "       [--unknown-extensions] [--no-extension-values] [--cpm-message-id] [--max-list N]\n";
       return 0;
     } else { std::cerr << "cpm-random-corpus: unknown argument " << a << "\n"; return 2; }
   }
@@ -53,6 +56,10 @@ int main(int argc, char** argv) {
   std::mt19937_64 rng(seed);
   for (std::size_t i = 0; i < count; ++i) {
     auto m = cpm::testkit::random_message(rng, version, cfg);
+    if (cpm_message_id) {
+      if (auto* m1 = std::get_if<cpm::v1::CPM>(&m)) m1->header.messageID = 14;
+      else std::get<cpm::v2::CollectivePerceptionMessage>(m).header.messageId = 14;
+    }
     auto e = cpm::encode(m, cpm::EncodeOptions{.cpm_containers_length = form});
     if (!e) {
       std::cerr << "cpm-random-corpus: message " << i << ": " << e.error->to_string() << "\n";

@@ -5,7 +5,8 @@ install(TARGETS cpm-dump)
 
 if(CPM_BUILD_TESTS)
   add_test(NAME cpm_dump_cli
-           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_cpm_dump.sh $<TARGET_FILE:cpm-dump> ${CPM_INTEROP_DIR})
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_cpm_dump.sh $<TARGET_FILE:cpm-dump> ${CPM_INTEROP_DIR}
+                   $<TARGET_FILE:cpm-craft> $<TARGET_FILE:cpm-bench-capture>)
 endif()
 
 if(CPM_BUILD_TESTS)

@@ -69,8 +69,17 @@ class Dumper {
     std::string head;
     std::FILE* in = nullptr;
     if (name == "-") {
+      // read(2), not fread(stdin): stdio would buffer more than these 4 bytes,
+      // and the capture reader continues from the descriptor.
       head.resize(4);
-      head.resize(std::fread(head.data(), 1, 4, stdin));
+      std::size_t got = 0;
+      while (got < 4) {
+        ssize_t n = ::read(0, head.data() + got, 4 - got);
+        if (n < 0 && errno == EINTR) continue;
+        if (n <= 0) break;
+        got += static_cast<std::size_t>(n);
+      }
+      head.resize(got);
     } else {
       in = std::fopen(name.c_str(), "rb");
       if (!in) {
@@ -154,8 +163,10 @@ class Dumper {
       if (f) {
         o += "{\"frame\":";
         o += std::to_string(f->frame->number);
-        o += ",\"time\":";
+        // A string, as tshark's frame.time_epoch: a JSON number read as a double loses the nanoseconds.
+        o += ",\"time\":\"";
         o += time_text(f->frame->time);
+        o += '"';
         if (f->packet->gn) {
           o += ",\"gnSource\":\"";
           o += f->packet->gn->source.address.to_string();
@@ -264,7 +275,11 @@ class Dumper {
         }
       }
     }
-    if (shown) std::fprintf(stderr, "\r\033[K");
+    if (progress_) {
+      if (shown) std::fprintf(stderr, "\r\033[K");
+      std::fprintf(stderr, "cpm-dump: %s: %llu frames, %llu CPMs\n", label.c_str(),
+                   static_cast<unsigned long long>(reader.frames_read()), static_cast<unsigned long long>(cpms));
+    }
     if (reader.error()) problem(kInvalid, label + ": capture damaged after frame " +
                                               std::to_string(reader.frames_read()) + ": " + *reader.error());
   }
@@ -285,7 +300,7 @@ int main(int argc, char** argv) {
       "cpm-dump"};
   Options o;
   app.add_option("--format", o.format,
-                 "jer: ITU-T X.697 JSON, one line per CPM (for a capture: {\"frame\", \"time\" (s since 1970),\n"
+                 "jer: ITU-T X.697 JSON, one line per CPM (for a capture: {\"frame\", \"time\" (\"s.nnnnnnnnn\" since 1970),\n"
                  "\"gnSource\", \"gnHeader\", \"btpPort\", \"signed\", \"cpm\": JER}); xer: X.693 XER;\n"
                  "text: readable tree with each value's physical meaning; uper: the re-encoded message\n"
                  "(binary, bare inputs only); hex: the re-encoded message as hex, one line per CPM.")

@@ -1,9 +1,12 @@
 #!/usr/bin/env bash
 # cpm-dump as a user runs it: exit codes, stdout/stderr, byte-identical
-# re-encoding, hex input, both cpmContainers forms. Usage: test_cpm_dump.sh CPM_DUMP INTEROP_DIR
+# re-encoding, hex input, both cpmContainers forms, captures.
+# Usage: test_cpm_dump.sh CPM_DUMP INTEROP_DIR CPM_CRAFT CPM_BENCH_CAPTURE
 set -u
 dump=$1
 vectors=$2
+craft=$3
+bench=$4
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 pass=0 fail=0
@@ -57,5 +60,46 @@ check "--help exits 0" test "$(status "$dump" --help)" = 0
 check "--help documents the cpmContainers option" sh -c "'$dump' --help | grep -q -- --cpm-containers-length"
 check "a bad file among good ones: exit 1, the others still printed" \
   sh -c "'$dump' --format hex '$plain' '$tmp/cut.uper' '$v2' 2>/dev/null | wc -l | grep -qx 2; test \$? = 0"
+
+# Text: each value with its physical meaning.
+"$dump" --format text "$plain" >"$tmp/plain.txt" 2>/dev/null
+check "text shows metres" grep -q "semiMajorConfidence: 500  (5.00 m)" "$tmp/plain.txt"
+check "text shows unavailable" grep -q "altitudeValue: 800001  (unavailable)" "$tmp/plain.txt"
+check "text shows enumerators with their number" grep -q "altitudeConfidence: unavailable (15)" "$tmp/plain.txt"
+check "text shows degrees" grep -q "latitude: 480000000  (48.0000000 deg)" "$tmp/plain.txt"
+
+# Captures: one JSON line per CPM; streaming from a pipe; damage after the good frames.
+"$bench" 1 8 10000 "$tmp/10k.pcap"
+"$dump" --format jer "$tmp/10k.pcap" >"$tmp/10k.jsonl"; rc=$?
+check "10,000-frame capture exits 0" test "$rc" = 0
+check "and prints 10,000 lines" test "$(wc -l <"$tmp/10k.jsonl")" = 10000
+check "lines carry frame, time, GN source, signed" \
+  grep -q '^{"frame":1,"time":"1717200000.000000000","gnSource":"0.15.0.02:00:00:01:86:ca","gnHeader":"SHB","btpPort":2009,"signed":false,"cpm":{"header":{"protocolVersion":1,' "$tmp/10k.jsonl"
+check "every line is JSON with the CPM" python3 -c "
+import json, sys
+for n, l in enumerate(open(sys.argv[1]), 1):
+    j = json.loads(l)
+    assert j['frame'] == n and j['cpm']['header']['messageID'] == 14
+" "$tmp/10k.jsonl"
+cat "$tmp/10k.pcap" | "$dump" --format jer - >"$tmp/stdin.jsonl"
+check "a capture on stdin gives the same lines" cmp -s "$tmp/10k.jsonl" "$tmp/stdin.jsonl"
+"$bench" 2 4 10 "$tmp/ten.pcap"
+size=$(stat -c %s "$tmp/ten.pcap")
+head -c $((size - 40)) "$tmp/ten.pcap" >"$tmp/cut.pcap"
+"$dump" --format jer "$tmp/cut.pcap" >"$tmp/cut.jsonl" 2>"$tmp/err"; rc=$?
+check "truncated capture exits 1" test "$rc" = 1
+check "after its 9 complete frames" test "$(wc -l <"$tmp/cut.jsonl")" = 9
+check "with an error naming the damage" grep -q "capture damaged after frame 9: frame 10: truncated" "$tmp/err"
+check "--format uper refuses a capture (exit 2)" test "$(status "$dump" --format uper "$tmp/ten.pcap")" = 2
+"$dump" --format text "$tmp/ten.pcap" >"$tmp/ten.txt"
+check "text of a capture names the frame" grep -q "^# .*ten.pcap: frame 10, time 1717200000.900000000, GN SHB from 0.15.0.02:00:00:01:86:ca, BTP port 2009: CPM v2" "$tmp/ten.txt"
+"$dump" --format jer "$vectors/tshark-checked-v1-empty.uper" | "$craft" --from jer - --format pcap --btp-port 2010 --output "$tmp/2010.pcap"
+check "other BTP ports are skipped" test "$("$dump" --format jer "$tmp/2010.pcap" | wc -l)" = 0
+check "--btp-port selects them" test "$("$dump" --format jer --btp-port 2010 "$tmp/2010.pcap" | wc -l)" = 1
+check "--btp-port any too" test "$("$dump" --format jer --btp-port any "$tmp/2010.pcap" | wc -l)" = 1
+"$dump" --format jer --progress always "$tmp/ten.pcap" 2>"$tmp/err" >/dev/null
+check "--progress always reports the count" grep -q "10 frames, 10 CPMs" "$tmp/err"
+"$dump" --format jer "$tmp/ten.pcap" 2>"$tmp/err" >/dev/null
+check "no progress when stderr is not a terminal" test ! -s "$tmp/err"
 echo "$pass passed, $fail failed"
 test "$fail" = 0

@@ -31,7 +31,11 @@ under "dsrc"; "-" in an identifier becomes "_" (dsrc.node_XY1_element is node-XY
 used here is the field's registered name (tshark -G fields), which keeps the "-". Abbreviations with
 a further dot (its.AccelerationControl.accEngaged) are named bits of a BIT STRING and are ignored,
 as are PER encoding details (per.*). tshark 4.4 renamed a few v1 CPM identifiers with a "v1" suffix
-(vehicleWidthv1, ...); they are mapped back (V1_SUFFIX_NAMES).
+(vehicleWidthv1, ...); they are mapped back (V1_SUFFIX_NAMES). tshark 4.4 dissects a v2 CPM with the
+CDD of TS 102 894-2 V2.2.1, which renamed three components the JER (V2.1.1) shows under their old
+names with the same bits (RadialShape's horizontalOpeningAngleStart/End, RectangularShape's
+shapeReferencePoint); they are mapped back by their parent (V221_RENAMED). Constructs that 4.4
+really decodes differently are taken out of the messages beforehand (wireshark_flaws.py).
 
 Identifiers only one side shows are listed, not compared (e.g. the JER's header/cpm/payload, the
 type-named SEQUENCE OF items of tshark, or a DEFAULT member the JER spells out although it was absent
@@ -68,6 +72,14 @@ V1_SUFFIX_NAMES = {
     "vehicleHeightv1": "vehicleHeight",
     "vehicleLengthv1": "vehicleLength",
     "vehicleWidthv1": "vehicleWidth",
+}
+# tshark 4.4 dissects a v2 CPM with TS 102 894-2 V2.2.1's names for these components of the CDD
+# V2.1.1 types (same position, same bits; see wireshark_flaws.py): (tshark's parent, tshark's
+# identifier) -> the V2.1.1 identifier. Applied only where the JER has the V2.1.1 identifier.
+V221_RENAMED = {
+    ("radial", "horizontalOpeningAngleStart"): "stationaryHorizontalOpeningAngleStart",
+    ("radial", "horizontalOpeningAngleEnd"): "stationaryHorizontalOpeningAngleEnd",
+    ("rectangular", "shapeReferencePoint"): "centerPoint",
 }
 LABEL = re.compile(r":\s(.*)\s\((-?\d+)\)$")
 ASN1_IDENTIFIER = re.compile(r"^[A-Za-z][A-Za-z0-9-]*$")
@@ -321,6 +333,15 @@ def main(argv):
             if len(alias) == 1:
                 tocc[alias[0]] = tocc.pop(name)
                 case_mapped.add(f"{name}->{alias[0]}")
+        for (parent, name), v211 in V221_RENAMED.items():
+            if name in tocc and v211 in jocc:
+                moved = [o for o in tocc[name] if o.where.rsplit("/", 2)[-2] == parent]
+                if moved:
+                    tocc[name] = [o for o in tocc[name] if o not in moved]
+                    if not tocc[name]:
+                        del tocc[name]
+                    tocc.setdefault(v211, []).extend(moved)
+                    case_mapped.add(f"{parent}.{name}->{v211}")
         for name in tocc:
             if name not in jocc:
                 tshark_only[name] = tshark_only.get(name, 0) + len(tocc[name])
@@ -361,7 +382,7 @@ def main(argv):
     print(f"{PROG}: compared {compared} numeric fields ({len(identifiers)} identifiers); "
           f"{skipped} non-numeric occurrences (SEQUENCE, strings) only counted")
     if case_mapped:
-        print(f"{PROG}: matched by case (tshark->JER): " + ", ".join(sorted(case_mapped)))
+        print(f"{PROG}: matched by case or V2.2.1 name (tshark->JER): " + ", ".join(sorted(case_mapped)))
     if tshark_only:
         print(f"{PROG}: only in tshark (not compared): "
               + ", ".join(f"{k} x{v}" for k, v in sorted(tshark_only.items())))

@@ -1,0 +1,323 @@
+// cpm-craft: make CPMs from JSON — X.697 JER of the message, or the physical
+// description in SI units (docs/physical-input.md) — as bare UPER, hex, or a
+// pcap of radio frames (Ethernet + GeoNetworking SHB + BTP-B) that Wireshark
+// dissects. Exit status: 0 written (warnings on stderr); 1 an input is not a
+// valid CPM, or breaks a semantic rule under --strict (nothing written);
+// 2 usage or I/O error.
+#include <unistd.h>
+
+#include <CLI/CLI.hpp>
+#include <cmath>
+#include <cstdio>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "cpm/capture/its_frame.hpp"
+#include "cpm/capture/pcap_writer.hpp"
+#include "cpm/codec.hpp"
+#include "cpm/hex.hpp"
+#include "cpm/jer.hpp"
+#include "io.hpp"
+#include "physical.hpp"
+
+namespace {
+
+using namespace cpm::tools;
+using nlohmann::json;
+
+struct Options {
+  std::string from;
+  std::string input;
+  std::string format = "uper";
+  std::string output;
+  bool strict = false;
+  std::optional<std::string> form;
+  int btp_port = 2009;
+};
+
+struct Failure {
+  int code;
+  std::string message;
+};
+
+// One CPM to write, with what its radio frame needs.
+struct Item {
+  std::string where;  // "line 3" / "<stdin>"
+  cpm::Message message;
+  std::optional<cpm::capture::Timestamp> time;
+  std::optional<cpm::capture::GnAddress> source;
+  std::optional<cpm::CpmContainersLength> form;
+  cpm::Bytes bytes;
+};
+
+std::optional<cpm::capture::Timestamp> parse_time(const json& t, const std::string& where) {
+  if (!t.is_number() && !t.is_string()) throw Failure{kInvalid, where + ": time: expected seconds since 1970 (a number)"};
+  // Text keeps every nanosecond of "1700000000.123456789"; a double would not.
+  std::string s = t.is_string() ? t.get<std::string>() : t.dump();
+  long long sec = 0;
+  unsigned long long frac = 0;
+  int digits = 0;
+  std::size_t i = 0;
+  bool neg = false;
+  if (i < s.size() && s[i] == '-') neg = true, ++i;
+  std::size_t start = i;
+  while (i < s.size() && std::isdigit(static_cast<unsigned char>(s[i]))) sec = sec * 10 + (s[i++] - '0');
+  if (i == start || neg || sec > 4294967295LL) throw Failure{kInvalid, where + ": time: \"" + s + "\" is not a time from 1970 to 2106 in seconds"};
+  if (i < s.size() && s[i] == '.') {
+    ++i;
+    while (i < s.size() && std::isdigit(static_cast<unsigned char>(s[i]))) {
+      if (digits < 9) frac = frac * 10 + static_cast<unsigned>(s[i] - '0'), ++digits;
+      ++i;
+    }
+  }
+  if (i != s.size()) throw Failure{kInvalid, where + ": time: \"" + s + "\" is not plain seconds (no exponent)"};
+  while (digits < 9) frac *= 10, ++digits;
+  return cpm::capture::Timestamp{sec, static_cast<std::uint32_t>(frac)};
+}
+
+std::optional<cpm::capture::GnAddress> parse_gn_address(const json& a, const std::string& where) {
+  // "<M>.<ST>.<reserved>.<MID>" as cpm-dump prints it (Wireshark's notation).
+  unsigned m, st, res, b[6];
+  std::string s = a.is_string() ? a.get<std::string>() : "";
+  if (std::sscanf(s.c_str(), "%u.%u.%u.%2x:%2x:%2x:%2x:%2x:%2x", &m, &st, &res, &b[0], &b[1], &b[2], &b[3], &b[4],
+                  &b[5]) != 9 ||
+      m > 1 || st > 31 || res > 1023)
+    throw Failure{kInvalid, where + ": gnSource: expected \"M.ST.reserved.aa:bb:cc:dd:ee:ff\", got " + a.dump()};
+  cpm::capture::GnAddress g;
+  g.manual = m == 1;
+  g.station_type = static_cast<std::uint8_t>(st);
+  g.reserved = static_cast<std::uint16_t>(res);
+  for (int k = 0; k < 6; ++k) g.mid[static_cast<std::size_t>(k)] = static_cast<std::uint8_t>(b[k]);
+  return g;
+}
+
+class Crafter {
+ public:
+  explicit Crafter(const Options& o) : opt_(o) {}
+
+  // Every frame of the input, converted and encoded; throws Failure.
+  std::vector<Item> run(const std::string& text, const std::string& label) {
+    std::vector<Item> items;
+    // One JSON value (possibly pretty-printed over many lines), or JSON Lines.
+    json whole = json::parse(text, nullptr, false);
+    if (!whole.is_discarded()) {
+      if (!whole.is_object()) throw Failure{kInvalid, label + ": expected a JSON object (or one per line)"};
+      items.push_back(item(whole, label));
+    } else {
+      std::size_t line_no = 0, pos = 0;
+      while (pos <= text.size()) {
+        std::size_t end = text.find('\n', pos);
+        if (end == std::string::npos) end = text.size();
+        std::string_view line(text.data() + pos, end - pos);
+        ++line_no;
+        pos = end + 1;
+        if (line.find_first_not_of(" \t\r") == std::string_view::npos) continue;
+        const std::string where = label + ": line " + std::to_string(line_no);
+        json j;
+        try {
+          j = json::parse(line);
+        } catch (const json::parse_error& e) {
+          std::string what = e.what();
+          auto p = what.find("] ");
+          throw Failure{kInvalid, where + ": malformed JSON: " + (p == std::string::npos ? what : what.substr(p + 2))};
+        }
+        if (!j.is_object()) throw Failure{kInvalid, where + ": expected a JSON object"};
+        items.push_back(item(j, where));
+      }
+      if (items.empty()) throw Failure{kInvalid, label + ": no JSON input"};
+    }
+    return items;
+  }
+
+ private:
+  const Options& opt_;
+
+  Item item(json j, const std::string& where) {
+    Item it{where, {}, {}, {}, {}, {}};
+    // Capture time per frame: "time" at the top (physical) or in cpm-dump's JSON line.
+    if (auto t = j.find("time"); t != j.end()) {
+      it.time = parse_time(*t, where);
+      j.erase("time");
+    }
+    cpm::DecodeResult r;
+    if (opt_.from == "jer") {
+      const json* cpm_value = &j;
+      if (j.contains("cpm") && !j.contains("header")) {
+        // A line as cpm-dump --format jer prints it for a capture.
+        for (auto m = j.begin(); m != j.end(); ++m) {
+          static const char* known[] = {"cpm", "frame", "gnSource", "gnHeader", "btpPort", "signed", "cpmContainersLength"};
+          if (std::find_if(std::begin(known), std::end(known), [&](const char* k) { return m.key() == k; }) ==
+              std::end(known))
+            throw Failure{kInvalid, where + ": unknown member \"" + m.key() + "\" beside \"cpm\""};
+        }
+        if (auto g = j.find("gnSource"); g != j.end()) it.source = parse_gn_address(*g, where);
+        if (auto f = j.find("cpmContainersLength"); f != j.end()) {
+          if (*f == "with-extension-bit") it.form = cpm::CpmContainersLength::WithExtensionBit;
+          else if (*f == "without-extension-bit") it.form = cpm::CpmContainersLength::WithoutExtensionBit;
+          else throw Failure{kInvalid, where + ": cpmContainersLength: " + f->dump()};
+        }
+        cpm_value = &j["cpm"];
+      }
+      r = cpm::from_jer_json(*cpm_value);  // semantic findings are reported by encode() below
+      if (!r) throw Failure{kInvalid, where + ": " + r.error->to_string()};
+    } else {
+      auto p = cpm::physical::to_message(j);
+      if (!p) throw Failure{kInvalid, where + ": " + p.error->to_string()};
+      r.message = std::move(*p.message);
+    }
+    it.message = std::move(*r.message);
+    cpm::EncodeOptions eo;
+    eo.strict = opt_.strict;
+    eo.cpm_containers_length = opt_.form ? (*opt_.form == "with-extension-bit" ? cpm::CpmContainersLength::WithExtensionBit
+                                                                              : cpm::CpmContainersLength::WithoutExtensionBit)
+                                         : it.form.value_or(cpm::CpmContainersLength::WithoutExtensionBit);
+    auto e = cpm::encode(it.message, eo);
+    for (auto& w : e.warnings) std::fprintf(stderr, "cpm-craft: %s: %s (encoded anyway)\n", where.c_str(), w.to_string().c_str());
+    if (!e) throw Failure{kInvalid, where + ": " + e.error->to_string() + (opt_.strict ? " (--strict)" : "")};
+    it.bytes = std::move(*e.bytes);
+    return it;
+  }
+};
+
+// The radio frame's source: the one given, else from the message (station
+// type; the station id in a locally administered MAC address).
+cpm::capture::FrameSpec frame_spec(const Item& it) {
+  cpm::capture::FrameSpec s;
+  std::uint32_t id = 0;
+  int station_type = 15;
+  std::int64_t lat = 0, lon = 0;
+  if (auto* m1 = std::get_if<cpm::v1::CPM>(&it.message)) {
+    id = static_cast<std::uint32_t>(m1->header.stationID);
+    station_type = static_cast<int>(m1->cpm.cpmParameters.managementContainer.stationType);
+    lat = m1->cpm.cpmParameters.managementContainer.referencePosition.latitude;
+    lon = m1->cpm.cpmParameters.managementContainer.referencePosition.longitude;
+  } else {
+    auto& m2 = std::get<cpm::v2::CollectivePerceptionMessage>(it.message);
+    id = static_cast<std::uint32_t>(m2.header.stationId);
+    station_type = 15;
+    for (auto& c : m2.payload.cpmContainers)
+      if (std::holds_alternative<cpm::v2::OriginatingVehicleContainer>(c.containerData)) station_type = 5;
+    lat = m2.payload.managementContainer.referencePosition.latitude;
+    lon = m2.payload.managementContainer.referencePosition.longitude;
+  }
+  if (it.source) {
+    s.source = *it.source;
+  } else {
+    s.source.manual = false;
+    s.source.station_type = static_cast<std::uint8_t>(station_type & 31);
+    s.source.mid = {0x02, 0x00, static_cast<std::uint8_t>(id >> 24), static_cast<std::uint8_t>(id >> 16),
+                    static_cast<std::uint8_t>(id >> 8), static_cast<std::uint8_t>(id)};
+  }
+  // "unavailable" codes (900000001, 1800000001) do not fit a GN position; send 0.
+  s.latitude = std::abs(lat) <= 900000000 ? static_cast<std::int32_t>(lat) : 0;
+  s.longitude = std::abs(lon) <= 1800000000 ? static_cast<std::int32_t>(lon) : 0;
+  return s;
+}
+
+void write_output(const Options& o, std::vector<Item>& items) {
+  std::string data;
+  if (o.format == "uper") {
+    if (items.size() != 1)
+      throw Failure{kUsage, std::to_string(items.size()) +
+                                " CPMs: bare UPER holds one message; use --format hex (one line each) or pcap"};
+    data.assign(items[0].bytes.begin(), items[0].bytes.end());
+  } else if (o.format == "hex") {
+    for (auto& it : items) {
+      cpm::append_hex(data, it.bytes);
+      data += '\n';
+    }
+  } else {
+    cpm::capture::Bytes pcap;
+    cpm::capture::PcapWriter w(pcap);
+    cpm::capture::Timestamp t{0, 0};
+    bool first = true;
+    for (auto& it : items) {
+      // Frames without a time follow the previous one at the CPM's 10 Hz.
+      if (it.time) t = *it.time;
+      else if (!first) {
+        t.nanoseconds += 100'000'000;
+        if (t.nanoseconds >= 1'000'000'000) t.nanoseconds -= 1'000'000'000, ++t.seconds;
+      }
+      first = false;
+      auto spec = frame_spec(it);
+      spec.payload = it.bytes;
+      spec.btp_port = static_cast<std::uint16_t>(o.btp_port);
+      spec.gn_timestamp = cpm::capture::its_timestamp_ms(t);
+      auto frame = cpm::capture::its_frame(spec);
+      if (frame.empty()) throw Failure{kInvalid, it.where + ": the CPM is too long for one GeoNetworking packet"};
+      if (auto st = w.write(t, frame); !st) throw Failure{kUsage, st.error};
+    }
+    if (auto st = w.write_header(); !st) throw Failure{kUsage, st.error};
+    data.assign(pcap.begin(), pcap.end());
+  }
+  std::string err;
+  if (o.output.empty() || o.output == "-") {
+    if (o.format != "hex" && ::isatty(1))
+      throw Failure{kUsage, "not writing binary " + o.format + " to a terminal; give --output FILE or redirect"};
+    if (std::fwrite(data.data(), 1, data.size(), stdout) != data.size() || std::fflush(stdout) != 0)
+      throw Failure{kUsage, "write error on standard output"};
+    return;
+  }
+  AtomicFile f;
+  if (!f.open(o.output, err)) throw Failure{kUsage, err};
+  if (std::fwrite(data.data(), 1, data.size(), f.file()) != data.size()) throw Failure{kUsage, o.output + ": write error"};
+  if (!f.commit(err)) throw Failure{kUsage, err};
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{
+      "Make ETSI ITS Collective Perception Messages (CPM) from JSON.\n"
+      "  --from jer:      ITU-T X.697 JSON of the message (what cpm-dump --format jer prints; its\n"
+      "                   per-frame lines for captures are accepted too, keeping time and GN source);\n"
+      "  --from physical: the perception in SI units, converted with 95 % confidences\n"
+      "                   (docs/physical-input.md); \"version\" picks CPM v1 or v2.\n"
+      "One JSON object, or JSON Lines with one frame per line (optional \"time\": capture time in s since\n"
+      "1970; frames without one follow the previous at 0.1 s). A message that breaks a semantic rule of\n"
+      "the standard is encoded anyway with a warning, so non-conforming test captures can be made;\n"
+      "--strict refuses it.\n\n"
+      "Exit status: 0 written; 1 an input is not a valid CPM (nothing written); 2 usage or I/O error.",
+      "cpm-craft"};
+  Options o;
+  app.add_option("--from", o.from, "Input kind: jer or physical")->required()->check(CLI::IsMember({"jer", "physical"}));
+  app.add_option("FILE", o.input, "Input file; - for standard input")->required();
+  app.add_option("--format", o.format,
+                 "uper: one bare UPER message; hex: one line of hex per CPM; pcap: Ethernet + GeoNetworking\n"
+                 "SHB + BTP-B radio frames (LINKTYPE_ETHERNET), one per CPM")
+      ->check(CLI::IsMember({"uper", "hex", "pcap"}))
+      ->capture_default_str();
+  app.add_option("--output,-o", o.output, "Output file, written atomically (default: standard output)");
+  app.add_flag("--strict", o.strict, "Refuse messages that break a semantic rule (warnings)");
+  app.add_option("--cpm-containers-length", o.form,
+                 "v2: form of the cpmContainers length: without-extension-bit (Wireshark, deployed stacks;\n"
+                 "the default unless a cpm-dump line says otherwise) or with-extension-bit (X.691 as written)")
+      ->check(CLI::IsMember({"with-extension-bit", "without-extension-bit"}));
+  app.add_option("--btp-port", o.btp_port, "pcap: BTP-B destination port (2009: CPM)")
+      ->check(CLI::Range(0, 65535))
+      ->capture_default_str();
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    int rc = app.exit(e);
+    return rc == 0 ? kOk : kUsage;
+  }
+  const std::string label = o.input == "-" ? "<stdin>" : o.input;
+  std::string err;
+  auto text = read_all(o.input, err);
+  if (!text) {
+    std::fprintf(stderr, "cpm-craft: %s: %s\n", label.c_str(), err.c_str());
+    return kUsage;
+  }
+  try {
+    Crafter c(o);
+    auto items = c.run(*text, label);
+    write_output(o, items);
+  } catch (const Failure& f) {
+    std::fprintf(stderr, "cpm-craft: %s\n", f.message.c_str());
+    return f.code;
+  }
+  return kOk;
+}
