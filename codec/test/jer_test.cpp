@@ -9,6 +9,8 @@
 
 #include "cpm/codec.hpp"
 #include "cpm/jer.hpp"
+#include "messages.hpp"
+#include "support/asn1c_oracle.hpp"
 #include "support/files.hpp"
 #include "support/random_message.hpp"
 
@@ -176,3 +178,29 @@ void message_json_message(int version) {
 
 RC_GTEST_PROP(JerProperties, V1MessageJsonMessageIsIdentity, ()) { message_json_message(1); }
 RC_GTEST_PROP(JerProperties, V2MessageJsonMessageIsIdentity, ()) { message_json_message(2); }
+
+// CPMs of 128 objects as another implementation encodes them: asn1c re-encodes
+// the benchmark scene (its own encoder writes the bytes), and JER carries every
+// value back to the same bytes.
+TEST(Jer, Asn1cEncoded128ObjectCpmsSurviveJer) {
+  for (int version : {1, 2}) {
+    SCOPED_TRACE(version);
+    const auto form = CpmContainersLength::WithExtensionBit;  // the oracle's v2 schema is patched that way
+    auto ours = encode(cpm_bench::make_message(version, 128), EncodeOptions{.cpm_containers_length = form});
+    ASSERT_TRUE(ours);
+    auto theirs = testkit::Asn1cOracle::get(version).reencode(*ours.bytes);
+    ASSERT_TRUE(theirs.has_value());
+    auto d = decode(*theirs, DecodeOptions{.cpm_containers_length = form});
+    ASSERT_TRUE(d) << d.error->to_string();
+    json j = json::parse(to_jer(*d.message));
+    const json& objects = version == 1 ? j["cpm"]["cpmParameters"]["perceivedObjectContainer"]
+                                       : j["payload"]["cpmContainers"][2]["containerData"]["perceivedObjects"];
+    ASSERT_EQ(objects.size(), 128u);
+    auto back = from_jer_json(j);
+    ASSERT_TRUE(back) << back.error->to_string();
+    EXPECT_EQ(*back.message, *d.message);
+    auto e = encode(*back.message, EncodeOptions{.cpm_containers_length = form});
+    ASSERT_TRUE(e);
+    EXPECT_EQ(testkit::hex(*e.bytes), testkit::hex(*theirs));
+  }
+}

@@ -16,10 +16,12 @@ CPM modules, which import the CDD by object identifier `ETSI-ITS-CDD {... major-
 minor-version-1 (1)}` (TS 102 894-2 V2.1.1, the modules this project builds). But Wireshark's copy
 of ETSI-ITS-CDD (epan/dissectors/asn1/its/ETSI-ITS-CDD.asn) is `major-version-4 (4) minor-version-1
 (1)`, i.e. TS 102 894-2 V2.2.1, and asn2wrs resolves types by name, ignoring the import's module
-identifier. A new major version is not a successor that `WITH SUCCESSORS` admits; V2.2.1 changed
-the encoding of some types the CPM uses (its @revision notes say so). On top of that, asn2wrs drops
-a SIZE constraint applied to a referenced SEQUENCE OF type. Our codec agrees with X.691 and the
-V2.1.1 modules in each case (and with asn1c and Erlang/OTP asn1 with its own flaws patched).
+identifier. The container modules import the CDD types they use (PerceivedObject, Shape, ...)
+without WITH SUCCESSORS, i.e. exactly major-version-3 minor-version-1, and V2.2.1 changed the
+encoding of some of them (its @revision notes say so), so Wireshark's reading is not TS 103 324
+V2.1.1. On top of that, asn2wrs drops a SIZE constraint applied to a referenced SEQUENCE OF type.
+Our codec agrees with X.691 and the V2.1.1 modules in each case (and with asn1c and with Erlang/OTP
+asn1 once its own flaws are patched, codec/test/erlang/erlang-modules.patch).
 
 The constructs (bits shown for the example in each; "ours" = X.691 + the V2.1.1 modules):
 
@@ -41,8 +43,9 @@ The constructs (bits shown for the example in each; "ours" = X.691 + the V2.1.1 
     LowerTriangularPositiveSemidefiniteMatrixColumns ::= SEQUENCE SIZE (1..13) OF CorrelationColumn
     (no extension marker: a 4-bit count); V2.2.1 made it SIZE (1..13,...) ("extension indicator
     added in V2.2.1"), so Wireshark reads an extension bit before the count and is one bit off from
-    there on (one column: ours 0000 0 0000 ..., Wireshark ext=0, count 0000+1, then the column's
-    extension bit and count taken from the wrong bits). The OPTIONAL member is dropped.
+    there on. One column holding one cell 50: ours count 0000, column ext 0 + count 0000, cell
+    10010110; Wireshark: ext 0, count 000|0 = 1 column, column ext 0, count 000|1 = 2 cells, ...
+    No matrix is read right, so the OPTIONAL member is dropped.
  4. polygonal->circular (Shape of SensorInformation.perceptionRegionShape and
     PerceptionRegion.perceptionRegionShape): PolygonalShape.polygon is
     `SequenceOfCartesianPosition3d (SIZE(3..16,...))` with SequenceOfCartesianPosition3d ::=
@@ -53,7 +56,7 @@ The constructs (bits shown for the example in each; "ours" = X.691 + the V2.1.1 
     a stack that a hand-written .cnf hook must read (get_size_constraint_from_stack); the generated
     SEQUENCE OF dissector keeps its own bounds, so Wireshark reads n-1 (it shows "Min: 1, Range: 16"):
     3 vertices = 0 0000, shown as 1 vertex, and the rest of the shape is read from the wrong bits.
-    No count is read right, so the shape is replaced by a CircularShape (the other alternative
+    No count is read right, so the shape is replaced by a CircularShape (an alternative
     whose fields have the same names and encoding on both sides): the same shapeReferencePoint and
     height when present, radius = the largest vertex distance (CartesianCoordinate 0.01 m,
     StandardLength12b 0.1 m, rounded up, at most 4095).
