@@ -101,5 +101,22 @@ check "--btp-port any too" test "$("$dump" --format jer --btp-port any "$tmp/201
 check "--progress always reports the count" grep -q "10 frames, 10 CPMs" "$tmp/err"
 "$dump" --format jer "$tmp/ten.pcap" 2>"$tmp/err" >/dev/null
 check "no progress when stderr is not a terminal" test ! -s "$tmp/err"
+
+# Secured packets: the CPM comes from the signed data's payload, and the line says it was signed.
+here=$(cd "$(dirname "$0")/../test" && pwd)
+python3 "$here/sign_frames.py" "$tmp/ten.pcap" "$tmp/signed.pcap"
+"$dump" --format jer "$tmp/ten.pcap" >"$tmp/ten.jsonl"
+"$dump" --format jer "$tmp/signed.pcap" >"$tmp/signed.jsonl"; rc=$?
+check "signed capture exits 0" test "$rc" = 0
+check "signed frames carry the same CPMs, marked signed" python3 -c "
+import json, sys
+a = [json.loads(l) for l in open(sys.argv[1])]
+b = [json.loads(l) for l in open(sys.argv[2])]
+assert len(a) == len(b) == 10
+for x, y in zip(a, b):
+    assert x['cpm'] == y['cpm'] and y['signed'] is True and x['signed'] is False
+" "$tmp/ten.jsonl" "$tmp/signed.jsonl"
+"$dump" --format text "$tmp/signed.pcap" | grep -q "signed (signature not checked)"
+check "text says the signature is not checked" test $? = 0
 echo "$pass passed, $fail failed"
 test "$fail" = 0

@@ -51,3 +51,7 @@ for i, (x, y) in enumerate(zip(a, b)):
 print(f"agreement: {len(b)} CPMs through cpm-craft's pcap unchanged")
 PY
 python3 "$here/tshark_agree.py" --tshark "$tshark" --pcap "$work/all.pcap" --jer "$work/all.jsonl" --min-fields 1000
+# The same frames as secured packets (TS 103 097 signed data): tshark and cpm-dump look inside alike.
+python3 "$here/sign_frames.py" "$work/all.pcap" "$work/signed.pcap"
+"$dump" --format jer "$work/signed.pcap" >"$work/signed.jsonl" 2>>"$work/warnings.txt"
+python3 "$here/tshark_agree.py" --tshark "$tshark" --pcap "$work/signed.pcap" --jer "$work/signed.jsonl" --min-fields 1000
