@@ -139,6 +139,12 @@ function(cpm_asn1c_generate)
   target_compile_definitions(cpm_asn1c_${v}_obj PRIVATE CPM_SHIM_PREFIX=cpm_asn1c_${v}_)
   # Generated code is not ours to lint; hidden visibility lets objcopy localize it.
   target_compile_options(cpm_asn1c_${v}_obj PRIVATE -w -fvisibility=hidden)
+  if(CPM_SANITIZE)
+    # asn1c 0.9.28's runtime shifts signed values (per_support.c `buf[0] << 24` on an int,
+    # INTEGER.c `(-1) << 8`; vlm/asn1c#489): defined by GCC, reported by UBSan. It is only the
+    # test oracle, so its shifts are not what the sanitizer run is for.
+    target_compile_options(cpm_asn1c_${v}_obj PRIVATE -fno-sanitize=shift)
+  endif()
   set_target_properties(cpm_asn1c_${v}_obj PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
   set(combined "${CMAKE_CURRENT_BINARY_DIR}/cpm_asn1c_${v}_isolated.o")

@@ -249,6 +249,8 @@ const ValueDe kAccel{"AccelerationValue", "m/s^2", 0.1, Round::ceil, -159, 159, 
 const ValueDe kDimension{"ObjectDimensionValue", "m", 0.1, Round::ceil, 1, 254, {}, 255};
 const ValueDe kAngularVelocity{"CartesianAngularVelocityComponentValue", "deg/s", 1, Round::ceil, -254, 254, -255, 255};
 const ValueDe kDeltaTime{"DeltaTimeMilliSecondSigned", "ms", 1, Round::ceil, -2047, 2046, -2048, 2047};
+// PerceivedObject.objectAge is DeltaTimeMilliSecondSigned (0..2047): a negative age is an error.
+const ValueDe kObjectAge{"objectAge (DeltaTimeMilliSecondSigned (0..2047))", "ms", 1, Round::ceil, 0, 2046, {}, 2047};
 const ValueDe kStandardLength12b{"StandardLength12b", "m", 0.1, Round::nearest, 0, 4095, {}, {}};
 }  // namespace v2de
 
@@ -996,7 +998,7 @@ v2::CollectivePerceptionMessage build_v2(const Obj& root) {
       if (const json* tm = o.opt("measurementTimeOffset_s"))
         po.measurementDeltaTime =
             quantise(v2de::kDeltaTime, millis(*tm, o.at("measurementTimeOffset_s")), o.at("measurementTimeOffset_s"));
-      if (const json* a = o.opt("age_s")) po.objectAge = quantise(v2de::kDeltaTime, millis(*a, o.at("age_s")), o.at("age_s"));
+      if (const json* a = o.opt("age_s")) po.objectAge = quantise(v2de::kObjectAge, millis(*a, o.at("age_s")), o.at("age_s"));
       if (const json* q = o.opt("quality")) po.objectPerceptionQuality = std::llround(fraction(*q, o.at("quality")) * 15);
       Vec pos = vec(o.req("position"), o.at("position"), ver, kPositionNames);
       auto coord = [&](int k) {

@@ -768,3 +768,18 @@ RC_GTEST_PROP(PhysicalProperties, RoundTripThroughTheView, ()) {
   auto failures_after = ::testing::UnitTest::GetInstance()->current_test_info()->result()->total_part_count();
   if (failures_after != failures_before) RC_FAIL("see the GoogleTest failures above; input " + j.dump());
 }
+
+// objectAge is DeltaTimeMilliSecondSigned (0..2047) in v2: a negative age is
+// an input error naming the member, not an encoder failure later.
+TEST(PhysicalErrors, NegativeAgeIsRefusedInBothVersions) {
+  for (int version : {1, 2}) {
+    SCOPED_TRACE(version);
+    json j = example(version);
+    j["perceivedObjects"][0]["age_s"] = -0.5;
+    auto r = cpm::physical::to_message(j);
+    ASSERT_FALSE(r);
+    EXPECT_EQ(r.error->path, "perceivedObjects[0].age_s");
+    j["perceivedObjects"][0]["age_s"] = 0.0;
+    EXPECT_TRUE(cpm::physical::to_message(j));
+  }
+}
