@@ -14,6 +14,7 @@ packages=(
   libeigen3-dev                    # eigen-decomposition of covariances (confidence ellipses)
   tshark                           # Wireshark's dissector: agreement tests (CPM v1 in Debian 12's 4.0)
   python3 xz-utils ca-certificates # test scripts; unpacking Debian 13's tshark 4.4 for the v2 agreement test
+  clang-14 libclang-rt-14-dev      # libFuzzer and the sanitizer runtimes (fuzz/)
 )
 missing=()
 for p in "${packages[@]}"; do

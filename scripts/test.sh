@@ -10,3 +10,5 @@ cmake -S "$here" -B "$here/build" -DCMAKE_BUILD_TYPE=RelWithDebInfo
 cmake --build "$here/build" -j"$(nproc)"
 cd "$here/build"
 ctest --output-on-failure -j"$(nproc)"
+# Fuzzing (docs/fuzzing.md): every libFuzzer target for 60 s with ASan + UBSan.
+"$here/scripts/fuzz.sh" "${CPM_FUZZ_SECONDS:-60}"

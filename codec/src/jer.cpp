@@ -530,7 +530,7 @@ DecodeResult from_jer_json(const json& j, const DecodeOptions& options) {
           !(*h)["protocolVersion"].is_number_integer()) {
         uper::PathGuard g(rd.path, "header");
         uper::PathGuard g2(rd.path, "protocolVersion");
-        rd.fail(Code::InvalidEncoding, "missing; it selects the version (1 or 2)");
+        rd.fail(Code::InvalidEncoding, "missing or not an integer; it selects the version (1 or 2)");
       }
       version = (*h)["protocolVersion"].get<long long>();
     }
@@ -566,7 +566,7 @@ DecodeResult from_jer(std::string_view text, const DecodeOptions& options) {
   json j;
   try {
     j = json::parse(text);
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {  // parse_error, and out_of_range for numbers beyond 64 bits
     DecodeResult r;
     // e.what() starts with "[json.exception.parse_error.101] parse error at line 1, column 5: ..."
     std::string what = e.what();

@@ -222,7 +222,9 @@ inline Bytes read_open(DecodeState& s) {
     s.need(len.n * 8);
     std::size_t start = out.size();
     out.resize(start + len.n);
-    if ((s.pos & 7) == 0) {
+    if (len.n == 0) {
+      // nothing to copy (memcpy's pointers must not be null, even for 0 bytes)
+    } else if ((s.pos & 7) == 0) {
       std::memcpy(out.data() + start, s.data + (s.pos >> 3), len.n);
       s.pos += len.n * 8;
     } else {
@@ -230,6 +232,9 @@ inline Bytes read_open(DecodeState& s) {
     }
     if (!len.more) break;
   }
+  // X.691 11.2: the complete encoding of a value is at least one octet, so an
+  // open type (extension addition, unknown alternative or container) is too.
+  if (out.empty()) s.fail(Code::InvalidEncoding, "open type of zero octets (at least one is required)");
   return out;
 }
 

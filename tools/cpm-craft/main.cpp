@@ -118,7 +118,7 @@ class Crafter {
         json j;
         try {
           j = json::parse(line);
-        } catch (const json::parse_error& e) {
+        } catch (const json::exception& e) {  // parse_error; out_of_range for numbers beyond 64 bits
           std::string what = e.what();
           auto p = what.find("] ");
           throw Failure{kInvalid, where + ": malformed JSON: " + (p == std::string::npos ? what : what.substr(p + 2))};

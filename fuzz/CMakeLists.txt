@@ -1,0 +1,87 @@
+# libFuzzer targets (fuzz_*) and their replays.
+#  - CPM_FUZZ=ON (clang: CC=clang-14 CXX=clang++-14): fuzz_<name> linked with
+#    -fsanitize=fuzzer; the libraries they use are built with
+#    -fsanitize=fuzzer-no-link,address,undefined (coverage + sanitizers).
+#  - Ordinary build with tests: fuzz_<name>_replay (the same target with
+#    replay_main.cpp instead of libFuzzer) replays fuzz/corpus/<name> and
+#    fuzz/regressions/<name> as ctest tests, so a fixed bug stays fixed.
+set(CPM_FUZZ_TARGETS decode decode_v1 decode_v2 jer capture physical roundtrip)
+set(_clang_include /usr/lib/llvm-14/lib/clang/14.0.6/include)  # fuzzer/FuzzedDataProvider.h (header only)
+
+if(EXISTS ${_clang_include}/fuzzer/FuzzedDataProvider.h)
+  file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/include/fuzzer)
+  file(CREATE_LINK ${_clang_include}/fuzzer/FuzzedDataProvider.h
+       ${CMAKE_CURRENT_BINARY_DIR}/include/fuzzer/FuzzedDataProvider.h SYMBOLIC)
+else()
+  message(WARNING "FuzzedDataProvider.h not found (Debian: libclang-rt-14-dev); fuzz_roundtrip is left out")
+  list(REMOVE_ITEM CPM_FUZZ_TARGETS roundtrip)
+endif()
+
+function(cpm_fuzz_sources name out_src out_defs)
+  if(name MATCHES "^decode")
+    set(${out_src} fuzz_decode.cpp PARENT_SCOPE)
+    if(name STREQUAL "decode_v1")
+      set(${out_defs} CPM_FUZZ_VERSION=1 PARENT_SCOPE)
+    elseif(name STREQUAL "decode_v2")
+      set(${out_defs} CPM_FUZZ_VERSION=2 PARENT_SCOPE)
+    else()
+      set(${out_defs} CPM_FUZZ_VERSION=0 PARENT_SCOPE)
+    endif()
+  else()
+    set(${out_src} fuzz_${name}.cpp PARENT_SCOPE)
+    set(${out_defs} "" PARENT_SCOPE)
+  endif()
+endfunction()
+
+function(cpm_fuzz_link target)
+  target_link_libraries(${target} PRIVATE cpm_codec cpm_capture cpm_physical cpm_tools_common)
+  target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
+    ${PROJECT_SOURCE_DIR}/codec/test ${PROJECT_SOURCE_DIR}/codec/src)
+  # FuzzedDataProvider.h is header-only; GCC cannot take clang's whole include
+  # folder, so the replay builds see just that header through a link.
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    target_include_directories(${target} SYSTEM PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/include)
+  endif()
+endfunction()
+
+if(CPM_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "CPM_FUZZ needs clang (CC=clang-14 CXX=clang++-14)")
+  endif()
+  # ClusterFuzzLite/OSS-Fuzz pass their own flags in CFLAGS/CXXFLAGS and the
+  # engine in $LIB_FUZZING_ENGINE (.clusterfuzzlite/build.sh sets these two).
+  set(CPM_FUZZ_ENGINE "-fsanitize=fuzzer" CACHE STRING "Link flags of the fuzzing engine")
+  set(CPM_FUZZ_FLAGS "-fsanitize=fuzzer-no-link;-fsanitize=address,undefined;-fno-sanitize-recover=undefined;-fno-omit-frame-pointer"
+      CACHE STRING "Coverage and sanitizer flags of the fuzzed code (empty when CXXFLAGS carry them)")
+  foreach(lib cpm_codec cpm_capture cpm_physical cpm_tools_common)
+    target_compile_options(${lib} PRIVATE ${CPM_FUZZ_FLAGS})
+  endforeach()
+  separate_arguments(_engine UNIX_COMMAND "${CPM_FUZZ_ENGINE}")
+  foreach(name ${CPM_FUZZ_TARGETS})
+    cpm_fuzz_sources(${name} src defs)
+    add_executable(fuzz_${name} ${src})
+    target_compile_definitions(fuzz_${name} PRIVATE ${defs})
+    target_compile_options(fuzz_${name} PRIVATE ${CPM_FUZZ_FLAGS})
+    target_link_options(fuzz_${name} PRIVATE ${_engine} ${CPM_FUZZ_FLAGS})
+    cpm_fuzz_link(fuzz_${name})
+  endforeach()
+endif()
+
+if(CPM_BUILD_TESTS AND NOT CPM_FUZZ)
+  foreach(name ${CPM_FUZZ_TARGETS})
+    cpm_fuzz_sources(${name} src defs)
+    add_executable(fuzz_${name}_replay ${src} replay_main.cpp)
+    target_compile_definitions(fuzz_${name}_replay PRIVATE ${defs})
+    cpm_fuzz_link(fuzz_${name}_replay)
+    set(_inputs)
+    foreach(dir corpus regressions)
+      if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/${name})
+        list(APPEND _inputs ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/${name})
+      endif()
+    endforeach()
+    if(_inputs)
+      add_test(NAME fuzz_replay_${name} COMMAND fuzz_${name}_replay ${_inputs})
+      set_tests_properties(fuzz_replay_${name} PROPERTIES LABELS fuzz)
+    endif()
+  endforeach()
+endif()

@@ -1,0 +1,47 @@
+#!/usr/bin/env bash
+# Builds the libFuzzer targets with clang-14 + ASan + UBSan (CPM_FUZZ=ON) and
+# runs each for SECONDS (default 60) on a copy of its seed corpus, with the
+# resource caps of docs/fuzzing.md. A crash, leak, timeout or memory blow-up
+# fails the run; the input is kept under BUILD/fuzz-artifacts/ and belongs in
+# fuzz/regressions/<target>/ once the defect is fixed (ctest replays it).
+# Usage: scripts/fuzz.sh [SECONDS] [TARGET...]   (BUILD: $CPM_FUZZ_BUILD or build-fuzz)
+set -euo pipefail
+root=$(cd "$(dirname "$0")/.." && pwd)
+seconds=${1:-60}
+shift || true
+build=${CPM_FUZZ_BUILD:-$root/build-fuzz}
+targets=("$@")
+if [ ${#targets[@]} -eq 0 ]; then targets=(decode decode_v1 decode_v2 jer capture physical roundtrip); fi
+CC=clang-14 CXX=clang++-14 cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+  -DCPM_FUZZ=ON -DCPM_BUILD_TESTS=OFF -DCPM_BUILD_BENCHMARKS=OFF >/dev/null
+cmake --build "$build" -j"$(nproc)" --target "${targets[@]/#/fuzz_}"
+mkdir -p "$build/fuzz-artifacts"
+printf '%-12s %12s %10s %8s %s\n' target executions exec/s "rss MiB" result
+status=0
+for t in "${targets[@]}"; do
+  work=$build/fuzz-corpus/$t
+  mkdir -p "$work"
+  dict=()
+  case $t in
+    jer) dict=(-dict="$root/fuzz/dict/jer.dict") ;;
+    physical) dict=(-dict="$root/fuzz/dict/physical.dict") ;;
+  esac
+  [ ${#dict[@]} -gt 0 ] && [ ! -f "${dict[0]#-dict=}" ] && dict=()
+  log=$build/fuzz-$t.log
+  set +e
+  # Leaks are findings too (detect_leaks); -timeout: one input may take at most 5 s,
+  # -rss_limit_mb / -malloc_limit_mb: the memory bounds of docs/fuzzing.md.
+  ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
+    "$build/fuzz/fuzz_$t" -max_total_time="$seconds" -max_len=2048 -timeout=5 -rss_limit_mb=1024 \
+    -malloc_limit_mb=64 -print_final_stats=1 -artifact_prefix="$build/fuzz-artifacts/$t-" "${dict[@]}" \
+    "$work" "$root/fuzz/corpus/$t" >"$log" 2>&1
+  rc=$?
+  set -e
+  execs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -1)
+  rate=$(sed -n 's/^stat::average_exec_per_sec: *//p' "$log" | tail -1)
+  rss=$(sed -n 's/^stat::peak_rss_mb: *//p' "$log" | tail -1)
+  if [ "$rc" = 0 ]; then result=ok; else result="FAILED (exit $rc, see $log)"; status=1; fi
+  printf '%-12s %12s %10s %8s %s\n' "$t" "${execs:-?}" "${rate:-?}" "${rss:-?}" "$result"
+  if [ "$rc" != 0 ]; then grep -E "ERROR|fuzz finding|SUMMARY|Test unit written" "$log" | head -8; fi
+done
+exit $status
