@@ -79,22 +79,6 @@ Diagnostic message_error(Code code, std::string path, std::string msg) {
   return Diagnostic{Severity::Error, code, std::move(path), std::move(msg), Diagnostic::npos};
 }
 
-// Splits semantic findings into the result; errors and (strict) warnings fail it.
-template <class R>
-bool apply_findings(R& r, Diagnostics findings, bool strict) {
-  for (auto& d : findings) {
-    if (d.severity == Severity::Error || strict) {
-      if (!r.error) {
-        d.severity = Severity::Error;
-        r.error = d;
-      }
-    } else {
-      r.warnings.push_back(std::move(d));
-    }
-  }
-  return !r.error;
-}
-
 }  // namespace
 
 Diagnostics validate(const Message& message) {
@@ -160,7 +144,7 @@ DecodeResult decode(std::span<const std::uint8_t> bytes, const DecodeOptions& op
     r.cpm_containers_length.reset();
     return r;
   }
-  if (!apply_findings(r, validate(*a.message), options.strict)) {
+  if (!detail::apply_findings(r, validate(*a.message), options.strict)) {
     r.warnings.clear();
     r.cpm_containers_length.reset();
     return r;
@@ -171,7 +155,7 @@ DecodeResult decode(std::span<const std::uint8_t> bytes, const DecodeOptions& op
 
 EncodeResult encode(const Message& message, const EncodeOptions& options) {
   EncodeResult r;
-  if (!apply_findings(r, validate(message), options.strict)) {
+  if (!detail::apply_findings(r, validate(message), options.strict)) {
     r.warnings.clear();
     return r;
   }

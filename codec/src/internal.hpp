@@ -13,4 +13,21 @@ void encode_v2(uper::EncodeState& s, const v2::CollectivePerceptionMessage& in);
 void validate_v1(const v1::CPM& m, Diagnostics& out);
 void validate_v2(const v2::CollectivePerceptionMessage& m, Diagnostics& out);
 
+// Splits semantic findings into the result; errors and (strict) warnings fail it.
+template <class R>
+inline bool apply_findings(R& r, Diagnostics findings, bool strict) {
+  for (auto& d : findings) {
+    if (d.severity == Severity::Error || strict) {
+      if (!r.error) {
+        d.severity = Severity::Error;
+        r.error = d;
+      }
+    } else {
+      r.warnings.push_back(std::move(d));
+    }
+  }
+  return !r.error;
+}
+
+
 }  // namespace cpm::detail

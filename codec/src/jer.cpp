@@ -9,7 +9,7 @@
 
 #include "cpm/v1/schema.hpp"
 #include "cpm/v2/schema.hpp"
-#include "uper.hpp"
+#include "internal.hpp"
 
 namespace cpm {
 namespace {
@@ -487,20 +487,6 @@ class Reader {
   }
 };
 
-template <class R>
-void apply_findings(R& r, Diagnostics findings, bool strict) {
-  for (auto& d : findings) {
-    if (d.severity == Severity::Error || strict) {
-      if (!r.error) {
-        d.severity = Severity::Error;
-        r.error = d;
-      }
-    } else {
-      r.warnings.push_back(std::move(d));
-    }
-  }
-}
-
 }  // namespace
 
 void append_jer(std::string& out, const Message& message) {
@@ -554,7 +540,7 @@ DecodeResult from_jer_json(const json& j, const DecodeOptions& options) {
     r.message.reset();
     return r;
   }
-  apply_findings(r, validate(*r.message), options.strict);
+  detail::apply_findings(r, validate(*r.message), options.strict);
   if (r.error) {
     r.message.reset();
     r.warnings.clear();

@@ -3,15 +3,8 @@
 # Usage: test_cpm_craft.sh CPM_CRAFT CPM_DUMP INTEROP_DIR PHYSICAL_DOC
 set -u
 craft=$1 dump=$2 vectors=$3 doc=$4
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-pass=0 fail=0
-check() {  # check NAME COMMAND...: the command must succeed
-  local name=$1; shift
-  if "$@"; then pass=$((pass + 1)); else fail=$((fail + 1)); echo "FAIL: $name"; fi
-}
-status() { "$@" >/dev/null 2>&1; echo $?; }
-tohex() { od -An -tx1 -v "$1" | tr -d ' \n'; }
+# shellcheck source=../test/cli_lib.sh
+. "$(dirname "$0")/../test/cli_lib.sh"
 
 # Other encoders' CPMs: JER from cpm-dump gives back the same bytes.
 for f in "$vectors"/*.uper; do

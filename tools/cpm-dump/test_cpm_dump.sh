@@ -7,15 +7,8 @@ dump=$1
 vectors=$2
 craft=$3
 bench=$4
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-pass=0 fail=0
-check() {  # check NAME COMMAND...: the command must succeed
-  local name=$1; shift
-  if "$@"; then pass=$((pass + 1)); else fail=$((fail + 1)); echo "FAIL: $name"; fi
-}
-status() { "$@" >/dev/null 2>&1; echo $?; }
-tohex() { od -An -tx1 -v "$1" | tr -d ' \n'; }
+# shellcheck source=../test/cli_lib.sh
+. "$(dirname "$0")/../test/cli_lib.sh"
 
 for f in "$vectors"/*.uper; do
   n=$(basename "$f")
