@@ -55,6 +55,8 @@ if(CPM_FUZZ)
       CACHE STRING "Coverage and sanitizer flags of the fuzzed code (empty when CXXFLAGS carry them)")
   foreach(lib cpm_codec cpm_capture cpm_physical cpm_tools_common)
     target_compile_options(${lib} PRIVATE ${CPM_FUZZ_FLAGS})
+    # whatever links an instrumented library (the tools too) needs the sanitizer runtimes
+    target_link_options(${lib} INTERFACE ${CPM_FUZZ_FLAGS})
   endforeach()
   separate_arguments(_engine UNIX_COMMAND "${CPM_FUZZ_ENGINE}")
   foreach(name ${CPM_FUZZ_TARGETS})

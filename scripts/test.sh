@@ -10,5 +10,14 @@ cmake -S "$here" -B "$here/build" -DCMAKE_BUILD_TYPE=RelWithDebInfo
 cmake --build "$here/build" -j"$(nproc)"
 cd "$here/build"
 ctest --output-on-failure -j"$(nproc)"
+# The same tests built with AddressSanitizer + UndefinedBehaviorSanitizer (GCC). exitcode=86: a
+# sanitizer report fails a test even where the test expects a tool to exit non-zero.
+cmake -S "$here" -B "$here/build-asan" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCPM_SANITIZE=ON \
+  -DCPM_BUILD_BENCHMARKS=OFF
+cmake --build "$here/build-asan" -j"$(nproc)"
+(cd "$here/build-asan" &&
+  ASAN_OPTIONS=exitcode=86:detect_leaks=1:abort_on_error=0 \
+  UBSAN_OPTIONS=exitcode=86:halt_on_error=1:print_stacktrace=1 \
+  ctest --output-on-failure -j"$(nproc)")
 # Fuzzing (docs/fuzzing.md): every libFuzzer target for 60 s with ASan + UBSan.
 "$here/scripts/fuzz.sh" "${CPM_FUZZ_SECONDS:-60}"

@@ -97,6 +97,8 @@ void with_index(std::size_t index, F&& f) {
 }
 
 // ------------------------------------------------------------------ decoder
+inline constexpr std::size_t kReserveElements = 16;  // SEQUENCE OF elements reserved ahead of decoding
+
 struct DecodeState {
   const std::uint8_t* data = nullptr;
   std::size_t nbits = 0;
@@ -463,7 +465,9 @@ void decode(DecodeState& s, typename D::value_type& v) {
         s.fail(Code::LimitExceeded, std::to_string(v.size() + len.n) + " elements (the cap is " +
                                         std::to_string(s.max_elements) + ")");
       std::size_t start = v.size();
-      v.reserve(start + std::min<std::size_t>(len.n, s.nbits - s.pos + 1));
+      // Reserve no more than a few elements on the length alone: a hostile length
+      // would otherwise cost its full allocation before the input runs out.
+      v.reserve(start + std::min<std::size_t>({len.n, s.nbits - s.pos + 1, kReserveElements}));
       for (std::size_t i = 0; i < len.n; ++i) {
         PathGuard g(*s.path, start + i);
         v.emplace_back();
