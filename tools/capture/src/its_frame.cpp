@@ -24,16 +24,18 @@ std::uint32_t decode_lifetime(std::uint8_t lt) {
   return static_cast<std::uint32_t>(lt >> 2) * lifetime_base_ms[lt & 0x03];
 }
 
-std::uint32_t its_timestamp_ms(Timestamp utc) {
+std::int64_t its_time_ms(Timestamp utc) {
   // Unix times at which a leap second had just been inserted (the next day's 00:00 UTC).
   constexpr std::array<std::int64_t, 5> after_leap{1136073600, 1230768000, 1341100800, 1435708800,
                                                    1483228800};
   constexpr std::int64_t its_epoch = 1072915200;  // 2004-01-01T00:00:00Z
   std::int64_t leap = 0;
   for (std::int64_t t : after_leap) leap += utc.seconds >= t ? 1 : 0;
-  const std::int64_t ms = (utc.seconds - its_epoch + leap) * 1000 +
-                          static_cast<std::int64_t>(utc.nanoseconds / 1'000'000);
-  return static_cast<std::uint32_t>(ms);  // mod 2^32 (two's complement for times before 2004)
+  return (utc.seconds - its_epoch + leap) * 1000 + static_cast<std::int64_t>(utc.nanoseconds / 1'000'000);
+}
+
+std::uint32_t its_timestamp_ms(Timestamp utc) {
+  return static_cast<std::uint32_t>(its_time_ms(utc));  // mod 2^32 (two's complement for times before 2004)
 }
 
 Bytes its_frame(const FrameSpec& spec) {

@@ -49,4 +49,7 @@ std::uint32_t decode_lifetime(std::uint8_t lt);
 /// (2005-12-31, 2008-12-31, 2012-06-30, 2015-06-30, 2016-12-31).
 std::uint32_t its_timestamp_ms(Timestamp utc);
 
+/// The same without the wrap: TimestampIts (CPM v2 referenceTime), negative before 2004.
+std::int64_t its_time_ms(Timestamp utc);
+
 }  // namespace cpm::capture

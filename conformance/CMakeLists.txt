@@ -1,0 +1,20 @@
+# cpm_conform: the catalogue of test purposes and the judge that applies them to a
+# capture (cpm-conform, tools/cpm-conform, is its command line).
+add_library(cpm_conform
+  src/catalogue.cpp
+  src/facts.cpp
+  src/judge.cpp
+  src/report.cpp)
+add_library(cpm::conform ALIAS cpm_conform)
+target_include_directories(cpm_conform PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+                                       PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(cpm_conform PUBLIC cpm_codec cpm_capture)
+target_compile_options(cpm_conform PRIVATE -Wall -Wextra)
+
+if(CPM_BUILD_TESTS)
+  add_executable(cpm_conform_tests test/judge_test.cpp test/catalogue_test.cpp)
+  target_link_libraries(cpm_conform_tests PRIVATE cpm_conform cpm_generation GTest::gtest_main)
+  target_compile_definitions(cpm_conform_tests PRIVATE CPM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  include(GoogleTest)
+  gtest_discover_tests(cpm_conform_tests)
+endif()

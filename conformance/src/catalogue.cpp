@@ -1,0 +1,255 @@
+#include "cpm/conform/catalogue.hpp"
+
+#include <algorithm>
+#include <array>
+
+#include "limits.hpp"
+
+namespace cpm::conform {
+
+const char* to_string(Verdict v) {
+  switch (v) {
+    case Verdict::Pass: return "PASS";
+    case Verdict::Inconc: return "INCONC";
+    case Verdict::Warn: return "WARN";
+    case Verdict::Fail: return "FAIL";
+  }
+  return "?";
+}
+
+namespace {
+
+// Clauses: v2 from TS 103 324 V2.1.1 (Annex A is its ASN.1); v1 from TR 103 562 V2.1.1 as open
+// implementations cite it (docs/conformance.md says which were not checked against the TR's text).
+constexpr std::string_view kV1Asn = "TR 103 562 Annex A (ASN.1)";
+constexpr std::string_view kV2Asn = "TS 103 324 Annex A (ASN.1)";
+
+// Shared wording of the rules both versions have.
+constexpr std::string_view kFmt002Req = "The message is a valid UPER encoding of the CPM PDU: every size, range and WITH COMPONENTS constraint holds and no octets follow it.";
+constexpr std::string_view kFmt002Obs = "Each BTP payload judged as a CPM is decoded with the project's codec (both cpmContainers length forms for v2).";
+constexpr std::string_view kFmt002Ver = "FAIL: the decoder rejects the message (evidence: the field path and the violated constraint). PASS otherwise.";
+constexpr std::string_view kFmt003Req = "The encoding is the canonical one of X.691 (e.g. no extension bits set without additions, minimal lengths).";
+constexpr std::string_view kFmt003Obs = "The codec's non-canonical findings while decoding.";
+constexpr std::string_view kFmt003Ver = "WARN: a non-canonical encoding (other decoders may still read it). PASS otherwise.";
+constexpr std::string_view kFmt006Req = "numberOfPerceivedObjects (the objects perceived at generation time) is not smaller than the number of objects the message lists.";
+constexpr std::string_view kFmt006Ver = "FAIL: numberOfPerceivedObjects < objects listed. PASS otherwise (a larger value is allowed: not every perceived object has to be sent).";
+constexpr std::string_view kFmt007Req = "The object identifiers of one message are unique (they are what receivers track objects by and what perception regions refer to).";
+constexpr std::string_view kFmt007Ver = "FAIL: an identifier appears twice in one message. PASS otherwise.";
+constexpr std::string_view kFmt008Ver = "FAIL: two sensors of one sensor information container share an identifier. PASS otherwise; INCONC when no message carries the container.";
+constexpr std::string_view kFmt009Obs = "Every sensor identifier that an object (or a region / free space addendum) lists is looked up in the same message's sensor information container, else in the station's latest one.";
+constexpr std::string_view kFmt009Ver = "WARN: an identifier found in neither (identifiers may change between messages, so this is not proof). INCONC: no sensor information seen yet. PASS otherwise.";
+constexpr std::string_view kTim001Req = "Consecutive CPMs of a station (other than segments of one generation event) are at least T_GenCpmMin = 100 ms apart.";
+constexpr std::string_view kTim001Obs = "Capture-time interval between the first messages of consecutive generation events of one station; tolerance 10 ms for timestamping and channel access.";
+constexpr std::string_view kTim001Ver = "FAIL: an interval < 90 ms. PASS otherwise; INCONC for a station with a single event. A lost frame cannot shorten an interval, so --lossy does not change this verdict.";
+constexpr std::string_view kTim002Req = "A station that sends CPMs sends the next at most T_GenCpmMax = 1000 ms after the previous one (its sensor information alone is due every 1000 ms).";
+constexpr std::string_view kTim002Obs = "Capture-time interval between consecutive generation events of one station; tolerance 100 ms (one T_GenCpmMin: the next generation event may fall just after the deadline).";
+constexpr std::string_view kTim002Ver = "FAIL: an interval > 1100 ms (--lossy: INCONC, a lost frame could explain it). PASS otherwise; INCONC for a station with a single event.";
+constexpr std::string_view kTim003Ver = "FAIL: the reference time goes back between generation events (a lost frame cannot cause that). WARN: it stays the same without segmentation information (a repeated message, not a new event). PASS otherwise.";
+constexpr std::string_view kTim004Ver = "WARN: an offset beyond 1000 ms (the GeoNetworking packet lifetime of a CPM), or an offset that drifts by more than 1000 ms over the capture; the evidence names a 5 s offset as UTC used without leap seconds. Not FAIL: the capturing clock may be wrong. PASS otherwise.";
+constexpr std::string_view kCad001Req = "The first CPM a station generates includes the sensor information container.";
+constexpr std::string_view kCad001Obs = "The station's first generation event in the capture (a capture is assumed to start before the station does).";
+constexpr std::string_view kCad001Ver = "FAIL: no message of that event carries the container (--lossy: INCONC, the capture may have started late). PASS otherwise.";
+constexpr std::string_view kCad002Req = "A CPM generated when T_AddSensorInformation = 1000 ms or more has passed since the sensor information container was last included includes it again.";
+constexpr std::string_view kCad002Obs = "At each generation event, the capture time since the station's last event with the container; tolerance 10 ms. An unchanged container repeated before 1000 ms is redundancy.";
+constexpr std::string_view kCad002Ver = "FAIL: an event 1010 ms or more after the last inclusion without the container (--lossy: INCONC). WARN: an unchanged container repeated less than 990 ms after the last. PASS otherwise.";
+constexpr std::string_view kObj001Obs = "Per object identifier: its absolute position (reference position plus the object's offset, rotated by the heading for a v1 vehicle), ground speed and velocity direction at its last inclusion, compared at each re-inclusion within 1000 ms; tolerance 10 ms.";
+constexpr std::string_view kObj001Ver = "WARN: re-included within 990 ms with none of the triggers (redundant; the sender may predict or use its own rules, so never FAIL). PASS otherwise; INCONC when no object is re-included.";
+constexpr std::string_view kObj002Obs = "Per object identifier seen again: whether the station had a generation event 1010 ms or more after its last inclusion without it.";
+constexpr std::string_view kObj002Ver = "WARN: such an event (the object was probably still perceived; an objectAge younger than the gap shows a new detection and exempts it); --lossy: INCONC. PASS otherwise; INCONC when no object is seen twice.";
+constexpr std::string_view kObj003Obs = "Type-A objects (v2: VRU pedestrian, bicyclist, animal, group, other; v1: person, animal) by their most confident class: late when the station had an event 510 ms or more after the object's last inclusion without it; redundant when re-included before 490 ms although no Type-A object of that event was due.";
+constexpr std::string_view kObj003Ver = "WARN: late or redundant (a \"should\" rule). PASS otherwise; INCONC when no Type-A object is seen twice.";
+constexpr std::string_view kObj004Req = "An object first detected after the last generation event is included in the next CPM.";
+constexpr std::string_view kObj004Obs = "For an identifier not seen before, its objectAge at first inclusion against the time since the station's previous event; tolerance 10 ms.";
+constexpr std::string_view kObj004Ver = "WARN: the object was already older than the previous event (it was detected before it but not sent). INCONC: no objectAge, the station's first event, or an age at its cap. PASS otherwise.";
+constexpr std::string_view kSeg003Req = "A CPM does not exceed MTU_CPM, the size left for it by the access layer; larger content is segmented.";
+constexpr std::string_view kSeg003Obs = "The UPER size of each message against --max-size (default 1100 octets, the segmentation threshold TR 103 562 simulates).";
+constexpr std::string_view kSeg003Ver = "FAIL: larger than a --max-size the user gave (the user states MTU_CPM); WARN: larger than the default. PASS otherwise.";
+constexpr std::string_view kSeg004Req = "The segments of one generation event carry disjoint sets of objects.";
+constexpr std::string_view kSeg004Ver = "WARN: an object identifier in two segments of one event (redundant). PASS otherwise; INCONC when no event is segmented.";
+constexpr std::string_view kTrn001Req = "CPMs are sent over BTP-B to destination port 2009.";
+constexpr std::string_view kTrn001Obs = "The BTP header of every frame whose payload is a CPM (port 2009, or an ITS PDU header with messageId 14 on any port).";
+constexpr std::string_view kTrn001Ver = "FAIL: BTP-A, or another destination port. INCONC: bare ITS PDUs (LINKTYPE_USER0) show no transport. PASS otherwise.";
+constexpr std::string_view kTrn002Req = "CPMs are sent as GeoNetworking single-hop broadcast (SHB).";
+constexpr std::string_view kTrn002Obs = "The GeoNetworking common header type of every CPM frame.";
+constexpr std::string_view kTrn002Ver = "FAIL: any other packet type (TSB, GBC, ...). INCONC: no GeoNetworking header in the capture. PASS otherwise.";
+
+constexpr std::array kCatalogue = {
+    // ------------------------------------------------------------------ v1: TR 103 562
+    TestPurpose{"CPM1-FMT-001", 1, "format", "TR 103 562 Annex A; ETSI TS 102 894-2 (ItsPduHeader)",
+                "The ITS PDU header says protocolVersion 1 and messageID cpm (14).",
+                "The header of every message; in --version auto the decoder picks the version from protocolVersion, and a message that only decodes as the other version is judged here.",
+                "FAIL: protocolVersion is not 1 for a message that is a TR 103 562 CPM. WARN: messageID is not 14 (the TR's imported ITS-Container defines no cpm value; deployed encoders wrote e.g. 255). PASS otherwise."},
+    TestPurpose{"CPM1-FMT-002", 1, "format", kV1Asn, kFmt002Req, kFmt002Obs, kFmt002Ver},
+    TestPurpose{"CPM1-FMT-003", 1, "format", "ITU-T X.691", kFmt003Req, kFmt003Obs, kFmt003Ver},
+    TestPurpose{"CPM1-FMT-004", 1, "format", "TR 103 562 clause 4.3 (station data container)",
+                "The station data container matches the station type: an originating vehicle container for a vehicle, an originating RSU container for a roadside unit (stationType 15).",
+                "managementContainer.stationType against the alternative of stationDataContainer.",
+                "FAIL: a vehicle container from stationType 15 or an RSU container from a vehicle station type (1..10). WARN: a vehicle station type without a station data container. PASS otherwise."},
+    TestPurpose{"CPM1-FMT-006", 1, "format", "TR 103 562 Annex A (numberOfPerceivedObjects)", kFmt006Req,
+                "cpmParameters.numberOfPerceivedObjects against the entries of perceivedObjectContainer.", kFmt006Ver},
+    TestPurpose{"CPM1-FMT-007", 1, "format", "TR 103 562 Annex A (objectID)", kFmt007Req,
+                "objectID of the entries of perceivedObjectContainer.", kFmt007Ver},
+    TestPurpose{"CPM1-FMT-008", 1, "format", "TR 103 562 Annex A (sensorID)",
+                "The sensor identifiers of a sensor information container are unique.",
+                "sensorID of the entries of sensorInformationContainer.", kFmt008Ver},
+    TestPurpose{"CPM1-FMT-009", 1, "format", "TR 103 562 Annex A (sensorIDList)",
+                "The sensors that objects and free space addenda name exist in the station's sensor information.",
+                kFmt009Obs, kFmt009Ver},
+    TestPurpose{"CPM1-FMT-011", 1, "format", "TR 103 562 clause 4.3.4 (free space addendum container)",
+                "A free space addendum describes free space the receiver could not derive from the sensor information: it comes with sensor information sent within the last second.",
+                "Messages with a freeSpaceAddendumContainer against the time since the station's last sensor information container.",
+                "WARN: a free space addendum without sensor information in the same message or the last 1000 ms (the receiver has no detection area to amend). INCONC when no message carries one. PASS otherwise."},
+    TestPurpose{"CPM1-TIM-001", 1, "timing", "TR 103 562 clause 4.3.4.1 (T_GenCpmMin)", kTim001Req, kTim001Obs, kTim001Ver},
+    TestPurpose{"CPM1-TIM-002", 1, "timing", "TR 103 562 clause 4.3.4.1 (T_GenCpmMax)", kTim002Req, kTim002Obs, kTim002Ver},
+    TestPurpose{"CPM1-TIM-003", 1, "timing", "TR 103 562 Annex A (generationDeltaTime)",
+                "generationDeltaTime (TimestampIts mod 65 536) advances from one generation event to the next.",
+                "generationDeltaTime of consecutive events of one station, the difference taken mod 65 536 and checked against the capture-time interval (so the wrap at 65 536 ms is not taken for a step back).",
+                kTim003Ver},
+    TestPurpose{"CPM1-TIM-004", 1, "timing", "TR 103 562 Annex A (generationDeltaTime); EN 302 636-4-1 (lifetime)",
+                "generationDeltaTime is the generation time: TimestampIts (TAI milliseconds since 2004, leap seconds counted) mod 65 536, shortly before the message is on air.",
+                "Offset of generationDeltaTime from the capture time converted to TimestampIts mod 65 536 (leap seconds inserted), taken into -32 768..32 767 ms.",
+                kTim004Ver},
+    TestPurpose{"CPM1-TIM-005", 1, "timing", "TR 103 562 Annex A (timeOfMeasurement, objectAge)",
+                "timeOfMeasurement and objectAge stay within what they can express: a measurement at most 1.5 s from the generation time, an age below its 1500 ms cap.",
+                "timeOfMeasurement and objectAge of every object.",
+                "WARN: a value at the limit of its range (the true value may lie beyond: stale data). PASS otherwise."},
+    TestPurpose{"CPM1-CAD-001", 1, "cadence", "TR 103 562 Annex D.3 (sensor information container inclusion)", kCad001Req, kCad001Obs, kCad001Ver},
+    TestPurpose{"CPM1-CAD-002", 1, "cadence", "TR 103 562 Annex D.3 (T_AddSensorInformation)", kCad002Req, kCad002Obs, kCad002Ver},
+    TestPurpose{"CPM1-OBJ-001", 1, "inclusion", "TR 103 562 clause 4.3.4.2 (perceived object inclusion)",
+                "An object not of class person or animal is re-included within T_GenCpmMax only when it moved more than 4 m, its speed changed by more than 0.5 m/s or its velocity direction by more than 4 degrees since its last inclusion.",
+                kObj001Obs, kObj001Ver},
+    TestPurpose{"CPM1-OBJ-002", 1, "inclusion", "TR 103 562 clause 4.3.4.2 (T_GenCpmMax)",
+                "An object not of class person or animal is re-included once more than T_GenCpmMax = 1000 ms has passed since its last inclusion.",
+                kObj002Obs, kObj002Ver},
+    TestPurpose{"CPM1-OBJ-003", 1, "inclusion", "TR 103 562 clause 4.3.4.2 (person and animal objects)",
+                "When a person or animal object has not been included for 500 ms, all person and animal objects should be included; otherwise they are not re-included.",
+                kObj003Obs, kObj003Ver},
+    TestPurpose{"CPM1-OBJ-004", 1, "inclusion", "TR 103 562 clause 4.3.4.2 (newly detected objects)", kObj004Req, kObj004Obs, kObj004Ver},
+    TestPurpose{"CPM1-SEG-001", 1, "segmentation", "TR 103 562 clause 4.3.4 (segmentation); Annex A (perceivedObjectContainerSegmentInfo)",
+                "The segments of one generation event agree: thisSegmentNum <= totalMsgSegments, the same totalMsgSegments, each number once.",
+                "Messages of one station with the same generationDeltaTime and segment information form one event.",
+                "FAIL: a number beyond the total, totals that differ, or a number twice. PASS otherwise; INCONC when no message is segmented."},
+    TestPurpose{"CPM1-SEG-002", 1, "segmentation", "TR 103 562 clause 4.3.4 (segmentation)",
+                "Every segment of a generation event is sent, all with the event's generationDeltaTime.",
+                "At the end of each segmented event: which of 1..totalMsgSegments were seen.",
+                "FAIL: a segment missing (--lossy: INCONC). PASS otherwise; INCONC when no message is segmented."},
+    TestPurpose{"CPM1-SEG-003", 1, "segmentation", "TR 103 562 clause 4.3.4 (segmentation, MTU_CPM)", kSeg003Req, kSeg003Obs, kSeg003Ver},
+    TestPurpose{"CPM1-SEG-004", 1, "segmentation", "TR 103 562 clause 4.3.4 (segmentation)", kSeg004Req,
+                "Object identifiers of the segments of one event.", kSeg004Ver},
+    TestPurpose{"CPM1-TRN-001", 1, "transport", "TR 103 562 clause 4.3; ETSI TS 103 248 (port 2009)", kTrn001Req, kTrn001Obs, kTrn001Ver},
+    TestPurpose{"CPM1-TRN-002", 1, "transport", "TR 103 562 clause 4.3 (as TS 103 324 clause 5.3.3)", kTrn002Req, kTrn002Obs, kTrn002Ver},
+
+    // ------------------------------------------------------------------ v2: TS 103 324
+    TestPurpose{"CPM2-FMT-001", 2, "format", kV2Asn,
+                "The ITS PDU header says protocolVersion 2 and messageId cpm (14): the WITH COMPONENTS constraint of CollectivePerceptionMessage.",
+                "The header of every message; in --version auto the decoder picks the version from protocolVersion, and a message that only decodes as the other version is judged here.",
+                "FAIL: messageId is not 14, or protocolVersion is not 2 for a message that is a TS 103 324 CPM. PASS otherwise."},
+    TestPurpose{"CPM2-FMT-002", 2, "format", kV2Asn, kFmt002Req, kFmt002Obs, kFmt002Ver},
+    TestPurpose{"CPM2-FMT-003", 2, "format", "ITU-T X.691", kFmt003Req, kFmt003Obs, kFmt003Ver},
+    TestPurpose{"CPM2-FMT-004", 2, "format", "TS 103 324 Annex A (ConstraintWrappedCpmContainers)",
+                "A CPM includes at most one of the originating vehicle container and the originating RSU container.",
+                "containerId 1 and 2 among cpmContainers.",
+                "FAIL: both are present. PASS otherwise."},
+    TestPurpose{"CPM2-FMT-005", 2, "format", "TS 103 324 Annex A (WrappedCpmContainers)",
+                "Each container type appears once per CPM, and containerData holds the container its containerId names.",
+                "containerId of every entry of cpmContainers (a mismatch with its content is a decoding error, CPM2-FMT-002).",
+                "WARN: a containerId twice (receivers may take either). PASS otherwise."},
+    TestPurpose{"CPM2-FMT-006", 2, "format", "TS 103 324 Annex A (PerceivedObjectContainer)", kFmt006Req,
+                "numberOfPerceivedObjects of each perceived object container against its perceivedObjects.", kFmt006Ver},
+    TestPurpose{"CPM2-FMT-007", 2, "format", "TS 103 324 Annex A (PerceivedObject objectId)", kFmt007Req,
+                "objectId of every perceived object of the message.", kFmt007Ver},
+    TestPurpose{"CPM2-FMT-008", 2, "format", "TS 103 324 Annex A (SensorInformation sensorId)",
+                "sensorId \"shall uniquely identify the sensor inside the CPM\".",
+                "sensorId of the entries of the sensor information container.", kFmt008Ver},
+    TestPurpose{"CPM2-FMT-009", 2, "format", "TS 103 324 Annex A (sensorIdList)",
+                "The sensors that objects and perception regions name exist in the station's sensor information.",
+                kFmt009Obs, kFmt009Ver},
+    TestPurpose{"CPM2-FMT-010", 2, "format", "TS 103 324 Annex A (PerceptionRegion); clause 6.1.2.4",
+                "A perception region lists only objects of its message, no more than its numberOfPerceivedObjects, and a CPM carries at most MaxPerceptionRegions = 8 regions.",
+                "perceivedObjectIds and numberOfPerceivedObjects of each region of the perception region container, against the message's objects.",
+                "FAIL: a region names an object the message does not carry (the message is unsegmented). WARN: the same in a segmented event (the object may be in another segment), ids beyond numberOfPerceivedObjects, or more than 8 regions. INCONC when no message carries regions. PASS otherwise."},
+    TestPurpose{"CPM2-TIM-001", 2, "timing", "TS 103 324 clause 6.1.2.1 (T_GenCpmMin)", kTim001Req, kTim001Obs, kTim001Ver},
+    TestPurpose{"CPM2-TIM-002", 2, "timing", "TS 103 324 clause 6.1.2.1 (T_GenCpmMax)", kTim002Req, kTim002Obs, kTim002Ver},
+    TestPurpose{"CPM2-TIM-003", 2, "timing", "TS 103 324 Annex A (referenceTime)",
+                "referenceTime advances from one generation event to the next; the segments of one event share it.",
+                "referenceTime of consecutive events of one station.", kTim003Ver},
+    TestPurpose{"CPM2-TIM-004", 2, "timing", "TS 103 324 Annex A (referenceTime, TimestampIts); clause 5.3.3 (lifetime)",
+                "referenceTime is TimestampIts: TAI milliseconds since 2004-01-01T00:00:00 UTC, leap seconds counted, shortly before the message is on air.",
+                "Offset of referenceTime from the capture time converted to TimestampIts (leap seconds inserted).", kTim004Ver},
+    TestPurpose{"CPM2-TIM-005", 2, "timing", "TS 103 324 Annex A (measurementDeltaTime, objectAge)",
+                "measurementDeltaTime of objects and regions and objectAge stay within what they can express: not at -2048 (2.048 s or more before) or 2047 (more than 2.046 s after), objectAge at most 1500 ms.",
+                "measurementDeltaTime of every object and perception region, objectAge of every object.",
+                "WARN: a saturated measurementDeltaTime or an objectAge above 1500. PASS otherwise."},
+    TestPurpose{"CPM2-CAD-001", 2, "cadence", "TS 103 324 clause 6.1.2.2", kCad001Req, kCad001Obs, kCad001Ver},
+    TestPurpose{"CPM2-CAD-002", 2, "cadence", "TS 103 324 clause 6.1.2.2 (T_AddSensorInformation)", kCad002Req, kCad002Obs, kCad002Ver},
+    TestPurpose{"CPM2-CAD-003", 2, "cadence", "TS 103 324 clause 6.1.3.1",
+                "Sensor information and perception regions to be sent in a segmented event go into its first CPM.",
+                "Which segment (thisMsgNo) of an event carries the sensor information and perception region containers.",
+                "WARN: carried only by a later segment (a receiver missing that segment loses them). PASS otherwise; INCONC when no segmented event carries them."},
+    TestPurpose{"CPM2-OBJ-001", 2, "inclusion", "TS 103 324 clause 6.1.2.3 (Type-B objects)",
+                "A Type-B object (vehicle, motorcyclist, or unclassified) is re-included within T_GenCpmMax only when it moved more than 4 m, its ground speed changed by more than 0.5 m/s or its velocity direction by more than 4 degrees since its last inclusion.",
+                kObj001Obs, kObj001Ver},
+    TestPurpose{"CPM2-OBJ-002", 2, "inclusion", "TS 103 324 clause 6.1.2.3 (Type-B objects, T_GenCpmMax)",
+                "A Type-B object is re-included once T_GenCpmMax = 1000 ms or more has passed since its last inclusion.",
+                kObj002Obs, kObj002Ver},
+    TestPurpose{"CPM2-OBJ-003", 2, "inclusion", "TS 103 324 clause 6.1.2.3 (Type-A objects)",
+                "When a Type-A object has not been included for T_GenCpmMax / 2 = 500 ms or more, all Type-A objects should be included; otherwise they are not re-included.",
+                kObj003Obs, kObj003Ver},
+    TestPurpose{"CPM2-OBJ-004", 2, "inclusion", "TS 103 324 clause 6.1.2.3 (newly detected objects)", kObj004Req, kObj004Obs, kObj004Ver},
+    TestPurpose{"CPM2-SEG-001", 2, "segmentation", "TS 103 324 clause 6.1.3.1; Annex A (MessageSegmentationInfo)",
+                "The segments of one generation event agree: thisMsgNo <= totalMsgNo, the same totalMsgNo, each number once.",
+                "Messages of one station with the same referenceTime and segmentationInfo form one event.",
+                "FAIL: a number beyond the total, totals that differ, or a number twice. PASS otherwise; INCONC when no message is segmented."},
+    TestPurpose{"CPM2-SEG-002", 2, "segmentation", "TS 103 324 clause 6.1.3.1",
+                "Every segment of a generation event is sent, all with the event's referenceTime.",
+                "At the end of each segmented event: which of 1..totalMsgNo were seen.",
+                "FAIL: a segment missing (--lossy: INCONC). PASS otherwise; INCONC when no message is segmented."},
+    TestPurpose{"CPM2-SEG-003", 2, "segmentation", "TS 103 324 clause 6.1.3.1 (MTU_CPM)", kSeg003Req, kSeg003Obs, kSeg003Ver},
+    TestPurpose{"CPM2-SEG-004", 2, "segmentation", "TS 103 324 clause 6.1.3.1", kSeg004Req,
+                "Object identifiers of the segments of one event.", kSeg004Ver},
+    TestPurpose{"CPM2-TRN-001", 2, "transport", "TS 103 324 clause 5.3.3; ETSI TS 103 248 (port 2009)", kTrn001Req, kTrn001Obs, kTrn001Ver},
+    TestPurpose{"CPM2-TRN-002", 2, "transport", "TS 103 324 clause 5.3.3", kTrn002Req, kTrn002Obs, kTrn002Ver},
+};
+
+}  // namespace
+
+std::span<const TestPurpose> catalogue() { return kCatalogue; }
+
+const TestPurpose* find_test_purpose(std::string_view id) {
+  auto it = std::find_if(kCatalogue.begin(), kCatalogue.end(), [&](const TestPurpose& t) { return t.id == id; });
+  return it == kCatalogue.end() ? nullptr : &*it;
+}
+
+std::string catalogue_markdown() {
+  std::string s =
+      "# Conformance test purposes\n\n"
+      "Generated by `cpm-conform --list --format markdown` from `conformance/src/catalogue.cpp`;\n"
+      "a test keeps the two identical. Verdicts: PASS; FAIL only where the capture proves that a \"shall\"\n"
+      "was violated; WARN where a violation is likely but not certain from outside, or where redundancy\n"
+      "could be reduced; INCONC where the capture cannot tell. A station's verdict for a test purpose is the\n"
+      "highest of its observations (FAIL > WARN > INCONC > PASS). Times are capture times unless the\n"
+      "entry says otherwise; a capture is assumed complete, and `--lossy` turns the verdicts a lost frame\n"
+      "could explain into INCONC.\n\n"
+      "Clauses: v2 from ETSI TS 103 324 V2.1.1, whose Annex A is the ASN.1; v1 from ETSI TR 103 562 V2.1.1,\n"
+      "where the generation rules' clause numbers (4.3.4.x, Annex D) are those open implementations cite\n"
+      "(ms-van3t, Artery): the TR's own text was not at hand when this table was written.\n"
+      "The values of T_GenCpmMin, T_GenCpmMax, T_AddSensorInformation and the object inclusion thresholds\n"
+      "are those of TS 103 324 Annex F, which the TR's rules share.\n";
+  for (int version : {1, 2}) {
+    s += version == 1 ? "\n## CPM v1 (ETSI TR 103 562 V2.1.1)\n" : "\n## CPM v2 (ETSI TS 103 324 V2.1.1)\n";
+    s += "\n| id | group | clause | requirement | observation | verdicts |\n|---|---|---|---|---|---|\n";
+    for (auto& t : kCatalogue) {
+      if (t.version != version) continue;
+      auto cell = [](std::string_view v) {
+        std::string c;
+        for (char ch : v) c += ch == '|' ? std::string("\\|") : std::string(1, ch);
+        return c;
+      };
+      s += "| " + cell(t.id) + " | " + cell(t.group) + " | " + cell(t.clause) + " | " + cell(t.requirement) + " | " +
+           cell(t.observation) + " | " + cell(t.verdicts) + " |\n";
+    }
+  }
+  return s;
+}
+
+}  // namespace cpm::conform

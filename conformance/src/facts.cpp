@@ -1,0 +1,164 @@
+#include "facts.hpp"
+
+#include <cmath>
+#include <functional>
+#include <numbers>
+
+#include "cpm/view.hpp"
+
+namespace cpm::conform {
+namespace {
+
+// TS 103 324 clause 6.1.2.3: Type-A are VRU pedestrians, bicyclists and animals, groups and
+// "other"; motorcyclists and vehicles are Type-B. v1 has persons and animals. The class that
+// counts is the most confident one.
+bool type_a(const PerceptionView::Object& o) {
+  const PerceptionView::Class* best = nullptr;
+  for (auto& c : o.classes)
+    if (!best || c.confidence.value_or(0) > best->confidence.value_or(0)) best = &c;
+  if (!best) return false;
+  const std::string& n = best->name;
+  auto starts = [&](const char* p) { return n.rfind(p, 0) == 0; };
+  if (starts("vru/motorcyclist")) return false;
+  return starts("vru/") || starts("group") || starts("other/") || starts("person/") || starts("animal/");
+}
+
+void add_view(MessageFacts& f, const PerceptionView& v, bool rotate_by_heading) {
+  f.latitude_deg = v.reference_position.latitude_deg;
+  f.longitude_deg = v.reference_position.longitude_deg;
+  // v1 vehicle frame (x forward, y left) to East/North: heading is clockwise from North.
+  double c = 1, s = 0;
+  bool can_place = true;
+  if (rotate_by_heading) {
+    if (v.heading_deg) {
+      double h = v.heading_deg->value * std::numbers::pi / 180;
+      c = std::sin(h), s = std::cos(h);  // forward axis = (sin h, cos h)
+    } else {
+      can_place = false;
+    }
+  }
+  auto rot = [&](double x, double y) { return std::pair{x * c - y * s, x * s + y * c}; };
+  for (auto& o : v.objects) {
+    ObjectFacts of;
+    if (o.id) of.id = *o.id;
+    if (can_place && o.x_m && o.y_m && !o.x_m->value_out_of_range && !o.y_m->value_out_of_range) {
+      auto [e, n] = rot(o.x_m->value, o.y_m->value);
+      of.east_m = e, of.north_m = n;
+    }
+    if (can_place && o.vx_mps && o.vy_mps && !o.vx_mps->value_out_of_range && !o.vy_mps->value_out_of_range) {
+      auto [ve, vn] = rot(o.vx_mps->value, o.vy_mps->value);
+      of.speed_mps = std::hypot(ve, vn);
+      of.direction_deg = std::atan2(vn, ve) * 180 / std::numbers::pi;
+    }
+    of.type_a = type_a(o);
+    if (o.age_s) of.age_ms = *o.age_s * 1000;
+    for (int id : o.sensor_ids) of.sensor_ids.push_back(id);
+    f.objects.push_back(std::move(of));
+  }
+}
+
+std::uint64_t mix(std::uint64_t h, std::uint64_t v) { return (h ^ v) * 0x100000001b3ull + 0x9e3779b97f4a7c15ull; }
+
+std::uint64_t fingerprint(const PerceptionView& v) {
+  std::uint64_t h = 1469598103934665603ull;
+  for (auto& s : v.sensors) {
+    h = mix(h, static_cast<std::uint64_t>(s.id));
+    h = mix(h, static_cast<std::uint64_t>(s.type));
+    h = mix(h, std::hash<std::string>{}(s.area_kind));
+    h = mix(h, std::hash<double>{}(s.range_m.value_or(-1)));
+    h = mix(h, std::hash<double>{}(s.region_confidence.value_or(-1)));
+  }
+  return h;
+}
+
+MessageFacts facts_v1(const v1::CPM& m) {
+  MessageFacts f;
+  f.version = 1;
+  f.station = static_cast<std::uint32_t>(m.header.stationID);
+  f.protocol_version = m.header.protocolVersion;
+  f.message_id = m.header.messageID;
+  f.reference = m.cpm.generationDeltaTime;
+  auto& p = m.cpm.cpmParameters;
+  if (auto& si = p.managementContainer.perceivedObjectContainerSegmentInfo) {
+    f.segment = si->thisSegmentNum;
+    f.segments = si->totalMsgSegments;
+  }
+  f.station_type = p.managementContainer.stationType;
+  if (p.stationDataContainer) f.station_data = static_cast<int>(p.stationDataContainer->index()) + 1;
+  if (p.sensorInformationContainer) {
+    f.has_sensor_information = true;
+    for (auto& s : *p.sensorInformationContainer) f.sensor_ids.push_back(s.sensorID);
+  }
+  if (p.perceivedObjectContainer) f.object_counts.emplace_back(p.numberOfPerceivedObjects, p.perceivedObjectContainer->size());
+  if (p.freeSpaceAddendumContainer) {
+    f.has_free_space = true;
+    for (auto& a : *p.freeSpaceAddendumContainer)
+      f.free_space_sensor_ids.push_back(a.sensorIDList ? std::vector<std::int64_t>(a.sensorIDList->begin(), a.sensorIDList->end())
+                                                       : std::vector<std::int64_t>{});
+  }
+  auto v = view(m);
+  add_view(f, v, f.station_data == 1);
+  f.sensor_fingerprint = fingerprint(v);
+  if (p.perceivedObjectContainer) {
+    for (std::size_t i = 0; i < f.objects.size() && i < p.perceivedObjectContainer->size(); ++i) {
+      auto& o = (*p.perceivedObjectContainer)[i];
+      f.objects[i].measurement_raw = o.timeOfMeasurement;
+      f.objects[i].age_raw = o.objectAge;
+      f.objects[i].age_at_cap = o.objectAge && *o.objectAge >= 1500;
+    }
+  }
+  return f;
+}
+
+MessageFacts facts_v2(const v2::CollectivePerceptionMessage& m) {
+  MessageFacts f;
+  f.version = 2;
+  f.station = static_cast<std::uint32_t>(m.header.stationId);
+  f.protocol_version = m.header.protocolVersion;
+  f.message_id = m.header.messageId;
+  auto& mc = m.payload.managementContainer;
+  f.reference = mc.referenceTime;
+  if (mc.segmentationInfo) {
+    f.segment = mc.segmentationInfo->thisMsgNo;
+    f.segments = mc.segmentationInfo->totalMsgNo;
+  }
+  std::vector<const v2::PerceivedObject*> raw;
+  for (auto& c : m.payload.cpmContainers) {
+    f.container_ids.push_back(c.containerId);
+    if (auto* sic = std::get_if<v2::SensorInformationContainer>(&c.containerData)) {
+      f.has_sensor_information = true;
+      for (auto& s : *sic) f.sensor_ids.push_back(s.sensorId);
+    } else if (auto* prc = std::get_if<v2::PerceptionRegionContainer>(&c.containerData)) {
+      f.has_regions = true;
+      for (auto& r : *prc) {
+        RegionFacts rf;
+        rf.measurement_raw = r.measurementDeltaTime;
+        if (r.sensorIdList) rf.sensor_ids.assign(r.sensorIdList->begin(), r.sensorIdList->end());
+        rf.number_of_objects = r.numberOfPerceivedObjects;
+        if (r.perceivedObjectIds) rf.object_ids.assign(r.perceivedObjectIds->begin(), r.perceivedObjectIds->end());
+        f.regions.push_back(std::move(rf));
+      }
+    } else if (auto* poc = std::get_if<v2::PerceivedObjectContainer>(&c.containerData)) {
+      f.object_counts.emplace_back(poc->numberOfPerceivedObjects, poc->perceivedObjects.size());
+      for (auto& o : poc->perceivedObjects) raw.push_back(&o);
+    }
+  }
+  auto v = view(m);
+  add_view(f, v, false);
+  f.sensor_fingerprint = fingerprint(v);
+  for (std::size_t i = 0; i < f.objects.size() && i < raw.size(); ++i) {
+    f.objects[i].measurement_raw = raw[i]->measurementDeltaTime;
+    f.objects[i].age_raw = raw[i]->objectAge;
+    f.objects[i].age_at_cap = raw[i]->objectAge && *raw[i]->objectAge >= 1500;
+  }
+  return f;
+}
+
+}  // namespace
+
+MessageFacts facts_of(const Message& m) {
+  if (auto* a = std::get_if<v1::CPM>(&m)) return facts_v1(*a);
+  return facts_v2(std::get<v2::CollectivePerceptionMessage>(m));
+}
+
+}  // namespace cpm::conform

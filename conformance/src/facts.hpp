@@ -1,0 +1,62 @@
+// What the test purposes need to know about one decoded CPM, the same for both
+// versions (times in ms, distances in m, angles in degrees).
+#pragma once
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "cpm/codec.hpp"
+
+namespace cpm::conform {
+
+struct ObjectFacts {
+  std::optional<std::int64_t> id;
+  /// Position relative to the reference position, East / North (a v1 vehicle's
+  /// frame is rotated by its heading).
+  std::optional<double> east_m, north_m;
+  std::optional<double> speed_mps, direction_deg;  ///< ground speed, velocity direction (East = 0, CCW)
+  bool type_a = false;                             ///< VRU-like (TS 103 324 Type-A; v1 person / animal)
+  std::optional<double> age_ms;
+  bool age_at_cap = false;                         ///< objectAge at its "or more" value
+  std::int64_t measurement_raw = 0;                ///< v2 measurementDeltaTime / v1 timeOfMeasurement
+  std::optional<std::int64_t> age_raw;
+  std::vector<std::int64_t> sensor_ids;
+};
+
+struct RegionFacts {
+  std::int64_t measurement_raw = 0;
+  std::vector<std::int64_t> sensor_ids;
+  std::optional<std::int64_t> number_of_objects;
+  std::vector<std::int64_t> object_ids;
+};
+
+struct MessageFacts {
+  int version = 0;
+  std::uint32_t station = 0;
+  std::int64_t protocol_version = 0, message_id = 0;
+  /// v2 referenceTime (TimestampIts, ms); v1 generationDeltaTime (mod 65 536).
+  std::int64_t reference = 0;
+  std::optional<std::int64_t> segment, segments;  ///< thisMsgNo / totalMsgNo (v1: thisSegmentNum / totalMsgSegments)
+  std::optional<double> latitude_deg, longitude_deg;
+
+  bool has_sensor_information = false;
+  std::vector<std::int64_t> sensor_ids;
+  std::uint64_t sensor_fingerprint = 0;  ///< changes when the sensor information does
+  bool has_regions = false;
+  std::vector<RegionFacts> regions;
+  std::vector<std::int64_t> container_ids;  ///< v2
+  /// (numberOfPerceivedObjects, objects listed) per perceived object container.
+  std::vector<std::pair<std::int64_t, std::size_t>> object_counts;
+  std::vector<ObjectFacts> objects;
+
+  // v1 only
+  std::optional<std::int64_t> station_type;
+  int station_data = 0;  ///< 0 none, 1 originating vehicle, 2 originating RSU, 3 unknown alternative
+  bool has_free_space = false;
+  std::vector<std::vector<std::int64_t>> free_space_sensor_ids;
+};
+
+MessageFacts facts_of(const Message& m);
+
+}  // namespace cpm::conform

@@ -1,0 +1,147 @@
+#include "cpm/reference/generation.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+#include <unordered_set>
+
+#include "physical.hpp"
+
+namespace cpm::reference {
+namespace {
+
+// TS 103 324 Annex F, in ms and SI units.
+constexpr std::int64_t kGenCpmMax = 1000, kTypeAPeriod = 500, kAddSensorInformation = 1000;
+constexpr double kPositionChange = 4.0, kSpeedChange = 0.5, kDirectionChange = 4.0, kMinSpeedForDirection = 0.5;
+constexpr double kMaxAge_s = 1.5;  // objectAge saturates at 1500 ms in both versions
+
+double direction_deg(double vx, double vy) { return std::atan2(vy, vx) * 180 / std::numbers::pi; }
+
+double wrap_deg(double d) {
+  while (d > 180) d -= 360;
+  while (d <= -180) d += 360;
+  return d;
+}
+
+}  // namespace
+
+GenerationService::GenerationService(StationConfig config) : cfg_(std::move(config)) {}
+
+bool GenerationService::type_a(const PerceivedObject& o) const {
+  const std::string& n = o.class_name;
+  auto starts = [&](const char* p) { return n.rfind(p, 0) == 0; };
+  if (starts("vru/motorcyclist")) return false;
+  return starts("vru/") || starts("group") || starts("other/") || starts("person/") || starts("animal/") ||
+         n == "pedestrian";
+}
+
+bool GenerationService::due(const PerceivedObject& o, const Last* last, std::int64_t now_ms) const {
+  if (!last) return true;  // first detected since the last generation event
+  if (now_ms - last->t_ms >= kGenCpmMax) return true;
+  double speed = std::hypot(o.vx_mps, o.vy_mps);
+  if (std::hypot(o.x_m - last->x, o.y_m - last->y) > kPositionChange) return true;
+  if (std::abs(speed - last->speed) > kSpeedChange) return true;
+  return speed >= kMinSpeedForDirection && last->speed >= kMinSpeedForDirection &&
+         std::abs(wrap_deg(direction_deg(o.vx_mps, o.vy_mps) - last->direction_deg)) > kDirectionChange;
+}
+
+Message GenerationService::build(std::int64_t now_ms, bool with_sensors, std::span<const PerceivedObject* const> objects) const {
+  using nlohmann::json;
+  json doc = {{"version", cfg_.version},
+              {"stationId", cfg_.station_id},
+              {"timestamp_ms", now_ms},
+              {"referencePosition",
+               {{"latitude_deg", cfg_.latitude_deg},
+                {"longitude_deg", cfg_.longitude_deg},
+                {"covariance_m2", {{0.01, 0.0}, {0.0, 0.01}}}}},
+              {"originatingRsu", {{"intersectionId", 1}}}};
+  if (cfg_.version == 1) doc["stationType"] = "roadSideUnit";
+  if (with_sensors) {
+    doc["sensors"] = json::array();
+    for (auto& s : cfg_.sensors)
+      doc["sensors"].push_back({{"id", s.id}, {"type", s.type}, {"range_m", s.range_m}, {"horizontalOpeningAngle_deg", {0, 360}}});
+  }
+  if (!objects.empty()) {
+    doc["perceivedObjects"] = json::array();
+    for (auto* o : objects)
+      doc["perceivedObjects"].push_back(
+          {{"id", o->id},
+           {"age_s", std::clamp(o->age_s, 0.0, kMaxAge_s)},
+           {"position", {{"x_m", o->x_m}, {"y_m", o->y_m}, {"sigma_m", {o->sigma_position_m, o->sigma_position_m}}}},
+           {"velocity", {{"x_mps", o->vx_mps}, {"y_mps", o->vy_mps}, {"sigma_mps", {o->sigma_velocity_mps, o->sigma_velocity_mps}}}},
+           {"classification", {{{"class", o->class_name}, {"confidence", o->class_confidence}}}},
+           {"sensorIds", {cfg_.sensor_id_of_objects}}});
+  }
+  auto r = physical::to_message(doc);
+  if (!r) throw std::runtime_error("generation: " + r.error->to_string());
+  return std::move(*r.message);
+}
+
+std::vector<Bytes> GenerationService::generate(std::int64_t now_ms, std::span<const PerceivedObject> objects) {
+  // Type-A objects go together: when one has waited T_GenCpmMax / 2, all are included.
+  bool type_a_due = false;
+  for (auto& o : objects) {
+    auto it = last_.find(o.id);
+    if (type_a(o) && it != last_.end() && now_ms - it->second.t_ms >= kTypeAPeriod) type_a_due = true;
+  }
+  std::vector<const PerceivedObject*> selected;
+  for (auto& o : objects) {
+    auto it = last_.find(o.id);
+    const Last* last = it == last_.end() ? nullptr : &it->second;
+    if (type_a(o) ? (!last || type_a_due) : due(o, last, now_ms)) selected.push_back(&o);
+  }
+  const bool sensors = !cfg_.sensors.empty() && (!last_sensor_ms_ || now_ms - *last_sensor_ms_ >= kAddSensorInformation);
+  std::vector<Bytes> out;
+  if (selected.empty() && !sensors) {
+    std::erase_if(last_, [&](auto& kv) {
+      return std::none_of(objects.begin(), objects.end(), [&](auto& o) { return o.id == kv.first; });
+    });
+    return out;
+  }
+
+  auto encode = [](const Message& m) {
+    auto e = cpm::encode(m);
+    if (!e) throw std::runtime_error("generation: " + e.error->to_string());
+    return std::move(*e.bytes);
+  };
+  // Segments: the sensor information in the first, then as many objects as fit in each.
+  std::vector<std::vector<const PerceivedObject*>> segments{{}};
+  Bytes whole = encode(build(now_ms, sensors, selected));
+  if (whole.size() <= cfg_.max_size) {
+    out.push_back(std::move(whole));
+  } else {
+    for (auto* o : selected) {
+      auto trial = segments.back();
+      trial.push_back(o);
+      bool first = segments.size() == 1;
+      if (encode(build(now_ms, sensors && first, trial)).size() > cfg_.max_size && !segments.back().empty())
+        segments.push_back({o});
+      else
+        segments.back() = std::move(trial);
+    }
+    const std::int64_t total = static_cast<std::int64_t>(segments.size());
+    if (total > (cfg_.version == 2 ? 8 : 127))
+      throw std::runtime_error("generation: the content needs " + std::to_string(total) + " segments");
+    for (std::int64_t i = 0; i < total; ++i) {
+      Message m = build(now_ms, sensors && i == 0, segments[static_cast<std::size_t>(i)]);
+      if (auto* v2m = std::get_if<v2::CollectivePerceptionMessage>(&m))
+        v2m->payload.managementContainer.segmentationInfo = v2::MessageSegmentationInfo{total, i + 1};
+      else
+        std::get<v1::CPM>(m).cpm.cpmParameters.managementContainer.perceivedObjectContainerSegmentInfo =
+            v1::PerceivedObjectContainerSegmentInfo{total, i + 1};
+      out.push_back(encode(m));
+    }
+  }
+
+  for (auto* o : selected)
+    last_[o->id] = Last{now_ms, o->x_m, o->y_m, std::hypot(o->vx_mps, o->vy_mps), direction_deg(o->vx_mps, o->vy_mps)};
+  if (sensors) last_sensor_ms_ = now_ms;
+  // A track the perception lost is new when it comes back.
+  std::erase_if(last_, [&](auto& kv) {
+    return std::none_of(objects.begin(), objects.end(), [&](auto& o) { return o.id == kv.first; });
+  });
+  return out;
+}
+
+}  // namespace cpm::reference
