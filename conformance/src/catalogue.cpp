@@ -109,9 +109,9 @@ constexpr std::array kCatalogue = {
                 "generationDeltaTime is the generation time: TimestampIts (TAI milliseconds since 2004, leap seconds counted) mod 65 536, shortly before the message is on air.",
                 "Offset of generationDeltaTime from the capture time converted to TimestampIts mod 65 536 (leap seconds inserted), taken into -32 768..32 767 ms.",
                 kTim004Ver},
-    TestPurpose{"CPM1-TIM-005", 1, "timing", "TR 103 562 Annex A (timeOfMeasurement, objectAge)",
-                "timeOfMeasurement and objectAge stay within what they can express: a measurement at most 1.5 s from the generation time, an age below its 1500 ms cap.",
-                "timeOfMeasurement and objectAge of every object.",
+    TestPurpose{"CPM1-TIM-005", 1, "timing", "TR 103 562 Annex A (timeOfMeasurement)",
+                "timeOfMeasurement stays within what it can express: a measurement less than 1.5 s from the generation time.",
+                "timeOfMeasurement of every object (objectAge at 1500 only says the object is old, which is no finding).",
                 "WARN: a value at the limit of its range (the true value may lie beyond: stale data). PASS otherwise."},
     TestPurpose{"CPM1-CAD-001", 1, "cadence", "TR 103 562 Annex D.3 (sensor information container inclusion)", kCad001Req, kCad001Obs, kCad001Ver},
     TestPurpose{"CPM1-CAD-002", 1, "cadence", "TR 103 562 Annex D.3 (T_AddSensorInformation)", kCad002Req, kCad002Obs, kCad002Ver},
@@ -234,7 +234,31 @@ std::string catalogue_markdown() {
       "where the generation rules' clause numbers (4.3.4.x, Annex D) are those open implementations cite\n"
       "(ms-van3t, Artery): the TR's own text was not at hand when this table was written.\n"
       "The values of T_GenCpmMin, T_GenCpmMax, T_AddSensorInformation and the object inclusion thresholds\n"
-      "are those of TS 103 324 Annex F, which the TR's rules share.\n";
+      "are those of TS 103 324 Annex F, which the TR's rules share.\n\n"
+      "## Running it\n\n"
+      "```\n"
+      "cpm-conform [--format text|json] [--version auto|1|2] [--lossy] [--only PATTERN]... [--max-size N] CAPTURE...\n"
+      "cpm-conform --list [--format text|json|markdown]\n"
+      "```\n\n"
+      "Exit status 0: no FAIL; 1: at least one FAIL; 2: usage or I/O error (nothing judged). Stations are\n"
+      "told apart by the ITS PDU header's station id (and version). A CPM is what BTP port 2009 carries,\n"
+      "or any ITS PDU whose header says messageId 14. Several captures are judged as consecutive parts\n"
+      "of one, frames numbered across them. Interop quirks (messageID 255, a reference time on another\n"
+      "clock, the cpmContainers length form, which the station summary names) are findings, not errors.\n\n"
+      "## Tolerances\n\n"
+      "| what | value | why |\n|---|---|---|\n"
+      "| capture-time jitter | 10 ms | timestamping and channel access delay the frame, not the generation |\n"
+      "| T_GenCpmMax deadline | 1000 + 100 ms | the next generation event can come one T_GenCpmMin after a deadline |\n"
+      "| reference time vs capture time | 1000 ms | a CPM's GeoNetworking lifetime is at most 1 s |\n"
+      "| UTC-instead-of-TAI hint | -5000 +- 300 ms | TimestampIts counts the 5 leap seconds inserted since 2004 |\n"
+      "| object change thresholds | 4 m - 5 cm, 0.5 - 0.03 m/s, 4 - 0.5 deg | what the DEs' rounding (0.01 m, 0.01 m/s) can hide |\n"
+      "| velocity direction | ignored below 0.5 m/s | the direction of a near-zero velocity is noise |\n"
+      "| object memory | 10 s | an identifier unseen for longer is a new object (memory bounded by live objects) |\n\n"
+      "Object positions are compared in a local East/North frame around the station's first reference\n"
+      "position: the reference position plus the object's offset (v2: East/North already; v1: the station's\n"
+      "frame, rotated by the heading for a vehicle). Type-A objects (TS 103 324 clause 6.1.2.3: VRU\n"
+      "pedestrian, bicyclist, animal, group, other; v1: person, animal) are told by their most confident\n"
+      "class; everything else, unclassified objects included, is Type-B.\n";
   for (int version : {1, 2}) {
     s += version == 1 ? "\n## CPM v1 (ETSI TR 103 562 V2.1.1)\n" : "\n## CPM v2 (ETSI TS 103 324 V2.1.1)\n";
     s += "\n| id | group | clause | requirement | observation | verdicts |\n|---|---|---|---|---|---|\n";

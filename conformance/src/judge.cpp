@@ -366,14 +366,14 @@ void Judge::Impl::judge(Station& s, const MessageFacts& f, const DecodeResult& d
       any = true;
       if (s.version == 2) {
         if (o.measurement_raw == -2048 || o.measurement_raw == 2047)
-          warn(fmt("object %zu: measurementDeltaTime %lld (saturated)", i, (long long)o.measurement_raw));
+          warn(fmt("perceivedObjects[%zu].measurementDeltaTime %lld (saturated)", i, (long long)o.measurement_raw));
         else if (o.age_raw && *o.age_raw > 1500)
-          warn(fmt("object %zu: objectAge %lld above 1500", i, (long long)*o.age_raw));
+          warn(fmt("perceivedObjects[%zu].objectAge %lld above 1500", i, (long long)*o.age_raw));
         else
           s.tally[TIM005].see(Verdict::Pass, frame, [] { return std::string(); });
       } else {
         if (std::llabs(o.measurement_raw) >= 1500)
-          warn(fmt("object %zu: timeOfMeasurement %lld (at the limit)", i, (long long)o.measurement_raw));
+          warn(fmt("perceivedObjectContainer[%zu].timeOfMeasurement %lld (at the limit)", i, (long long)o.measurement_raw));
         else
           s.tally[TIM005].see(Verdict::Pass, frame, [] { return std::string(); });
       }
@@ -381,7 +381,7 @@ void Judge::Impl::judge(Station& s, const MessageFacts& f, const DecodeResult& d
     for (std::size_t i = 0; i < f.regions.size(); ++i) {
       any = true;
       if (f.regions[i].measurement_raw == -2048 || f.regions[i].measurement_raw == 2047)
-        warn(fmt("perception region %zu: measurementDeltaTime %lld (saturated)", i, (long long)f.regions[i].measurement_raw));
+        warn(fmt("perceptionRegions[%zu].measurementDeltaTime %lld (saturated)", i, (long long)f.regions[i].measurement_raw));
       else
         s.tally[TIM005].see(Verdict::Pass, frame, [] { return std::string(); });
     }

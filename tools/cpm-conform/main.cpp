@@ -61,7 +61,9 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_flag("--lossy", lossy, "The capture may miss frames: verdicts a lost frame could explain become INCONC");
   app.add_option("--only", only, "Only the test purposes whose id matches PATTERN (* and ?), e.g. 'CPM2-TIM-*'; repeatable")
-      ->type_name("PATTERN");
+      ->type_name("PATTERN")
+      ->allow_extra_args(false)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
   auto* max_opt = app.add_option("--max-size", max_size, "MTU_CPM in octets: a larger CPM FAILs CPMn-SEG-003 (without it: WARN above 1100)")
                       ->check(CLI::Range(1, 65535));
   app.add_flag("--list", list, "Print the catalogue of test purposes (text, json or markdown) and exit");
