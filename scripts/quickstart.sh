@@ -1,11 +1,11 @@
 #!/usr/bin/env bash
 # First quick-start command: install the Debian packages, build, and decode the
-# bundled example CPMs with cpm-dump.
+# bundled example CPMs with cpm-dump, and judge a generated RSU capture with cpm-conform.
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
 "$here/scripts/install-deps.sh"
 cmake -S "$here" -B "$here/build" -DCMAKE_BUILD_TYPE=RelWithDebInfo
-cmake --build "$here/build" -j"$(nproc)" --target cpm-dump cpm-craft
+cmake --build "$here/build" -j"$(nproc)" --target cpm-dump cpm-craft cpm-conform cpm-bench-conform-capture
 dump=$here/build/tools/cpm-dump/cpm-dump craft=$here/build/tools/cpm-craft/cpm-craft
 examples=("$here"/examples/*.uper)
 # One example as a readable tree with physical units, then all of them as JER lines...
@@ -14,4 +14,8 @@ examples=("$here"/examples/*.uper)
 # ...made into a capture of radio frames (Ethernet + GeoNetworking SHB + BTP-B) and read back.
 "$craft" --from jer "$here/build/examples.jsonl" --format pcap --output "$here/build/examples.pcap"
 "$dump" --format jer "$here/build/examples.pcap" | cut -c1-160
-echo "quickstart: ${#examples[@]} example CPMs decoded, written to build/examples.pcap (open it in Wireshark) and read back"
+# 30 s of an RSU running the reference generation service at 10 Hz, judged by cpm-conform.
+"$here/build/conformance/cpm-bench-conform-capture" 2 1 30 "$here/build/rsu-30s.pcap" >/dev/null
+"$here/build/tools/cpm-conform/cpm-conform" "$here/build/rsu-30s.pcap"
+echo "quickstart: ${#examples[@]} example CPMs decoded, written to build/examples.pcap (open it in Wireshark) and read back;"
+echo "quickstart: build/rsu-30s.pcap judged by cpm-conform (exit 0: no FAIL)"

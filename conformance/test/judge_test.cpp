@@ -423,6 +423,27 @@ TEST_P(Judge, Obj003PedestrianLateOrAlone) {
   auto i = at(late, 0.5);
   mutate(late[i], [](Message& m) { drop_object(m, 4); });  // skips its 500 ms inclusion
   expect("OBJ-003", late, Verdict::Warn);
+  // an extra CPM 200 ms after the 1 s event with the pedestrian alone: nothing Type-A was due
+  auto redundant = base();
+  auto j = at(redundant, 1.0);
+  auto extra = redundant[j];
+  extra.time_s += 0.2;
+  mutate(extra, [](Message& m) {
+    drop_sensors(m);
+    for (auto id : ids(m))
+      if (id != 4) drop_object(m, id);
+    if (m.index() == 0) {
+      auto& g = std::get<0>(m).cpm.generationDeltaTime;
+      g = (g + 200) % 65536;
+      p1(m).numberOfPerceivedObjects = 1;
+    } else {
+      m2(m).payload.managementContainer.referenceTime += 200;
+    }
+  });
+  ASSERT_EQ(ids(*std::make_unique<Message>(msg(extra))), std::vector<std::int64_t>{4});
+  redundant.insert(redundant.begin() + static_cast<long>(j) + 1, extra);
+  expect("OBJ-003", redundant, Verdict::Warn);
+  EXPECT_NE(evidence(ct::judge(redundant), v(), "OBJ-003").find("no Type-A object was due"), std::string::npos);
 }
 
 TEST_P(Judge, Obj004NewObjectSentLate) {
