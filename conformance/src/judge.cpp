@@ -343,7 +343,14 @@ void Judge::Impl::judge(Station& s, const MessageFacts& f, const DecodeResult& d
     if (std::llabs(offset) > kTimeOffset) {
       s.tally[TIM004].see(Verdict::Warn, frame, [&] {
         std::string why;
+        // Two clocks deployed stacks are known to use instead of TimestampIts.
+        std::int64_t unix_offset = f.reference - static_cast<std::int64_t>(std::llround(t_ms));
+        if (s.version == 1) {
+          unix_offset = ((unix_offset % 65536) + 65536) % 65536;
+          if (unix_offset >= 32768) unix_offset -= 65536;
+        }
         if (std::llabs(offset + 5000) <= kLeapSecondSlack) why = " (about -5 s: UTC used without the leap seconds TimestampIts counts)";
+        else if (std::llabs(unix_offset) <= kTimeOffset) why = " (it matches Unix time: ms since 1970, not TimestampIts since 2004)";
         return fmt("frame %llu: %s is %lld ms from the capture time%s", (unsigned long long)frame,
                    s.version == 1 ? "generationDeltaTime" : "referenceTime", (long long)offset, why.c_str());
       });

@@ -332,6 +332,17 @@ TEST_P(Judge, Tim004UtcWithoutLeapSeconds) {
   for (auto& tx : txs) tx.time_s += 5.0;  // the sender's reference time is 5 s behind TAI
   expect("TIM-004", txs, Verdict::Warn);
   EXPECT_NE(evidence(ct::judge(txs), v(), "TIM-004").find("leap"), std::string::npos);
+  // a sender counting from 1970 (Unix time) instead of 2004
+  auto unix_clock = base();
+  for (auto& tx : unix_clock)
+    mutate(tx, [&](Message& m) {
+      auto unix_ms = static_cast<std::int64_t>(std::llround(tx.time_s * 1000));
+      if (m.index() == 0) std::get<0>(m).cpm.generationDeltaTime = unix_ms % 65536;
+      else m2(m).payload.managementContainer.referenceTime = unix_ms;
+    });
+  auto r = ct::judge(unix_clock);
+  EXPECT_EQ(verdict(r, v(), "TIM-004"), Verdict::Warn);
+  EXPECT_NE(evidence(r, v(), "TIM-004").find("Unix time"), std::string::npos) << evidence(r, v(), "TIM-004");
 }
 
 TEST_P(Judge, Tim005SaturatedMeasurementTime) {
