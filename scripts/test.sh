@@ -12,8 +12,9 @@ cd "$here/build"
 ctest --output-on-failure -j"$(nproc)"
 # The same tests built with AddressSanitizer + UndefinedBehaviorSanitizer (GCC). exitcode=86: a
 # sanitizer report fails a test even where the test expects a tool to exit non-zero.
-cmake -S "$here" -B "$here/build-asan" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCPM_SANITIZE=ON \
-  -DCPM_BUILD_BENCHMARKS=OFF
+# -O1 -g1: compiles in about half the time of -O2 -g; line numbers stay in the reports.
+cmake -S "$here" -B "$here/build-asan" -DCMAKE_BUILD_TYPE=None -DCMAKE_C_FLAGS="-O1 -g1" \
+  -DCMAKE_CXX_FLAGS="-O1 -g1" -DCPM_SANITIZE=ON -DCPM_BUILD_BENCHMARKS=OFF
 cmake --build "$here/build-asan" -j"$(nproc)"
 (cd "$here/build-asan" &&
   ASAN_OPTIONS=exitcode=86:detect_leaks=1:abort_on_error=0 \
