@@ -16,14 +16,7 @@ using namespace cpm::reference;
 
 namespace {
 
-constexpr double kDeg = std::numbers::pi / 180;
 
-Pose pose(double x, double y, double th_deg, double s_pos, double s_th_deg) {
-  Pose p;
-  p.mean << x, y, th_deg * kDeg;
-  p.cov.diagonal() << s_pos * s_pos, s_pos * s_pos, std::pow(s_th_deg * kDeg, 2);
-  return p;
-}
 
 // KL(p || q) of 3-D Gaussians, the angle difference wrapped.
 double kl(const Pose& p, const Pose& q) {
@@ -61,9 +54,9 @@ int main(int argc, char** argv) {
     for (double ahead = 0; ahead < 100; ahead += 5, ++n) {
       for (const char* kase : {"v2i", "v2v"}) {
         const bool v2v = kase[1] == '2' && kase[2] == 'v';
-        auto recv = pose(0, 75, 0, st.s_pos, st.s_head);
-        auto sens = v2v ? pose(100, 100, 0, st.s_pos, st.s_head) : pose(100, 100, 0, 0.005, 1e-4);
-        auto obj = pose(ahead, 0, 0, 0.5, 6);
+        auto recv = make_pose(0, 75, 0, st.s_pos, st.s_head);
+        auto sens = v2v ? make_pose(100, 100, 0, st.s_pos, st.s_head) : make_pose(100, 100, 0, 0.005, 1e-4);
+        auto obj = make_pose(ahead, 0, 0, 0.5, 6);
         auto mc = transform_monte_carlo(recv, sens, obj, samples, 1000 + n);
         for (auto& c : cs) {
           auto est = c.linear ? transform_linearised(recv, sens, obj) : transform_unscented(recv, sens, obj, c.p);

@@ -8,12 +8,6 @@ namespace {
 
 constexpr double kDeg = std::numbers::pi / 180;
 
-Pose pose(double x, double y, double th_deg, double s_pos, double s_th_deg) {
-  Pose p;
-  p.mean << x, y, th_deg * kDeg;
-  p.cov.diagonal() << s_pos * s_pos, s_pos * s_pos, std::pow(s_th_deg * kDeg, 2);
-  return p;
-}
 
 }  // namespace
 
@@ -44,7 +38,7 @@ TEST(ObjectTransform, JacobianMatchesFiniteDifferences) {
 TEST(ObjectTransform, UnscentedAgreesWithMonteCarlo) {
   // the paper's V2I setting: IRSU at (100, 100) facing east (sigma 0.005 m, heading ~exact), CAV at
   // (0, 75) facing east with sigma 0.25 m / 1 deg, an object 30 m ahead of the IRSU with 0.5 m / 6 deg
-  auto recv = pose(0, 75, 0, 0.25, 1.0), sens = pose(100, 100, 0, 0.005, 1e-4), obj = pose(30, 0, 0, 0.5, 6);
+  auto recv = make_pose(0, 75, 0, 0.25, 1.0), sens = make_pose(100, 100, 0, 0.005, 1e-4), obj = make_pose(30, 0, 0, 0.5, 6);
   auto ut = transform_unscented(recv, sens, obj);
   auto mc = transform_monte_carlo(recv, sens, obj, 200000, 7);
   auto lin = transform_linearised(recv, sens, obj);
@@ -59,9 +53,9 @@ TEST(ObjectTransform, UnscentedAgreesWithMonteCarlo) {
 }
 
 TEST(ObjectTransform, HeadingUncertaintyGrowsWithDistance) {
-  auto sens = pose(100, 100, 0, 0.005, 1e-4), obj = pose(10, 0, 0, 0.5, 6);
-  auto near = transform_unscented(pose(90, 100, 0, 0.25, 2.0), sens, obj);
-  auto far = transform_unscented(pose(0, 75, 0, 0.25, 2.0), sens, obj);
+  auto sens = make_pose(100, 100, 0, 0.005, 1e-4), obj = make_pose(10, 0, 0, 0.5, 6);
+  auto near = transform_unscented(make_pose(90, 100, 0, 0.25, 2.0), sens, obj);
+  auto far = transform_unscented(make_pose(0, 75, 0, 0.25, 2.0), sens, obj);
   const double far_trace = far.cov.topLeftCorner<2, 2>().trace(), near_trace = near.cov.topLeftCorner<2, 2>().trace();
   EXPECT_GT(far_trace, near_trace);
 }

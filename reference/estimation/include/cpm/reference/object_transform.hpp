@@ -13,6 +13,15 @@ namespace cpm::reference {
 
 using Pose = Gaussian<3>;  ///< (x, y, theta)
 
+/// A pose with independent errors: sigma_pos on x and y, sigma_theta on theta (degrees in, radians stored).
+inline Pose make_pose(double x, double y, double theta_deg, double sigma_pos, double sigma_theta_deg) {
+  constexpr double deg = std::numbers::pi / 180;
+  Pose p;
+  p.mean << x, y, theta_deg * deg;
+  p.cov.diagonal() << sigma_pos * sigma_pos, sigma_pos * sigma_pos, std::pow(sigma_theta_deg * deg, 2);
+  return p;
+}
+
 /// [xr, yr, thr, xs, ys, ths, xo, yo, tho] -> the object in the receiver's frame.
 Vec<3> object_in_receiver(const Vec<9>& s);
 Eigen::Matrix<double, 3, 9> object_in_receiver_jacobian(const Vec<9>& s);
