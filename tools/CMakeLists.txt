@@ -3,6 +3,7 @@ add_subdirectory(capture)
 add_subdirectory(cpm-craft)
 add_subdirectory(cpm-dump)
 add_subdirectory(cpm-conform)
+add_subdirectory(cpm-reference)
 # cpm-bench-capture writes the benchmark capture; the CLI tests use it too.
 add_subdirectory(bench)
 if(CPM_BUILD_TESTS)

@@ -272,7 +272,10 @@ PerceptionView view_v1(const v1::CPM& m) {
   if (p.sensorInformationContainer)
     for (const auto& s : *p.sensorInformationContainer) out.sensors.push_back(v1_sensor(s));
   if (p.perceivedObjectContainer)
-    for (const auto& o : *p.perceivedObjectContainer) out.objects.push_back(v1_object(o));
+    for (std::size_t i = 0; i < p.perceivedObjectContainer->size(); ++i) {
+      out.objects.push_back(v1_object((*p.perceivedObjectContainer)[i]));
+      out.objects.back().path = "cpm.cpmParameters.perceivedObjectContainer[" + std::to_string(i) + "]";
+    }
   return out;
 }
 
@@ -465,8 +468,8 @@ PerceptionView view_v2(const v2::CollectivePerceptionMessage& m) {
   const auto& mc = m.payload.managementContainer;
   out.reference_time_s = static_cast<double>(mc.referenceTime) * 1e-3;  // TimestampIts: 1 ms
   out.reference_position = reference_position(mc.referencePosition, 2);
-  for (const auto& w : m.payload.cpmContainers) {
-    const auto& d = w.containerData;
+  for (std::size_t k = 0; k < m.payload.cpmContainers.size(); ++k) {
+    const auto& d = m.payload.cpmContainers[k].containerData;
     if (const auto* v = std::get_if<v2::OriginatingVehicleContainer>(&d)) {
       out.originating_station = OriginatingStation::vehicle;
       out.heading_deg = angle(v->orientationAngle.value, v->orientationAngle.confidence);
@@ -475,7 +478,11 @@ PerceptionView view_v2(const v2::CollectivePerceptionMessage& m) {
     } else if (const auto* si = std::get_if<v2::SensorInformationContainer>(&d)) {
       for (const auto& s : *si) out.sensors.push_back(v2_sensor(s));
     } else if (const auto* po = std::get_if<v2::PerceivedObjectContainer>(&d)) {
-      for (const auto& o : po->perceivedObjects) out.objects.push_back(v2_object(o));
+      for (std::size_t i = 0; i < po->perceivedObjects.size(); ++i) {
+        out.objects.push_back(v2_object(po->perceivedObjects[i]));
+        out.objects.back().path = "payload.cpmContainers[" + std::to_string(k) + "].containerData.perceivedObjects[" +
+                                  std::to_string(i) + "]";
+      }
     }
   }
   return out;

@@ -205,6 +205,7 @@ TEST(ViewV1, AbsentOptionalsAndDefaults) {
   auto v = cpm::view(v1_message());
   const auto& o = v.objects[1];
   EXPECT_EQ(o.id, 8);
+  EXPECT_EQ(o.path, "cpm.cpmParameters.perceivedObjectContainer[1]");
   EXPECT_NEAR(o.measurement_time_offset_s, 0.04, kEps);
   EXPECT_FALSE(o.age_s);
   EXPECT_TRUE(o.x_m && o.y_m && o.vx_mps && o.vy_mps);  // mandatory in v1
@@ -406,6 +407,9 @@ TEST(ViewV2, CartesianAndSaturated) {
   EXPECT_FALSE(o.yaw_rate_deg_per_s);  // unavailable(256)
   EXPECT_EQ(o.quality, 0.0);           // noConfidence is a value, not "unavailable"
   EXPECT_EQ(v.objects[2].id, 9);       // from the second PerceivedObjectContainer
+  // Paths name the container each object came from, not the flattened index.
+  EXPECT_EQ(v.objects[1].path, "payload.cpmContainers[2].containerData.perceivedObjects[1]");
+  EXPECT_EQ(v.objects[2].path, "payload.cpmContainers[3].containerData.perceivedObjects[0]");
 }
 
 TEST(ViewV2, PolarWithUnavailableDirectionGivesNoCartesian) {

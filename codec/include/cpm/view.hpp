@@ -96,6 +96,10 @@ struct PerceptionView {
   };
 
   struct Object {
+    /// Where the object is in the message, in the field-path form of cpm::Diagnostic:
+    /// v1 "cpm.cpmParameters.perceivedObjectContainer[3]",
+    /// v2 "payload.cpmContainers[2].containerData.perceivedObjects[3]".
+    std::string path;
     std::optional<int> id;  ///< v1 objectID, v2 objectId
     /// Measurement time minus reference time (positive: after it). v1
     /// timeOfMeasurement counts the other way (positive: before generation),

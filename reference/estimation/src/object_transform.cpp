@@ -53,30 +53,39 @@ Pose transform_linearised(const Pose& receiver, const Pose& sensing, const Pose&
   return linearised_transform<3, 9>(augment(receiver, sensing, object), object_in_receiver, object_in_receiver_jacobian);
 }
 
-Pose transform_monte_carlo(const Pose& receiver, const Pose& sensing, const Pose& object, std::size_t samples,
-                           std::uint64_t seed) {
+std::vector<Vec<3>> monte_carlo_samples(const Pose& receiver, const Pose& sensing, const Pose& object,
+                                        std::size_t samples, std::uint64_t seed) {
   const auto g = augment(receiver, sensing, object);
   const Mat<9> s = psd_sqrt<9>(g.cov);
   std::mt19937_64 rng(seed);
   std::normal_distribution<double> n01;
-  double sx = 0, sy = 0, ss = 0, sc = 0;
   std::vector<Vec<3>> y(samples);
   for (auto& v : y) {
     Vec<9> z;
     for (int i = 0; i < 9; ++i) z(i) = n01(rng);
     v = object_in_receiver(g.mean + s * z);
-    sx += v(0), sy += v(1), ss += std::sin(v(2)), sc += std::cos(v(2));
   }
+  return y;
+}
+
+Pose sample_moments(const std::vector<Vec<3>>& y) {
+  double sx = 0, sy = 0, ss = 0, sc = 0;
+  for (const auto& v : y) sx += v(0), sy += v(1), ss += std::sin(v(2)), sc += std::cos(v(2));
   Pose out;
-  const double n = static_cast<double>(samples);
+  const double n = static_cast<double>(y.size());
   out.mean << sx / n, sy / n, std::atan2(ss, sc);
-  for (auto& v : y) {
+  for (const auto& v : y) {
     Vec<3> d = v - out.mean;
     d(2) = wrap_angle(d(2));
     out.cov += d * d.transpose();
   }
   out.cov /= n - 1;
   return out;
+}
+
+Pose transform_monte_carlo(const Pose& receiver, const Pose& sensing, const Pose& object, std::size_t samples,
+                           std::uint64_t seed) {
+  return sample_moments(monte_carlo_samples(receiver, sensing, object, samples, seed));
 }
 
 }  // namespace cpm::reference

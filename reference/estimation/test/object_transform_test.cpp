@@ -8,7 +8,6 @@ namespace {
 
 constexpr double kDeg = std::numbers::pi / 180;
 
-
 }  // namespace
 
 TEST(ObjectTransform, KnownGeometry) {

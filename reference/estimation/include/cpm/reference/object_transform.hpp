@@ -6,6 +6,7 @@
 // in the sensing station's frame.
 #pragma once
 #include <cstdint>
+#include <vector>
 
 #include "cpm/reference/unscented.hpp"
 
@@ -34,6 +35,12 @@ inline constexpr AngleMask<3> kPoseAngles{false, false, true};
 
 Pose transform_unscented(const Pose& receiver, const Pose& sensing, const Pose& object, const UtParameters& p = {});
 Pose transform_linearised(const Pose& receiver, const Pose& sensing, const Pose& object);
+/// `samples` draws of the augmented Gaussian pushed through the transformation (the true distribution,
+/// sampled).
+std::vector<Vec<3>> monte_carlo_samples(const Pose& receiver, const Pose& sensing, const Pose& object,
+                                        std::size_t samples, std::uint64_t seed);
+/// Sample mean and covariance of transformed samples (circular mean of theta).
+Pose sample_moments(const std::vector<Vec<3>>& samples);
 /// Sample mean and covariance (circular mean of theta) of `samples` draws pushed through the
 /// transformation: the reference the other two are measured against.
 Pose transform_monte_carlo(const Pose& receiver, const Pose& sensing, const Pose& object, std::size_t samples,

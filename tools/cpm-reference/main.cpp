@@ -1,0 +1,80 @@
+// cpm-reference: the studies of the reference cooperative-perception pipeline
+// (docs/estimation.md, docs/tracking.md). Exit status: 0 done; 2 usage error or
+// a study that could not complete (nothing is written then).
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <exception>
+#include <string>
+
+#include "io.hpp"
+#include "transform_study.hpp"
+
+namespace {
+
+using namespace cpm::tools;
+namespace study = cpm::reference::study;
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{
+      "The studies of the reference cooperative-perception pipeline built on the CPM codec.\n"
+      "Exit status: 0 done; 2 usage error, or a study that could not complete (it then leaves no output files).",
+      "cpm-reference"};
+  app.require_subcommand(1);
+
+  auto* ts = app.add_subcommand(
+      "transform-study",
+      "The paper's numerical study of the object transformation (Table I, Figs 9 and 10) through real CPMs:\n"
+      "a sensing station at (100 m, 100 m) facing East (an IRSU in v2i, a CAV in v2v) sends every 100 ms a CPM\n"
+      "with 20 static objects 5 .. 100 m ahead of it (sigma 0.5 m, 6 deg); the receiving CAV, driving East from\n"
+      "(0 m, 75 m) at 2 m/s, decodes it and transforms each object into its own frame (unscented transform over\n"
+      "both poses and the object). Writes into DIR: ellipses.csv (one row per time, object and sigma setting),\n"
+      "summary.json (the paper's claims, UT vs linearisation vs Monte Carlo, where the Gaussian breaks down),\n"
+      "fig-testN-ellipses.png and fig-banana.png with their gnuplot sources.");
+  study::Options o;
+  std::string study_case, output;
+  ts->add_option("--test", o.test, "1: the CAV's sigma_heading 0.05, 0.5, 1, 1.5, 2 deg (sigma_pos 0.25 m); "
+                                   "2: its sigma_pos 0.005, 0.25, 0.5, 0.75, 1 m (sigma_heading 0.5 deg)")
+      ->required()
+      ->check(CLI::IsMember({1, 2}));
+  ts->add_option("--case", study_case, "v2i: the sensing station is an IRSU (sigma 0.005 m, epsilon heading); "
+                                       "v2v: a CAV with the receiving CAV's uncertainty")
+      ->required()
+      ->check(CLI::IsMember({"v2i", "v2v"}));
+  ts->add_option("--cpm-version", o.cpm_version, "1: TR 103 562 CPMs, 2: TS 103 324 CPMs")
+      ->check(CLI::IsMember({1, 2}))
+      ->capture_default_str();
+  ts->add_option("--output", output, "Directory for the outputs (created if missing)")->required()->type_name("DIR");
+  ts->add_option("--duration", o.duration_s, "Seconds of driving (the CAV ends at x = 2 * duration)")
+      ->check(CLI::Range(0.0, 600.0))
+      ->capture_default_str();
+  ts->add_option("--samples", o.monte_carlo_samples, "Monte Carlo samples per comparison")
+      ->check(CLI::Range(100, 10'000'000))
+      ->capture_default_str();
+  ts->add_option("--seed", o.seed, "Seed of the Monte Carlo comparisons")->capture_default_str();
+  bool no_figures = false;
+  ts->add_flag("--no-figures", no_figures, "Do not draw the figures (no gnuplot needed)");
+  ts->add_option("--gnuplot", o.gnuplot, "The gnuplot program")->capture_default_str();
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    int rc = app.exit(e);
+    return rc == 0 ? kOk : kUsage;
+  }
+  try {
+    if (*ts) {
+      o.study_case = study_case == "v2v" ? study::Case::v2v : study::Case::v2i;
+      o.figures = !no_figures;
+      const auto out = study::run(o, output);
+      std::fprintf(stderr, "cpm-reference transform-study: test %d, %s, CPM v%d: %zu rows\n", o.test, study_case.c_str(),
+                   o.cpm_version, out.rows);
+      for (const auto& f : out.files) std::printf("%s\n", f.string().c_str());
+    }
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "cpm-reference: %s\n", e.what());
+    return kUsage;
+  }
+  return kOk;
+}
