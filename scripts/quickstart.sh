@@ -1,11 +1,12 @@
 #!/usr/bin/env bash
 # First quick-start command: install the Debian packages, build, and decode the
-# bundled example CPMs with cpm-dump, and judge a generated RSU capture with cpm-conform.
+# bundled example CPMs with cpm-dump, judge a generated RSU capture with cpm-conform, and run
+# the paper's transformation study with cpm-reference.
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
 "$here/scripts/install-deps.sh"
 cmake -S "$here" -B "$here/build" -DCMAKE_BUILD_TYPE=RelWithDebInfo
-cmake --build "$here/build" -j"$(nproc)" --target cpm-dump cpm-craft cpm-conform cpm-bench-conform-capture
+cmake --build "$here/build" -j"$(nproc)" --target cpm-dump cpm-craft cpm-conform cpm-bench-conform-capture cpm-reference
 dump=$here/build/tools/cpm-dump/cpm-dump craft=$here/build/tools/cpm-craft/cpm-craft
 examples=("$here"/examples/*.uper)
 # One example as a readable tree with physical units, then all of them as JER lines...
@@ -17,5 +18,8 @@ examples=("$here"/examples/*.uper)
 # 30 s of an RSU running the reference generation service at 10 Hz, judged by cpm-conform.
 "$here/build/conformance/cpm-bench-conform-capture" 2 1 30 "$here/build/rsu-30s.pcap" >/dev/null
 "$here/build/tools/cpm-conform/cpm-conform" "$here/build/rsu-30s.pcap"
+# The paper's transformation study (test 1, V2I beside V2V) through real CPMs: ellipses.csv, summary.json, figures.
+"$here/build/tools/cpm-reference/cpm-reference" transform-study --test 1 --case v2i --output "$here/build/transform-study" >/dev/null
 echo "quickstart: ${#examples[@]} example CPMs decoded, written to build/examples.pcap (open it in Wireshark) and read back;"
 echo "quickstart: build/rsu-30s.pcap judged by cpm-conform (exit 0: no FAIL)"
+echo "quickstart: build/transform-study/ holds the transformation study (ellipses.csv, summary.json, fig-*.png)"
