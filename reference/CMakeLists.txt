@@ -1,2 +1,3 @@
 add_subdirectory(generation)
 add_subdirectory(estimation)
+add_subdirectory(tracking)

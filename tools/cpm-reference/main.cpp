@@ -6,6 +6,7 @@
 #include <exception>
 #include <string>
 
+#include "cpm/reference/track_study.hpp"
 #include "io.hpp"
 #include "transform_study.hpp"
 
@@ -57,6 +58,22 @@ int main(int argc, char** argv) {
   ts->add_flag("--no-figures", no_figures, "Do not draw the figures (no gnuplot needed)");
   ts->add_option("--gnuplot", o.gnuplot, "The gnuplot program")->capture_default_str();
 
+  auto* tr = app.add_subcommand(
+      "track-study",
+      "The GM-PHD tracker (reference/tracking: constant-velocity prediction, Kalman update, measurement-driven\n"
+      "birth, pruning and merging, labels) on a simulated scenario: vo-ma-2006 is the linear example of Vo & Ma\n"
+      "(2006): [-1000, 1000]^2 m, 100 scans of 1 s, p_D 0.98, 50 clutter points per scan on average, three\n"
+      "targets, one spawned at k = 66; crossing has two targets crossing. Writes into DIR truth.csv (t,id,x,y),\n"
+      "estimates.csv (t,label,x,y) and ospa.csv (t,ospa,cardinality_truth,cardinality_estimate; OSPA c = 100 m,\n"
+      "p = 1); prints the mean OSPA and cardinality error. docs/tracking.md has the parameters.");
+  cpm::reference::TrackStudyOptions to;
+  std::string track_output;
+  tr->add_option("--scenario", to.scenario, "The scenario")
+      ->check(CLI::IsMember(cpm::reference::track_study_scenarios()))
+      ->capture_default_str();
+  tr->add_option("--seed", to.seed, "Seed of the simulation (truth noise, detections, clutter)")->capture_default_str();
+  tr->add_option("--output", track_output, "Directory for the outputs (created if missing)")->required()->type_name("DIR");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -71,6 +88,16 @@ int main(int argc, char** argv) {
       std::fprintf(stderr, "cpm-reference transform-study: test %d, %s, CPM v%d: %zu rows\n", o.test, study_case.c_str(),
                    o.cpm_version, out.rows);
       for (const auto& f : out.files) std::printf("%s\n", f.string().c_str());
+    } else if (*tr) {
+      to.output = track_output;
+      const auto s = cpm::reference::run_track_study(to);
+      std::fprintf(stderr,
+                   "cpm-reference track-study: %s, seed %llu: %zu steps, mean OSPA %.3f m (c = %g m, p = %g), "
+                   "mean |cardinality error| %.3f, %zu labels\n",
+                   to.scenario.c_str(), static_cast<unsigned long long>(to.seed), s.steps, s.mean_ospa, s.ospa_c, s.ospa_p,
+                   s.mean_abs_cardinality_error, s.labels);
+      for (const char* f : {"truth.csv", "estimates.csv", "ospa.csv"})
+        std::printf("%s\n", (std::filesystem::path(track_output) / f).string().c_str());
     }
   } catch (const std::exception& e) {
     std::fprintf(stderr, "cpm-reference: %s\n", e.what());

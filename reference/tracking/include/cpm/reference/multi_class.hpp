@@ -1,0 +1,58 @@
+// A multi-class front: one GM-PHD filter per road-user class, so that a
+// pedestrian's detection never updates, confirms or gives birth to a vehicle
+// track (and each class keeps its own motion model, e.g. a smaller sigma_v for
+// pedestrians). Labels are per filter: a track is (class, label).
+#pragma once
+#include <map>
+#include <optional>
+#include <span>
+#include <string_view>
+#include <vector>
+
+#include "cpm/reference/gm_phd.hpp"
+
+namespace cpm::reference {
+
+enum class RoadUserClass { vehicle, pedestrian, cyclist, animal, other };
+
+std::string_view to_string(RoadUserClass c);
+
+/// The class of a cpm::view class name ("<class>/<subclass>[/...]", docs of cpm::PerceptionView):
+///  pedestrian: "vru/pedestrian...", "person/pedestrian", v2 "vehicle/pedestrian";
+///  cyclist: "vru/bicyclistAndLightVruVehicle...", "person/cyclist", v2 "vehicle/cyclist",
+///           "vehicle/lightVruVehicle";
+///  animal: "animal/...", "vru/animal...", v2 "vehicle/animal";
+///  vehicle: every other "vehicle/..." (mopeds and motorcycles too: vehicle dynamics), and
+///           "vru/motorcyclist...";
+///  other: anything else with a class ("other/...", "group", the other "person/..." and "vru/...",
+///         v2 "vehicle/roadSideUnit").
+/// nullopt for "unknown" and "" (no class to sort the detection by).
+std::optional<RoadUserClass> road_user_class(std::string_view view_class_name);
+
+struct ClassifiedMeasurement {
+  RoadUserClass cls = RoadUserClass::other;
+  Measurement z = Measurement::Zero();
+};
+
+struct ClassifiedEstimate {
+  RoadUserClass cls = RoadUserClass::other;
+  TrackEstimate estimate;
+};
+
+class MultiClassTracker {
+ public:
+  /// One filter per entry; throws std::invalid_argument when `classes` is empty or a
+  /// parameter set is invalid.
+  explicit MultiClassTracker(const std::map<RoadUserClass, GmPhdParameters>& classes);
+  /// One scan: each measurement goes to its class's filter only; every filter steps (one
+  /// with no measurement this scan sees an empty scan). Throws std::invalid_argument for a
+  /// measurement of a class that has no filter. Estimates ordered by class, then label.
+  std::vector<ClassifiedEstimate> step(std::span<const ClassifiedMeasurement> z);
+  /// Throws std::out_of_range for a class without a filter.
+  const GmPhdFilter& filter(RoadUserClass c) const;
+
+ private:
+  std::map<RoadUserClass, GmPhdFilter> filters_;
+};
+
+}  // namespace cpm::reference

@@ -1,0 +1,152 @@
+#include "cpm/reference/track_study.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <functional>
+#include <map>
+#include <set>
+#include <stdexcept>
+#include <system_error>
+
+#include "cpm/reference/gm_phd.hpp"
+#include "cpm/reference/tracking_scenario.hpp"
+
+namespace cpm::reference {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::map<std::string, std::function<ScenarioSpec()>>& scenarios() {
+  static const std::map<std::string, std::function<ScenarioSpec()>> m = {
+      {"vo-ma-2006", vo_ma_2006_spec},
+      {"crossing", crossing_spec},
+  };
+  return m;
+}
+
+std::string format(const char* fmt, auto... args) {
+  char buf[160];
+  const int n = std::snprintf(buf, sizeof buf, fmt, args...);
+  return std::string(buf, static_cast<std::size_t>(std::max(0, std::min<int>(n, sizeof buf - 1))));
+}
+
+struct OutputFile {
+  std::string name;
+  std::string content;
+};
+
+// Creates `dir` and returns the directories it had to create, innermost first, so that a
+// failed run can take them away again.
+std::vector<fs::path> make_output_dir(const fs::path& dir) {
+  std::vector<fs::path> created;
+  std::error_code ec;
+  for (fs::path p = dir; !p.empty() && !fs::exists(p, ec); p = p.parent_path()) {
+    created.push_back(p);
+    if (p == p.parent_path()) break;
+  }
+  fs::create_directories(dir, ec);
+  if (ec || !fs::is_directory(dir)) {
+    const std::string why = ec ? ec.message() : "not a directory";
+    std::error_code ignore;
+    for (const auto& p : created) fs::remove(p, ignore);  // only empty directories go
+    throw std::runtime_error("track study: cannot create output directory " + dir.string() + ": " + why);
+  }
+  return created;
+}
+
+// Every file goes to a hidden temporary name beside its final one first; only when all three
+// are written are they renamed, so a failure leaves neither partial nor mixed-run files (and
+// the directories made for the run go too).
+void write_all(const fs::path& dir, const std::vector<fs::path>& created, const std::vector<OutputFile>& files) {
+  std::vector<fs::path> temps, finals;
+  auto cleanup = [&](std::size_t renamed) {
+    std::error_code ignore;
+    for (std::size_t i = 0; i < renamed; ++i) fs::remove(finals[i], ignore);
+    for (std::size_t i = renamed; i < temps.size(); ++i) fs::remove(temps[i], ignore);
+    for (const auto& p : created) fs::remove(p, ignore);
+  };
+  for (const auto& f : files) {
+    finals.push_back(dir / f.name);
+    temps.push_back(dir / ("." + f.name + ".tmp"));
+    std::ofstream out(temps.back(), std::ios::binary | std::ios::trunc);
+    if (out) out.write(f.content.data(), static_cast<std::streamsize>(f.content.size()));
+    if (out) out.close();
+    if (!out) {
+      cleanup(0);
+      throw std::runtime_error("track study: cannot write " + temps.back().string());
+    }
+  }
+  for (std::size_t i = 0; i < files.size(); ++i) {
+    std::error_code ec;
+    fs::rename(temps[i], finals[i], ec);
+    if (ec) {
+      const std::string msg = "track study: cannot rename " + temps[i].string() + " to " + finals[i].string() + ": " +
+                              ec.message();
+      cleanup(i);
+      throw std::runtime_error(msg);
+    }
+  }
+}
+
+}  // namespace
+
+std::vector<std::string> track_study_scenarios() {
+  std::vector<std::string> out;
+  for (const auto& [name, f] : scenarios()) out.push_back(name);
+  return out;
+}
+
+TrackStudySummary run_track_study(const TrackStudyOptions& options) {
+  auto it = scenarios().find(options.scenario);
+  if (it == scenarios().end()) {
+    std::string known;
+    for (const auto& n : track_study_scenarios()) known += (known.empty() ? "" : ", ") + n;
+    throw std::invalid_argument("track study: unknown scenario \"" + options.scenario + "\" (known: " + known + ")");
+  }
+  if (options.output.empty()) throw std::invalid_argument("track study: no output directory given");
+  const auto created = make_output_dir(options.output);  // before the run: fail fast
+  const ScenarioRun run = simulate(it->second(), options.seed);
+  GmPhdFilter filter(run.spec.filter);
+  const OspaParameters op{100.0, 1.0};
+
+  std::string truth_csv = "t,id,x,y\n", est_csv = "t,label,x,y\n", ospa_csv = "t,ospa,cardinality_truth,cardinality_estimate\n";
+  TrackStudySummary s{};
+  s.ospa_c = op.c;
+  s.ospa_p = op.p;
+  std::set<TrackLabel> labels;
+  double sum_ospa = 0, sum_abs = 0, sum_signed = 0, sum_truth = 0;
+  for (const auto& scan : run.scans) {
+    const auto estimates = filter.step(scan.measurements);
+    std::vector<Eigen::Vector2d> x, y;
+    for (const auto& tr : scan.truth) {
+      x.push_back(tr.state.head<2>());
+      truth_csv += format("%.6g,%d,%.3f,%.3f\n", scan.t, tr.id, tr.state(0), tr.state(1));
+    }
+    for (const auto& e : estimates) {
+      y.push_back(e.state.head<2>());
+      labels.insert(e.label);
+      est_csv += format("%.6g,%llu,%.3f,%.3f\n", scan.t, static_cast<unsigned long long>(e.label), e.state(0), e.state(1));
+    }
+    const double d = ospa(x, y, op);
+    const long ce = cardinality_error(y.size(), x.size());
+    ospa_csv += format("%.6g,%.6g,%zu,%zu\n", scan.t, d, x.size(), y.size());
+    sum_ospa += d;
+    sum_abs += std::abs(static_cast<double>(ce));
+    sum_signed += static_cast<double>(ce);
+    sum_truth += static_cast<double>(x.size());
+    s.estimates += estimates.size();
+  }
+  s.steps = run.scans.size();
+  s.labels = labels.size();
+  const double n = static_cast<double>(s.steps);
+  s.mean_ospa = sum_ospa / n;
+  s.mean_abs_cardinality_error = sum_abs / n;
+  s.mean_cardinality_error = sum_signed / n;
+  s.mean_truth_cardinality = sum_truth / n;
+  write_all(options.output, created, {{"truth.csv", truth_csv}, {"estimates.csv", est_csv}, {"ospa.csv", ospa_csv}});
+  return s;
+}
+
+}  // namespace cpm::reference
