@@ -4,9 +4,16 @@ target_link_libraries(cpm-reference PRIVATE cpm_transform_study cpm_tracking cpm
 target_compile_options(cpm-reference PRIVATE -Wall -Wextra)
 install(TARGETS cpm-reference)
 if(CPM_BUILD_TESTS)
-  add_test(NAME cpm_reference_transform_study
+  # The paper's four studies (CPMs of both versions), one test each so that they run side by side.
+  foreach(study "1;v2i;2" "1;v2v;1" "2;v2i;1" "2;v2v;2")
+    list(JOIN study "_" name)
+    add_test(NAME cpm_reference_transform_study_${name}
+             COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_transform_study.sh $<TARGET_FILE:cpm-reference>
+                     ${PROJECT_SOURCE_DIR}/reference/estimation/study/check_ellipses.py ${study})
+  endforeach()
+  add_test(NAME cpm_reference_transform_study_errors
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_transform_study.sh $<TARGET_FILE:cpm-reference>
-                   ${PROJECT_SOURCE_DIR}/reference/estimation/study/check_ellipses.py)
+                   ${PROJECT_SOURCE_DIR}/reference/estimation/study/check_ellipses.py errors)
   add_test(NAME cpm_reference_track_study
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_track_study.sh $<TARGET_FILE:cpm-reference>
                    ${CMAKE_CURRENT_SOURCE_DIR}/check_ospa.py)

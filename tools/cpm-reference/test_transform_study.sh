@@ -2,9 +2,12 @@
 # cpm-reference transform-study as a user runs it: the paper's four studies (tests 1, 2 x V2I, V2V)
 # through CPMs of both versions, each ellipses.csv checked against an independent Monte Carlo
 # (check_ellipses.py), the claims of summary.json, the figures, and the failure modes.
-# Usage: test_transform_study.sh CPM_REFERENCE CHECK_ELLIPSES_PY
+# Usage: test_transform_study.sh CPM_REFERENCE CHECK_ELLIPSES_PY TEST CASE CPM_VERSION   (one study)
+#        test_transform_study.sh CPM_REFERENCE CHECK_ELLIPSES_PY errors                  (the failure modes)
+# (one CTest each, so that they run side by side)
 set -u
 ref=$1 checker=$2
+shift 2
 # shellcheck source=../test/cli_lib.sh
 . "$(dirname "$0")/../test/cli_lib.sh"
 
@@ -14,8 +17,7 @@ claim() {  # claim SUMMARY PYTHON-EXPRESSION-over-s
 }
 is_png() { test "$(head -c 8 "$1" | od -An -tx1 | tr -d ' ')" = 89504e470d0a1a0a; }
 
-for study in "1 v2i 2" "1 v2v 1" "2 v2i 1" "2 v2v 2"; do
-  set -- $study
+if [ "$1" != errors ]; then
   out=$tmp/test$1-$2-v$3
   "$ref" transform-study --test "$1" --case "$2" --cpm-version "$3" --output "$out" >"$tmp/files.txt" 2>"$tmp/err.txt"
   check "test $1 $2 v$3: exit 0" test $? = 0
@@ -41,13 +43,18 @@ for study in "1 v2i 2" "1 v2v 1" "2 v2i 1" "2 v2v 2"; do
   check "test $1 $2 v$3: banana figure" is_png "$out/fig-banana.png"
   check "test $1 $2 v$3: stdout lists the files" grep -q "summary.json" "$tmp/files.txt"
   check "test $1 $2 v$3: no temporary left" test -z "$(ls -A "$out" | grep '^\.')"
-done
-# V2V sensing sigmas come through the CPM: 0.25 m -> SemiAxisLength 0.62 m -> 0.2533 m.
-check "v2v: the sensing CAV's sigma_pos as decoded" \
-  awk -F, 'NR > 1 && ($15 < 0.2532 || $15 > 0.2534) {bad = 1} END {exit bad}' "$tmp/test1-v2v-v1/ellipses.csv"
-# A tampered result must be caught by the checker (it can fail).
-awk -F, 'BEGIN {OFS = ","} NR > 1 && $3 == "0.0" && $4 == 20 {$21 = $21 * 1.2} {print}' "$tmp/test1-v2i-v2/ellipses.csv" >"$tmp/bad.csv"
-check "checker: a 20 % wrong covariance disagrees" test "$(status python3 "$checker" "$tmp/bad.csv" --samples 5000 --random 0)" = 1
+  if [ "$1 $2" = "1 v2v" ]; then
+    # V2V sensing sigmas come through the CPM: 0.25 m -> SemiAxisLength 0.62 m -> 0.2533 m.
+    check "v2v: the sensing CAV's sigma_pos as decoded" \
+      awk -F, 'NR > 1 && ($15 < 0.2532 || $15 > 0.2534) {bad = 1} END {exit bad}' "$out/ellipses.csv"
+  fi
+  # A tampered result must be caught by the checker (it can fail).
+  awk -F, 'BEGIN {OFS = ","} NR > 1 && $3 == "0.0" && $4 == 20 {$21 = $21 * 1.2} {print}' "$out/ellipses.csv" >"$tmp/bad.csv"
+  check "checker: a 20 % wrong covariance disagrees" test "$(status python3 "$checker" "$tmp/bad.csv" --samples 5000 --random 0)" = 1
+  echo "$pass passed, $fail failed"
+  test "$fail" = 0
+  exit
+fi
 
 # Failure modes: usage errors exit 2; a study that cannot finish leaves no files.
 check "--test 3: exit 2" test "$(status "$ref" transform-study --test 3 --case v2i --output "$tmp/x")" = 2
