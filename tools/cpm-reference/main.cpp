@@ -32,7 +32,7 @@ int main(int argc, char** argv) {
       "(0 m, 75 m) at 2 m/s, decodes it and transforms each object into its own frame (unscented transform over\n"
       "both poses and the object). Writes into DIR: ellipses.csv (one row per time, object and sigma setting),\n"
       "summary.json (the paper's claims, UT vs linearisation vs Monte Carlo, where the Gaussian breaks down),\n"
-      "fig-testN-ellipses.png and fig-banana.png with their gnuplot sources.");
+      "fig-testN-ellipses.png (also -by-position) and fig-banana.png with their gnuplot sources.");
   study::Options o;
   std::string study_case, output;
   ts->add_option("--test", o.test, "1: the CAV's sigma_heading 0.05, 0.5, 1, 1.5, 2 deg (sigma_pos 0.25 m); "

@@ -40,6 +40,7 @@ if [ "$1" != errors ]; then
   check "test $1 $2 v$3: CPMs really sent" claim "$out/summary.json" \
     "s['study']['cpms_encoded_and_decoded'] == 2505 and s['study']['cpm_version'] == $3"
   check "test $1 $2 v$3: figures are PNG" is_png "$out/fig-test$1-ellipses.png"
+  check "test $1 $2 v$3: figure by receiver position" is_png "$out/fig-test$1-ellipses-by-position.png"
   check "test $1 $2 v$3: banana figure" is_png "$out/fig-banana.png"
   check "test $1 $2 v$3: stdout lists the files" grep -q "summary.json" "$tmp/files.txt"
   check "test $1 $2 v$3: no temporary left" test -z "$(ls -A "$out" | grep '^\.')"

@@ -527,15 +527,44 @@ Outputs run(const Options& o, const std::filesystem::path& dir) {
         }
     const std::string stem = "fig-test" + std::to_string(o.test) + "-ellipses";
     st.write(stem + ".dat", dat);
+    // The paper's layout: one panel per setting, V2I beside V2V, the three receiver positions in colour.
     std::ostringstream gp;
     gp << "# " << stem << ".png: 95 % ellipses of the 20 objects in the receiving CAV's frame (cpm-reference transform-study)\n"
-       << "set terminal pngcairo size 2400,2000 font 'sans,9'\nset output '" << stem << ".png'\n"
+       << "set terminal pngcairo size 1500,2100 font 'sans,10'\nset output '" << stem << ".png'\n"
+       << "set multiplot layout " << sets.size() << ",2 title 'Test " << o.test << " (CPM v" << o.cpm_version
+       << "): 95 % ellipses of the 20 objects in the receiving CAV frame' font ',12'\n"
+       << "set xlabel 'x_r (m, forward)'\nset ylabel 'y_r (m, left)'\nset key outside right top font ',8'\nset grid\n";
+    for (std::size_t si = 0; si < sets.size(); ++si) {
+      const double pad = 0.05 * (yrange[si].second - yrange[si].first);
+      gp << "set yrange [" << yrange[si].first - pad << ":" << yrange[si].second + pad << "]\n";
+      for (int c = 0; c < 2; ++c) {
+        gp << "set title '" << (c == 0 ? "V2I" : "V2V") << ": " << setting_label(o.test, sets[si]) << "'\nplot ";
+        for (std::size_t p = 0; p < times.size(); ++p) {
+          char buf[200];
+          std::snprintf(buf, sizeof buf, "'%s.dat' index %zu with lines lw 1 lc %zu title 'CAV at %.0f m'%s", stem.c_str(),
+                        (c * sets.size() + si) * times.size() + p, p + 1, kReceiverX0 + kReceiverSpeed * times[p],
+                        p + 1 < times.size() ? ", " : "\n");
+          gp << buf;
+        }
+      }
+    }
+    gp << "unset multiplot\n";
+    st.write(stem + ".gp", gp.str());
+    st.path(stem + ".png");
+    run_gnuplot(o, st, stem + ".gp");
+    figures.push_back(stem + ".png");
+
+    // The same ellipses one receiver position per panel, where the overlaid sets are hard to tell apart.
+    const std::string grid = stem + "-by-position";
+    std::ostringstream gg;
+    gg << "# " << grid << ".png: " << stem << ".png with one panel per receiver position (cpm-reference transform-study)\n"
+       << "set terminal pngcairo size 2400,2000 font 'sans,9'\nset output '" << grid << ".png'\n"
        << "set multiplot layout " << sets.size() << "," << 2 * times.size() << " title 'Test " << o.test << " (CPM v"
        << o.cpm_version << "): 95 % ellipses of the 20 objects in the receiving CAV frame (x forward, y left; m)' font ',12'\n"
        << "unset key\nset grid\nset xtics 50\n";
     for (std::size_t si = 0; si < sets.size(); ++si) {
       const double pad = 0.05 * (yrange[si].second - yrange[si].first);
-      gp << "set yrange [" << yrange[si].first - pad << ":" << yrange[si].second + pad << "]\n";
+      gg << "set yrange [" << yrange[si].first - pad << ":" << yrange[si].second + pad << "]\n";
       for (int c = 0; c < 2; ++c)
         for (std::size_t p = 0; p < times.size(); ++p) {
           const std::size_t idx = (c * sets.size() + si) * times.size() + p;
@@ -543,14 +572,14 @@ Outputs run(const Options& o, const std::filesystem::path& dir) {
           std::snprintf(buf, sizeof buf, "set title \"%s, CAV at x = %.0f m\\n%s\"\nplot '%s.dat' index %zu with lines lw 1 lc %d\n",
                         c == 0 ? "V2I" : "V2V", kReceiverX0 + kReceiverSpeed * times[p], setting_label(o.test, sets[si]).c_str(),
                         stem.c_str(), idx, c == 0 ? 7 : 6);
-          gp << buf;
+          gg << buf;
         }
     }
-    gp << "unset multiplot\n";
-    st.write(stem + ".gp", gp.str());
-    st.path(stem + ".png");
-    run_gnuplot(o, st, stem + ".gp");
-    figures.push_back(stem + ".png");
+    gg << "unset multiplot\n";
+    st.write(grid + ".gp", gg.str());
+    st.path(grid + ".png");
+    run_gnuplot(o, st, grid + ".gp");
+    figures.push_back(grid + ".png");
 
     // The banana: Monte Carlo samples of the farthest object with the UT and linearised 95 % ellipses.
     std::string bd;
