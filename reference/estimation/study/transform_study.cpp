@@ -527,16 +527,29 @@ Outputs run(const Options& o, const std::filesystem::path& dir) {
         }
     const std::string stem = "fig-test" + std::to_string(o.test) + "-ellipses";
     st.write(stem + ".dat", dat);
+    auto begin_figure = [&](std::ostringstream& g, const std::string& name, const char* size, std::size_t columns) {
+      g << "# " << name << ".png: 95 % ellipses of the 20 objects in the receiving CAV's frame (cpm-reference transform-study)\n"
+        << "set terminal pngcairo size " << size << "\nset output '" << name << ".png'\n"
+        << "set multiplot layout " << sets.size() << "," << columns << " title 'Test " << o.test << " (CPM v" << o.cpm_version
+        << "): 95 % ellipses of the 20 objects in the receiving CAV frame (x forward, y left; m)' font ',12'\nset grid\n";
+    };
+    // Writes the script, runs gnuplot on it, and records the picture.
+    auto draw = [&](const std::string& name, const std::string& script) {
+      st.write(name + ".gp", script + "unset multiplot\n");
+      st.path(name + ".png");
+      run_gnuplot(o, st, name + ".gp");
+      figures.push_back(name + ".png");
+    };
+    auto row_yrange = [&](std::size_t si) {
+      const double pad = 0.05 * (yrange[si].second - yrange[si].first);
+      return "set yrange [" + std::to_string(yrange[si].first - pad) + ":" + std::to_string(yrange[si].second + pad) + "]\n";
+    };
     // The paper's layout: one panel per setting, V2I beside V2V, the three receiver positions in colour.
     std::ostringstream gp;
-    gp << "# " << stem << ".png: 95 % ellipses of the 20 objects in the receiving CAV's frame (cpm-reference transform-study)\n"
-       << "set terminal pngcairo size 1500,2100 font 'sans,10'\nset output '" << stem << ".png'\n"
-       << "set multiplot layout " << sets.size() << ",2 title 'Test " << o.test << " (CPM v" << o.cpm_version
-       << "): 95 % ellipses of the 20 objects in the receiving CAV frame' font ',12'\n"
-       << "set xlabel 'x_r (m, forward)'\nset ylabel 'y_r (m, left)'\nset key outside right top font ',8'\nset grid\n";
+    begin_figure(gp, stem, "1500,2100 font 'sans,10'", 2);
+    gp << "set xlabel 'x_r (m, forward)'\nset ylabel 'y_r (m, left)'\nset key outside right top font ',8'\n";
     for (std::size_t si = 0; si < sets.size(); ++si) {
-      const double pad = 0.05 * (yrange[si].second - yrange[si].first);
-      gp << "set yrange [" << yrange[si].first - pad << ":" << yrange[si].second + pad << "]\n";
+      gp << row_yrange(si);
       for (int c = 0; c < 2; ++c) {
         gp << "set title '" << (c == 0 ? "V2I" : "V2V") << ": " << setting_label(o.test, sets[si]) << "'\nplot ";
         for (std::size_t p = 0; p < times.size(); ++p) {
@@ -548,23 +561,15 @@ Outputs run(const Options& o, const std::filesystem::path& dir) {
         }
       }
     }
-    gp << "unset multiplot\n";
-    st.write(stem + ".gp", gp.str());
-    st.path(stem + ".png");
-    run_gnuplot(o, st, stem + ".gp");
-    figures.push_back(stem + ".png");
+    draw(stem, gp.str());
 
     // The same ellipses one receiver position per panel, where the overlaid sets are hard to tell apart.
     const std::string grid = stem + "-by-position";
     std::ostringstream gg;
-    gg << "# " << grid << ".png: " << stem << ".png with one panel per receiver position (cpm-reference transform-study)\n"
-       << "set terminal pngcairo size 2400,2000 font 'sans,9'\nset output '" << grid << ".png'\n"
-       << "set multiplot layout " << sets.size() << "," << 2 * times.size() << " title 'Test " << o.test << " (CPM v"
-       << o.cpm_version << "): 95 % ellipses of the 20 objects in the receiving CAV frame (x forward, y left; m)' font ',12'\n"
-       << "unset key\nset grid\nset xtics 50\n";
+    begin_figure(gg, grid, "2400,2000 font 'sans,9'", 2 * times.size());
+    gg << "unset key\nset xtics 50\n";
     for (std::size_t si = 0; si < sets.size(); ++si) {
-      const double pad = 0.05 * (yrange[si].second - yrange[si].first);
-      gg << "set yrange [" << yrange[si].first - pad << ":" << yrange[si].second + pad << "]\n";
+      gg << row_yrange(si);
       for (int c = 0; c < 2; ++c)
         for (std::size_t p = 0; p < times.size(); ++p) {
           const std::size_t idx = (c * sets.size() + si) * times.size() + p;
@@ -575,11 +580,7 @@ Outputs run(const Options& o, const std::filesystem::path& dir) {
           gg << buf;
         }
     }
-    gg << "unset multiplot\n";
-    st.write(grid + ".gp", gg.str());
-    st.path(grid + ".png");
-    run_gnuplot(o, st, grid + ".gp");
-    figures.push_back(grid + ".png");
+    draw(grid, gg.str());
 
     // The banana: Monte Carlo samples of the farthest object with the UT and linearised 95 % ellipses.
     std::string bd;
@@ -609,11 +610,7 @@ Outputs run(const Options& o, const std::filesystem::path& dir) {
          << "'' index " << 3 * b + 1 << " with lines lw 2 lc rgb '#0060c0' title 'unscented', "
          << "'' index " << 3 * b + 2 << " with lines lw 2 dt 2 lc rgb '#c03000' title 'linearised'\n";
     }
-    bg << "unset multiplot\n";
-    st.write("fig-banana.gp", bg.str());
-    st.path("fig-banana.png");
-    run_gnuplot(o, st, "fig-banana.gp");
-    figures.push_back("fig-banana.png");
+    draw("fig-banana", bg.str());
   }
   sum["figures"] = figures;
   st.write("summary.json", sum.dump(2) + "\n");

@@ -56,37 +56,14 @@ int birth_scan() {
   return 0;
 }
 
-// The Crossing test's criterion: before (k 5..15) and after (k 27..) the meeting, the estimate
-// nearest each truth (within 30 m) carries one label, the same, and the two differ.
-bool labels_kept(const ScenarioRun& run) {
-  GmPhdFilter f(run.spec.filter);
-  std::map<int, std::set<TrackLabel>> before, after;
-  for (const auto& scan : run.scans) {
-    const auto e = f.step(scan.measurements);
-    for (const auto& t : scan.truth) {
-      double best = 1e9;
-      TrackLabel label = 0;
-      for (const auto& s : e) {
-        const double d = (s.state.head<2>() - t.state.head<2>()).norm();
-        if (d < best) best = d, label = s.label;
-      }
-      if (best > 30) continue;
-      if (scan.step >= 5 && scan.step <= 15) before[t.id].insert(label);
-      if (scan.step >= 27) after[t.id].insert(label);
-    }
-  }
-  return before[1].size() == 1 && before[2].size() == 1 && after[1] == before[1] && after[2] == before[2] &&
-         before[1] != before[2];
-}
-
-int crossing_labels(unsigned long n) {
+int crossing_label_runs(unsigned long n) {
   std::printf("| filter sigma_v (m/s^2) | runs keeping both labels |\n|---:|---:|\n");
   for (double sv : {1.0, 5.0}) {
     unsigned long kept = 0;
     for (unsigned long seed = 1; seed <= n; ++seed) {
       auto spec = crossing_spec();
       spec.filter.motion.sigma_v = sv;
-      kept += labels_kept(simulate(spec, seed));
+      kept += crossing_labels(simulate(spec, seed)).kept();  // the Crossing test's criterion
     }
     std::printf("| %.0f | %lu / %lu |\n", sv, kept, n);
   }
@@ -98,7 +75,7 @@ int crossing_labels(unsigned long n) {
 int main(int argc, char** argv) {
   if (argc > 1 && std::string(argv[1]) == "--birth-scan") return birth_scan();
   if (argc > 1 && std::string(argv[1]) == "--crossing-labels")
-    return crossing_labels(argc > 2 ? std::strtoul(argv[2], nullptr, 10) : 100);
+    return crossing_label_runs(argc > 2 ? std::strtoul(argv[2], nullptr, 10) : 100);
   const unsigned long n = argc > 1 ? std::strtoul(argv[1], nullptr, 10) : 10;
   const std::string scenario = argc > 2 ? argv[2] : "vo-ma-2006";
   namespace fs = std::filesystem;

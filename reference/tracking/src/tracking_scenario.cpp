@@ -134,4 +134,33 @@ ScenarioSpec crossing_spec() {
   return s;
 }
 
+CrossingLabels crossing_labels(const ScenarioRun& run) {
+  GmPhdFilter f(run.spec.filter);
+  CrossingLabels out;
+  for (const auto& scan : run.scans) {
+    const auto e = f.step(scan.measurements);
+    for (const auto& t : scan.truth) {
+      double best = 1e9;
+      TrackLabel label = 0;
+      for (const auto& s : e) {
+        const double d = (s.state.head<2>() - t.state.head<2>()).norm();
+        if (d < best) best = d, label = s.label;
+      }
+      if (best > 30) continue;  // a missed detection: no estimate this step
+      if (scan.step >= 5 && scan.step <= 15) out.before[t.id].insert(label);
+      if (scan.step >= 27) out.after[t.id].insert(label), ++out.steps_seen_after[t.id];
+    }
+  }
+  return out;
+}
+
+bool CrossingLabels::kept() const {
+  auto at = [](const std::map<int, std::set<TrackLabel>>& m, int id) {
+    auto it = m.find(id);
+    return it == m.end() ? std::set<TrackLabel>{} : it->second;
+  };
+  return at(before, 1).size() == 1 && at(before, 2).size() == 1 && at(after, 1) == at(before, 1) &&
+         at(after, 2) == at(before, 2) && at(before, 1) != at(before, 2);
+}
+
 }  // namespace cpm::reference

@@ -150,30 +150,17 @@ TEST(Crossing, EachTargetKeepsItsLabelThroughTheCrossing) {
   // before and after, and the two targets' labels must differ. Over seeds 1..100 this holds for
   // 98 (docs/tracking.md); the assertion is on seeds 1..10.
   for (std::uint64_t seed = 1; seed <= 10; ++seed) {
-    const auto run = simulate(crossing_spec(), seed);
-    GmPhdFilter f(run.spec.filter);
-    std::map<int, std::set<TrackLabel>> before, after;
-    std::map<int, int> seen_after;
-    for (const auto& scan : run.scans) {
-      const auto e = f.step(scan.measurements);
-      for (const auto& t : scan.truth) {
-        double best = 1e9;
-        TrackLabel label = 0;
-        for (const auto& s : e) {
-          const double d = (s.state.head<2>() - t.state.head<2>()).norm();
-          if (d < best) best = d, label = s.label;
-        }
-        if (best > 30) continue;  // a missed detection: no estimate this step
-        if (scan.step >= 5 && scan.step <= 15) before[t.id].insert(label);
-        if (scan.step >= 27) after[t.id].insert(label), ++seen_after[t.id];
-      }
-    }
+    auto l = crossing_labels(simulate(crossing_spec(), seed));
+    auto& before = l.before;
+    auto& after = l.after;
+    auto& seen_after = l.steps_seen_after;
     for (int id : {1, 2}) {
       ASSERT_EQ(before[id].size(), 1u) << "seed " << seed << " target " << id;
       EXPECT_EQ(after[id], before[id]) << "seed " << seed << " target " << id;
       EXPECT_GE(seen_after[id], 10) << "seed " << seed << " target " << id;
     }
     EXPECT_NE(*before[1].begin(), *before[2].begin()) << "seed " << seed;
+    EXPECT_TRUE(l.kept()) << "seed " << seed;  // what cpm-track-bench --crossing-labels counts
   }
 }
 

@@ -8,6 +8,8 @@
 // (docs/tracking.md says which figures are the paper's and which were chosen).
 #pragma once
 #include <cstdint>
+#include <map>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -67,5 +69,15 @@ ScenarioSpec vo_ma_2006_spec();
 /// average); the filter's sigma_v = 1 m/s^2, the paper's other models. 40 steps. The test of
 /// label persistence.
 ScenarioSpec crossing_spec();
+
+/// The labels a filter run over `run` gives each truth of crossing_spec(): the nearest estimate's
+/// (within 30 m) before (k 5..15) and after (k 27..) the meeting at k = 21.
+struct CrossingLabels {
+  std::map<int, std::set<TrackLabel>> before, after;
+  std::map<int, int> steps_seen_after;
+  /// One label per target before, the same after, and the two differ.
+  bool kept() const;
+};
+CrossingLabels crossing_labels(const ScenarioRun& run);
 
 }  // namespace cpm::reference
