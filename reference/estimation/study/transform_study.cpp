@@ -86,7 +86,7 @@ nlohmann::json sensing_document(Case c, int version, const Setting& s, std::int6
     objects.push_back({{"id", k},
                        {"position", {{"x_m", x}, {"y_m", y}, {"sigma_m", {kObjectSigmaPos, kObjectSigmaPos}}}},
                        {"yaw", {{"angle_deg", rot / kDeg}, {"sigma_deg", kObjectSigmaYawDeg}}},
-                       {"classification", {{{"class", version == 1 ? "vehicle/passengerCar" : "vehicle/passengerCar"},
+                       {"classification", {{{"class", "vehicle/passengerCar"},  // the same name in both versions
                                             {"confidence", 0.9}}}}});
   }
   return j;
