@@ -7,6 +7,7 @@
 %%
 %% Usage:
 %%   cpm_oracle.escript --asn-dir DIR --version v1|v2 [--work-dir DIR]
+%%                      [--cdd 2.1.1|2.2.1|2.4.1] [--cdd-dir DIR] [--cdd-patch FILE|none]
 %%                      [--cpm-containers-length with-extension-bit|without-extension-bit]
 %%                      [--object-age check|skip] [--patch FILE|none] [--verbose]
 %%                      FILE...
@@ -32,9 +33,26 @@
 %%   copies, each copy is saved under its ASN.1 module name (Erlang resolves
 %%   IMPORTS ... FROM <Module> through <Module>.asn / <Module>.asn1db) and
 %%   compiled with asn1ct (uper) in dependency order.
+%% --cdd EDITION (v2 only; ignored for v1): the edition of the Common Data
+%%   Dictionary (ETSI TS 102 894-2) the v2 CPM modules are compiled against.
+%%   2.1.1 (default) is CDD 3.1, the one TS 103 324 V2.1.1 imports: the CDD in the
+%%   v2 directory, as before this option existed. 2.2.1 (CDD 4.1) and 2.4.1 (CDD 4.3)
+%%   are the 4.x dialect of deployed stacks (vanetza, Artery, Wireshark 4.4+); five
+%%   CPM types then encode differently (CDD-EDITIONS.md). Their CDD is taken from
+%%   cdd-v2.2.1/ or cdd-v2.4.1/ in --asn-dir (or beside the v2 directory), or from
+%%   --cdd-dir. The CDD's module OID must name the edition (else exit 3). The CPM
+%%   modules' imports of CDD 3.1 are rewritten to the 4.x OID, as deployed stacks do
+%%   (Erlang itself resolves IMPORTS by module name only).
+%% --cdd-dir DIR: take the CDD (the .asn file in DIR that defines ETSI-ITS-CDD)
+%%   from DIR, e.g. when --asn-dir is a build tree's copy without cdd-v2.x folders.
+%% --cdd-patch FILE|none: the patch applied to a 4.x CDD (default:
+%%   erlang-cdd-v2.2.1.patch / erlang-cdd-v2.4.1.patch next to this script; the
+%%   same wire-format-preserving fixes as erlang-modules.patch makes to CDD 3.1).
+%%   --patch none disables it too. Unused for 2.1.1, which erlang-modules.patch covers.
 %% --work-dir DIR: where compiled modules are cached (default: the user cache
-%%   directory, ~/.cache/cpm-erlang-oracle). One subdirectory per version, form
-%%   and content hash of (modules, patch, options, OTP and asn1 versions); a
+%%   directory, ~/.cache/cpm-erlang-oracle). One subdirectory per version, CDD
+%%   edition, form and content hash of (modules, patches, options, OTP and asn1
+%%   versions); a
 %%   cache entry is built in a private temporary directory and renamed into
 %%   place, so parallel runs do not see half-built entries.
 %% --cpm-containers-length (v2 only; ignored for v1): the form of the
@@ -62,8 +80,6 @@
 %% with the same wrong width, the round trip still succeeds.
 -mode(compile).
 
--define(ORACLE_VSN, 1).
-
 main(Args) ->
     try
         Opts = parse_args(Args, defaults()),
@@ -79,6 +95,7 @@ main(Args) ->
 
 usage() ->
     "usage: cpm_oracle.escript --asn-dir DIR --version v1|v2 [--work-dir DIR]\n"
+    "         [--cdd 2.1.1|2.2.1|2.4.1] [--cdd-dir DIR] [--cdd-patch FILE|none]\n"
     "         [--cpm-containers-length with-extension-bit|without-extension-bit]\n"
     "         [--object-age check|skip] [--patch FILE|none] [--verbose] FILE...\n".
 
@@ -88,7 +105,8 @@ usage() ->
 defaults() ->
     #{asn_dir => undefined, version => undefined,
       work_dir => filename:basedir(user_cache, "cpm-erlang-oracle"),
-      form => with_bit, object_age => check,
+      form => with_bit, object_age => check, cdd => "2.1.1", cdd_dir => undefined,
+      cdd_patch => default,
       patch => filename:join(script_dir(), "erlang-modules.patch"),
       verbose => false, files => []}.
 
@@ -110,6 +128,14 @@ parse_args(["--version", V | T], O) ->
         _ -> throw({usage, "bad --version ~ts (v1 or v2)", [V]})
     end;
 parse_args(["--work-dir", D | T], O) -> parse_args(T, O#{work_dir := D});
+parse_args(["--cdd", E | T], O) ->
+    case lists:keymember(E, 1, [{"2.1.1"}, {"2.2.1"}, {"2.4.1"}]) of
+        true -> parse_args(T, O#{cdd := E});
+        false -> throw({usage, "bad --cdd ~ts (2.1.1, 2.2.1 or 2.4.1)", [E]})
+    end;
+parse_args(["--cdd-dir", D | T], O) -> parse_args(T, O#{cdd_dir := D});
+parse_args(["--cdd-patch", "none" | T], O) -> parse_args(T, O#{cdd_patch := none});
+parse_args(["--cdd-patch", P | T], O) -> parse_args(T, O#{cdd_patch := P});
 parse_args(["--cpm-containers-length", F | T], O) ->
     case F of
         "with-extension-bit" -> parse_args(T, O#{form := with_bit});
@@ -148,8 +174,9 @@ run(O = #{version := V, files := Files}) ->
                  {v2, skip} -> object_age_index(Dir);
                  _ -> none
              end,
-    io:format(standard_error, "cpm_oracle: ~p, cpmContainers ~ts, objectAge ~p, modules in ~ts~n",
-              [V, form_name(V, maps:get(form, O)), maps:get(object_age, O), Dir]),
+    io:format(standard_error, "cpm_oracle: ~p~ts, cpmContainers ~ts, objectAge ~p, modules in ~ts~n",
+              [V, cdd_name(V, maps:get(cdd, O)), form_name(V, maps:get(form, O)),
+               maps:get(object_age, O), Dir]),
     Results = [check_file(F, Mod, Type, AgeIdx, O) || F <- Files],
     Count = fun(K) -> length([x || R <- Results, R =:= K]) end,
     {P, S, M} = {Count(pass), Count(skip), Count(fail)},
@@ -159,6 +186,11 @@ run(O = #{version := V, files := Files}) ->
         true -> 0;
         false -> 1
     end.
+
+cdd_name(v1, _) -> "";
+cdd_name(v2, "2.1.1") -> " (CDD 3.1 = V2.1.1)";
+cdd_name(v2, "2.2.1") -> " (CDD 4.1 = V2.2.1)";
+cdd_name(v2, "2.4.1") -> " (CDD 4.3 = V2.4.1)".
 
 form_name(v1, _) -> "n/a (v1)";
 form_name(v2, with_bit) -> "with-extension-bit";
@@ -215,8 +247,6 @@ leading_zeros(X, I) when I >= 0, (X bsr I) band 1 =:= 1 -> 7 - I;
 leading_zeros(X, I) when I > 0 -> leading_zeros(X, I - 1);
 leading_zeros(_, _) -> 8.
 
-hex(Bin) -> [io_lib:format("~2.16.0b", [B]) || <<B>> <= Bin].
-
 reason({error, {asn1, {Reason, [{M, F, A, Info} | _]}}}) ->
     Arity = if is_list(A) -> length(A); true -> A end,
     one_line(io_lib:format("~tP in ~tp:~tp/~b line ~p",
@@ -260,258 +290,20 @@ object_age_index(Dir) ->
     end.
 
 %%---------------------------------------------------------------------------
-%% Preparing and compiling the modules (cached)
+%% Preparing and compiling the modules (cached): cpm_asn1_prep.erl beside this
+%% script, compiled and loaded when the oracle starts.
 
-prepare(O = #{asn_dir := AsnDir0, version := V, form := Form, patch := PatchFile, work_dir := Work}) ->
-    AsnDir = version_dir(AsnDir0, V),
-    Files = lists:sort(filelib:wildcard(filename:join(AsnDir, "*.asn"))),
-    [throw({fatal, "no .asn modules in ~ts", [AsnDir]}) || Files =:= []],
-    Sources = [{filename:basename(F), read(F)} || F <- Files],
-    Patch = case PatchFile of
-                none -> <<>>;
-                _ -> read(PatchFile)
-            end,
-    EffForm = case V of v1 -> none; v2 -> Form end,
-    _ = application:load(asn1),
-    {ok, Asn1Vsn} = application:get_key(asn1, vsn),
-    Key = erlang:md5(term_to_binary({?ORACLE_VSN, V, EffForm, Sources, Patch,
-                                     erlang:system_info(otp_release), Asn1Vsn})),
-    Name = lists:flatten(io_lib:format("~p-~ts-~ts", [V, form_tag(EffForm), hex(binary:part(Key, 0, 6))])),
-    Final = filename:join(Work, Name),
-    case is_complete(Final, Key) of
-        true -> Final;
-        false ->
-            ok = filelib:ensure_dir(filename:join(Work, "x")),
-            Tmp = filename:join(Work, lists:flatten(io_lib:format(".tmp-~ts-~ts-~b",
-                  [Name, os:getpid(), erlang:unique_integer([positive])]))),
-            _ = file:del_dir_r(Tmp),
-            ok = file:make_dir(Tmp),
-            try
-                build(Tmp, V, Sources, Patch, EffForm, maps:get(verbose, O)),
-                ok = file:write_file(filename:join(Tmp, "stamp"), Key),
-                _ = file:del_dir_r(Final) =:= ok orelse is_complete(Final, Key),
-                case file:rename(Tmp, Final) of
-                    ok -> ok;
-                    {error, _} = E ->
-                        %% A parallel run may have put the same entry in place.
-                        is_complete(Final, Key) orelse
-                            throw({fatal, "cannot move ~ts to ~ts: ~p", [Tmp, Final, E]})
-                end,
-                Final
-            after
-                _ = file:del_dir_r(Tmp)
-            end
+prepare(O) ->
+    load_lib(cpm_asn1_prep),
+    cpm_asn1_prep:prepare(O#{rules => [uper], script_dir => script_dir()}).
+
+load_lib(Mod) ->
+    Src = filename:join(script_dir(), atom_to_list(Mod) ++ ".erl"),
+    case compile:file(Src, [binary, return_errors]) of
+        {ok, Mod, Bin} ->
+            {module, Mod} = code:load_binary(Mod, Src, Bin),
+            ok;
+        Err -> throw({fatal, "cannot compile ~ts: ~tp", [Src, Err]})
     end.
 
-form_tag(none) -> "any";
-form_tag(with_bit) -> "with-extension-bit";
-form_tag(without_bit) -> "without-extension-bit".
-
-is_complete(Dir, Key) ->
-    file:read_file(filename:join(Dir, "stamp")) =:= {ok, Key}.
-
-version_dir(Dir, V) ->
-    Sub = filename:join(Dir, atom_to_list(V)),
-    case filelib:wildcard(filename:join(Sub, "*.asn")) of
-        [] -> Dir;
-        _ -> Sub
-    end.
-
-read(F) ->
-    case file:read_file(F) of
-        {ok, B} -> B;
-        {error, R} -> throw({fatal, "cannot read ~ts: ~ts", [F, file:format_error(R)]})
-    end.
-
-build(Dir, V, Sources0, Patch, Form, Verbose) ->
-    Sources1 = apply_patch(Patch, atom_to_list(V), Sources0),
-    Sources = set_form(Form, Sources1),
-    Mods = [{module_name(Text, File), File, Text} || {File, Text} <- Sources],
-    Names = [M || {M, _, _} <- Mods],
-    [throw({fatal, "two files define module ~ts", [M]}) || M <- lists:usort(Names),
-                                                           length([x || N <- Names, N =:= M]) > 1],
-    [ok = file:write_file(filename:join(Dir, M ++ ".asn"), T) || {M, _, T} <- Mods],
-    Deps = [{M, [D || D <- imports(T), lists:member(D, Names), D =/= M]} || {M, _, T} <- Mods],
-    Order = topo_sort(Deps, []),
-    lists:foreach(
-      fun(M) ->
-              Src = filename:join(Dir, M ++ ".asn"),
-              {Res, Out} = capture(fun() -> catch asn1ct:compile(Src, [uper, {outdir, Dir}, {i, Dir}]) end),
-              [io:format(standard_error, "~ts", [Out]) || Verbose],
-              case Res of
-                  ok -> ok;
-                  _ -> throw({fatal, "asn1ct:compile of module ~ts failed: ~tp~n~ts", [M, Res, Out]})
-              end
-      end, Order).
-
-%% The ASN.1 module name: the first identifier after leading comments.
-module_name(Text, File) ->
-    case re:run(skip_comments(Text), "^([A-Za-z][A-Za-z0-9-]*)", [{capture, all_but_first, list}]) of
-        {match, [M]} -> M;
-        nomatch -> throw({fatal, "cannot find the module name in ~ts", [File]})
-    end.
-
-skip_comments(T) ->
-    case string:trim(T, leading) of
-        <<"--", R/binary>> ->
-            case binary:split(R, <<"\n">>) of
-                [_, Rest] -> skip_comments(Rest);
-                [_] -> <<>>
-            end;
-        <<"/*", R/binary>> ->
-            case binary:split(R, <<"*/">>) of
-                [_, Rest] -> skip_comments(Rest);
-                [_] -> <<>>
-            end;
-        Rest -> Rest
-    end.
-
-%% Module names after FROM (comments removed; only used to order compilation).
-imports(Text) ->
-    NoBlock = re:replace(Text, "/\\*.*?\\*/", " ", [global, dotall, {return, binary}]),
-    NoLine = re:replace(NoBlock, "--[^\\n]*", " ", [global, {return, binary}]),
-    case re:run(NoLine, "\\bFROM\\s+([A-Z][A-Za-z0-9-]*)", [global, {capture, all_but_first, list}]) of
-        {match, Ms} -> lists:usort([M || [M] <- Ms]);
-        nomatch -> []
-    end.
-
-topo_sort([], Acc) -> lists:reverse(Acc);
-topo_sort(Deps, Acc) ->
-    case [M || {M, Ds} <- Deps, Ds -- Acc =:= []] of
-        [] -> throw({fatal, "circular IMPORTS among ~p", [[M || {M, _} <- Deps]]});
-        Ready ->
-            topo_sort([D || D = {M, _} <- Deps, not lists:member(M, Ready)], lists:reverse(Ready, Acc))
-    end.
-
-%% v2, without-extension-bit: WrappedCpmContainers SIZE(1..8,...) -> SIZE(1..8).
-set_form(without_bit, Sources) ->
-    RE = "(WrappedCpmContainers\\s*::=\\s*SEQUENCE\\s*\\(?\\s*SIZE\\s*\\(\\s*1\\s*\\.\\.\\s*8)\\s*,\\s*\\.\\.\\.\\s*\\)",
-    Hits = [F || {F, T} <- Sources, re:run(T, RE) =/= nomatch],
-    case Hits of
-        [_] -> ok;
-        _ -> throw({fatal, "expected exactly one extensible WrappedCpmContainers definition, found it in ~p",
-                    [Hits]})
-    end,
-    [{F, re:replace(T, RE, "\\1)", [{return, binary}])} || {F, T} <- Sources];
-set_form(_, Sources) -> Sources.
-
-%% Runs Fun with its output (and that of processes it spawns) captured.
-capture(Fun) ->
-    Old = group_leader(),
-    GL = spawn(fun() -> gl_loop([]) end),
-    group_leader(GL, self()),
-    Res = try Fun() after group_leader(Old, self()) end,
-    GL ! {get, self()},
-    receive {captured, Out} -> {Res, Out} after 5000 -> {Res, <<>>} end.
-
-gl_loop(Acc) ->
-    receive
-        {io_request, From, Ref, Req} ->
-            {Reply, Acc1} = gl_request(Req, Acc),
-            From ! {io_reply, Ref, Reply},
-            gl_loop(Acc1);
-        {get, Pid} ->
-            Pid ! {captured, unicode:characters_to_binary(lists:reverse(Acc))}
-    end.
-
-gl_request({put_chars, _Enc, Chars}, Acc) -> {ok, [chars(Chars) | Acc]};
-gl_request({put_chars, Chars}, Acc) -> {ok, [chars(Chars) | Acc]};
-gl_request({put_chars, _Enc, M, F, A}, Acc) -> {ok, [chars(catch apply(M, F, A)) | Acc]};
-gl_request({put_chars, M, F, A}, Acc) -> {ok, [chars(catch apply(M, F, A)) | Acc]};
-gl_request({requests, Rs}, Acc) ->
-    lists:foldl(fun(R, {_, A}) -> gl_request(R, A) end, {ok, Acc}, Rs);
-gl_request({get_geometry, _}, Acc) -> {{error, enotsup}, Acc};
-gl_request({setopts, _}, Acc) -> {ok, Acc};
-gl_request(getopts, Acc) -> {[{binary, false}, {encoding, unicode}], Acc};
-gl_request(_, Acc) -> {{error, enotsup}, Acc}.
-
-chars(C) ->
-    case catch unicode:characters_to_binary(C) of
-        B when is_binary(B) -> B;
-        _ -> iolist_to_binary(io_lib:format("~tp", [C]))
-    end.
-
-%%---------------------------------------------------------------------------
-%% A strict unified-diff applier (only the sections for files of this version,
-%% i.e. paths "<version>/<file>.asn" after the a/ b/ prefix). Every hunk must
-%% match exactly (it may only move by whole lines); otherwise the build stops,
-%% because the patch is meant for these exact modules.
-
-apply_patch(<<>>, _V, Sources) -> Sources;
-apply_patch(Patch, V, Sources) ->
-    Lines = binary:split(Patch, <<"\n">>, [global]),
-    Sections = sections(Lines, []),
-    Mine = [{F, Hs} || {Path, Hs} <- Sections,
-                       {Dir, F} <- [split_path(Path)], Dir =:= V],
-    lists:foldl(
-      fun({F, Hunks}, Srcs) ->
-              case lists:keyfind(F, 1, Srcs) of
-                  false -> throw({fatal, "the patch changes ~ts/~ts, which is not among the modules", [V, F]});
-                  {F, Text} ->
-                      TL = binary:split(Text, <<"\n">>, [global]),
-                      New = apply_hunks(Hunks, TL, 0, F),
-                      lists:keyreplace(F, 1, Srcs, {F, iolist_to_binary(lists:join(<<"\n">>, New))})
-              end
-      end, Sources, Mine).
-
-split_path(Path) ->
-    P = case Path of
-            <<"b/", R/binary>> -> R;
-            _ -> Path
-        end,
-    case filename:split(binary_to_list(P)) of
-        [D, F] -> {D, F};
-        _ -> {none, binary_to_list(P)}
-    end.
-
-%% [{Path, [{OldStart, OldLines, NewLines}]}]
-sections([<<"--- ", _/binary>>, <<"+++ ", New/binary>> | T], Acc) ->
-    [Path | _] = binary:split(New, <<"\t">>),
-    {Hunks, Rest} = hunks(T, []),
-    sections(Rest, [{string:trim(Path), Hunks} | Acc]);
-sections([_ | T], Acc) -> sections(T, Acc);
-sections([], Acc) -> lists:reverse(Acc).
-
-hunks([<<"@@ ", H/binary>> | T], Acc) ->
-    {match, [OS, OC, NC]} =
-        re:run(H, "^-(\\d+)(?:,(\\d+))? \\+\\d+(?:,(\\d+))? @@", [{capture, all_but_first, list}]),
-    OldCount = count(OC),
-    NewCount = count(NC),
-    {Old, New, Rest} = hunk_body(T, OldCount, NewCount, [], []),
-    hunks(Rest, [{list_to_integer(OS), Old, New} | Acc]);
-hunks(T, Acc) -> {lists:reverse(Acc), T}.
-
-count("") -> 1;
-count(S) -> list_to_integer(S).
-
-hunk_body([<<"\\", _/binary>> | T], O, N, OA, NA) -> hunk_body(T, O, N, OA, NA);
-hunk_body(T, 0, 0, OA, NA) -> {lists:reverse(OA), lists:reverse(NA), T};
-hunk_body([<<" ", L/binary>> | T], O, N, OA, NA) -> hunk_body(T, O - 1, N - 1, [L | OA], [L | NA]);
-hunk_body([<<>> | T], O, N, OA, NA) when O > 0, N > 0 -> hunk_body(T, O - 1, N - 1, [<<>> | OA], [<<>> | NA]);
-hunk_body([<<"-", L/binary>> | T], O, N, OA, NA) when O > 0 -> hunk_body(T, O - 1, N, [L | OA], NA);
-hunk_body([<<"+", L/binary>> | T], O, N, OA, NA) when N > 0 -> hunk_body(T, O, N - 1, OA, [L | NA]);
-hunk_body(_, _, _, _, _) -> throw({fatal, "malformed hunk in the patch", []}).
-
-%% Offset: lines added so far by earlier hunks of the same file.
-apply_hunks([], Lines, _, _) -> Lines;
-apply_hunks([{Start, Old, New} | T], Lines, Offset, F) ->
-    Want = max(Start - 1 + Offset, 0),
-    Pos = find_block(Old, Lines, Want, F),
-    {Before, AtAndAfter} = lists:split(Pos, Lines),
-    After = lists:nthtail(length(Old), AtAndAfter),
-    apply_hunks(T, Before ++ New ++ After, Offset + length(New) - length(Old), F).
-
-find_block(Old, Lines, Want, F) ->
-    case lists:sublist(Lines, Want + 1, length(Old)) =:= Old of
-        true -> Want;
-        false -> search_block(Old, Lines, Want, F)
-    end.
-
-search_block(Old, Lines, Want, F) ->
-    N = length(Lines),
-    Cands = lists:sort([{abs(P - Want), P} || P <- lists:seq(0, max(N - length(Old), 0)),
-                                               lists:sublist(Lines, P + 1, length(Old)) =:= Old]),
-    case Cands of
-        [{_, P} | _] -> P;
-        [] -> throw({fatal, "a patch hunk for ~ts (near line ~b) does not match the module", [F, Want + 1]})
-    end.
+hex(Bin) -> [io_lib:format("~2.16.0b", [B]) || <<B>> <= Bin].
