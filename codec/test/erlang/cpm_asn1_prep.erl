@@ -77,8 +77,15 @@ prepare(O = #{asn_dir := AsnDir0, version := V, form := Form, work_dir := Work})
                 build(Tmp, V, Cdd, Sets, Replaced, Patch, CddPatch, EffForm, Rules,
                       maps:get(verbose, O, false)),
                 ok = file:write_file(filename:join(Tmp, "stamp"), Key),
-                _ = file:del_dir_r(Final) =:= ok orelse is_complete(Final, Key),
-                case file:rename(Tmp, Final) of
+                %% A complete entry is never removed: a parallel run may be loading
+                %% modules from it. Only a stale one (a directory without this stamp)
+                %% is; while it exists, no parallel rename onto it can succeed.
+                case filelib:is_dir(Final) andalso not is_complete(Final, Key) of
+                    true -> _ = file:del_dir_r(Final);
+                    false -> ok
+                end,
+                case is_complete(Final, Key) orelse file:rename(Tmp, Final) of
+                    true -> ok;
                     ok -> ok;
                     {error, _} = E ->
                         %% A parallel run may have put the same entry in place.

@@ -21,6 +21,10 @@
 #   CPM_DUMP_DEFAULT_CDD     what the decoder does without --cdd: detect (default) or
 #                            an edition (2.1.1, 2.2.1, 2.4.1) it then always uses
 #   CDD4_REQUIRE_DIALECT_MEMBER=1  the JER must have a top-level member naming the dialect
+#   CPM_DUMP_CDD4            the --cdd value CPM_DUMP takes for the 4.x dialect (2.4.1:
+#                            cpm-dump names 4.x by its latest edition and has no 2.2.1;
+#                            V2.2.1 and V2.4.1 give the same bits); CDD4_RUNS and the
+#                            vectors' own 2.2.1/2.4.1 are passed as this value
 #
 # Per vector and run, the expected result follows from MANIFEST.tsv:
 #   - asked for the vector's own dialect: its JER must equal NAME.jer.json;
@@ -54,6 +58,7 @@ pass=0 fail=0
 ok() { pass=$((pass + 1)); }
 bad() { fail=$((fail + 1)); echo "FAIL: $*"; }
 dialect() { case $1 in 2.1.1) echo 3.1 ;; *) echo 4.x ;; esac; }
+dump_cdd() { case $1 in 2.1.1) echo 2.1.1 ;; *) echo "${CPM_DUMP_CDD4:-2.4.1}" ;; esac; }
 
 rm -rf "$out" && mkdir -p "$out" || exit 1
 tmp=$(mktemp -d) || exit 1
@@ -81,7 +86,7 @@ jer_check() {
   if [ "$run" = default ]; then
     set -- ; policy=$default_cdd; what="(no --cdd)"
   else
-    set -- --cdd "$run"; policy=$run; what="--cdd $run"
+    set -- --cdd "$(dump_cdd "$run")"; policy=$run; what="--cdd $(dump_cdd "$run")"
   fi
   "$dump" --format jer "$@" --cpm-containers-length "$form" "$file" >"$tmp/out.json" 2>"$tmp/err"
   rc=$?
@@ -142,14 +147,14 @@ uper_check() {
 
 tab=$(printf '\t')
 n=0
-while IFS=$tab read -r name own form ambiguous other_col rest; do
+while IFS=$tab read -r name own form _ambiguous other_col _rest; do
   [ "$name" = name ] && continue
   n=$((n + 1))
   class=${other_col%@*} other=${other_col#*@}
   for run in $runs; do
     jer_check "$name" "$own" "$form" "$class" "$other" "$run"
   done
-  uper_check "$name" "$form" --cdd "$own"
+  uper_check "$name" "$form" --cdd "$(dump_cdd "$own")"
   case $default_cdd in
     detect) uper_check "$name" "$form" ;;
     *) if [ "$(dialect "$default_cdd")" = "$(dialect "$own")" ] || [ "$class" = same ] || [ "$class" = different ]; then
