@@ -15,7 +15,23 @@ set(CPM_ETSI_MODULES
   "v2|CPM-PerceivedObjectContainer.asn|ETSI TS 103 324 V2.1.1, CPM-PerceivedObjectContainer 1.1|71f3482ba2a43f874aaa5dce990baeb37c892f277529de83d1275f577ce2d533|${_ika}/cpm_ts103324/asn/CPM-PerceivedObjectContainer.asn"
   "v2|CPM-PerceptionRegionContainer.asn|ETSI TS 103 324 V2.1.1, CPM-PerceptionRegionContainer 1.1|e8fc77e0b10fe8cec191192f49d2049add8f3c1c3c4c63a364e6b64f77750910|${_ika}/cpm_ts103324/asn/CPM-PerceptionRegionContainer.asn"
   "v2|ETSI-ITS-CDD.asn|ETSI TS 102 894-2 V2.1.1, ETSI-ITS-CDD 3.1|13d6893406459a7b99bc322c3bae8e63f95114bad2ffc6e258b53ab35f02c5a0|${_ika}/cpm_ts103324/asn/cdd/ETSI-ITS-CDD.asn"
+  # The CDD 4.x editions deployed stacks compile the same CPM modules against
+  # (CDD-EDITIONS.md): the second wire dialect of CPM v2. V2.2.1 and V2.4.1 give
+  # the CPM the same bits; the codec's 4.x schema is built from V2.4.1, and the
+  # Erlang oracle compiles both.
+  "cdd-v2.2.1|ETSI-ITS-CDD.asn|ETSI TS 102 894-2 V2.2.1, ETSI-ITS-CDD 4.1|5b256fd75281a1403d8c6293409d59096f946faefa784ff99461c98f2c7d72b6|${_ika}/cam_ts103900/cdd/ETSI-ITS-CDD.asn"
+  "cdd-v2.4.1|ETSI-ITS-CDD.asn|ETSI TS 102 894-2 V2.4.1, ETSI-ITS-CDD 4.3|b114fc6803190502b28dcc27d61aa92a9d92c3dbce1258b8e33cace797201c55|${_vanetza}/9811d58e1059ba67bd3ce594739a8b966734ead3/asn1/release2/TS102894-2v241-CDD.asn"
 )
+# The module sets asn1c compiles: v1, v2 (TS 103 324 + CDD 3.1) and v2cdd4
+# (the same TS 103 324 modules + CDD 4.x V2.4.1): "folder/file" entries of the manifest.
+set(CPM_ASN1C_SETS v1 v2 v2cdd4)
+set(CPM_ASN1C_FILES_v1 v1/TR103562v211-CPM.asn v1/ITS-Container.asn v1/CAM-PDU-Descriptions.asn v1/ISO_TS_19091_CPM.asn)
+set(CPM_ASN1C_FILES_v2 v2/CPM-PDU-Descriptions.asn v2/CPM-OriginatingStationContainers.asn
+    v2/CPM-SensorInformationContainer.asn v2/CPM-PerceivedObjectContainer.asn v2/CPM-PerceptionRegionContainer.asn
+    v2/ETSI-ITS-CDD.asn)
+set(CPM_ASN1C_FILES_v2cdd4 v2/CPM-PDU-Descriptions.asn v2/CPM-OriginatingStationContainers.asn
+    v2/CPM-SensorInformationContainer.asn v2/CPM-PerceivedObjectContainer.asn v2/CPM-PerceptionRegionContainer.asn
+    cdd-v2.4.1/ETSI-ITS-CDD.asn)
 # Root PDU of each version and the asn1c patch applied before code generation.
 set(CPM_ROOT_v1 CPM)
 set(CPM_ROOT_v2 CollectivePerceptionMessage)

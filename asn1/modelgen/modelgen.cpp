@@ -177,6 +177,7 @@ struct Member {
   bool has_default = false;
   std::string default_expr;  // C++ expression of the default value
   bool extension = false;    // extension addition
+  std::string cdd4_name;     // its name in the CDD 4.x dialect, where that differs
 };
 
 struct Alternative {
@@ -184,6 +185,7 @@ struct Alternative {
   Node* type = nullptr;
   bool extension = false;
   long open_id = 0;  // open types: the key value
+  std::string cdd4_name;  // its name in the CDD 4.x dialect, where that differs
 };
 
 struct Node {
@@ -209,12 +211,53 @@ struct Node {
   std::string open_key;       // sibling member holding the key
   bool interop_size = false;  // the cpmContainers length split
   std::string comment;
+  // The CDD 4.x dialect (CDD-EDITIONS.md), where this type's bits differ there.
+  bool cdd4 = false;
+  Kind cdd4_kind{};
+  Range cdd4_value, cdd4_size;
+  std::vector<std::pair<long, std::string>> cdd4_named;  // INTEGER named numbers in 4.x
+  std::string cdd4_asn_name;
+};
+
+// One type of the other dialect's schema, as written by --digest.
+struct DigestNode {
+  std::string kind, asn_name;
+  Range value, size;
+  bool extensible = false;
+  std::vector<std::pair<long, std::string>> root_enum, ext_enum;
+  struct Child {
+    std::string name, type, presence;
+    bool extension = false;
+  };
+  std::vector<Child> children;  // members, alternatives, or the element
 };
 
 struct OpenTypeSpec {
   std::string parent, member, key;
   std::vector<std::pair<long, std::string>> alts;
 };
+
+std::vector<std::string> split(const std::string& s, char c);
+
+// The line without its /* ... */ comments (the CDD's documentation blocks
+// quote constraints: "size constraint changed to SIZE(1..16, ...)").
+std::string strip_block_comments(const std::string& line, bool& in_block) {
+  std::string out;
+  for (std::size_t i = 0; i < line.size(); ++i) {
+    if (in_block) {
+      if (line.compare(i, 2, "*/") == 0) {
+        in_block = false;
+        ++i;
+      }
+    } else if (line.compare(i, 2, "/*") == 0) {
+      in_block = true;
+      ++i;
+    } else {
+      out += line[i];
+    }
+  }
+  return out;
+}
 
 class Generator {
  public:
@@ -475,11 +518,16 @@ class Generator {
         o << "/// ENUMERATED" << (p->extensible ? " (extensible)" : "") << "\n";
         o << "enum class " << p->cpp_model << " : std::int64_t {";
         bool first = true;
+        std::set<long> values;
         for (auto* list : {&p->root_enum, &p->ext_enum})
           for (auto& [v, n] : *list) {
             o << (first ? "\n" : ",\n") << "  " << cpp_ident(n) << " = " << v;
             first = false;
+            values.insert(v);
           }
+        // Codes only CDD 4.x names (its INTEGER form of the type): one model for both dialects.
+        for (auto& [v, n] : p->cdd4_named)
+          if (!values.count(v)) o << ",\n  " << cpp_ident(n) << " = " << v << ",  // CDD 4.x only";
         o << "\n};\n";
         break;
       }
@@ -606,6 +654,7 @@ class Generator {
             o << "    static constexpr ::cpm::schema::Presence presence = ::cpm::schema::Presence::"
               << (m.has_default ? "Default" : (m.optional ? "Optional" : "Required")) << ";\n";
             o << "    static constexpr bool extension = " << (m.extension ? "true" : "false") << ";\n";
+            if (!m.cdd4_name.empty()) o << "    static constexpr const char* cdd4_name = " << str(m.cdd4_name) << ";\n";
             o << "    template <class T> static constexpr auto& get(T& v) { return v." << m.cpp_name << "; }\n";
             if (m.has_default)
               o << "    static constexpr typename type::value_type default_value() { return " << qualify_default(ns, m)
@@ -634,6 +683,7 @@ class Generator {
             o << "    using type = " << a.type->schema_name << ";\n";
             o << "    static constexpr const char* name = " << str(a.asn_name) << ";\n";
             o << "    static constexpr bool extension = " << (a.extension ? "true" : "false") << ";\n";
+            if (!a.cdd4_name.empty()) o << "    static constexpr const char* cdd4_name = " << str(a.cdd4_name) << ";\n";
             o << "    static constexpr std::int64_t id = " << a.open_id << ";\n";
             o << "  };\n";
             ++idx;
@@ -646,8 +696,33 @@ class Generator {
         default:
           break;
       }
+      if (p->cdd4) {
+        // The same place's type in CDD 4.x, where its bits differ (CDD-EDITIONS.md).
+        o << "  struct cdd4 {\n";
+        o << "    static constexpr ::cpm::schema::Kind kind = ::cpm::schema::Kind::" << kind_name(p->cdd4_kind) << ";\n";
+        if (p->cdd4_kind == Kind::SequenceOf) {
+          o << "    static constexpr ::cpm::schema::Range size = " << range_expr(p->cdd4_size) << ";\n";
+        } else {
+          o << "    static constexpr ::cpm::schema::Range value = " << range_expr(p->cdd4_value) << ";\n";
+          o << "    static constexpr std::array<::cpm::schema::Enumerator, " << p->cdd4_named.size() << "> named{{";
+          for (size_t i = 0; i < p->cdd4_named.size(); ++i)
+            o << (i ? ", " : "") << "{" << p->cdd4_named[i].first << "LL, " << str(p->cdd4_named[i].second) << "}";
+          o << "}};\n";
+        }
+        o << "  };\n";
+      }
       o << "};\n\n";
     }
+    o << "/// The types whose bits differ in the CDD 4.x dialect (each has a `cdd4` member).\n";
+    o << "inline constexpr std::array<const char*, " << std::count_if(nodes.begin(), nodes.end(), [](auto& n) { return n->cdd4; })
+      << "> cdd4_wire_differences{{";
+    bool first_diff = true;
+    for (auto& n : nodes)
+      if (n->cdd4) {
+        o << (first_diff ? "" : ", ") << str(n->asn_name.empty() ? n->schema_name : n->asn_name);
+        first_diff = false;
+      }
+    o << "}};\n\n";
     o << "}  // namespace " << ns << "::schema\n";
     (void)roots;
   }
@@ -674,8 +749,9 @@ class Generator {
       std::ifstream in(f);
       if (!in) die("cannot read " + f);
       std::string line, current;
-      bool in_body = false;
+      bool in_body = false, in_block = false;
       while (std::getline(in, line)) {
+        line = strip_block_comments(line, in_block);
         auto cpos = line.find("--");
         if (cpos != std::string::npos) line = line.substr(0, cpos);
         std::smatch m;
@@ -718,6 +794,193 @@ class Generator {
     return failures;
   }
 
+  // ------------------------------------------------------- CDD dialects
+  // --digest writes this schema as text; a run over the other dialect's
+  // descriptors reads it (--cdd4-digest) and walks both from the root in
+  // parallel, so every wire difference of CDD 4.x is derived from the modules.
+  static std::string range_digest(const Range& r) {
+    std::ostringstream o;
+    o << r.constrained << ' ' << r.semi << ' ' << r.extensible << ' ' << r.lb << ' ' << r.ub;
+    return o.str();
+  }
+  void write_digest(std::ostream& o) {
+    std::set<Node*> done;
+    for (auto& n : nodes) {
+      Node* p = n.get();
+      o << "N\t" << p->schema_name << '\t' << kind_name(p->kind) << '\t' << (p->asn_name.empty() ? "-" : p->asn_name)
+        << '\t' << p->extensible << '\t' << range_digest(p->value) << '\t' << range_digest(p->size) << '\n';
+      for (auto [list, tag] : {std::pair{&p->root_enum, "r"}, std::pair{&p->ext_enum, "x"}})
+        for (auto& [v, nm] : *list) o << "E\t" << tag << '\t' << v << '\t' << nm << '\n';
+      for (auto& m : p->members)
+        o << "C\t" << m.asn_name << '\t' << m.type->schema_name << '\t'
+          << (m.has_default ? "D" : (m.optional ? "O" : "R")) << '\t' << m.extension << '\n';
+      for (auto& a : p->alts) o << "C\t" << a.asn_name << '\t' << a.type->schema_name << "\tA\t" << a.extension << '\n';
+      if (p->element) o << "C\t-\t" << p->element->schema_name << "\tL\t0\n";
+    }
+  }
+
+  std::map<std::string, DigestNode> other;
+  std::map<std::string, std::vector<std::pair<long, std::string>>> other_named;  // INTEGER named numbers, 4.x text
+  std::map<Node*, std::string> paired;
+  std::vector<std::string> cdd4_report;
+
+  static Range parse_range(std::istringstream& in) {
+    Range r;
+    in >> r.constrained >> r.semi >> r.extensible >> r.lb >> r.ub;
+    return r;
+  }
+  void read_digest(const std::string& file) {
+    std::ifstream in(file);
+    if (!in) die("cannot read " + file);
+    std::string line;
+    DigestNode* cur = nullptr;
+    while (std::getline(in, line)) {
+      auto f = split(line, '\t');
+      if (f[0] == "N" && f.size() == 7) {
+        cur = &other[f[1]];
+        cur->kind = f[2];
+        cur->asn_name = f[3] == "-" ? "" : f[3];
+        cur->extensible = f[4] == "1";
+        std::istringstream v(f[5]), z(f[6]);
+        cur->value = parse_range(v);
+        cur->size = parse_range(z);
+      } else if (f[0] == "E" && f.size() == 4 && cur) {
+        (f[1] == "r" ? cur->root_enum : cur->ext_enum).push_back({std::stol(f[2]), f[3]});
+      } else if (f[0] == "C" && f.size() == 5 && cur) {
+        cur->children.push_back({f[1], f[2], f[3], f[4] == "1"});
+      } else {
+        die(file + ": malformed digest line: " + line);
+      }
+    }
+  }
+  // `Name ::= INTEGER { a(0), b(1) } (..)` of the other dialect's module text.
+  void read_named_numbers(const std::string& file) {
+    std::ifstream in(file);
+    if (!in) die("cannot read " + file);
+    std::regex head(R"(^([A-Z][A-Za-z0-9-]*)\s*::=\s*INTEGER\s*\{)");
+    std::regex item(R"(([a-z][A-Za-z0-9-]*)\s*\(\s*(-?[0-9]+)\s*\))");
+    std::string line, current, body;
+    while (std::getline(in, line)) {
+      auto c = line.find("--");
+      if (c != std::string::npos) line = line.substr(0, c);
+      std::smatch m;
+      if (current.empty() && std::regex_search(line, m, head)) {
+        current = m[1];
+        body = m.suffix();
+      } else if (!current.empty()) {
+        body += " " + line;
+      }
+      if (!current.empty() && body.find('}') != std::string::npos) {
+        body = body.substr(0, body.find('}'));
+        auto& list = other_named[current];
+        for (std::sregex_iterator it(body.begin(), body.end(), item), end; it != end; ++it)
+          list.push_back({std::stol((*it)[2]), (*it)[1]});
+        current.clear();
+      }
+    }
+  }
+
+  static bool same(const Range& a, const Range& b) {
+    return a.constrained == b.constrained && a.semi == b.semi && a.extensible == b.extensible &&
+           (!(a.constrained || a.semi) || a.lb == b.lb) && (!a.constrained || a.ub == b.ub);
+  }
+  std::string describe_cdd4(Node* p) {
+    if (!p->cdd4) return "same";
+    return std::string(kind_name(p->cdd4_kind)) + " value" + range_text(p->cdd4_value) + " size" + range_text(p->cdd4_size);
+  }
+  // Pairs a type of this schema with the one at the same place in the other.
+  void pair_cdd4(Node* p, const std::string& qn, const std::string& where) {
+    auto qi = other.find(qn);
+    if (qi == other.end()) die("CDD 4.x digest has no type " + qn + " (at " + where + ")");
+    const DigestNode& q = qi->second;
+    auto seen = paired.find(p);
+    if (seen != paired.end() && seen->second == qn) return;
+    std::string before = seen != paired.end() ? describe_cdd4(p) : "";
+    std::vector<std::string> names_before;
+    for (auto& m : p->members) names_before.push_back(m.cdd4_name);
+    for (auto& a : p->alts) names_before.push_back(a.cdd4_name);
+    bool first = seen == paired.end();
+    paired[p] = qn;
+    auto differ = [&](const std::string& what) { die(where + ": CDD 4.x changes " + what + ", which the codec cannot express"); };
+    std::string pk = kind_name(p->kind);
+    if (pk != q.kind) {
+      if (!(p->kind == Kind::Enumerated && q.kind == "Integer"))
+        differ("the kind from " + pk + " to " + q.kind);
+      p->cdd4 = true;
+      p->cdd4_kind = Kind::Integer;
+      p->cdd4_value = q.value;
+      p->cdd4_asn_name = q.asn_name;
+      p->cdd4_named = other_named[q.asn_name];
+    } else {
+      switch (p->kind) {
+        case Kind::Integer:
+          if (!same(p->value, q.value)) {
+            p->cdd4 = true;
+            p->cdd4_kind = Kind::Integer;
+            p->cdd4_value = q.value;
+            p->cdd4_named = other_named[q.asn_name];
+          }
+          break;
+        case Kind::Enumerated:
+          if (p->root_enum != q.root_enum || p->ext_enum != q.ext_enum || p->extensible != q.extensible)
+            differ("the enumerators");
+          break;
+        case Kind::BitString: case Kind::OctetString: case Kind::Ia5String: case Kind::Utf8String:
+        case Kind::NumericString:
+          if (!same(p->size, q.size)) differ("the size " + range_text(p->size) + " to " + range_text(q.size));
+          break;
+        case Kind::SequenceOf:
+          if (q.children.size() != 1) differ("the element");
+          if (!same(p->size, q.size)) {
+            p->cdd4 = true;
+            p->cdd4_kind = Kind::SequenceOf;
+            p->cdd4_size = q.size;
+          }
+          pair_cdd4(p->element, q.children[0].type, where + "[]");
+          break;
+        case Kind::Sequence:
+          if (p->members.size() != q.children.size() || p->extensible != q.extensible) differ("the members");
+          for (size_t i = 0; i < p->members.size(); ++i) {
+            auto& m = p->members[i];
+            auto& c = q.children[i];
+            std::string pres = m.has_default ? "D" : (m.optional ? "O" : "R");
+            if (pres != c.presence || m.extension != c.extension) differ("the presence of " + m.asn_name);
+            if (m.asn_name != c.name) m.cdd4_name = c.name;
+            pair_cdd4(m.type, c.type, where + "." + m.asn_name);
+          }
+          break;
+        case Kind::Choice: case Kind::OpenType:
+          if (p->alts.size() != q.children.size() || p->extensible != q.extensible) differ("the alternatives");
+          for (size_t i = 0; i < p->alts.size(); ++i) {
+            auto& a = p->alts[i];
+            auto& c = q.children[i];
+            if (a.extension != c.extension) differ("the extension of " + a.asn_name);
+            if (a.asn_name != c.name) a.cdd4_name = c.name;
+            pair_cdd4(a.type, c.type, where + "." + a.asn_name);
+          }
+          break;
+        default:
+          break;
+      }
+    }
+    if (!first) {
+      std::vector<std::string> names_after;
+      for (auto& m : p->members) names_after.push_back(m.cdd4_name);
+      for (auto& a : p->alts) names_after.push_back(a.cdd4_name);
+      if (describe_cdd4(p) != before || names_after != names_before)
+        die(where + ": type " + p->schema_name + " is shared in this schema but differs by place in CDD 4.x");
+      return;
+    }
+    if (p->cdd4)
+      cdd4_report.push_back(p->schema_name + " (" + p->asn_name + "): " + range_text(p->kind == Kind::SequenceOf ? p->size : p->value) +
+                            " -> " + kind_name(p->cdd4_kind) + " " +
+                            range_text(p->cdd4_kind == Kind::SequenceOf ? p->cdd4_size : p->cdd4_value));
+    for (auto& m : p->members)
+      if (!m.cdd4_name.empty()) cdd4_report.push_back(p->schema_name + "." + m.asn_name + ": named " + m.cdd4_name);
+    for (auto& a : p->alts)
+      if (!a.cdd4_name.empty()) cdd4_report.push_back(p->schema_name + "." + a.asn_name + ": named " + a.cdd4_name);
+  }
+
   bool named_type_exists(const std::string& n) {
     for (auto& [td, name] : named)
       if (name == n) return true;
@@ -744,8 +1007,8 @@ std::vector<std::string> split(const std::string& s, char c) {
 
 int main(int argc, char** argv) {
   Generator g;
-  std::string ns, model_out, schema_out, model_include;
-  std::vector<std::string> roots, size_files;
+  std::string ns, model_out, schema_out, model_include, digest_out, cdd4_digest;
+  std::vector<std::string> roots, size_files, cdd4_text;
   for (int i = 1; i < argc; ++i) {
     std::string a = argv[i];
     auto next = [&]() -> std::string {
@@ -759,6 +1022,9 @@ int main(int argc, char** argv) {
     else if (a == "--schema") schema_out = next();
     else if (a == "--check-sizes") size_files.push_back(next());
     else if (a == "--interop-size") g.interop_size_types.insert(next());
+    else if (a == "--digest") digest_out = next();
+    else if (a == "--cdd4-digest") cdd4_digest = next();
+    else if (a == "--cdd4-text") cdd4_text.push_back(next());
     else if (a == "--open-type") {
       // Parent.member=key:1=TypeA,2=TypeB
       std::string v = next();
@@ -780,11 +1046,6 @@ int main(int argc, char** argv) {
   }
   if (!size_files.empty() && g.check_sizes(size_files) != 0) return 1;
   g.read_defaults(size_files);
-  if (ns.empty() || roots.empty() || model_out.empty() || schema_out.empty()) {
-    if (!size_files.empty()) return 0;
-    die("usage: cpm-modelgen --namespace NS --root TYPE... --model FILE --model-include NAME --schema FILE");
-  }
-  for (auto& r : roots) g.node(g.find(r), nullptr, r);
   auto write = [](const std::string& path, const std::string& text) {
     // Leave the file alone when unchanged so that dependents are not rebuilt.
     std::ifstream in(path);
@@ -797,6 +1058,29 @@ int main(int argc, char** argv) {
     out.close();
     if (!out || std::rename(tmp.c_str(), path.c_str()) != 0) die("cannot write " + path);
   };
+  if (!digest_out.empty()) {
+    // Only the other dialect's schema, for the main run to compare against.
+    if (roots.empty()) die("--digest needs --root");
+    for (auto& r : roots) g.node(g.find(r), nullptr, r);
+    std::ostringstream d;
+    g.write_digest(d);
+    write(digest_out, d.str());
+    std::cout << "cpm-modelgen: digest of " << g.nodes.size() << " schema types\n";
+    return 0;
+  }
+  if (ns.empty() || roots.empty() || model_out.empty() || schema_out.empty()) {
+    if (!size_files.empty()) return 0;
+    die("usage: cpm-modelgen --namespace NS --root TYPE... --model FILE --model-include NAME --schema FILE "
+        "[--cdd4-digest FILE --cdd4-text MODULE...] | --root TYPE... --digest FILE");
+  }
+  for (auto& r : roots) g.node(g.find(r), nullptr, r);
+  if (!cdd4_digest.empty()) {
+    for (auto& f : cdd4_text) g.read_named_numbers(f);
+    g.read_digest(cdd4_digest);
+    for (auto& r : roots) g.pair_cdd4(g.node(g.find(r), nullptr, r), r, r);
+    std::cout << "cpm-modelgen: CDD 4.x differs from this schema in " << g.cdd4_report.size() << " places:\n";
+    for (auto& line : g.cdd4_report) std::cout << "  " << line << "\n";
+  }
   std::ostringstream m, s;
   g.emit_model(m, ns);
   g.emit_schema(s, ns, model_include, roots);

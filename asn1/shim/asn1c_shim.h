@@ -1,6 +1,6 @@
 /* The only entry points of an asn1c-generated set that stay visible after
  * symbol isolation (cmake/EtsiAsn1.cmake). One copy per CPM version, named
- * cpm_asn1c_v1_* and cpm_asn1c_v2_*. Types are opaque on purpose: no asn1c
+ * cpm_asn1c_v1_*, cpm_asn1c_v2_* and cpm_asn1c_v2cdd4_*. Types are opaque on purpose: no asn1c
  * type crosses this boundary. Used by tests and tools as an independent
  * second implementation (oracle) and for the build-time checks. */
 #ifndef CPM_ASN1C_SHIM_H
@@ -27,6 +27,7 @@ extern "C" {
 
 CPM_SHIM_DECLARE(cpm_asn1c_v1_)
 CPM_SHIM_DECLARE(cpm_asn1c_v2_)
+CPM_SHIM_DECLARE(cpm_asn1c_v2cdd4_)
 
 #ifdef __cplusplus
 }

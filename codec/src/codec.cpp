@@ -17,6 +17,7 @@ const char* to_string(Code c) {
     case Code::NonCanonical: return "non-canonical";
     case Code::SemanticRule: return "semantic-rule";
     case Code::MismatchedOpenType: return "mismatched-open-type";
+    case Code::AmbiguousDialect: return "ambiguous-dialect";
   }
   return "unknown";
 }
@@ -37,6 +38,17 @@ std::string Diagnostic::to_string() const {
   return s;
 }
 
+const char* to_string(Cdd c) { return c == Cdd::V2_4_1 ? "2.4.1" : "2.1.1"; }
+
+const char* to_string(CddReading r) {
+  switch (r) {
+    case CddReading::Either: return "either";
+    case CddReading::Cdd3: return "3.1";
+    case CddReading::Cdd4: return "4.x";
+  }
+  return "either";
+}
+
 int version_of(const Message& m) { return m.index() == 0 ? 1 : 2; }
 
 namespace {
@@ -45,18 +57,26 @@ struct Attempt {
   std::optional<Message> message;
   std::optional<Diagnostic> error;
   Diagnostics warnings;
+  Diagnostics findings;        // validate()'s, of the reading in `message`
+  bool cdd_sensitive = false;  // a value was read whose bits the other dialect reads otherwise
+  CddReading cdd = CddReading::Either;
+  bool cdd_ambiguous = false;
 };
 
 template <class T, class F>
-Attempt decode_pdu(std::span<const std::uint8_t> bytes, const DecodeOptions& opt, bool ext_bit, F&& decode_fn) {
+Attempt decode_pdu(std::span<const std::uint8_t> bytes, const DecodeOptions& opt, bool ext_bit, bool cdd4,
+                   F&& decode_fn) {
   Attempt a;
   uper::Path path;
+  path.cdd4 = cdd4;
   uper::DecodeState s;
   s.data = bytes.data();
   s.nbits = bytes.size() * 8;
   s.path = &path;
   s.warnings = &a.warnings;
   s.cpm_containers_ext_bit = ext_bit;
+  s.cdd4 = cdd4;
+  s.cdd_sensitive = &a.cdd_sensitive;
   s.max_elements = opt.max_elements;
   try {
     T msg{};
@@ -72,7 +92,65 @@ Attempt decode_pdu(std::span<const std::uint8_t> bytes, const DecodeOptions& opt
     a.error = std::move(f.diag);
     a.warnings.clear();
   }
+  if (a.message) {
+    // A reading that breaks a rule PER cannot see (WITH COMPONENTS) is no complete reading:
+    // that matters when choosing between dialects.
+    a.findings = validate(*a.message, cdd4 ? Cdd::V2_4_1 : Cdd::V2_1_1);
+    auto bad = std::find_if(a.findings.begin(), a.findings.end(), [](auto& d) { return d.severity == Severity::Error; });
+    if (bad != a.findings.end()) {
+      a.error = *bad;
+      a.message.reset();
+      a.warnings.clear();
+      a.findings.clear();
+    }
+  }
   return a;
+}
+
+bool got_further(const Attempt& b, const Attempt& a) {
+  return b.error && a.error && b.error->bit_offset != Diagnostic::npos && a.error->bit_offset != Diagnostic::npos &&
+         b.error->bit_offset > a.error->bit_offset;
+}
+
+// One cpmContainers form, in the given dialect or both (auto).
+template <class Run>
+Attempt decode_v2_dialects(const DecodeOptions& options, Run&& run) {
+  if (options.cdd) {
+    bool cdd4 = *options.cdd == Cdd::V2_4_1;
+    Attempt a = run(cdd4);
+    a.cdd = cdd4 ? CddReading::Cdd4 : CddReading::Cdd3;
+    return a;
+  }
+  // CDD 3.1 first: it is what the TS imports. Until a dialect-dependent value
+  // is read the bits mean the same in both, so a message without one (or one
+  // that fails before reaching one) is decoded once.
+  Attempt a3 = run(false);
+  if (!a3.cdd_sensitive) return a3;
+  Attempt a4 = run(true);
+  if (!a4.message) {
+    if (a3.message || !got_further(a4, a3)) {
+      a3.cdd = CddReading::Cdd3;
+      return a3;
+    }
+    a4.cdd = CddReading::Cdd4;
+    return a4;
+  }
+  if (!a3.message) {
+    a4.cdd = CddReading::Cdd4;
+    return a4;
+  }
+  auto diff = detail::first_difference_v2(std::get<v2::CollectivePerceptionMessage>(*a3.message),
+                                          std::get<v2::CollectivePerceptionMessage>(*a4.message));
+  if (!diff) return a3;  // the same values in both: Either
+  a3.cdd = CddReading::Cdd3;
+  a3.cdd_ambiguous = true;
+  a3.warnings.push_back(Diagnostic{
+      Severity::Warning, Code::AmbiguousDialect, diff->path,
+      "the message decodes completely in both CDD dialects, to different values: CDD 3.1 (TS 102 894-2 V2.1.1) reads " +
+          diff->a + ", CDD 4.x (V2.2.1-V2.4.1) reads " + diff->b + "; read as CDD 3.1, the dialect TS 103 324 "
+          "imports (give the dialect to choose)",
+      Diagnostic::npos});
+  return a3;
 }
 
 Diagnostic message_error(Code code, std::string path, std::string msg) {
@@ -81,12 +159,12 @@ Diagnostic message_error(Code code, std::string path, std::string msg) {
 
 }  // namespace
 
-Diagnostics validate(const Message& message) {
+Diagnostics validate(const Message& message, Cdd cdd) {
   Diagnostics out;
   if (auto* m1 = std::get_if<v1::CPM>(&message))
     detail::validate_v1(*m1, out);
   else
-    detail::validate_v2(std::get<v2::CollectivePerceptionMessage>(message), out);
+    detail::validate_v2(std::get<v2::CollectivePerceptionMessage>(message), out, cdd == Cdd::V2_4_1);
   return out;
 }
 
@@ -99,12 +177,14 @@ DecodeResult decode(std::span<const std::uint8_t> bytes, const DecodeOptions& op
   Attempt a;
   int version = bytes[0];  // protocolVersion is the first 8 bits in both versions
   if (version == 1) {
-    a = decode_pdu<v1::CPM>(bytes, options, false, [](auto& s, v1::CPM& m) { detail::decode_v1(s, m); });
+    a = decode_pdu<v1::CPM>(bytes, options, false, false, [](auto& s, v1::CPM& m) { detail::decode_v1(s, m); });
   } else if (version == 2) {
     auto run = [&](CpmContainersLength f) {
-      return decode_pdu<v2::CollectivePerceptionMessage>(
-          bytes, options, f == CpmContainersLength::WithExtensionBit,
-          [](auto& s, v2::CollectivePerceptionMessage& m) { detail::decode_v2(s, m); });
+      return decode_v2_dialects(options, [&](bool cdd4) {
+        return decode_pdu<v2::CollectivePerceptionMessage>(
+            bytes, options, f == CpmContainersLength::WithExtensionBit, cdd4,
+            [](auto& s, v2::CollectivePerceptionMessage& m) { detail::decode_v2(s, m); });
+      });
     };
     if (options.cpm_containers_length) {
       a = run(*options.cpm_containers_length);
@@ -118,8 +198,7 @@ DecodeResult decode(std::span<const std::uint8_t> bytes, const DecodeOptions& op
         if (b.message) {
           a = std::move(b);
           r.cpm_containers_length = CpmContainersLength::WithExtensionBit;
-        } else if (b.error && a.error && b.error->bit_offset != Diagnostic::npos &&
-                   a.error->bit_offset != Diagnostic::npos && b.error->bit_offset > a.error->bit_offset) {
+        } else if (got_further(b, a)) {
           a = std::move(b);  // report the reading that got further
         }
       }
@@ -144,10 +223,14 @@ DecodeResult decode(std::span<const std::uint8_t> bytes, const DecodeOptions& op
     r.cpm_containers_length.reset();
     return r;
   }
-  if (!detail::apply_findings(r, validate(*a.message), options.strict)) {
+  if (!detail::apply_findings(r, std::move(a.findings), options.strict)) {
     r.warnings.clear();
     r.cpm_containers_length.reset();
     return r;
+  }
+  if (version == 2) {
+    r.cdd = a.cdd;
+    r.cdd_ambiguous = a.cdd_ambiguous;
   }
   r.message = std::move(a.message);
   return r;
@@ -155,7 +238,7 @@ DecodeResult decode(std::span<const std::uint8_t> bytes, const DecodeOptions& op
 
 EncodeResult encode(const Message& message, const EncodeOptions& options) {
   EncodeResult r;
-  if (!detail::apply_findings(r, validate(message), options.strict)) {
+  if (!detail::apply_findings(r, validate(message, options.cdd), options.strict)) {
     r.warnings.clear();
     return r;
   }
@@ -163,6 +246,8 @@ EncodeResult encode(const Message& message, const EncodeOptions& options) {
   uper::EncodeState s;
   s.path = &path;
   s.cpm_containers_ext_bit = options.cpm_containers_length == CpmContainersLength::WithExtensionBit;
+  s.cdd4 = options.cdd == Cdd::V2_4_1 && version_of(message) == 2;
+  path.cdd4 = s.cdd4;
   s.out.reserve(256);
   try {
     if (auto* m1 = std::get_if<v1::CPM>(&message))

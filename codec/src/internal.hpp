@@ -1,6 +1,7 @@
 // Entry points shared by the codec's translation units (not installed).
 #pragma once
 #include "cpm/codec.hpp"
+#include "difference.hpp"
 #include "uper.hpp"
 
 namespace cpm::detail {
@@ -11,7 +12,13 @@ void decode_v2(uper::DecodeState& s, v2::CollectivePerceptionMessage& out);
 void encode_v2(uper::EncodeState& s, const v2::CollectivePerceptionMessage& in);
 
 void validate_v1(const v1::CPM& m, Diagnostics& out);
-void validate_v2(const v2::CollectivePerceptionMessage& m, Diagnostics& out);
+void validate_v2(const v2::CollectivePerceptionMessage& m, Diagnostics& out, bool cdd4);
+
+/// The first field where two readings of one v2 message differ: path in CDD
+/// 3.1's names, `a` as CDD 3.1 shows it, `b` as CDD 4.x does.
+struct Difference;
+std::optional<Difference> first_difference_v2(const v2::CollectivePerceptionMessage& cdd3,
+                                              const v2::CollectivePerceptionMessage& cdd4);
 
 // Splits semantic findings into the result; errors and (strict) warnings fail it.
 template <class R>

@@ -4,6 +4,7 @@
 // walks an nlohmann::json value, which is what cpm-craft has in hand.
 #include "cpm/jer.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <nlohmann/json.hpp>
 
@@ -23,7 +24,7 @@ constexpr const char* kHex = "0123456789ABCDEF";
 // ------------------------------------------------------------------ writer
 class Writer {
  public:
-  explicit Writer(std::string& out) : out_(out) {}
+  Writer(std::string& out, bool cdd4) : out_(out), cdd4_(cdd4) {}
 
   template <class D>
   void value(const typename D::value_type& v) {
@@ -31,6 +32,9 @@ class Writer {
       number(static_cast<long long>(v));
     } else if constexpr (D::kind == Kind::Enumerated) {
       auto x = static_cast<long long>(v);
+      if constexpr (schema::HasCdd4<D>) {
+        if (cdd4_) return number(x);  // an INTEGER in CDD 4.x
+      }
       const char* name = nullptr;
       for (auto& e : D::root)
         if (e.value == x) name = e.name;
@@ -82,10 +86,10 @@ class Writer {
               using T = typename M::type;
               const auto& field = M::get(v);
               if constexpr (M::presence == Presence::Required && !M::extension) {
-                key(M::name, first);
+                key(schema::name_in<M>(cdd4_), first);
                 value<T>(field);
               } else if (field) {
-                key(M::name, first);
+                key(schema::name_in<M>(cdd4_), first);
                 value<T>(*field);
               }
             }(),
@@ -127,7 +131,7 @@ class Writer {
       uper::with_index<total>(v.index(), [&](auto I) {
         using A = typename uper::At<I(), typename D::alternatives>::type;
         out_ += "{\"";
-        out_ += A::name;
+        out_ += schema::name_in<A>(cdd4_);
         out_ += "\":";
         value<typename A::type>(std::get<I()>(v));
         out_ += '}';
@@ -150,6 +154,7 @@ class Writer {
 
  private:
   std::string& out_;
+  bool cdd4_;
 
   void key(const char* name, bool& first) {
     if (!first) out_ += ',';
@@ -194,6 +199,8 @@ class Reader {
  public:
   uper::Path path;
   std::size_t max_elements = 4096;
+  // Where the input first used a name or value form of only one CDD dialect.
+  std::optional<std::string> cdd3_at, cdd4_at;
 
   template <class D>
   void value(const json& j, typename D::value_type& v) {
@@ -204,6 +211,26 @@ class Reader {
         fail(Code::ConstraintViolation, "value " + std::to_string(x) + " outside " + uper::range_text(r));
       v = static_cast<typename D::value_type>(x);
     } else if constexpr (D::kind == Kind::Enumerated) {
+      if constexpr (schema::HasCdd4<D>) {
+        // CDD 4.x writes these as INTEGERs; CDD 3.1 as ENUMERATED names.
+        if (j.is_number()) {
+          long long x = integer(j);
+          if (!D::cdd4::value.contains(x))
+            fail(Code::ConstraintViolation, "value " + std::to_string(x) + " outside " + uper::range_text(D::cdd4::value));
+          seen(cdd4_at);
+          return void(v = static_cast<typename D::value_type>(x));
+        }
+        if (j.is_string()) {
+          // A name only 4.x has (the bicyclist's roadbike): its meaning is clear.
+          for (auto& e : D::cdd4::named)
+            if (j.get_ref<const std::string&>() == e.name &&
+                std::none_of(D::root.begin(), D::root.end(), [&](auto& r) { return r.value == e.value; })) {
+              seen(cdd4_at);
+              return void(v = static_cast<typename D::value_type>(e.value));
+            }
+          seen(cdd3_at);
+        }
+      }
       if (!j.is_string()) fail(Code::InvalidEncoding, "expected an enumerator name (a string), got " + kind_of(j));
       const auto& name = j.get_ref<const std::string&>();
       for (auto& e : D::root)
@@ -269,7 +296,12 @@ class Reader {
       if (!j.is_array()) fail(Code::InvalidEncoding, "expected an array, got " + kind_of(j));
       if (j.size() > max_elements)
         fail(Code::LimitExceeded, std::to_string(j.size()) + " elements (limit " + std::to_string(max_elements) + ")");
-      check_size(D::size, j.size(), "elements");
+      if constexpr (schema::HasCdd4<D>) {
+        if (!D::size.contains(static_cast<long long>(j.size()))) seen(cdd4_at);  // only 4.x's size can hold it
+        check_size(D::cdd4::size, j.size(), "elements");
+      } else {
+        check_size(D::size, j.size(), "elements");
+      }
       v.clear();
       v.resize(j.size());
       for (std::size_t i = 0; i < j.size(); ++i) {
@@ -291,9 +323,11 @@ class Reader {
         std::size_t i = 0;
         (
             [&] {
-              if (!found && name == A::name) {
+              if (!found && (name == A::name || name == schema::name_in<A>(true))) {
                 found = true;
-                uper::PathGuard g(path, A::name);
+                if (name != schema::name_in<A>(true)) seen(cdd3_at);
+                else if (name != A::name) seen(cdd4_at);
+                uper::PathGuard g(path, name.c_str());
                 uper::with_index<sizeof...(A)>(i, [&](auto K) {
                   value<typename uper::At<K(), typename D::alternatives>::type::type>(inner, v.template emplace<K()>());
                 });
@@ -328,6 +362,13 @@ class Reader {
   }
 
  private:
+  void seen(std::optional<std::string>& at) {
+    if (!at) at = path.str();
+    if (cdd3_at && cdd4_at)
+      fail(Code::InvalidEncoding, "mixes the CDD dialects: " + *cdd3_at + " has CDD 3.1's form, " + *cdd4_at +
+                                      " CDD 4.x's");
+  }
+
   template <class D>
   void sequence(const json& j, typename D::value_type& v) {
     if (!j.is_object()) fail(Code::InvalidEncoding, "expected an object, got " + kind_of(j));
@@ -338,7 +379,25 @@ class Reader {
             using T = typename M::type;
             auto& field = M::get(v);
             auto it = j.find(M::name);
-            uper::PathGuard g(path, M::name);
+            const char* name = M::name;
+            if constexpr (requires { M::cdd4_name; }) {
+              auto it4 = j.find(M::cdd4_name);
+              if (it != j.end() && it4 != j.end()) {
+                uper::PathGuard g(path, M::cdd4_name);
+                fail(Code::InvalidEncoding, std::string("the same member under its CDD 3.1 name \"") + M::name +
+                                                "\" and its CDD 4.x name");
+              }
+              if (it4 != j.end()) {
+                it = it4;
+                name = M::cdd4_name;
+                uper::PathGuard g(path, name);
+                seen(cdd4_at);
+              } else if (it != j.end()) {
+                uper::PathGuard g(path, name);
+                seen(cdd3_at);
+              }
+            }
+            uper::PathGuard g(path, name);
             if constexpr (M::presence == Presence::Required && !M::extension) {
               if (it == j.end()) fail(Code::InvalidEncoding, "required member missing");
               ++used;
@@ -382,7 +441,9 @@ class Reader {
       for (auto it = j.begin(); it != j.end(); ++it) {
         const std::string& name = it.key();
         bool known = name == "_unknownExtensions" && D::extensible;
-        [&]<class... M>(schema::List<M...>) { ((known |= name == M::name), ...); }(typename D::members{});
+        [&]<class... M>(schema::List<M...>) {
+          ((known |= name == M::name || name == schema::name_in<M>(true)), ...);
+        }(typename D::members{});
         if (!known) {
           std::string names;
           [&]<class... M>(schema::List<M...>) {
@@ -489,17 +550,17 @@ class Reader {
 
 }  // namespace
 
-void append_jer(std::string& out, const Message& message) {
-  Writer w(out);
+void append_jer(std::string& out, const Message& message, Cdd names) {
+  Writer w(out, names == Cdd::V2_4_1);
   if (auto* m1 = std::get_if<v1::CPM>(&message))
     w.value<v1::schema::CPM>(*m1);
   else
     w.value<v2::schema::CollectivePerceptionMessage>(std::get<v2::CollectivePerceptionMessage>(message));
 }
 
-std::string to_jer(const Message& message) {
+std::string to_jer(const Message& message, Cdd names) {
   std::string s;
-  append_jer(s, message);
+  append_jer(s, message, names);
   return s;
 }
 
@@ -528,6 +589,7 @@ DecodeResult from_jer_json(const json& j, const DecodeOptions& options) {
       v2::CollectivePerceptionMessage m{};
       rd.value<v2::schema::CollectivePerceptionMessage>(j, m);
       r.message = std::move(m);
+      r.cdd = rd.cdd4_at ? CddReading::Cdd4 : rd.cdd3_at ? CddReading::Cdd3 : CddReading::Either;
     } else {
       r.error = Diagnostic{Severity::Error, Code::UnsupportedVersion, "header.protocolVersion",
                            "protocolVersion " + std::to_string(version) +
@@ -540,7 +602,7 @@ DecodeResult from_jer_json(const json& j, const DecodeOptions& options) {
     r.message.reset();
     return r;
   }
-  detail::apply_findings(r, validate(*r.message), options.strict);
+  detail::apply_findings(r, validate(*r.message, names_of(r.cdd.value_or(CddReading::Either))), options.strict);
   if (r.error) {
     r.message.reset();
     r.warnings.clear();

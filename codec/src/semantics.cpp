@@ -83,10 +83,18 @@ struct V1Rules {
 
 struct V2Rules {
   Sink sink;
+  bool cdd4;
   template <class D>
   void node(const typename D::value_type& v, const uper::Path& p) {
     namespace s = v2::schema;
     using T = typename D::value_type;
+    if constexpr (std::is_same_v<T, v2::RadialShape> || std::is_same_v<T, v2::RadialShapeDetails>) {
+      // CDD 4.x only: both vertical opening angles, or neither (WITH COMPONENTS of the type).
+      if (cdd4 && v.verticalOpeningAngleStart.has_value() != v.verticalOpeningAngleEnd.has_value())
+        sink.error(p, v.verticalOpeningAngleStart ? "verticalOpeningAngleEnd" : "verticalOpeningAngleStart",
+                   "must be PRESENT with the other vertical opening angle (WITH COMPONENTS constraint of " +
+                       std::string(D::name) + " in CDD 4.x)");
+    }
     if constexpr (std::is_same_v<D, s::CpmPayload>) {
       std::map<std::int64_t, std::size_t> seen;
       bool vehicle = false, rsu = false;
@@ -167,9 +175,10 @@ void validate_v1(const v1::CPM& m, Diagnostics& out) {
   walk::walk<v1::schema::CPM>(m, root, rules);
 }
 
-void validate_v2(const v2::CollectivePerceptionMessage& m, Diagnostics& out) {
+void validate_v2(const v2::CollectivePerceptionMessage& m, Diagnostics& out, bool cdd4) {
   Sink sink{out};
   uper::Path root;
+  root.cdd4 = cdd4;
   if (m.header.protocolVersion != 2)
     sink.error(root, "header.protocolVersion", "must be 2 (WITH COMPONENTS constraint of CollectivePerceptionMessage)");
   if (m.header.messageId != kMessageIdCpm)
@@ -183,7 +192,7 @@ void validate_v2(const v2::CollectivePerceptionMessage& m, Diagnostics& out) {
                  "does not hold the container that containerId " + std::to_string(c.containerId) + " names",
                  Code::MismatchedOpenType);
   }
-  V2Rules rules{sink};
+  V2Rules rules{sink, cdd4};
   walk::walk<v2::schema::CollectivePerceptionMessage>(m, root, rules);
 }
 

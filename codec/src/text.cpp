@@ -17,7 +17,7 @@ constexpr const char* kHex = "0123456789abcdef";
 
 class TextWriter {
  public:
-  TextWriter(std::string& out, int version) : out_(out), version_(version) {}
+  TextWriter(std::string& out, int version, bool cdd4) : out_(out), version_(version), cdd4_(cdd4) {}
 
   // One member: "name: value" on a line, or "name" and its children below.
   template <class D>
@@ -41,7 +41,7 @@ class TextWriter {
       uper::with_index<total>(v.index(), [&](auto I) {
         using A = typename uper::At<I(), typename D::alternatives>::type;
         out_ += ": ";
-        out_ += A::name;
+        out_ += schema::name_in<A>(cdd4_);
         if constexpr (is_leaf<typename A::type>()) {
           out_ += " = ";
           leaf<typename A::type>(std::get<I()>(v));
@@ -57,7 +57,7 @@ class TextWriter {
       uper::with_index<D::alternatives::size>(v.index(), [&](auto I) {
         using A = typename uper::At<I(), typename D::alternatives>::type;
         out_ += ": ";
-        out_ += A::name;
+        out_ += schema::name_in<A>(cdd4_);
         member_body<typename A::type>(std::get<I()>(v), depth + 1);
       });
     } else {
@@ -74,11 +74,11 @@ class TextWriter {
             using T = typename M::type;
             const auto& field = M::get(v);
             if constexpr (M::presence == Presence::Required && !M::extension) {
-              member<T>(M::name, field, depth);
+              member<T>(schema::name_in<M>(cdd4_), field, depth);
             } else if (field) {
-              member<T>(M::name, *field, depth);
+              member<T>(schema::name_in<M>(cdd4_), *field, depth);
             } else if constexpr (M::presence == Presence::Default) {
-              member<T>(M::name, M::default_value(), depth);
+              member<T>(schema::name_in<M>(cdd4_), M::default_value(), depth);
               out_ += "  (DEFAULT, not sent)";
             }
           }(),
@@ -95,6 +95,7 @@ class TextWriter {
  private:
   std::string& out_;
   int version_;
+  bool cdd4_;  // CDD 4.x names and value forms (v2)
 
   template <class D>
   static constexpr bool is_leaf() {
@@ -133,6 +134,16 @@ class TextWriter {
       }
     } else if constexpr (D::kind == Kind::Enumerated) {
       auto x = static_cast<long long>(v);
+      if constexpr (schema::HasCdd4<D>) {
+        if (cdd4_) {  // an INTEGER in CDD 4.x: the number, and its name where 4.x gives one
+          const char* n4 = nullptr;
+          for (auto& e : D::cdd4::named)
+            if (e.value == x) n4 = e.name;
+          out_ += std::to_string(x);
+          if (n4) out_ += std::string("  (") + n4 + ")";
+          return;
+        }
+      }
       const char* name = nullptr;
       for (auto& e : D::root)
         if (e.value == x) name = e.name;
@@ -190,9 +201,9 @@ class TextWriter {
 
 }  // namespace
 
-void append_text(std::string& out, const Message& message, int indent) {
+void append_text(std::string& out, const Message& message, int indent, Cdd names) {
   std::string body;
-  TextWriter w(body, version_of(message));
+  TextWriter w(body, version_of(message), names == Cdd::V2_4_1);
   if (auto* m1 = std::get_if<v1::CPM>(&message))
     w.children<v1::schema::CPM>(*m1, indent);
   else
@@ -201,9 +212,9 @@ void append_text(std::string& out, const Message& message, int indent) {
   out += '\n';
 }
 
-std::string to_text(const Message& message) {
+std::string to_text(const Message& message, Cdd names) {
   std::string s;
-  append_text(s, message);
+  append_text(s, message, 0, names);
   return s;
 }
 

@@ -28,6 +28,10 @@ using schema::Range;
 // ------------------------------------------------------------------ paths
 class Path {
  public:
+  /// Member names in the CDD 4.x dialect's identifiers (schema::name_in).
+  bool cdd4 = false;
+  template <class M>
+  const char* name() const { return schema::name_in<M>(cdd4); }
   void push(const char* name) { segs_.push_back({name, -1}); }
   void push(std::size_t index) { segs_.push_back({nullptr, static_cast<long long>(index)}); }
   void pop() { segs_.pop_back(); }
@@ -66,10 +70,10 @@ struct CodecFailure {
 };
 
 // ------------------------------------------------------------------ helpers
-inline unsigned bits_for_range(unsigned long long range_minus_one) {
+constexpr unsigned bits_for_range(unsigned long long range_minus_one) {
   return range_minus_one == 0 ? 0u : static_cast<unsigned>(std::bit_width(range_minus_one));
 }
-inline unsigned long long span_of(const Range& r) {
+constexpr unsigned long long span_of(const Range& r) {
   return static_cast<unsigned long long>(r.upper) - static_cast<unsigned long long>(r.lower);
 }
 inline std::string range_text(const Range& r) {
@@ -107,6 +111,13 @@ struct DecodeState {
   Path* path = nullptr;
   Diagnostics* warnings = nullptr;
   bool cpm_containers_ext_bit = false;
+  bool cdd4 = false;  // read v2 in the CDD 4.x dialect
+  // Set once a value is read whose bits the other dialect reads otherwise. Shared
+  // with the states of open types, so that it survives a failure inside one.
+  bool* cdd_sensitive = nullptr;
+  void sensitive() const {
+    if (cdd_sensitive) *cdd_sensitive = true;
+  }
   std::size_t max_elements = 4096;
 
   [[noreturn]] void fail(Code code, std::string msg) const {
@@ -300,7 +311,7 @@ void decode_sequence(DecodeState& s, typename D::value_type& v) {
           if constexpr (!M::extension) {
             using T = typename M::type;
             auto& field = M::get(v);
-            PathGuard g(*s.path, M::name);
+            PathGuard g(*s.path, s.path->name<M>());
             if constexpr (M::presence == Presence::Required) {
               if constexpr (T::kind == Kind::OpenType)
                 decode_open_member<T, typename D::value_type>(s, field, M::key(v));
@@ -350,7 +361,7 @@ void decode_extensions(DecodeState& s, typename D::value_type& v) {
         [&] {
           if constexpr (M::extension) {
             if (idx < n && present[idx]) {
-              PathGuard g(*s.path, M::name);
+              PathGuard g(*s.path, s.path->name<M>());
               Bytes bytes = read_open(s);
               auto& field = M::get(v);
               field.emplace();
@@ -390,7 +401,7 @@ void decode_choice(DecodeState& s, typename D::value_type& v) {
   }
   with_index<total>(index, [&](auto I) {
     using A = typename At<I(), typename D::alternatives>::type;
-    PathGuard g(*s.path, A::name);
+    PathGuard g(*s.path, s.path->name<A>());
     auto& alt = v.template emplace<I()>();
     if (ext)
       decode_contained<typename A::type>(s, bytes, alt);
@@ -399,24 +410,53 @@ void decode_choice(DecodeState& s, typename D::value_type& v) {
   });
 }
 
+template <Range r>
+long long read_integer(DecodeState& s) {
+  if (r.extensible && s.bit()) {
+    long long v = read_octets_integer(s, true, 0);
+    if (r.contains(v)) s.warn(Code::NonCanonical, "value " + std::to_string(v) + " inside the root " + range_text(r) + " encoded as an extension");
+    return v;
+  }
+  if constexpr (r.constrained) {
+    return read_constrained(s, r.lower, r.upper);
+  } else if constexpr (r.semi) {
+    return read_octets_integer(s, false, r.lower);
+  } else {
+    return read_octets_integer(s, true, 0);
+  }
+}
+
 template <class D>
 void decode(DecodeState& s, typename D::value_type& v) {
   if constexpr (D::kind == Kind::Integer) {
-    constexpr Range r = D::value;
-    if (r.extensible && s.bit()) {
-      v = read_octets_integer(s, true, 0);
-      if (r.contains(v)) s.warn(Code::NonCanonical, "value " + std::to_string(v) + " inside the root " + range_text(r) + " encoded as an extension");
-      return;
-    }
-    if constexpr (r.constrained) {
-      v = read_constrained(s, r.lower, r.upper);
-    } else if constexpr (r.semi) {
-      v = read_octets_integer(s, false, r.lower);
-    } else {
-      v = read_octets_integer(s, true, 0);
-    }
+    v = read_integer<D::value>(s);
   } else if constexpr (D::kind == Kind::Enumerated) {
     using E = typename D::value_type;
+    if constexpr (schema::HasCdd4<D>) {
+      // CDD 4.x: an INTEGER whose value is the enumerator's number (one model for both).
+      static_assert(D::cdd4::kind == Kind::Integer);
+      if (s.cdd4) {
+        s.sensitive();
+        v = static_cast<E>(read_integer<D::cdd4::value>(s));
+        return;
+      }
+    }
+    if constexpr (schema::HasCdd4<D>) {
+      // The bits mean the same value in 4.x only with the same width and numbering;
+      // anything else (a code that 3.1 cannot read included) depends on the dialect.
+      constexpr Range r4 = D::cdd4::value;
+      constexpr unsigned width = bits_for_range(D::root.size() - 1);
+      if (D::extensible || r4.extensible || !r4.constrained || width != bits_for_range(span_of(r4))) {
+        s.sensitive();
+      } else {
+        s.need(width);
+        std::size_t at = s.pos;
+        auto k = static_cast<long long>(s.bits(width));
+        s.pos = at;
+        if (k >= static_cast<long long>(D::root.size()) || D::root[static_cast<std::size_t>(k)].value != r4.lower + k)
+          s.sensitive();
+      }
+    }
     if (D::extensible && s.bit()) {
       std::size_t k = read_nsnnwn(s);
       if (k < D::additions.size())
@@ -456,11 +496,16 @@ void decode(DecodeState& s, typename D::value_type& v) {
       if (!len.more) break;
     }
   } else if constexpr (D::kind == Kind::SequenceOf) {
-    bool extensible = D::size.extensible;
+    Range size = D::size;
+    if constexpr (schema::HasCdd4<D>) {
+      s.sensitive();
+      if (s.cdd4) size = D::cdd4::size;
+    }
+    bool extensible = size.extensible;
     if constexpr (D::interop_size_split) extensible = s.cpm_containers_ext_bit;
     v.clear();
     for (;;) {
-      Length len = read_size(s, D::size, extensible);
+      Length len = read_size(s, size, extensible);
       if (v.size() + len.n > s.max_elements)
         s.fail(Code::LimitExceeded, std::to_string(v.size() + len.n) + " elements (the cap is " +
                                         std::to_string(s.max_elements) + ")");
@@ -490,6 +535,7 @@ struct EncodeState {
   std::size_t nbits = 0;
   Path* path = nullptr;
   bool cpm_containers_ext_bit = false;
+  bool cdd4 = false;  // write v2 in the CDD 4.x dialect
 
   [[noreturn]] void fail(Code code, std::string msg) const {
     throw CodecFailure{Diagnostic{Severity::Error, code, path->str(), std::move(msg), Diagnostic::npos}};
@@ -603,6 +649,7 @@ Bytes encode_contained(EncodeState& outer, const typename D::value_type& v) {
   EncodeState in;
   in.path = outer.path;
   in.cpm_containers_ext_bit = outer.cpm_containers_ext_bit;
+  in.cdd4 = outer.cdd4;
   encode<D>(in, v);
   return in.complete();
 }
@@ -654,7 +701,7 @@ void encode_sequence(EncodeState& s, const typename D::value_type& v) {
         [&] {
           if constexpr (!M::extension) {
             using T = typename M::type;
-            PathGuard g(*s.path, M::name);
+            PathGuard g(*s.path, s.path->name<M>());
             if constexpr (M::presence == Presence::Required) {
               if constexpr (T::kind == Kind::OpenType)
                 encode_open_member<T>(s, M::get(v), M::key(v), M::key_name);
@@ -697,7 +744,7 @@ void encode_sequence(EncodeState& s, const typename D::value_type& v) {
           [&] {
             if constexpr (M::extension) {
               if (M::get(v)) {
-                PathGuard g(*s.path, M::name);
+                PathGuard g(*s.path, s.path->name<M>());
                 write_open(s, encode_contained<typename M::type>(s, *M::get(v)));
               }
             }
@@ -730,7 +777,7 @@ void encode_choice(EncodeState& s, const typename D::value_type& v) {
   }
   with_index<total>(index, [&](auto I) {
     using A = typename At<I(), typename D::alternatives>::type;
-    PathGuard g(*s.path, A::name);
+    PathGuard g(*s.path, s.path->name<A>());
     const auto& alt = std::get<I()>(v);
     if constexpr (A::extension) {
       s.put_bit(true);
@@ -744,28 +791,38 @@ void encode_choice(EncodeState& s, const typename D::value_type& v) {
   });
 }
 
+template <Range r>
+void write_integer(EncodeState& s, long long v) {
+  bool in_root = r.contains(v);
+  if constexpr (r.extensible) {
+    s.put_bit(!in_root);
+    if (!in_root) {
+      write_octets_integer(s, v, true, 0);
+      return;
+    }
+  }
+  if (!in_root) s.fail(Code::ConstraintViolation, "value " + std::to_string(v) + " outside " + range_text(r));
+  if constexpr (r.constrained) {
+    s.put(static_cast<std::uint64_t>(v) - static_cast<std::uint64_t>(r.lower), bits_for_range(span_of(r)));
+  } else if constexpr (r.semi) {
+    write_octets_integer(s, v, false, r.lower);
+  } else {
+    write_octets_integer(s, v, true, 0);
+  }
+}
+
 template <class D>
 void encode(EncodeState& s, const typename D::value_type& v) {
   if constexpr (D::kind == Kind::Integer) {
-    constexpr Range r = D::value;
-    bool in_root = r.contains(v);
-    if constexpr (r.extensible) {
-      s.put_bit(!in_root);
-      if (!in_root) {
-        write_octets_integer(s, v, true, 0);
+    write_integer<D::value>(s, v);
+  } else if constexpr (D::kind == Kind::Enumerated) {
+    auto value = static_cast<long long>(v);
+    if constexpr (schema::HasCdd4<D>) {
+      if (s.cdd4) {
+        write_integer<D::cdd4::value>(s, value);
         return;
       }
     }
-    if (!in_root) s.fail(Code::ConstraintViolation, "value " + std::to_string(v) + " outside " + range_text(r));
-    if constexpr (r.constrained) {
-      s.put(static_cast<std::uint64_t>(v) - static_cast<std::uint64_t>(r.lower), bits_for_range(span_of(r)));
-    } else if constexpr (r.semi) {
-      write_octets_integer(s, v, false, r.lower);
-    } else {
-      write_octets_integer(s, v, true, 0);
-    }
-  } else if constexpr (D::kind == Kind::Enumerated) {
-    auto value = static_cast<long long>(v);
     for (std::size_t k = 0; k < D::root.size(); ++k)
       if (D::root[k].value == value) {
         if constexpr (D::extensible) s.put_bit(false);
@@ -784,6 +841,15 @@ void encode(EncodeState& s, const typename D::value_type& v) {
         s.put_bit(true);
         write_nsnnwn(s, static_cast<std::size_t>(k));
         return;
+      }
+    }
+    if constexpr (schema::HasCdd4<D>) {
+      if (D::cdd4::value.contains(value)) {
+        const char* n = schema::enumerator_name<D>(value);
+        s.fail(Code::ConstraintViolation, "value " + std::to_string(value) + (n ? std::string(" (") + n + ")" : "") +
+                                              " exists only in CDD 4.x: " + D::name +
+                                              " of CDD 3.1 (TS 102 894-2 V2.1.1) has no such enumerator; encode "
+                                              "in CDD 2.4.1");
       }
     }
     s.fail(Code::ConstraintViolation, "value " + std::to_string(value) + " is not an enumerator of " + D::name);
@@ -805,9 +871,13 @@ void encode(EncodeState& s, const typename D::value_type& v) {
       s.put(static_cast<unsigned char>(c), 7);
     }
   } else if constexpr (D::kind == Kind::SequenceOf) {
-    bool extensible = D::size.extensible;
+    Range size = D::size;
+    if constexpr (schema::HasCdd4<D>) {
+      if (s.cdd4) size = D::cdd4::size;
+    }
+    bool extensible = size.extensible;
     if constexpr (D::interop_size_split) extensible = s.cpm_containers_ext_bit;
-    write_size(s, v.size(), D::size, extensible, "number of elements");
+    write_size(s, v.size(), size, extensible, "number of elements");
     for (std::size_t i = 0; i < v.size(); ++i) {
       PathGuard g(*s.path, i);
       encode<typename D::element>(s, v[i]);

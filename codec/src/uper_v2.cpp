@@ -9,4 +9,9 @@ void decode_v2(uper::DecodeState& s, v2::CollectivePerceptionMessage& out) {
 void encode_v2(uper::EncodeState& s, const v2::CollectivePerceptionMessage& in) {
   uper::encode<v2::schema::CollectivePerceptionMessage>(s, in);
 }
+std::optional<Difference> first_difference_v2(const v2::CollectivePerceptionMessage& cdd3,
+                                              const v2::CollectivePerceptionMessage& cdd4) {
+  uper::Path path;
+  return first_difference<v2::schema::CollectivePerceptionMessage>(cdd3, cdd4, path);
+}
 }  // namespace cpm::detail

@@ -15,7 +15,7 @@ void walk(const typename D::value_type& v, uper::Path& path, F& f) {
           [&] {
             using T = typename M::type;
             const auto& field = M::get(v);
-            uper::PathGuard g(path, M::name);
+            uper::PathGuard g(path, path.name<M>());
             if constexpr (M::presence == schema::Presence::Required && !M::extension) {
               walk<T>(field, path, f);
             } else {
@@ -32,7 +32,7 @@ void walk(const typename D::value_type& v, uper::Path& path, F& f) {
   } else if constexpr (D::kind == Kind::Choice) {
     uper::with_index<D::alternatives::size>(v.index(), [&](auto I) {
       using A = typename uper::At<I(), typename D::alternatives>::type;
-      uper::PathGuard g(path, A::name);
+      uper::PathGuard g(path, path.name<A>());
       walk<typename A::type>(std::get<I()>(v), path, f);
     });
   } else if constexpr (D::kind == Kind::OpenType) {

@@ -15,6 +15,7 @@ using schema::Kind;
 class Writer {
  public:
   std::string out;
+  bool cdd4 = false;  // CDD 4.x names and value forms
 
   template <class D>
   void value(const typename D::value_type& v, int depth) {
@@ -22,6 +23,9 @@ class Writer {
       out += std::to_string(v);
     } else if constexpr (D::kind == Kind::Enumerated) {
       auto x = static_cast<long long>(v);
+      if constexpr (schema::HasCdd4<D>) {
+        if (cdd4) return void(out += std::to_string(x));  // an INTEGER in CDD 4.x
+      }
       const char* name = nullptr;
       for (auto& e : D::root)
         if (e.value == x) name = e.name;
@@ -60,15 +64,15 @@ class Writer {
               if constexpr (M::presence == schema::Presence::Required && !M::extension) {
                 newline(depth + 1);
                 if constexpr (T::kind == Kind::OpenType)
-                  open<T>(M::name, field, depth + 1);
+                  open<T>(schema::name_in<M>(cdd4), field, depth + 1);
                 else
-                  element<T>(M::name, field, depth + 1);
+                  element<T>(schema::name_in<M>(cdd4), field, depth + 1);
               } else if (field) {
                 newline(depth + 1);
-                element<T>(M::name, *field, depth + 1);
+                element<T>(schema::name_in<M>(cdd4), *field, depth + 1);
               } else if constexpr (M::presence == schema::Presence::Default) {
                 newline(depth + 1);
-                element<T>(M::name, M::default_value(), depth + 1);
+                element<T>(schema::name_in<M>(cdd4), M::default_value(), depth + 1);
               }
             }(),
             ...);
@@ -97,7 +101,7 @@ class Writer {
       }
       uper::with_index<total>(v.index(), [&](auto I) {
         using A = typename uper::At<I(), typename D::alternatives>::type;
-        element<typename A::type>(A::name, std::get<I()>(v), depth + 1);
+        element<typename A::type>(schema::name_in<A>(cdd4), std::get<I()>(v), depth + 1);
       });
       newline(depth);
     }
@@ -134,7 +138,7 @@ class Writer {
     } else {
       uper::with_index<D::alternatives::size>(v.index(), [&](auto I) {
         using A = typename uper::At<I(), typename D::alternatives>::type;
-        element<typename A::type>(A::name, std::get<I()>(v), depth + 1);
+        element<typename A::type>(schema::name_in<A>(cdd4), std::get<I()>(v), depth + 1);
       });
     }
     newline(depth);
@@ -167,8 +171,9 @@ class Writer {
 };
 
 template <class D>
-std::string write(const typename D::value_type& v) {
+std::string write(const typename D::value_type& v, bool cdd4) {
   Writer w;
+  w.cdd4 = cdd4;
   w.out += '<';
   w.out += D::name;
   w.out += '>';
@@ -181,9 +186,10 @@ std::string write(const typename D::value_type& v) {
 
 }  // namespace
 
-std::string to_xer(const Message& message) {
-  if (auto* m1 = std::get_if<v1::CPM>(&message)) return write<v1::schema::CPM>(*m1);
-  return write<v2::schema::CollectivePerceptionMessage>(std::get<v2::CollectivePerceptionMessage>(message));
+std::string to_xer(const Message& message, Cdd names) {
+  if (auto* m1 = std::get_if<v1::CPM>(&message)) return write<v1::schema::CPM>(*m1, false);
+  return write<v2::schema::CollectivePerceptionMessage>(std::get<v2::CollectivePerceptionMessage>(message),
+                                                        names == Cdd::V2_4_1);
 }
 
 }  // namespace cpm

@@ -87,6 +87,7 @@ RC_GTEST_PROP(Properties, CanonicalInputReencodesIdentically, ()) {
   bool canonical = std::none_of(d.warnings.begin(), d.warnings.end(), [](auto& w) { return w.code == Code::NonCanonical; });
   EncodeOptions eo;
   if (d.cpm_containers_length) eo.cpm_containers_length = *d.cpm_containers_length;
+  if (d.cdd) eo.cdd = names_of(*d.cdd);
   auto again = encode(*d.message, eo);
   RC_ASSERT(again.bytes.has_value());
   if (canonical) RC_ASSERT(*again.bytes == b);

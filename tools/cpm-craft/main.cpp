@@ -34,6 +34,7 @@ struct Options {
   std::string output;
   bool strict = false;
   std::optional<std::string> form;
+  std::string cdd = "auto";
   int btp_port = 2009;
 };
 
@@ -49,6 +50,7 @@ struct Item {
   std::optional<cpm::capture::Timestamp> time;
   std::optional<cpm::capture::GnAddress> source;
   std::optional<cpm::CpmContainersLength> form;
+  std::optional<cpm::Cdd> cdd;  // the dialect a cpm-dump line or the JER's names say
   cpm::Bytes bytes;
 };
 
@@ -135,7 +137,7 @@ class Crafter {
   const Options& opt_;
 
   Item item(json j, const std::string& where) {
-    Item it{where, {}, {}, {}, {}, {}};
+    Item it{where, {}, {}, {}, {}, {}, {}};
     // Capture time per frame: "time" at the top (physical) or in cpm-dump's JSON line.
     if (auto t = j.find("time"); t != j.end()) {
       it.time = parse_time(*t, where);
@@ -147,7 +149,8 @@ class Crafter {
       if (j.contains("cpm") && !j.contains("header")) {
         // A line as cpm-dump --format jer prints it for a capture.
         for (auto m = j.begin(); m != j.end(); ++m) {
-          static const char* known[] = {"cpm", "frame", "gnSource", "gnHeader", "btpPort", "signed", "cpmContainersLength"};
+          static const char* known[] = {"cpm",    "frame",  "gnSource", "gnHeader", "btpPort",
+                                        "signed", "cpmContainersLength", "cdd"};
           if (std::find_if(std::begin(known), std::end(known), [&](const char* k) { return m.key() == k; }) ==
               std::end(known))
             throw Failure{kInvalid, where + ": unknown member \"" + m.key() + "\" beside \"cpm\""};
@@ -158,10 +161,16 @@ class Crafter {
           else if (*f == "without-extension-bit") it.form = cpm::CpmContainersLength::WithoutExtensionBit;
           else throw Failure{kInvalid, where + ": cpmContainersLength: " + f->dump()};
         }
+        if (auto c = j.find("cdd"); c != j.end()) {
+          if (*c == "4.x") it.cdd = cpm::Cdd::V2_4_1;
+          else if (*c == "3.1" || *c == "either") it.cdd = cpm::Cdd::V2_1_1;
+          else throw Failure{kInvalid, where + ": cdd: " + c->dump() + " (expected \"3.1\", \"4.x\" or \"either\")"};
+        }
         cpm_value = &j["cpm"];
       }
       r = cpm::from_jer_json(*cpm_value);  // semantic findings are reported by encode() below
       if (!r) throw Failure{kInvalid, where + ": " + r.error->to_string()};
+      if (!it.cdd && r.cdd == cpm::CddReading::Cdd4) it.cdd = cpm::Cdd::V2_4_1;
     } else {
       auto p = cpm::physical::to_message(j);
       if (!p) throw Failure{kInvalid, where + ": " + p.error->to_string()};
@@ -173,6 +182,9 @@ class Crafter {
     eo.cpm_containers_length = opt_.form ? (*opt_.form == "with-extension-bit" ? cpm::CpmContainersLength::WithExtensionBit
                                                                               : cpm::CpmContainersLength::WithoutExtensionBit)
                                          : it.form.value_or(cpm::CpmContainersLength::WithoutExtensionBit);
+    eo.cdd = opt_.cdd == "2.4.1" ? cpm::Cdd::V2_4_1
+             : opt_.cdd == "2.1.1" ? cpm::Cdd::V2_1_1
+                                   : it.cdd.value_or(cpm::Cdd::V2_1_1);
     auto e = cpm::encode(it.message, eo);
     for (auto& w : e.warnings) std::fprintf(stderr, "cpm-craft: %s: %s (encoded anyway)\n", where.c_str(), w.to_string().c_str());
     if (!e) throw Failure{kInvalid, where + ": " + e.error->to_string() + (opt_.strict ? " (--strict)" : "")};
@@ -295,6 +307,13 @@ int main(int argc, char** argv) {
                  "v2: form of the cpmContainers length: without-extension-bit (Wireshark, deployed stacks;\n"
                  "the default unless a cpm-dump line says otherwise) or with-extension-bit (X.691 as written)")
       ->check(CLI::IsMember({"with-extension-bit", "without-extension-bit"}));
+  app.add_option("--cdd", o.cdd,
+                 "v2: the CDD dialect to encode in. 2.1.1: CDD 3.1, what TS 103 324 V2.1.1 imports; 2.4.1:\n"
+                 "CDD 4.x (V2.2.1 to V2.4.1: vanetza, Artery, Wireshark >= 4.4); auto: the dialect a cpm-dump\n"
+                 "line names (\"cdd\") or the JER's member names and value forms use, else 2.1.1. A value the\n"
+                 "dialect cannot hold (e.g. the 4.x bicyclist roadbike in 2.1.1) is an error naming the field.")
+      ->check(CLI::IsMember({"auto", "2.1.1", "2.4.1"}))
+      ->capture_default_str();
   app.add_option("--btp-port", o.btp_port, "pcap: BTP-B destination port (2009: CPM)")
       ->check(CLI::Range(0, 65535))
       ->capture_default_str();

@@ -671,7 +671,9 @@ RC_GTEST_PROP(PhysicalProperties, RoundTripThroughTheView, ()) {
   RC_ASSERT(cpm::validate(*r.message).empty());
   auto e = cpm::encode(*r.message);
   RC_ASSERT(e.bytes.has_value());
-  auto d = cpm::decode(*e.bytes);
+  // Encoded in CDD 3.1 (the default); read so, as a receiver told the dialect would
+  // (an auto read may find a pedestrian's bits complete in 4.x too: ambiguous-dialect).
+  auto d = cpm::decode(*e.bytes, cpm::DecodeOptions{.cdd = cpm::Cdd::V2_1_1});
   RC_ASSERT(d.message.has_value());
   RC_ASSERT(d.warnings.empty());
   auto v = cpm::view(*d.message);

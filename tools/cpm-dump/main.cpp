@@ -31,6 +31,7 @@ struct Options {
   std::string format = "jer";
   bool strict = false;
   std::string form = "without-extension-bit";
+  std::string cdd = "auto";
   std::string btp_port = "2009";
   std::string progress = "auto";
   std::vector<std::string> files;
@@ -54,6 +55,7 @@ class Dumper {
  public:
   Dumper(const Options& o, Out& out) : opt_(o), out_(out) {
     dopt_.strict = o.strict;
+    if (o.cdd != "auto") dopt_.cdd = o.cdd == "2.4.1" ? cpm::Cdd::V2_4_1 : cpm::Cdd::V2_1_1;
     eopt_.cpm_containers_length = o.form == "with-extension-bit" ? cpm::CpmContainersLength::WithExtensionBit
                                                                  : cpm::CpmContainersLength::WithoutExtensionBit;
     if (o.btp_port == "any") filter_.btp_port.reset();
@@ -159,6 +161,8 @@ class Dumper {
   void print(const cpm::DecodeResult& r, const std::string& label, const FrameInfo* f) {
     const cpm::Message& m = *r.message;
     std::string& o = out_.buf;
+    // Names, value forms and re-encoding follow the dialect the message was read in.
+    const cpm::Cdd names = cpm::names_of(r.cdd.value_or(cpm::CddReading::Either));
     if (opt_.format == "jer") {
       if (f) {
         o += "{\"frame\":";
@@ -185,11 +189,16 @@ class Dumper {
           o += cpm::to_string(*r.cpm_containers_length);
           o += '"';
         }
+        if (r.cdd) {
+          o += ",\"cdd\":\"";
+          o += cpm::to_string(*r.cdd);
+          o += '"';
+        }
         o += ",\"cpm\":";
-        cpm::append_jer(o, m);
+        cpm::append_jer(o, m, names);
         o += "}\n";
       } else {
-        cpm::append_jer(o, m);
+        cpm::append_jer(o, m, names);
         o += '\n';
       }
     } else if (opt_.format == "xer" || opt_.format == "text") {
@@ -198,15 +207,18 @@ class Dumper {
       if (f) about += ": " + frame_summary(*f);
       about += std::string(": CPM v") + (v == 1 ? "1 (ETSI TR 103 562)" : "2 (ETSI TS 103 324)");
       if (r.cpm_containers_length) about += std::string(", cpmContainers length ") + cpm::to_string(*r.cpm_containers_length);
+      if (r.cdd) about += std::string(", CDD ") + cpm::to_string(*r.cdd) + (r.cdd_ambiguous ? " (ambiguous)" : "");
       if (opt_.format == "xer") {
         o += "<!-- " + about + " -->\n";
-        o += cpm::to_xer(m);
+        o += cpm::to_xer(m, names);
       } else {
         o += "# " + about + "\n";
-        cpm::append_text(o, m);
+        cpm::append_text(o, m, 0, names);
       }
     } else {
-      auto e = cpm::encode(m, eopt_);
+      cpm::EncodeOptions eopt = eopt_;
+      eopt.cdd = names;
+      auto e = cpm::encode(m, eopt);
       if (!e) return problem(kInvalid, label + ": re-encoding failed: " + e.error->to_string());
       if (opt_.format == "hex") {
         cpm::append_hex(o, *e.bytes);
@@ -301,7 +313,8 @@ int main(int argc, char** argv) {
   Options o;
   app.add_option("--format", o.format,
                  "jer: ITU-T X.697 JSON, one line per CPM (for a capture: {\"frame\", \"time\" (\"s.nnnnnnnnn\" since 1970),\n"
-                 "\"gnSource\", \"gnHeader\", \"btpPort\", \"signed\", \"cpm\": JER}); xer: X.693 XER;\n"
+                 "\"gnSource\", \"gnHeader\", \"btpPort\", \"signed\", v2: \"cpmContainersLength\", \"cdd\"; \"cpm\": JER});\n"
+                 "xer: X.693 XER;\n"
                  "text: readable tree with each value's physical meaning; uper: the re-encoded message\n"
                  "(binary, bare inputs only); hex: the re-encoded message as hex, one line per CPM.")
       ->check(CLI::IsMember({"jer", "xer", "text", "uper", "hex"}))
@@ -313,6 +326,15 @@ int main(int argc, char** argv) {
                  "without-extension-bit: Wireshark and the deployed asn1c-based stacks (default);\n"
                  "with-extension-bit: X.691 as the schema is written (Erlang/OTP, rasn).")
       ->check(CLI::IsMember({"with-extension-bit", "without-extension-bit"}))
+      ->capture_default_str();
+  app.add_option("--cdd", o.cdd,
+                 "v2 only: the CDD dialect (the edition of ETSI TS 102 894-2 the sender compiled TS 103 324 against).\n"
+                 "2.1.1: CDD 3.1, what TS 103 324 V2.1.1 imports; 2.4.1: CDD 4.x (V2.2.1 to V2.4.1: vanetza,\n"
+                 "Artery, Wireshark >= 4.4); auto: the dialect in which the message decodes completely; a message\n"
+                 "that decodes in both to different values is read as 2.1.1 with a warning naming the field\n"
+                 "(an error with --strict). The dialect read is reported (JER lines: \"cdd\": \"3.1\"|\"4.x\"|\"either\"),\n"
+                 "names and value forms follow it, and uper/hex re-encode in it.")
+      ->check(CLI::IsMember({"auto", "2.1.1", "2.4.1"}))
       ->capture_default_str();
   app.add_option("--btp-port", o.btp_port, "Captures: the BTP destination port of CPMs (2009, ETSI TS 103 248), or \"any\"")
       ->check(CLI::IsMember({"any"}) | CLI::Range(0, 65535))

@@ -28,10 +28,40 @@ enum class CpmContainersLength {
 };
 const char* to_string(CpmContainersLength f);
 
+/// The Common Data Dictionary edition a v2 message's CDD types come from
+/// (CDD-EDITIONS.md). TS 103 324 V2.1.1 imports CDD 3.1 (TS 102 894-2 V2.1.1);
+/// vanetza, Artery and Wireshark >= 4.4 compile the same modules against CDD 4.x
+/// (V2.2.1 ... V2.4.1, which give the CPM the same bits). Five types differ on the
+/// wire (the VRU sub-profiles, the correlation-matrix column count) and a few
+/// member names differ; one v2 model holds both.
+enum class Cdd {
+  V2_1_1,  ///< CDD 3.1: what TS 103 324 V2.1.1 imports; the encoding default
+  V2_4_1,  ///< CDD 4.x: reads and writes every 4.x edition (V2.2.1 to V2.4.1)
+};
+/// "2.1.1" / "2.4.1" (the values of the tools' --cdd).
+const char* to_string(Cdd c);
+
+/// The dialect a decoded v2 message was read in.
+enum class CddReading {
+  Either,  ///< no value whose bits the dialects read differently: the same message in both
+  Cdd3,    ///< CDD 3.1
+  Cdd4,    ///< CDD 4.x
+};
+/// "either" / "3.1" / "4.x".
+const char* to_string(CddReading r);
+/// The dialect whose names print a message read so (Either: CDD 3.1's).
+inline Cdd names_of(CddReading r) { return r == CddReading::Cdd4 ? Cdd::V2_4_1 : Cdd::V2_1_1; }
+
 struct DecodeOptions {
   /// Which cpmContainers forms to accept. nullopt: both; the one that decodes
   /// the whole input wins (without-extension-bit first).
   std::optional<CpmContainersLength> cpm_containers_length;
+  /// v2: the CDD dialect. nullopt (auto): a message that decodes completely in
+  /// only one dialect is read in that one; one that decodes in both to
+  /// different values is read in CDD 3.1 with an ambiguous-dialect warning that
+  /// names the first differing field and both readings (an error with `strict`).
+  /// A message without dialect-dependent values is decoded once.
+  std::optional<Cdd> cdd;
   /// Make every warning an error.
   bool strict = false;
   /// Cap on the elements of any one SEQUENCE OF (their size constraints allow
@@ -41,6 +71,9 @@ struct DecodeOptions {
 
 struct EncodeOptions {
   CpmContainersLength cpm_containers_length = CpmContainersLength::WithoutExtensionBit;
+  /// v2: the dialect to write; a value that CDD 3.1 cannot hold (e.g. the 4.x
+  /// bicyclist `roadbike`) is an error naming the field.
+  Cdd cdd = Cdd::V2_1_1;
   /// Refuse messages with warnings (semantic rules), not only errors.
   bool strict = false;
 };
@@ -51,6 +84,11 @@ struct DecodeResult {
   Diagnostics warnings;
   /// v2 only: the cpmContainers form the input used.
   std::optional<CpmContainersLength> cpm_containers_length;
+  /// v2 only: the CDD dialect it was read in.
+  std::optional<CddReading> cdd;
+  /// v2, auto dialect: it decodes completely in both dialects to different
+  /// values (`cdd` is then Cdd3, and a warning names the difference).
+  bool cdd_ambiguous = false;
   explicit operator bool() const { return message.has_value(); }
 };
 
@@ -71,7 +109,8 @@ DecodeResult decode(std::span<const std::uint8_t> bytes, const DecodeOptions& op
 EncodeResult encode(const Message& message, const EncodeOptions& options = {});
 
 /// The standard's semantic rules (warnings) and the WITH COMPONENTS rules that
-/// PER cannot see (errors), without encoding.
-Diagnostics validate(const Message& message);
+/// PER cannot see (errors), without encoding; for v2 those of the given dialect,
+/// whose names the paths use.
+Diagnostics validate(const Message& message, Cdd cdd = Cdd::V2_1_1);
 
 }  // namespace cpm

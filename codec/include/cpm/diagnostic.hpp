@@ -18,6 +18,7 @@ enum class Code {
   NonCanonical,         ///< decodes, but is not the canonical X.691 encoding
   SemanticRule,         ///< the bytes are valid ASN.1 but break a rule of the standard's text
   MismatchedOpenType,   ///< e.g. a v2 containerId that does not name the container given
+  AmbiguousDialect,     ///< a v2 message decodes in both CDD dialects to different values
 };
 
 const char* to_string(Code c);

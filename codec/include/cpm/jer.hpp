@@ -25,15 +25,20 @@
 
 namespace cpm {
 
-/// The JER of `message` on one line (no white space), appended to `out`.
-void append_jer(std::string& out, const Message& message);
-std::string to_jer(const Message& message);
+/// The JER of `message` on one line (no white space), appended to `out`, with
+/// the member names and value forms of the CDD dialect `names` (v2; 4.x writes
+/// e.g. `horizontalOpeningAngleStart` and a numeric pedestrian sub-profile).
+void append_jer(std::string& out, const Message& message, Cdd names = Cdd::V2_1_1);
+std::string to_jer(const Message& message, Cdd names = Cdd::V2_1_1);
 
 /// Decodes JER text. The version comes from header.protocolVersion. Errors
 /// carry the path of the offending member ("payload.cpmContainers[1].
 /// containerData.perceivedObjects[0].objectId"); malformed JSON gives the byte
 /// offset. The semantic rules are applied as in decode() (warnings, or errors
 /// with `strict`). Only `strict` and `max_elements` of the options are used.
+/// The names and value forms of either CDD dialect are accepted (not mixed in
+/// one message); `DecodeResult::cdd` says which the input used (Either: none
+/// that only one dialect has).
 DecodeResult from_jer(std::string_view text, const DecodeOptions& options = {});
 /// The same for a value already parsed (e.g. the "cpm" member of a JSON line).
 DecodeResult from_jer_json(const nlohmann::json& value, const DecodeOptions& options = {});

@@ -9,7 +9,8 @@
 
 namespace cpm {
 
-void append_text(std::string& out, const Message& message, int indent = 0);
-std::string to_text(const Message& message);
+/// `names`: the CDD dialect whose member names and value forms v2 is printed in.
+void append_text(std::string& out, const Message& message, int indent = 0, Cdd names = Cdd::V2_1_1);
+std::string to_text(const Message& message, Cdd names = Cdd::V2_1_1);
 
 }  // namespace cpm

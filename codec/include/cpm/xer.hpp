@@ -10,6 +10,7 @@ namespace cpm {
 /// inner value, never as raw hex; absent DEFAULT members are printed with their
 /// default value, as X.693 decoders would infer it. Unknown extensions, which
 /// XER cannot express for a schema that does not know them, become XML comments.
-std::string to_xer(const Message& message);
+/// `names`: the CDD dialect whose member names and value forms v2 is printed in.
+std::string to_xer(const Message& message, Cdd names = Cdd::V2_1_1);
 
 }  // namespace cpm

@@ -9,7 +9,11 @@ Asn1cOracle::Asn1cOracle(Api api, const char* root) : api_(api), td_(api.type(ro
   if (!td_) throw std::runtime_error(std::string("asn1c oracle has no type ") + root);
 }
 
-const Asn1cOracle& Asn1cOracle::get(int version) {
+const Asn1cOracle& Asn1cOracle::get(int version, Cdd cdd) {
+  static const Asn1cOracle v2cdd4({cpm_asn1c_v2cdd4_type, cpm_asn1c_v2cdd4_uper_decode, cpm_asn1c_v2cdd4_uper_encode,
+                                   cpm_asn1c_v2cdd4_check, cpm_asn1c_v2cdd4_xer_encode, cpm_asn1c_v2cdd4_free},
+                                  "CollectivePerceptionMessage");
+  if (version == 2 && cdd == Cdd::V2_4_1) return v2cdd4;
   static const Asn1cOracle v1({cpm_asn1c_v1_type, cpm_asn1c_v1_uper_decode, cpm_asn1c_v1_uper_encode,
                                cpm_asn1c_v1_check, cpm_asn1c_v1_xer_encode, cpm_asn1c_v1_free},
                               "CPM");

@@ -6,15 +6,17 @@
 #include <string>
 
 #include "asn1c_shim.h"
+#include "cpm/codec.hpp"
 #include "cpm/model_support.hpp"
 
 namespace cpm::testkit {
 
 class Asn1cOracle {
  public:
-  /// version 1: root CPM; version 2: root CollectivePerceptionMessage. The v2
-  /// schema is patched with the extension bit on cpmContainers (as written).
-  static const Asn1cOracle& get(int version);
+  /// version 1: root CPM; version 2: root CollectivePerceptionMessage, compiled
+  /// against CDD 3.1 or (cdd 2.4.1) against CDD 4.x. The v2 schema is patched
+  /// with the extension bit on cpmContainers (as written).
+  static const Asn1cOracle& get(int version, Cdd cdd = Cdd::V2_1_1);
 
   /// asn1c decode + re-encode; nullopt when asn1c cannot decode the bytes.
   std::optional<Bytes> reencode(const Bytes& in) const;

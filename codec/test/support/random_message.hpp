@@ -25,6 +25,9 @@ struct GenConfig {
   double optional_probability = 0.5;
   /// Upper bound used for large SIZE constraints (keeps messages small).
   std::size_t max_list = 6;
+  /// v2: values of the CDD 4.x dialect (any 0..15 VRU sub-profile, its column
+  /// counts) and its WITH COMPONENTS rules; else CDD 3.1's.
+  bool cdd4 = false;
 };
 
 /// Source of randomness: RapidCheck's (inside a property) or a seeded engine.
@@ -40,6 +43,12 @@ class Generator {
       v = integer(D::value);
     } else if constexpr (D::kind == Kind::Enumerated) {
       using E = typename D::value_type;
+      if constexpr (schema::HasCdd4<D>) {
+        if (cfg_.cdd4) {
+          v = static_cast<E>(integer(D::cdd4::value));
+          return fixup<D>(v);
+        }
+      }
       std::size_t n = D::root.size() + D::additions.size();
       std::size_t k = pick(0, n - 1 + (D::extensible && cfg_.unknown_extensions ? 1 : 0));
       if (k < D::root.size())
@@ -67,6 +76,9 @@ class Generator {
       for (std::size_t i = 0; i < n; ++i) v.push_back(static_cast<char>(pick(32, 126)));
     } else if constexpr (D::kind == Kind::SequenceOf) {
       schema::Range r = D::size;
+      if constexpr (schema::HasCdd4<D>) {
+        if (cfg_.cdd4) r = D::cdd4::size;
+      }
       bool extensible = r.extensible;
       if constexpr (D::interop_size_split) extensible = false;  // the cpmContainers count stays in 1..8
       r.extensible = extensible;
@@ -237,6 +249,10 @@ class Generator {
     } else if constexpr (std::is_same_v<T, v2::PerceivedObjectContainer>) {
       for (auto& o : v.perceivedObjects)
         if (!o.objectId) o.objectId = 0;
+    } else if constexpr (std::is_same_v<T, v2::RadialShape> || std::is_same_v<T, v2::RadialShapeDetails>) {
+      // CDD 4.x: both vertical opening angles, or neither.
+      if (cfg_.cdd4 && v.verticalOpeningAngleStart.has_value() != v.verticalOpeningAngleEnd.has_value())
+        v.verticalOpeningAngleEnd = v.verticalOpeningAngleStart;
     }
   }
 };
