@@ -31,11 +31,18 @@ std::string catalogue_json() {
   return j.dump(1) + "\n";
 }
 
-bool write_all(const std::string& s) { return std::fwrite(s.data(), 1, s.size(), stdout) == s.size() && std::fflush(stdout) == 0; }
+// Standard output; false after saying why (nothing to say when the reader has gone: `| head`).
+bool write_all(const std::string& s) {
+  std::string err;
+  if (write_stdout(s, err)) return true;
+  if (!err.empty()) std::fprintf(stderr, "cpm-conform: %s\n", err.c_str());
+  return false;
+}
 
 }  // namespace
 
 int main(int argc, char** argv) {
+  ignore_output_signals();
   CLI::App app{
       "Judge captures of ETSI ITS Collective Perception Messages against the standard, test purpose by\n"
       "test purpose (CPM v1: ETSI TR 103 562 V2.1.1, v2: ETSI TS 103 324 V2.1.1; the catalogue: --list,\n"
@@ -112,7 +119,14 @@ int main(int argc, char** argv) {
       }
       stdin_used = true;
     }
-    auto opened = f == "-" ? cpm::capture::CaptureReader::open(stdin, "<stdin>") : cpm::capture::CaptureReader::open(f);
+    std::string head, err;
+    const int fd = open_input(f, head, err);  // a directory, a FIFO with no writer, ...: refused here
+    if (fd < 0) {
+      std::fprintf(stderr, "cpm-conform: %s: %s\n", f.c_str(), err.c_str());
+      return kUsage;
+    }
+    auto opened = f == "-" ? cpm::capture::CaptureReader::open(stdin, "<stdin>")
+                           : cpm::capture::CaptureReader::open(input_file(fd, head), f);
     if (!opened) {
       std::fprintf(stderr, "cpm-conform: %s\n", opened.error.c_str());
       return kUsage;
@@ -133,9 +147,6 @@ int main(int argc, char** argv) {
   }
   auto report = judge.finish();
   const std::string s = format == "json" ? cpm::conform::to_json(report) : cpm::conform::to_text(report);
-  if (!write_all(s)) {
-    std::fprintf(stderr, "cpm-conform: write error on standard output\n");
-    return kUsage;
-  }
+  if (!write_all(s)) return kUsage;
   return report.any_fail() ? kInvalid : kOk;
 }

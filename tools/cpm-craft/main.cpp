@@ -7,8 +7,10 @@
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
@@ -256,19 +258,20 @@ void write_output(const Options& o, std::vector<Item>& items) {
   if (o.output.empty() || o.output == "-") {
     if (o.format != "hex" && ::isatty(1))
       throw Failure{kUsage, "not writing binary " + o.format + " to a terminal; give --output FILE or redirect"};
-    if (std::fwrite(data.data(), 1, data.size(), stdout) != data.size() || std::fflush(stdout) != 0)
-      throw Failure{kUsage, "write error on standard output"};
+    if (!write_stdout(data, err)) throw Failure{kUsage, err};  // err empty: a closed pipe, no message
     return;
   }
   AtomicFile f;
   if (!f.open(o.output, err)) throw Failure{kUsage, err};
-  if (std::fwrite(data.data(), 1, data.size(), f.file()) != data.size()) throw Failure{kUsage, o.output + ": write error"};
+  if (std::fwrite(data.data(), 1, data.size(), f.file()) != data.size())
+    throw Failure{kUsage, o.output + ": write error: " + std::strerror(errno)};
   if (!f.commit(err)) throw Failure{kUsage, err};
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
+  ignore_output_signals();
   CLI::App app{
       "Make ETSI ITS Collective Perception Messages (CPM) from JSON.\n"
       "  --from jer:      ITU-T X.697 JSON of the message (what cpm-dump --format jer prints; its\n"
@@ -316,7 +319,7 @@ int main(int argc, char** argv) {
     auto items = c.run(*text, label);
     write_output(o, items);
   } catch (const Failure& f) {
-    std::fprintf(stderr, "cpm-craft: %s\n", f.message.c_str());
+    if (!f.message.empty()) std::fprintf(stderr, "cpm-craft: %s\n", f.message.c_str());
     return f.code;
   }
   return kOk;

@@ -37,18 +37,23 @@ struct Options {
 };
 
 // stdout through one large buffer: a long capture prints millions of lines.
+// Once a write fails (error: why; empty for a closed pipe) the dump stops.
 class Out {
  public:
   std::string buf;
   bool failed = false;
+  std::string error;
   void flush_if_full() {
     if (buf.size() >= (1u << 20)) flush();
   }
   void flush() {
-    if (!buf.empty() && std::fwrite(buf.data(), 1, buf.size(), stdout) != buf.size()) failed = true;
+    if (!failed && !buf.empty() && !write_stdout(buf, error)) failed = true;
     buf.clear();
   }
 };
+
+// A bare message (or its hex) is never near this; more is an endless device such as /dev/zero.
+constexpr std::size_t kMaxMessageInput = std::size_t{64} << 20;
 
 class Dumper {
  public:
@@ -64,49 +69,37 @@ class Dumper {
   int status = kOk;
 
   void file(const std::string& name) {
+    if (out_.failed) return;  // standard output is gone: stop
     const std::string label = name == "-" ? "<stdin>" : name;
-    // Tell a capture from a message by its first bytes; stdin is read only once.
-    std::string head;
-    std::FILE* in = nullptr;
-    if (name == "-") {
-      // read(2), not fread(stdin): stdio would buffer more than these 4 bytes,
-      // and the capture reader continues from the descriptor.
-      head.resize(4);
-      std::size_t got = 0;
-      while (got < 4) {
-        ssize_t n = ::read(0, head.data() + got, 4 - got);
-        if (n < 0 && errno == EINTR) continue;
-        if (n <= 0) break;
-        got += static_cast<std::size_t>(n);
-      }
-      head.resize(got);
-    } else {
-      in = std::fopen(name.c_str(), "rb");
-      if (!in) {
-        problem(kUsage, label + ": cannot open: " + std::strerror(errno));
-        return;
-      }
-      head.resize(4);
-      head.resize(std::fread(head.data(), 1, 4, in));
-      std::fclose(in);
+    // Tell a capture from a message by its first bytes; every input is read only once
+    // (stdin, a FIFO), and from one descriptor.
+    std::string head, err;
+    const int fd = open_input(name, head, err);
+    if (fd < 0) return problem(kUsage, label + ": " + err);
+    // read(2), not fread(stdin): stdio would buffer more than these 4 bytes,
+    // and the capture reader continues from the descriptor.
+    std::size_t got = head.size();
+    head.resize(std::max<std::size_t>(got, 4));
+    while (got < 4) {
+      ssize_t n = ::read(fd, head.data() + got, 4 - got);
+      if (n < 0 && errno == EINTR) continue;
+      if (n < 0) err = std::string("read error: ") + std::strerror(errno);
+      if (n <= 0) break;
+      got += static_cast<std::size_t>(n);
     }
-    if (is_capture_magic({reinterpret_cast<const unsigned char*>(head.data()), head.size()})) {
-      capture(name, label, head);
+    head.resize(got);
+    if (err.empty() && is_capture_magic({reinterpret_cast<const unsigned char*>(head.data()), head.size()})) {
+      capture(name, label, head, fd);
       return;
     }
-    std::string err;
-    std::optional<std::string> data;
-    if (name == "-") {
-      data = read_all("-", err);
-      if (data) data->insert(0, head);
-    } else {
-      data = read_all(name, err);
-    }
-    if (!data) {
+    std::string data = std::move(head);
+    if (err.empty()) read_rest(fd, data, kMaxMessageInput, err);
+    if (name != "-") ::close(fd);
+    if (!err.empty()) {
       problem(kUsage, label + ": " + err);
       return;
     }
-    message(label, *data);
+    message(label, data);
   }
 
  private:
@@ -118,6 +111,7 @@ class Dumper {
   bool progress_ = false;
 
   void problem(int code, const std::string& text) {
+    if (out_.failed) return;  // stopped: standard output is gone
     out_.flush();  // keep stdout and stderr in order on a terminal
     std::fflush(stdout);
     std::fprintf(stderr, "cpm-dump: %s\n", text.c_str());
@@ -147,6 +141,7 @@ class Dumper {
   }
 
   void problem_warning(const std::string& where, const cpm::Diagnostic& w) {
+    if (out_.failed) return;
     out_.flush();
     std::fprintf(stderr, "cpm-dump: %s: %s\n", where.c_str(), w.to_string().c_str());
   }
@@ -232,11 +227,13 @@ class Dumper {
     return s;
   }
 
-  void capture(const std::string& name, const std::string& label, const std::string& head) {
-    if (opt_.format == "uper")
+  void capture(const std::string& name, const std::string& label, const std::string& head, int fd) {
+    if (opt_.format == "uper") {
+      if (name != "-") ::close(fd);
       return problem(kUsage, label + ": --format uper writes one bare message; for a capture use hex, jer, xer or text");
+    }
     auto opened = name == "-" ? cpm::capture::CaptureReader::open(stdin_with_prefix(head), "<stdin>")
-                              : cpm::capture::CaptureReader::open(name);
+                              : cpm::capture::CaptureReader::open(input_file(fd, head), name);
     if (!opened) return problem(kUsage, opened.error);
     auto& reader = *opened.reader;
     auto size = reader.size();
@@ -244,6 +241,7 @@ class Dumper {
     bool shown = false;
     std::uint64_t cpms = 0;
     while (auto frame = reader.next()) {
+      if (out_.failed) break;  // standard output is gone: stop reading
       auto p = cpm::capture::parse_its_packet(frame->linktype, frame->bytes, filter_);
       const std::string where = label + ": frame " + std::to_string(frame->number);
       using S = cpm::capture::ItsPacketResult::Status;
@@ -275,7 +273,7 @@ class Dumper {
         }
       }
     }
-    if (progress_) {
+    if (progress_ && !out_.failed) {
       if (shown) std::fprintf(stderr, "\r\033[K");
       std::fprintf(stderr, "cpm-dump: %s: %llu frames, %llu CPMs\n", label.c_str(),
                    static_cast<unsigned long long>(reader.frames_read()), static_cast<unsigned long long>(cpms));
@@ -288,6 +286,7 @@ class Dumper {
 }  // namespace
 
 int main(int argc, char** argv) {
+  ignore_output_signals();
   CLI::App app{
       "Decode ETSI ITS Collective Perception Messages (CPM) and print or re-encode them.\n"
       "The version comes from header.protocolVersion: 1 = ETSI TR 103 562 V2.1.1, 2 = ETSI TS 103 324 V2.1.1.\n"
@@ -332,8 +331,9 @@ int main(int argc, char** argv) {
   Dumper d(o, out);
   for (const auto& name : o.files) d.file(name);
   out.flush();
-  if (std::fflush(stdout) != 0 || out.failed) {
-    std::fprintf(stderr, "cpm-dump: write error on standard output\n");
+  if (out.failed || !write_stdout("", out.error)) {
+    // A closed pipe (cpm-dump ... | head) ends it quietly, with exit status 2.
+    if (!out.error.empty()) std::fprintf(stderr, "cpm-dump: %s\n", out.error.c_str());
     return kUsage;
   }
   return d.status;

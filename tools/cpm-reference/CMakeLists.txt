@@ -17,4 +17,7 @@ if(CPM_BUILD_TESTS)
   add_test(NAME cpm_reference_track_study
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_track_study.sh $<TARGET_FILE:cpm-reference>
                    ${CMAKE_CURRENT_SOURCE_DIR}/check_ospa.py)
+  # --output DIRs that cannot be, stdout full or closed: exit 2 with a one-line error, no partial output.
+  add_test(NAME cpm_reference_faults
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_reference_faults.sh $<TARGET_FILE:cpm-reference>)
 endif()

@@ -18,6 +18,7 @@ namespace study = cpm::reference::study;
 }  // namespace
 
 int main(int argc, char** argv) {
+  ignore_output_signals();
   CLI::App app{
       "The studies of the reference cooperative-perception pipeline built on the CPM codec.\n"
       "Exit status: 0 done; 2 usage error, or a study that could not complete (it then leaves no output files).",
@@ -101,6 +102,12 @@ int main(int argc, char** argv) {
     }
   } catch (const std::exception& e) {
     std::fprintf(stderr, "cpm-reference: %s\n", e.what());
+    return kUsage;
+  }
+  // The list of files on stdout: a write error is an I/O error (the files are written).
+  std::string err;
+  if (!write_stdout("", err)) {
+    if (!err.empty()) std::fprintf(stderr, "cpm-reference: %s\n", err.c_str());
     return kUsage;
   }
   return kOk;

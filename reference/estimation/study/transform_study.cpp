@@ -3,8 +3,10 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <numbers>
@@ -178,10 +180,12 @@ class Staging {
   }
   void write(const std::string& name, const std::string& text) {
     const auto p = path(name);
+    errno = 0;
     std::ofstream f(p, std::ios::binary);
     f << text;
     f.close();
-    if (!f) throw std::runtime_error((dir_ / name).string() + ": write failed");
+    const int err = errno;  // why, when the stream failed in a system call (a full disk, a file size limit)
+    if (!f) throw std::runtime_error((dir_ / name).string() + ": write failed" + (err ? std::string(": ") + std::strerror(err) : ""));
   }
   const std::filesystem::path& tmp() const { return tmp_; }
   std::vector<std::filesystem::path> commit() {

@@ -1,7 +1,9 @@
 #include "cpm/reference/track_study.hpp"
 
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <fstream>
 #include <functional>
 #include <map>
@@ -70,12 +72,15 @@ void write_all(const fs::path& dir, const std::vector<fs::path>& created, const 
   for (const auto& f : files) {
     finals.push_back(dir / f.name);
     temps.push_back(dir / ("." + f.name + ".tmp"));
+    errno = 0;
     std::ofstream out(temps.back(), std::ios::binary | std::ios::trunc);
     if (out) out.write(f.content.data(), static_cast<std::streamsize>(f.content.size()));
     if (out) out.close();
     if (!out) {
+      const int err = errno;  // why, when the stream failed in a system call (a full disk, a file size limit)
       cleanup(0);
-      throw std::runtime_error("track study: cannot write " + temps.back().string());
+      throw std::runtime_error("track study: cannot write " + temps.back().string() +
+                               (err ? std::string(": ") + std::strerror(err) : ""));
     }
   }
   for (std::size_t i = 0; i < files.size(); ++i) {
