@@ -1,7 +1,8 @@
 // fuzz_decode / fuzz_decode_v1 / fuzz_decode_v2 (CPM_FUZZ_VERSION 0, 1, 2):
 // UPER decoding of hostile input; every input that decodes must re-encode to
 // a value that decodes the same (check.hpp). v1/v2 force header.protocolVersion
-// so the fuzzer spends its time inside one schema.
+// so the fuzzer spends its time inside one schema; the octet it replaces picks
+// the CDD dialect, and auto detection is checked against the dialect it reports.
 #include <cstdint>
 #include <vector>
 
@@ -13,11 +14,21 @@
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   std::vector<std::uint8_t> in(data, data + size);
-  if (CPM_FUZZ_VERSION != 0 && !in.empty()) in[0] = CPM_FUZZ_VERSION;
-  auto d = cpm::decode(in);
-  if (d) cpm::fuzz::check_reencodes(d);
+  cpm::DecodeOptions options;
+  if (CPM_FUZZ_VERSION != 0 && !in.empty()) {
+    // The octet that header.protocolVersion replaces chooses the CDD dialect (auto, 2.1.1, 2.4.1).
+    options.cdd = cpm::fuzz::cdd_of(in[0]);
+    in[0] = CPM_FUZZ_VERSION;
+  }
+  auto d = cpm::decode(in, options);
+  if (d) {
+    cpm::fuzz::check_reencodes(d);
+    if (!options.cdd) cpm::fuzz::check_dialect(in, d, options);
+  }
   // strict decoding refuses a superset of what lax decoding refuses
-  auto s = cpm::decode(in, cpm::DecodeOptions{.cpm_containers_length = std::nullopt, .strict = true});
+  cpm::DecodeOptions strict = options;
+  strict.strict = true;
+  auto s = cpm::decode(in, strict);
   if (s && !d) cpm::fuzz::finding("strict decoding accepts what lax decoding refuses");
   return 0;
 }

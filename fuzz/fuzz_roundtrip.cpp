@@ -1,8 +1,9 @@
 // fuzz_roundtrip: structure-aware. The fuzz input drives the schema-driven
 // generator of the tests (codec/test/support/random_message.hpp) through a
 // random-number source that reads the input, so libFuzzer's mutations become
-// changes of a valid message. Checks encode -> decode identity in both
-// cpmContainers forms and that the encoder never emits what its decoder rejects.
+// changes of a valid message, of either CDD dialect for v2. Checks encode ->
+// decode identity in both cpmContainers forms, that the encoder never emits
+// what its decoder rejects, and that auto detection is never silently wrong.
 #include <fuzzer/FuzzedDataProvider.h>
 
 #include <cstdint>
@@ -38,16 +39,24 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   cfg.unknown_extensions = p.ConsumeBool();
   cfg.extension_values = p.ConsumeBool();
   cfg.max_list = p.ConsumeIntegralInRange<std::size_t>(1, 8);
+  cfg.cdd4 = version == 2 && p.ConsumeBool();
+  const cpm::Cdd cdd = cfg.cdd4 ? cpm::Cdd::V2_4_1 : cpm::Cdd::V2_1_1;
   InputBits bits{&p};
   cpm::Message m = cpm::testkit::random_message(bits, version, cfg);
   for (auto form : {cpm::CpmContainersLength::WithoutExtensionBit, cpm::CpmContainersLength::WithExtensionBit}) {
-    auto e = cpm::encode(m, cpm::EncodeOptions{.cpm_containers_length = form});
+    auto e = cpm::encode(m, cpm::EncodeOptions{.cpm_containers_length = form, .cdd = cdd});
     if (!e) cpm::fuzz::finding("a generated valid message does not encode: " + e.error->to_string());
-    auto d = cpm::decode(*e.bytes, cpm::DecodeOptions{.cpm_containers_length = form});
+    auto d = cpm::decode(*e.bytes, cpm::DecodeOptions{.cpm_containers_length = form, .cdd = cdd});
     if (!d) cpm::fuzz::finding("the encoder emitted what the decoder rejects: " + d.error->to_string() + " in " +
                                cpm::to_hex(*e.bytes));
     if (!(*d.message == m)) cpm::fuzz::finding("encode -> decode is not the identity: " + cpm::to_hex(*e.bytes));
     if (version == 1) break;
+    // Auto detection never reads the message wrong without saying so.
+    auto a = cpm::decode(*e.bytes, cpm::DecodeOptions{.cpm_containers_length = form});
+    if (!a) cpm::fuzz::finding("auto detection refuses what CDD " + std::string(cpm::to_string(cdd)) +
+                               " reads: " + a.error->to_string());
+    if (!(*a.message == m) && !a.cdd_ambiguous)
+      cpm::fuzz::finding("auto detection read another value without an ambiguity warning: " + cpm::to_hex(*e.bytes));
   }
   return 0;
 }

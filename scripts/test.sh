@@ -11,7 +11,9 @@ cmake --build "$here/build" -j"$(nproc)"
 cd "$here/build"
 ctest --output-on-failure -j"$(nproc)"
 # The same tests built with AddressSanitizer + UndefinedBehaviorSanitizer (GCC). exitcode=86: a
-# sanitizer report fails a test even where the test expects a tool to exit non-zero.
+# sanitizer report fails a test even where the test expects a tool to exit non-zero. The
+# end-to-end runs against other implementations (Erlang, tshark) and the reference scenarios
+# ran above; here the parsers of untrusted input, the unit and property tests and the CLI tests.
 # -O1 -g1: compiles in about half the time of -O2 -g; line numbers stay in the reports.
 cmake -S "$here" -B "$here/build-asan" -DCMAKE_BUILD_TYPE=None -DCMAKE_C_FLAGS="-O1 -g1" \
   -DCMAKE_CXX_FLAGS="-O1 -g1" -DCPM_SANITIZE=ON -DCPM_BUILD_BENCHMARKS=OFF
@@ -19,6 +21,6 @@ cmake --build "$here/build-asan" -j"$(nproc)"
 (cd "$here/build-asan" &&
   ASAN_OPTIONS=exitcode=86:detect_leaks=1:abort_on_error=0 \
   UBSAN_OPTIONS=exitcode=86:halt_on_error=1:print_stacktrace=1 \
-  ctest --output-on-failure -j"$(nproc)")
+  ctest --output-on-failure -j"$(nproc)" -LE 'erlang|tshark|scenario')
 # Fuzzing (docs/fuzzing.md): every libFuzzer target for 60 s with ASan + UBSan.
 "$here/scripts/fuzz.sh" "${CPM_FUZZ_SECONDS:-60}"

@@ -141,6 +141,22 @@ void BM_Decode(benchmark::State& state) {
   report(state, objects, wire.size(), a1 - a0, b1 - b0);
 }
 
+// v2 with the CDD dialect given: the baseline the default (auto) decode is held to.
+void BM_DecodeV2GivenDialect(benchmark::State& state) {
+  auto objects = static_cast<std::size_t>(state.range(0));
+  const cpm::Message message = cpm_bench::make_message(2, objects);
+  const cpm::Bytes wire = checked_wire(message);
+  cpm::DecodeOptions given;
+  given.cdd = cpm::Cdd::V2_1_1;
+  std::uint64_t a0 = g_allocs.load(), b0 = g_alloc_bytes.load();
+  for (auto _ : state) {
+    cpm::DecodeResult r = cpm::decode(wire, given);
+    benchmark::DoNotOptimize(r);
+  }
+  std::uint64_t a1 = g_allocs.load(), b1 = g_alloc_bytes.load();
+  report(state, objects, wire.size(), a1 - a0, b1 - b0);
+}
+
 void object_counts(benchmark::internal::Benchmark* b) {
   b->ArgName("objects");
   for (int n : {1, 8, 32, 128}) b->Arg(n);
@@ -152,6 +168,7 @@ BENCHMARK_TEMPLATE(BM_Encode, 1)->Apply(object_counts);
 BENCHMARK_TEMPLATE(BM_Encode, 2)->Apply(object_counts);
 BENCHMARK_TEMPLATE(BM_Decode, 1)->Apply(object_counts);
 BENCHMARK_TEMPLATE(BM_Decode, 2)->Apply(object_counts);
+BENCHMARK(BM_DecodeV2GivenDialect)->Apply(object_counts);
 
 BENCHMARK_MAIN();
 
@@ -166,13 +183,20 @@ extern "C" __attribute__((noinline)) std::size_t cpm_bench_decode_call(const cpm
   cpm::DecodeResult r = cpm::decode(*wire);
   return r.message ? 1 : 0;
 }
+extern "C" __attribute__((noinline)) std::size_t cpm_bench_decode_given_call(const cpm::Bytes* wire) {
+  cpm::DecodeOptions given;
+  given.cdd = cpm::Cdd::V2_1_1;
+  cpm::DecodeResult r = cpm::decode(*wire, given);
+  return r.message ? 1 : 0;
+}
 
 namespace {
 [[noreturn]] void usage() {
   std::fprintf(stderr,
-               "usage: cpm_codec_callgrind encode|decode 1|2 OBJECTS N\n"
+               "usage: cpm_codec_callgrind encode|decode|decode-given 1|2 OBJECTS N\n"
                "  prepares the RSU scenario message with OBJECTS perceived objects (CPM v1 or v2),\n"
-               "  then runs exactly one encode or one decode of it N times.\n");
+               "  then runs exactly one encode or one decode of it N times (decode-given: with\n"
+               "  the CDD dialect given, 2.1.1, instead of detected).\n");
   std::exit(2);
 }
 }  // namespace
@@ -182,7 +206,7 @@ int main(int argc, char** argv) {
   std::string op = argv[1];
   std::string ver = argv[2];
   if (!ver.empty() && (ver[0] == 'v' || ver[0] == 'V')) ver.erase(0, 1);  // accept "v2" as well as "2"
-  if ((op != "encode" && op != "decode") || (ver != "1" && ver != "2")) usage();
+  if ((op != "encode" && op != "decode" && op != "decode-given") || (ver != "1" && ver != "2")) usage();
   char* end = nullptr;
   unsigned long objects = std::strtoul(argv[3], &end, 10);
   if (*end != '\0') usage();
@@ -202,8 +226,10 @@ int main(int argc, char** argv) {
   volatile std::size_t sink = 0;
   if (op == "encode") {
     for (unsigned long i = 0; i < n; ++i) sink = sink + cpm_bench_encode_call(&message);
-  } else {
+  } else if (op == "decode") {
     for (unsigned long i = 0; i < n; ++i) sink = sink + cpm_bench_decode_call(&wire);
+  } else {
+    for (unsigned long i = 0; i < n; ++i) sink = sink + cpm_bench_decode_given_call(&wire);
   }
   std::printf("%s v%s objects=%lu calls=%lu wire=%zu bytes sink=%zu\n", op.c_str(), ver.c_str(), objects, n,
               wire.size(), static_cast<std::size_t>(sink));

@@ -58,6 +58,7 @@ struct Attempt {
   std::optional<Diagnostic> error;
   Diagnostics warnings;
   Diagnostics findings;        // validate()'s, of the reading in `message`
+  bool breaks_cdd4_rules = false;  // a CDD 3.1 reading breaks a rule that only 4.x has
   bool cdd_sensitive = false;  // a value was read whose bits the other dialect reads otherwise
   CddReading cdd = CddReading::Either;
   bool cdd_ambiguous = false;
@@ -95,7 +96,10 @@ Attempt decode_pdu(std::span<const std::uint8_t> bytes, const DecodeOptions& opt
   if (a.message) {
     // A reading that breaks a rule PER cannot see (WITH COMPONENTS) is no complete reading:
     // that matters when choosing between dialects.
-    a.findings = validate(*a.message, cdd4 ? Cdd::V2_4_1 : Cdd::V2_1_1);
+    if (auto* m2 = std::get_if<v2::CollectivePerceptionMessage>(&*a.message))
+      detail::validate_v2(*m2, a.findings, cdd4, &a.breaks_cdd4_rules);
+    else
+      a.findings = validate(*a.message);
     auto bad = std::find_if(a.findings.begin(), a.findings.end(), [](auto& d) { return d.severity == Severity::Error; });
     if (bad != a.findings.end()) {
       a.error = *bad;
@@ -125,7 +129,10 @@ Attempt decode_v2_dialects(const DecodeOptions& options, Run&& run) {
   // is read the bits mean the same in both, so a message without one (or one
   // that fails before reaching one) is decoded once.
   Attempt a3 = run(false);
-  if (!a3.cdd_sensitive) return a3;
+  if (!a3.cdd_sensitive) {
+    if (a3.message && a3.breaks_cdd4_rules) a3.cdd = CddReading::Cdd3;  // e.g. one vertical opening angle
+    return a3;
+  }
   Attempt a4 = run(true);
   if (!a4.message) {
     if (a3.message || !got_further(a4, a3)) {
@@ -138,6 +145,16 @@ Attempt decode_v2_dialects(const DecodeOptions& options, Run&& run) {
   if (!a3.message) {
     a4.cdd = CddReading::Cdd4;
     return a4;
+  }
+  // A reading that needs non-canonical bits (non-zero padding, a non-minimal length:
+  // what X.691 says an encoder shall not send) loses to one that does not.
+  auto canonical = [](const Attempt& a) {
+    return std::none_of(a.warnings.begin(), a.warnings.end(), [](auto& w) { return w.code == Code::NonCanonical; });
+  };
+  if (canonical(a3) != canonical(a4)) {
+    Attempt& w = canonical(a3) ? a3 : a4;
+    w.cdd = canonical(a3) ? CddReading::Cdd3 : CddReading::Cdd4;
+    return std::move(w);
   }
   auto diff = detail::first_difference_v2(std::get<v2::CollectivePerceptionMessage>(*a3.message),
                                           std::get<v2::CollectivePerceptionMessage>(*a4.message));

@@ -12,7 +12,10 @@ void decode_v2(uper::DecodeState& s, v2::CollectivePerceptionMessage& out);
 void encode_v2(uper::EncodeState& s, const v2::CollectivePerceptionMessage& in);
 
 void validate_v1(const v1::CPM& m, Diagnostics& out);
-void validate_v2(const v2::CollectivePerceptionMessage& m, Diagnostics& out, bool cdd4);
+/// `breaks_cdd4_rules` (optional, with cdd4 false): set when a rule only CDD 4.x has
+/// is broken, i.e. the message is valid in 3.1 only.
+void validate_v2(const v2::CollectivePerceptionMessage& m, Diagnostics& out, bool cdd4,
+                 bool* breaks_cdd4_rules = nullptr);
 
 /// The first field where two readings of one v2 message differ: path in CDD
 /// 3.1's names, `a` as CDD 3.1 shows it, `b` as CDD 4.x does.

@@ -84,13 +84,16 @@ struct V1Rules {
 struct V2Rules {
   Sink sink;
   bool cdd4;
+  bool* breaks_cdd4_rules;  // (CDD 3.1) the message breaks a rule only 4.x has
   template <class D>
   void node(const typename D::value_type& v, const uper::Path& p) {
     namespace s = v2::schema;
     using T = typename D::value_type;
     if constexpr (std::is_same_v<T, v2::RadialShape> || std::is_same_v<T, v2::RadialShapeDetails>) {
       // CDD 4.x only: both vertical opening angles, or neither (WITH COMPONENTS of the type).
-      if (cdd4 && v.verticalOpeningAngleStart.has_value() != v.verticalOpeningAngleEnd.has_value())
+      bool broken = v.verticalOpeningAngleStart.has_value() != v.verticalOpeningAngleEnd.has_value();
+      if (broken && !cdd4 && breaks_cdd4_rules) *breaks_cdd4_rules = true;
+      if (broken && cdd4)
         sink.error(p, v.verticalOpeningAngleStart ? "verticalOpeningAngleEnd" : "verticalOpeningAngleStart",
                    "must be PRESENT with the other vertical opening angle (WITH COMPONENTS constraint of " +
                        std::string(D::name) + " in CDD 4.x)");
@@ -175,7 +178,7 @@ void validate_v1(const v1::CPM& m, Diagnostics& out) {
   walk::walk<v1::schema::CPM>(m, root, rules);
 }
 
-void validate_v2(const v2::CollectivePerceptionMessage& m, Diagnostics& out, bool cdd4) {
+void validate_v2(const v2::CollectivePerceptionMessage& m, Diagnostics& out, bool cdd4, bool* breaks_cdd4_rules) {
   Sink sink{out};
   uper::Path root;
   root.cdd4 = cdd4;
@@ -192,7 +195,7 @@ void validate_v2(const v2::CollectivePerceptionMessage& m, Diagnostics& out, boo
                  "does not hold the container that containerId " + std::to_string(c.containerId) + " names",
                  Code::MismatchedOpenType);
   }
-  V2Rules rules{sink, cdd4};
+  V2Rules rules{sink, cdd4, breaks_cdd4_rules};
   walk::walk<v2::schema::CollectivePerceptionMessage>(m, root, rules);
 }
 

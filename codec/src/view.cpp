@@ -3,6 +3,8 @@
 // ETSI-ITS-CDD); where the versions differ the constant says so.
 #include "cpm/view.hpp"
 
+#include "cpm/v2/schema.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -293,12 +295,6 @@ const char* const kParticipant[] = {"unknown",    "pedestrian", "cyclist", "mope
                                     "specialVehicle", "tram",   "lightVruVehicle", "animal", "agricultural",
                                     "roadSideUnit"};
 const char* const kOther[] = {"unknown", "singleObject", "multipleObjects", "bulkMaterial"};
-const char* const kPedestrian[] = {nullptr, "ordinary-pedestrian", "road-worker", "first-responder"};
-const char* const kBicyclist[] = {nullptr,        "bicyclist", "wheelchair-user",      "horse-and-rider", "rollerskater",
-                                  "e-scooter",    "personal-transporter", "pedelec", "speed-pedelec"};
-const char* const kMotorcyclist[] = {nullptr, "moped", "motorcycle", "motorcycle-and-sidecar-right",
-                                     "motorcycle-and-sidecar-left"};
-const char* const kAnimal[] = {nullptr, "wild-animal", "farm-animal", "service-animal"};
 const char* const kShape[] = {"rectangular", "circular", "polygonal", "elliptical", "radial", "radialShapes"};
 }  // namespace v2n
 
@@ -377,19 +373,24 @@ void v2_acceleration(const v2::Acceleration3dWithConfidence& a, PerceptionView::
   }
 }
 
+// The sub-profile's name from the schema, in whichever CDD dialect it came: 3.1's
+// enumerators (`max`) and the codes only 4.x names (`roadbike`); else its number.
+template <class D>
+std::string vru_sub(const char* profile, typename D::value_type e) {
+  auto i = static_cast<std::int64_t>(e);
+  std::string s = std::string("vru/") + profile;
+  if (i == 0) return s;  // subprofile unavailable
+  const char* n = schema::enumerator_name<D>(i);
+  return s + "/" + (n ? std::string(n) : std::to_string(i));
+}
+
 std::string vru_name(const v2::VruProfileAndSubprofile& v) {
-  auto sub = [](const char* profile, const char* const* names, std::size_t n, auto e) {
-    auto i = static_cast<std::int64_t>(e);
-    std::string s = std::string("vru/") + profile;
-    if (i != 0) s += "/" + name_or_number(names, n, i);  // 0: subprofile unavailable
-    return s;
-  };
+  namespace s = v2::schema;
   switch (v.index()) {
-    case 0: return sub("pedestrian", v2n::kPedestrian, std::size(v2n::kPedestrian), std::get<0>(v));
-    case 1:
-      return sub("bicyclistAndLightVruVehicle", v2n::kBicyclist, std::size(v2n::kBicyclist), std::get<1>(v));
-    case 2: return sub("motorcyclist", v2n::kMotorcyclist, std::size(v2n::kMotorcyclist), std::get<2>(v));
-    case 3: return sub("animal", v2n::kAnimal, std::size(v2n::kAnimal), std::get<3>(v));
+    case 0: return vru_sub<s::VruSubProfilePedestrian>("pedestrian", std::get<0>(v));
+    case 1: return vru_sub<s::VruSubProfileBicyclist>("bicyclistAndLightVruVehicle", std::get<1>(v));
+    case 2: return vru_sub<s::VruSubProfileMotorcyclist>("motorcyclist", std::get<2>(v));
+    case 3: return vru_sub<s::VruSubProfileAnimal>("animal", std::get<3>(v));
     default: return "vru/unknown";
   }
 }

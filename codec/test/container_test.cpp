@@ -4,6 +4,7 @@
 
 #include "cpm/codec.hpp"
 #include "support/files.hpp"
+#include "support/messages.hpp"
 
 using namespace cpm;
 
@@ -35,28 +36,14 @@ v1::PerceivedObject object_v1(std::int64_t id) {
 }
 
 v2::CollectivePerceptionMessage base_v2() {
-  v2::CollectivePerceptionMessage m;
-  m.header = {2, 14, 4242};
-  m.payload.managementContainer.referenceTime = 600000000000LL;
-  auto& rp = m.payload.managementContainer.referencePosition;
-  rp.latitude = 481234567;
-  rp.longitude = 115678901;
-  rp.positionConfidenceEllipse = {100, 50, 900};
-  rp.altitude = {50000, v2::AltitudeConfidence::alt_001_00};
+  v2::CollectivePerceptionMessage m = testkit::v2_station();
   v2::PerceivedObjectContainer poc;
   poc.numberOfPerceivedObjects = 0;
   m.payload.cpmContainers.push_back({5, poc});
   return m;
 }
 
-v2::PerceivedObject object_v2(std::int64_t id) {
-  v2::PerceivedObject o;
-  o.objectId = id;
-  o.measurementDeltaTime = -20;
-  o.position.xCoordinate = {1234, v2::CoordinateConfidence{10}};
-  o.position.yCoordinate = {-5678, v2::CoordinateConfidence{20}};
-  return o;
-}
+v2::PerceivedObject object_v2(std::int64_t id) { return testkit::v2_object(id); }
 
 v2::PerceivedObjectContainer& objects(v2::CollectivePerceptionMessage& m) {
   return std::get<v2::PerceivedObjectContainer>(m.payload.cpmContainers.back().containerData);

@@ -13,41 +13,36 @@
 #include "cpm/codec.hpp"
 #include "cpm/jer.hpp"
 #include "cpm/text.hpp"
+#include "cpm/view.hpp"
 #include "cpm/v2/schema.hpp"
 #include "cpm/xer.hpp"
 #include "support/asn1c_oracle.hpp"
 #include "support/files.hpp"
+#include "support/messages.hpp"
 #include "support/random_message.hpp"
 
 using namespace cpm;
 
 namespace {
 
-v2::CollectivePerceptionMessage base() {
-  v2::CollectivePerceptionMessage m;
-  m.header = {2, 14, 4242};
-  m.payload.managementContainer.referenceTime = 600000000000LL;
-  auto& rp = m.payload.managementContainer.referencePosition;
-  rp.latitude = 481234567;
-  rp.longitude = 115678901;
-  rp.positionConfidenceEllipse = {100, 50, 900};
-  rp.altitude = {50000, v2::AltitudeConfidence::alt_001_00};
-  return m;
-}
+using testkit::v2_object;
+using testkit::v2_station;
 
-v2::PerceivedObject object(std::int64_t id) {
-  v2::PerceivedObject o;
-  o.objectId = id;
-  o.measurementDeltaTime = -20;
-  o.position.xCoordinate = {1234, v2::CoordinateConfidence{10}};
-  o.position.yCoordinate = {-5678, v2::CoordinateConfidence{20}};
-  return o;
+// A message with one sensor whose perception region is the given radial shape.
+v2::CollectivePerceptionMessage with_radial(const v2::RadialShape& rs) {
+  auto m = v2_station();
+  v2::SensorInformation si;
+  si.sensorId = 1;
+  si.sensorType = 1;
+  si.perceptionRegionShape = v2::Shape{rs};
+  m.payload.cpmContainers.push_back({3, v2::SensorInformationContainer{si}});
+  return m;
 }
 
 // One perceived object classified as the given VRU profile.
 v2::CollectivePerceptionMessage with_vru(v2::VruProfileAndSubprofile vru, std::int64_t confidence) {
-  auto m = base();
-  auto o = object(7);
+  auto m = v2_station();
+  auto o = v2_object(7);
   o.classification = v2::ObjectClassDescription{{v2::ObjectClass{std::move(vru)}, confidence}};
   m.payload.cpmContainers.push_back({5, v2::PerceivedObjectContainer{1, {o}, {}}});
   return m;
@@ -95,6 +90,22 @@ TEST(Dialects, A4xPedestrianIsReadAs4x) {
   // (asn1c's decoder does not check value constraints; its constraint check finds the 114.)
   auto as31 = testkit::Asn1cOracle::get(2, Cdd::V2_1_1).constraint_error(ext);
   EXPECT_TRUE(!as31 || !as31->empty());
+}
+
+// 4.x `unavailable` (0000) reads in 3.1 as `unavailable` (000) too, but leaves a non-zero
+// padding bit at the end of the container: the canonical reading wins, without ambiguity.
+TEST(Dialects, TheCanonicalReadingWins) {
+  auto m = with_vru(v2::VruSubProfilePedestrian::unavailable, 100);
+  Bytes b = encode_in(m, Cdd::V2_4_1);
+  auto d3 = decode(b, DecodeOptions{.cdd = Cdd::V2_1_1});
+  ASSERT_TRUE(d3);
+  ASSERT_NE(find_code(d3.warnings, Code::NonCanonical), nullptr);
+  auto d = decode(b);
+  ASSERT_TRUE(d) << d.error->to_string();
+  EXPECT_EQ(d.cdd, CddReading::Cdd4);
+  EXPECT_FALSE(d.cdd_ambiguous);
+  EXPECT_TRUE(d.warnings.empty());
+  EXPECT_EQ(std::get<v2::CollectivePerceptionMessage>(*d.message), m);
 }
 
 TEST(Dialects, A3_1PedestrianIsReadAs3_1) {
@@ -171,9 +182,24 @@ TEST(Dialects, ACodeOnly4xHasIsAnErrorIn3_1NamingTheField) {
   EXPECT_NE(find_code(d.warnings, Code::AmbiguousDialect)->message.find("reads max"), std::string::npos);
 }
 
+// The SI view names a sub-profile in whichever dialect it came.
+TEST(Dialects, TheViewGivesTheMeaningOfEitherDialect) {
+  auto name_of = [](const Bytes& b, Cdd cdd) {
+    auto d = decode(b, DecodeOptions{.cdd = cdd});
+    EXPECT_TRUE(d);
+    return view(*d.message).objects.at(0).classes.at(0).name;
+  };
+  auto road = with_vru(v2::VruSubProfileBicyclist::roadbike, 80);
+  EXPECT_EQ(name_of(encode_in(road, Cdd::V2_4_1), Cdd::V2_4_1), "vru/bicyclistAndLightVruVehicle/roadbike");
+  auto max = with_vru(v2::VruSubProfileBicyclist::max, 80);
+  EXPECT_EQ(name_of(encode_in(max, Cdd::V2_1_1), Cdd::V2_1_1), "vru/bicyclistAndLightVruVehicle/max");
+  auto ped = with_vru(v2::VruSubProfilePedestrian{7}, 80);  // a code only 4.x can hold, without a name
+  EXPECT_EQ(name_of(encode_in(ped, Cdd::V2_4_1), Cdd::V2_4_1), "vru/pedestrian/7");
+}
+
 TEST(Dialects, CorrelationColumnsGainAnExtensionBitIn4x) {
-  auto m = base();
-  auto o = object(1);
+  auto m = v2_station();
+  auto o = v2_object(1);
   v2::LowerTriangularPositiveSemidefiniteMatrix mx;
   mx.componentsIncludedIntheMatrix.set(12, false);
   mx.componentsIncludedIntheMatrix.set(0, true);
@@ -200,16 +226,11 @@ TEST(Dialects, CorrelationColumnsGainAnExtensionBitIn4x) {
 }
 
 TEST(Dialects, NamesFollowTheDialect) {
-  auto m = base();
-  v2::SensorInformation si;
-  si.sensorId = 1;
-  si.sensorType = 1;
   v2::RadialShape rs;
   rs.range = 800;
   rs.stationaryHorizontalOpeningAngleStart = 100;
   rs.stationaryHorizontalOpeningAngleEnd = 200;
-  si.perceptionRegionShape = v2::Shape{rs};
-  m.payload.cpmContainers.push_back({3, v2::SensorInformationContainer{si}});
+  auto m = with_radial(rs);
   auto pm = with_vru(v2::VruSubProfilePedestrian::first_responder, 90);
   m.payload.cpmContainers.push_back(pm.payload.cpmContainers[0]);
   std::string j3 = to_jer(m), j4 = to_jer(m, Cdd::V2_4_1);
@@ -237,16 +258,16 @@ TEST(Dialects, NamesFollowTheDialect) {
 }
 
 TEST(Dialects, VerticalAnglesComeInPairsIn4x) {
-  auto m = base();
-  v2::SensorInformation si;
-  si.sensorId = 1;
-  si.sensorType = 1;
   v2::RadialShape rs;
   rs.range = 800;
   rs.verticalOpeningAngleStart = 10;
-  si.perceptionRegionShape = v2::Shape{rs};
-  m.payload.cpmContainers.push_back({3, v2::SensorInformationContainer{si}});
-  EXPECT_TRUE(encode(m));
+  auto m = with_radial(rs);
+  auto b = encode(m);
+  ASSERT_TRUE(b);
+  // No dialect-dependent bits, but valid in 3.1 only.
+  auto d = decode(*b.bytes);
+  ASSERT_TRUE(d);
+  EXPECT_EQ(d.cdd, CddReading::Cdd3);
   auto e = encode(m, EncodeOptions{.cdd = Cdd::V2_4_1});
   ASSERT_FALSE(e);
   EXPECT_EQ(e.error->path, "payload.cpmContainers[0].containerData[0].perceptionRegionShape.radial.verticalOpeningAngleEnd");

@@ -7,6 +7,9 @@ if(CPM_BUILD_TESTS)
   add_test(NAME cpm_dump_cli
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_cpm_dump.sh $<TARGET_FILE:cpm-dump> ${CPM_INTEROP_DIR}
                    $<TARGET_FILE:cpm-craft> $<TARGET_FILE:cpm-bench-capture>)
+  # CPM v2's two CDD dialects: detection, ambiguity, refusal, names, re-encoding, captures.
+  add_test(NAME cpm_dump_cdd
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_cpm_dump_cdd.sh $<TARGET_FILE:cpm-dump> $<TARGET_FILE:cpm-craft>)
   # Bad inputs and outputs: exit 2 with a one-line error, never an abort or a hang.
   add_test(NAME cpm_dump_faults
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_cpm_dump_faults.sh $<TARGET_FILE:cpm-dump>

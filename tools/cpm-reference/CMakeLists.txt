@@ -17,6 +17,10 @@ if(CPM_BUILD_TESTS)
   add_test(NAME cpm_reference_track_study
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_track_study.sh $<TARGET_FILE:cpm-reference>
                    ${CMAKE_CURRENT_SOURCE_DIR}/check_ospa.py)
+  # End-to-end scenarios: run once, not again in the sanitizer stage (scripts/test.sh).
+  set_tests_properties(cpm_reference_transform_study_1_v2i_2 cpm_reference_transform_study_1_v2v_1
+                       cpm_reference_transform_study_2_v2i_1 cpm_reference_transform_study_2_v2v_2
+                       cpm_reference_track_study PROPERTIES LABELS scenario)
   # --output DIRs that cannot be, stdout full or closed: exit 2 with a one-line error, no partial output.
   add_test(NAME cpm_reference_faults
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_reference_faults.sh $<TARGET_FILE:cpm-reference>)

@@ -57,7 +57,9 @@ struct DecodeOptions {
   /// the whole input wins (without-extension-bit first).
   std::optional<CpmContainersLength> cpm_containers_length;
   /// v2: the CDD dialect. nullopt (auto): a message that decodes completely in
-  /// only one dialect is read in that one; one that decodes in both to
+  /// only one dialect is read in that one (complete: without error, within the
+  /// WITH COMPONENTS rules, and canonical, i.e. zero padding and minimal lengths,
+  /// when the other reading is not); one that decodes in both to
   /// different values is read in CDD 3.1 with an ambiguous-dialect warning that
   /// names the first differing field and both readings (an error with `strict`).
   /// A message without dialect-dependent values is decoded once.

@@ -4,14 +4,15 @@
 #                               Erlang and compare the bytes (cpm_oracle.escript).
 #   cpm_add_erlang_random_test  (function) the same over the random messages of a
 #                               generator program, see below.
-#   erlang_cdd4_vectors_selftest, erlang_cdd4_vectors_selftest_detects
-#                               CPM v2 vectors of the CDD 4.x dialect built by Erlang
-#                               (make_cdd4_vectors.escript) and run_cdd4_vectors.sh,
-#                               driven by fake_cpm_dump.py (a stand-in answering from
-#                               the generator's files) to test the Erlang half; the
-#                               second one checks that a wrong decoder output fails.
-#   erlang_cdd4_cpm_dump        the same vectors against the real cpm-dump; only with
-#                               -DCPM_DUMP_HAS_CDD=ON (cpm-dump with --cdd and 4.x decoding).
+#   erlang_cdd4_cpm_dump        CPM v2 vectors of the CDD 4.x dialect (and CDD 3.1 mirror
+#                               cases) built and encoded by Erlang (make_cdd4_vectors.escript),
+#                               read by cpm-dump with --cdd 2.4.1, 2.1.1 and auto, compared
+#                               with Erlang's JER, re-encoded byte for byte; and cpm-craft,
+#                               given Erlang's JER, writes Erlang's bytes (run_cdd4_vectors.sh).
+#   erlang_cdd4_vectors_selftest_detects
+#                               the same script driven by fake_cpm_dump.py (a stand-in that
+#                               answers from the generator's files, with one value changed):
+#                               the comparison must report the mismatch.
 #
 # Erlang needs small, wire-format preserving changes to the ETSI modules; they are
 # in erlang-modules.patch (applied by the oracle to copies in its work dir).
@@ -97,9 +98,6 @@ endif()
 # CDD 4.x vectors (make_cdd4_vectors.escript + run_cdd4_vectors.sh). They need
 # cdd-v2.2.1/ and cdd-v2.4.1/ beside v2/: in the build tree's copy if it has them,
 # else in the shared etsi-asn1 folder.
-option(CPM_DUMP_HAS_CDD "cpm-dump decodes the CDD 4.x dialect (--cdd): run erlang_cdd4_cpm_dump" OFF)
-set(CPM_DUMP_DEFAULT_CDD "detect" CACHE STRING
-    "What cpm-dump does without --cdd, for erlang_cdd4_cpm_dump: detect, or the edition it always uses (2.1.1, 2.4.1)")
 find_program(CPM_PYTHON3_EXECUTABLE python3)
 set(_cpm_cdd4_asn1_dir "")
 get_filename_component(_cpm_shared_etsi "${PROJECT_SOURCE_DIR}/../shared/etsi-asn1" ABSOLUTE)
@@ -115,13 +113,6 @@ if(NOT CPM_PYTHON3_EXECUTABLE OR NOT _cpm_cdd4_asn1_dir)
 endif()
 if(NOT _cpm_cdd4_skip)
   set(_cpm_cdd4_env "ESCRIPT=${CPM_ESCRIPT_EXECUTABLE}" "PYTHON=${CPM_PYTHON3_EXECUTABLE}")
-  add_test(NAME erlang_cdd4_vectors_selftest
-    COMMAND "${CPM_SH_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/run_cdd4_vectors.sh"
-            "${CMAKE_CURRENT_SOURCE_DIR}/fake_cpm_dump.py"
-            "${CMAKE_CURRENT_BINARY_DIR}/cdd4-vectors/selftest"
-            "${_cpm_cdd4_asn1_dir}" "${CPM_ERLANG_WORK_DIR}" 2.4.1)
-  set_tests_properties(erlang_cdd4_vectors_selftest PROPERTIES TIMEOUT 900 LABELS "erlang;cdd4"
-    ENVIRONMENT "${_cpm_cdd4_env}")
   # The same with a stand-in that adds 1 to a number: the test must report mismatches.
   add_test(NAME erlang_cdd4_vectors_selftest_detects
     COMMAND "${CPM_SH_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/run_cdd4_vectors.sh"
@@ -131,17 +122,15 @@ if(NOT _cpm_cdd4_skip)
   set_tests_properties(erlang_cdd4_vectors_selftest_detects PROPERTIES TIMEOUT 900 LABELS "erlang;cdd4"
     ENVIRONMENT "${_cpm_cdd4_env};FAKE_CPM_DUMP_BREAK=value;CDD4_RUNS=default;CDD4_GENERATOR_ARGS=--cpm-containers-length without-extension-bit"
     PASS_REGULAR_EXPRESSION "FAIL: mismatch .*expected [0-9]+, got [0-9]+.*[0-9]+ passed, [1-9][0-9]* failed")
-  if(CPM_DUMP_HAS_CDD)
-    # cpm-dump is defined later (tools/), so no if(TARGET) here: the generator
-    # expression fails the generate step if it does not exist.
-    add_test(NAME erlang_cdd4_cpm_dump
-      COMMAND "${CPM_SH_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/run_cdd4_vectors.sh"
-              "$<TARGET_FILE:cpm-dump>"
-              "${CMAKE_CURRENT_BINARY_DIR}/cdd4-vectors/cpm-dump"
-              "${_cpm_cdd4_asn1_dir}" "${CPM_ERLANG_WORK_DIR}" 2.4.1)
-    set_tests_properties(erlang_cdd4_cpm_dump PROPERTIES TIMEOUT 900 LABELS "erlang;cdd4;interop"
-      ENVIRONMENT "${_cpm_cdd4_env};CPM_DUMP_DEFAULT_CDD=${CPM_DUMP_DEFAULT_CDD}")
-  endif()
+  # cpm-dump is defined later (tools/), so no if(TARGET) here: the generator
+  # expression fails the generate step if it does not exist.
+  add_test(NAME erlang_cdd4_cpm_dump
+    COMMAND "${CPM_SH_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/run_cdd4_vectors.sh"
+            "$<TARGET_FILE:cpm-dump>"
+            "${CMAKE_CURRENT_BINARY_DIR}/cdd4-vectors/cpm-dump"
+            "${_cpm_cdd4_asn1_dir}" "${CPM_ERLANG_WORK_DIR}" 2.4.1)
+  set_tests_properties(erlang_cdd4_cpm_dump PROPERTIES TIMEOUT 900 LABELS "erlang;cdd4;interop"
+    ENVIRONMENT "${_cpm_cdd4_env};CPM_DUMP_DEFAULT_CDD=detect;CPM_CRAFT=$<TARGET_FILE:cpm-craft>")
 endif()
 
 # The interop vectors, split by version from their first octet (ItsPduHeader

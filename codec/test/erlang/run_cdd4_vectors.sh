@@ -21,6 +21,8 @@
 #   CPM_DUMP_DEFAULT_CDD     what the decoder does without --cdd: detect (default) or
 #                            an edition (2.1.1, 2.2.1, 2.4.1) it then always uses
 #   CDD4_REQUIRE_DIALECT_MEMBER=1  the JER must have a top-level member naming the dialect
+#   CPM_CRAFT                cpm-craft: also check that `CPM_CRAFT --from jer NAME.jer.json
+#                            --cdd E` writes NAME.uper, Erlang's own bytes
 #   CPM_DUMP_CDD4            the --cdd value CPM_DUMP takes for the 4.x dialect (2.4.1:
 #                            cpm-dump names 4.x by its latest edition and has no 2.2.1;
 #                            V2.2.1 and V2.4.1 give the same bits); CDD4_RUNS and the
@@ -145,6 +147,21 @@ uper_check() {
   fi
 }
 
+# The other direction (CPM_CRAFT set): cpm-craft, given Erlang's JER of a vector and its
+# dialect, writes Erlang's bytes, so Erlang decodes them to the values the JER holds.
+craft_check() {  # craft_check NAME OWN FORM
+  local name=$1 own=$2 form=$3 rc
+  [ -n "${CPM_CRAFT:-}" ] || return 0
+  "$CPM_CRAFT" --from jer "$out/$name.jer.json" --cdd "$(dump_cdd "$own")" --cpm-containers-length "$form" \
+    --format uper --output "$tmp/craft.uper" 2>"$tmp/err"
+  rc=$?
+  if [ $rc -eq 0 ] && cmp -s "$out/$name.uper" "$tmp/craft.uper"; then
+    ok
+  else
+    bad "$name: cpm-craft --from jer --cdd $(dump_cdd "$own"): exit $rc, not Erlang's bytes $(head -c 200 "$tmp/err")"
+  fi
+}
+
 tab=$(printf '\t')
 n=0
 while IFS=$tab read -r name own form _ambiguous other_col _rest; do
@@ -155,6 +172,7 @@ while IFS=$tab read -r name own form _ambiguous other_col _rest; do
     jer_check "$name" "$own" "$form" "$class" "$other" "$run"
   done
   uper_check "$name" "$form" --cdd "$(dump_cdd "$own")"
+  craft_check "$name" "$own" "$form"
   case $default_cdd in
     detect) uper_check "$name" "$form" ;;
     *) if [ "$(dialect "$default_cdd")" = "$(dialect "$own")" ] || [ "$class" = same ] || [ "$class" = different ]; then
