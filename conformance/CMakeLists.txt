@@ -12,7 +12,7 @@ target_link_libraries(cpm_conform PUBLIC cpm_codec cpm_capture)
 target_compile_options(cpm_conform PRIVATE -Wall -Wextra)
 
 if(CPM_BUILD_TESTS)
-  add_executable(cpm_conform_tests test/judge_test.cpp test/catalogue_test.cpp)
+  add_executable(cpm_conform_tests test/judge_test.cpp test/catalogue_test.cpp test/dialect_judge_test.cpp)
   target_link_libraries(cpm_conform_tests PRIVATE cpm_conform cpm_generation GTest::gtest_main)
   target_compile_definitions(cpm_conform_tests PRIVATE CPM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   include(GoogleTest)

@@ -168,6 +168,10 @@ constexpr std::array kCatalogue = {
                 "A perception region lists only objects of its message, no more than its numberOfPerceivedObjects, and a CPM carries at most MaxPerceptionRegions = 8 regions.",
                 "perceivedObjectIds and numberOfPerceivedObjects of each region of the perception region container, against the message's objects.",
                 "FAIL: a region names an object the message does not carry (the message is unsegmented). WARN: the same in a segmented event (the object may be in another segment), ids beyond numberOfPerceivedObjects, or more than 8 regions. INCONC when no message carries regions. PASS otherwise."},
+    TestPurpose{"CPM2-FMT-012", 2, "format", "TS 103 324 Annex A (IMPORTS of ETSI-ITS-CDD); ETSI TS 102 894-2 V2.1.1 and V2.2.1 to V2.4.1",
+                "All CPMs of a station are encoded against one edition of the Common Data Dictionary: CDD 3.1 (TS 102 894-2 V2.1.1, which TS 103 324 V2.1.1 imports) or CDD 4.x (V2.2.1 to V2.4.1, which vanetza, Artery and Wireshark >= 4.4 use), whose encodings of the VRU sub-profiles and of the correlation matrix columns differ.",
+                "Each decodable message in both dialects: 3.1 or 4.x when it decodes completely in only one, either when it has no value whose bits the dialects read differently, ambiguous when it decodes in both to different values. The station's dialect is that of its first message of one dialect, and its ambiguous messages are judged in it (the codec's ambiguity warning is then no finding). An ambiguous message that comes before anything decided the dialect is held, with the station's messages after it (order kept), until a message decides it, for at most 64 messages or to the end of the capture; the station summary names the dialect: 3.1, 4.x, either, mixed or undetermined (only ambiguous and either messages). With --cdd every message is read in the given dialect.",
+                "FAIL: messages that decode only in CDD 3.1 and messages that decode only in CDD 4.x from one station (evidence: the first of each; the station's ambiguous messages are read in the dialect it used first). INCONC: an ambiguous message whose dialect nothing decided within 64 messages or by the end of the capture (it is judged in the CDD 3.1 reading, which TS 103 324 imports; evidence: the message and the first field the readings differ in), or --cdd given. PASS otherwise (every message 3.1, or every message 4.x, or either)."},
     TestPurpose{"CPM2-TIM-001", 2, "timing", "TS 103 324 clause 6.1.2.1 (T_GenCpmMin)", kTim001Req, kTim001Obs, kTim001Ver},
     TestPurpose{"CPM2-TIM-002", 2, "timing", "TS 103 324 clause 6.1.2.1 (T_GenCpmMax)", kTim002Req, kTim002Obs, kTim002Ver},
     TestPurpose{"CPM2-TIM-003", 2, "timing", "TS 103 324 Annex A (referenceTime)",
@@ -237,7 +241,7 @@ std::string catalogue_markdown() {
       "are those of TS 103 324 Annex F, which the TR's rules share.\n\n"
       "## Running it\n\n"
       "```\n"
-      "cpm-conform [--format text|json] [--version auto|1|2] [--lossy] [--only PATTERN]... [--max-size N] CAPTURE...\n"
+      "cpm-conform [--format text|json] [--version auto|1|2] [--cdd auto|2.1.1|2.4.1] [--lossy] [--only PATTERN]... [--max-size N] CAPTURE...\n"
       "cpm-conform --list [--format text|json|markdown]\n"
       "```\n\n"
       "Exit status 0: no FAIL; 1: at least one FAIL; 2: usage or I/O error (nothing judged). Stations are\n"
@@ -245,6 +249,15 @@ std::string catalogue_markdown() {
       "or any ITS PDU whose header says messageId 14. Several captures are judged as consecutive parts\n"
       "of one, frames numbered across them. Interop quirks (messageID 255, a reference time on another\n"
       "clock, the cpmContainers length form, which the station summary names) are findings, not errors.\n\n"
+      "CPM v2 has two wire dialects, by the edition of the Common Data Dictionary the sender compiled\n"
+      "against (CDD-EDITIONS.md): CDD 3.1 (TS 102 894-2 V2.1.1, what TS 103 324 imports) and CDD 4.x\n"
+      "(V2.2.1 to V2.4.1: vanetza, Artery, Wireshark >= 4.4). cpm-conform works out each station's dialect\n"
+      "from its messages that decode in only one, reads the station's ambiguous messages (those that\n"
+      "decode completely in both, to different values) in it, and names it in the station summary (3.1,\n"
+      "4.x, either, mixed, undetermined); CPM2-FMT-012 says how. An ambiguous message that comes before\n"
+      "the station's dialect is known waits, with the station's later messages, until one decides it (at\n"
+      "most 64 messages per station); what nothing decides is judged in the CDD 3.1 reading and\n"
+      "CPM2-FMT-012 is INCONC. `--cdd 2.1.1|2.4.1` reads every v2 message in the given dialect instead.\n\n"
       "## Tolerances\n\n"
       "| what | value | why |\n|---|---|---|\n"
       "| capture-time jitter | 10 ms | timestamping and channel access delay the frame, not the generation |\n"

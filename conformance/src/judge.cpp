@@ -46,7 +46,7 @@ using namespace limits;
 
 // The test purposes by their version-independent part; the catalogue says which versions have each.
 enum Tp {
-  FMT001, FMT002, FMT003, FMT004, FMT005, FMT006, FMT007, FMT008, FMT009, FMT010, FMT011,
+  FMT001, FMT002, FMT003, FMT004, FMT005, FMT006, FMT007, FMT008, FMT009, FMT010, FMT011, FMT012,
   TIM001, TIM002, TIM003, TIM004, TIM005,
   CAD001, CAD002, CAD003,
   OBJ001, OBJ002, OBJ003, OBJ004,
@@ -56,7 +56,7 @@ enum Tp {
 };
 constexpr std::array<const char*, kTpCount> kTpName = {
     "FMT-001", "FMT-002", "FMT-003", "FMT-004", "FMT-005", "FMT-006", "FMT-007", "FMT-008", "FMT-009", "FMT-010",
-    "FMT-011", "TIM-001", "TIM-002", "TIM-003", "TIM-004", "TIM-005", "CAD-001", "CAD-002", "CAD-003", "OBJ-001",
+    "FMT-011", "FMT-012", "TIM-001", "TIM-002", "TIM-003", "TIM-004", "TIM-005", "CAD-001", "CAD-002", "CAD-003", "OBJ-001",
     "OBJ-002", "OBJ-003", "OBJ-004", "SEG-001", "SEG-002", "SEG-003", "SEG-004", "TRN-001", "TRN-002"};
 // Evidence of an INCONC that no observation produced.
 constexpr std::array<const char*, kTpCount> kUnobserved = {
@@ -64,6 +64,7 @@ constexpr std::array<const char*, kTpCount> kUnobserved = {
     "no decodable message", "no perceived object container", "no message with two or more objects",
     "no sensor information container", "no object, region or free space addendum names a sensor",
     "no perception region container", "no free space addendum container",
+    "no decodable message",
     "a single generation event", "a single generation event", "a single generation event", "no decodable message",
     "no object or perception region", "no decodable message", "a single generation event",
     "no segmented event carries sensor information or perception regions", "no Type-B object re-included",
@@ -114,6 +115,16 @@ struct Event {
   std::uint64_t sensor_frame = 0;
 };
 
+// A frame held until its station's CDD dialect is known (kMaxHeldPerStation).
+struct Held {
+  capture::ItsPacket pkt;  // its payload points into `payload`
+  Bytes payload;
+  DecodeResult d;
+  std::uint64_t frame = 0;
+  double t_ms = 0;
+  bool mislabelled = false;
+};
+
 struct Station {
   std::uint32_t id = 0;
   int version = 0;
@@ -140,7 +151,20 @@ struct Station {
   std::uint64_t intervals = 0;
   double first_ms = 0, last_ms = 0;
   bool form_without = false, form_with = false;
+
+  // CDD dialect (v2)
+  std::optional<CddReading> dialect;         // Cdd3 / Cdd4: the first unambiguous message's
+  std::uint64_t first_cdd3 = 0, first_cdd4 = 0;  // first message that reads only in 3.1 / 4.x
+  bool any_v2 = false;
+  std::deque<Held> held;
 };
+
+DecodeOptions decode_options(std::optional<CpmContainersLength> form, std::optional<Cdd> cdd) {
+  DecodeOptions o;
+  o.cpm_containers_length = form;
+  o.cdd = cdd;
+  return o;
+}
 
 double ms_of(capture::Timestamp t) { return static_cast<double>(t.seconds) * 1000.0 + t.nanoseconds / 1e6; }
 
@@ -170,6 +194,8 @@ struct Judge::Impl {
   }
 
   void add(const capture::Frame& frame);
+  void release(Station& s);
+  void dialect(Station& s, const DecodeResult& d, std::uint64_t frame, bool undetermined);
   void judge(Station& s, const MessageFacts& f, const DecodeResult& d, const capture::ItsPacket& pkt, std::uint64_t frame,
              double t_ms, std::size_t size, bool mislabelled);
   void transport(Station& s, const capture::ItsPacket& pkt, std::uint64_t frame);
@@ -227,7 +253,7 @@ void Judge::Impl::add(const capture::Frame& frame) {
   auto decode_as = [&](int v) {
     Bytes b(p.begin(), p.end());
     b[0] = static_cast<std::uint8_t>(v);
-    return cpm::decode(b);
+    return cpm::decode(b, decode_options(std::nullopt, opt.cdd));
   };
   int version = opt.version != 0 ? opt.version : (p[0] == 1 || p[0] == 2 ? p[0] : 0);
   bool mislabelled = false;
@@ -236,7 +262,7 @@ void Judge::Impl::add(const capture::Frame& frame) {
     d = decode_as(version);
     mislabelled = p[0] != version && d;
   } else if (version != 0) {
-    d = cpm::decode(p);
+    d = cpm::decode(p, decode_options(std::nullopt, opt.cdd));
     if (!d) {
       auto other = decode_as(3 - version);
       if (other) d = std::move(other), version = 3 - version, mislabelled = true;
@@ -250,15 +276,93 @@ void Judge::Impl::add(const capture::Frame& frame) {
       }
     }
     if (!d) {
-      d = cpm::decode(p);
+      d = cpm::decode(p, decode_options(std::nullopt, opt.cdd));
       auto known = std::find_if(stations.begin(), stations.end(), [&](auto& kv) { return kv.first.first == id; });
       version = known != stations.end() ? known->first.second : 2;
     }
   }
   Station& s = station(id, version);
+  if (version == 2 && !opt.cdd) {
+    const bool decides = d && !d.cdd_ambiguous && (d.cdd == CddReading::Cdd3 || d.cdd == CddReading::Cdd4);
+    if (decides && !s.dialect) s.dialect = d.cdd;
+    if (!s.held.empty() || (d && d.cdd_ambiguous && !s.dialect)) {
+      // Hold it (and, to keep the order, whatever the station sends after it) until the dialect is known.
+      Held h{pkt, Bytes(p.begin(), p.end()), std::move(d), frame.number, ms_of(frame.time), mislabelled};
+      h.pkt.payload = std::span<const std::uint8_t>(h.payload);
+      s.held.push_back(std::move(h));
+      if (decides || s.held.size() >= kMaxHeldPerStation) release(s);
+      return;
+    }
+    if (d && d.cdd_ambiguous) {
+      Bytes b(p.begin(), p.end());
+      if (mislabelled) b[0] = 2;
+      d = cpm::decode(b, decode_options(d.cpm_containers_length, names_of(*s.dialect)));
+      d.cdd_ambiguous = true;  // for the station's count: it was ambiguous, and is read in the station's dialect
+    }
+  }
   MessageFacts f;
   if (d) f = facts_of(*d.message);
   judge(s, f, d, pkt, frame.number, ms_of(frame.time), p.size(), mislabelled);
+}
+
+// Judges the station's held frames in order: the ambiguous ones in its dialect if that is known
+// now, else in the CDD 3.1 reading the codec gave (undetermined).
+void Judge::Impl::release(Station& s) {
+  std::deque<Held> held = std::move(s.held);
+  s.held.clear();
+  for (auto& h : held) {
+    DecodeResult d = std::move(h.d);
+    if (d && d.cdd_ambiguous && s.dialect) {
+      Bytes b = h.payload;
+      if (h.mislabelled) b[0] = 2;
+      d = cpm::decode(b, decode_options(d.cpm_containers_length, names_of(*s.dialect)));
+      d.cdd_ambiguous = true;
+    }
+    MessageFacts f;
+    if (d) f = facts_of(*d.message);
+    judge(s, f, d, h.pkt, h.frame, h.t_ms, h.payload.size(), h.mislabelled);
+  }
+}
+
+void Judge::Impl::dialect(Station& s, const DecodeResult& d, std::uint64_t frame, bool undetermined) {
+  auto& sum = s.summary;
+  s.any_v2 = true;
+  auto at = [&](Verdict v, auto&& what) { s.tally[FMT012].see(v, frame, [&] { return fmt("frame %llu: ", (unsigned long long)frame) + what(); }); };
+  if (opt.cdd) {
+    at(Verdict::Inconc, [&] { return fmt("the dialect was given (--cdd %s), not observed", to_string(*opt.cdd)); });
+    return;
+  }
+  if (d.cdd_ambiguous) {
+    ++sum.cdd_ambiguous;
+    if (undetermined) {
+      ++sum.cdd_undetermined;
+      at(Verdict::Inconc, [&] {
+        auto w = std::find_if(d.warnings.begin(), d.warnings.end(), [](const Diagnostic& x) { return x.code == Code::AmbiguousDialect; });
+        return fmt("decodes completely in both CDD 3.1 and CDD 4.x to different values, and no message of the station decided its "
+                   "dialect within %zu messages: judged in the CDD 3.1 reading",
+                   kMaxHeldPerStation) +
+               (w != d.warnings.end() ? " (" + w->path + ": " + w->message + ")" : std::string());
+      });
+    } else {
+      at(Verdict::Pass, [] { return std::string(); });
+    }
+    return;
+  }
+  if (d.cdd == CddReading::Cdd3 || d.cdd == CddReading::Cdd4) {
+    const bool four = d.cdd == CddReading::Cdd4;
+    std::uint64_t& mine = four ? s.first_cdd4 : s.first_cdd3;
+    const std::uint64_t other = four ? s.first_cdd3 : s.first_cdd4;
+    if (!mine) mine = frame;
+    if (other)
+      at(Verdict::Fail, [&] {
+        return fmt("decodes only in CDD %s, but frame %llu decodes only in CDD %s: the station mixes dialects", four ? "4.x" : "3.1",
+                   (unsigned long long)other, four ? "3.1" : "4.x");
+      });
+    else
+      at(Verdict::Pass, [] { return std::string(); });
+    return;
+  }
+  at(Verdict::Pass, [] { return std::string(); });  // either
 }
 
 void Judge::Impl::judge(Station& s, const MessageFacts& f, const DecodeResult& d, const capture::ItsPacket& pkt,
@@ -278,6 +382,7 @@ void Judge::Impl::judge(Station& s, const MessageFacts& f, const DecodeResult& d
     return;
   }
   if (d.cpm_containers_length) (*d.cpm_containers_length == CpmContainersLength::WithExtensionBit ? s.form_with : s.form_without) = true;
+  if (s.version == 2) dialect(s, d, frame, d.cdd_ambiguous && d.cdd == CddReading::Cdd3 && !s.dialect);
 
   // SEG-003: size
   {
@@ -813,6 +918,7 @@ Report Judge::finish() {
   Report r;
   r.capture = I.capture;
   for (auto& [key, s] : I.stations) {
+    if (!s.held.empty()) I.release(s);
     if (s.open) I.close_event(s);
     auto sum = s.summary;
     sum.duration_s = (s.last_ms - s.first_ms) / 1000;
@@ -822,6 +928,12 @@ Report Judge::finish() {
                                   : s.form_with                 ? "with-extension-bit"
                                   : s.form_without              ? "without-extension-bit"
                                                                 : "";
+    if (s.version == 2 && s.any_v2) {
+      if (I.opt.cdd) sum.cdd = *I.opt.cdd == Cdd::V2_4_1 ? "4.x" : "3.1";
+      else if (s.first_cdd3 && s.first_cdd4) sum.cdd = "mixed";
+      else if (s.first_cdd3 || s.first_cdd4) sum.cdd = s.first_cdd4 ? "4.x" : "3.1";
+      else sum.cdd = sum.cdd_undetermined ? "undetermined" : "either";
+    }
     r.stations.push_back(sum);
     for (int tp = 0; tp < kTpCount; ++tp) {
       std::string id = "CPM" + std::to_string(s.version) + "-" + kTpName[tp];

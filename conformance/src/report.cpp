@@ -34,6 +34,13 @@ std::string to_text(const Report& r) {
              opt_ms(st.interval_min_ms).c_str(), opt_ms(st.interval_mean_ms).c_str(), opt_ms(st.interval_max_ms).c_str(),
              (unsigned long long)st.objects, (unsigned long long)st.max_size);
     if (!st.cpm_containers_length.empty()) s += "; cpmContainers length " + st.cpm_containers_length;
+    if (!st.cdd.empty()) {
+      s += "; CDD " + st.cdd;
+      if (st.cdd_ambiguous)
+        s += fmt(" (%llu message%s decoding in both dialects%s)", (unsigned long long)st.cdd_ambiguous, st.cdd_ambiguous == 1 ? "" : "s",
+                 st.cdd_undetermined ? fmt(", %llu of them undetermined: read in CDD 3.1", (unsigned long long)st.cdd_undetermined).c_str()
+                                     : ", read in the station's dialect");
+    }
     s += "\n";
     for (auto& v : r.verdicts) {
       if (v.station != st.station || v.id.compare(0, 4, "CPM" + std::to_string(st.version)) != 0) continue;
@@ -75,6 +82,11 @@ std::string to_json(const Report& r) {
               {"objects", st.objects},
               {"max_size", st.max_size}};
     if (!st.cpm_containers_length.empty()) o["cpm_containers_length"] = st.cpm_containers_length;
+    if (!st.cdd.empty()) {
+      o["cdd"] = st.cdd;
+      o["cdd_ambiguous"] = st.cdd_ambiguous;
+      o["cdd_undetermined"] = st.cdd_undetermined;
+    }
     j["stations"].push_back(std::move(o));
   }
   j["verdicts"] = json::array();

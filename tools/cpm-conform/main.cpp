@@ -66,6 +66,12 @@ int main(int argc, char** argv) {
   app.add_option("--version", version, "auto: each CPM's header.protocolVersion decides; 1 or 2: judge every CPM as that version")
       ->check(CLI::IsMember({"auto", "1", "2"}))
       ->capture_default_str();
+  std::string cdd = "auto";
+  app.add_option("--cdd", cdd, "CPM v2's CDD dialect: auto: each station's, from its messages that decode in only one\n"
+                               "(reported in the station summary; mixing them FAILs CPM2-FMT-012); 2.1.1 (CDD 3.1, what\n"
+                               "TS 103 324 imports) or 2.4.1 (CDD 4.x, V2.2.1 to V2.4.1): read every v2 CPM in that one")
+      ->check(CLI::IsMember({"auto", "2.1.1", "2.4.1"}))
+      ->capture_default_str();
   app.add_flag("--lossy", lossy, "The capture may miss frames: verdicts a lost frame could explain become INCONC");
   app.add_option("--only", only, "Only the test purposes whose id matches PATTERN (* and ?), e.g. 'CPM2-TIM-*'; repeatable")
       ->type_name("PATTERN")
@@ -96,6 +102,7 @@ int main(int argc, char** argv) {
 
   cpm::conform::Options o;
   o.lossy = lossy;
+  if (cdd != "auto") o.cdd = cdd == "2.4.1" ? cpm::Cdd::V2_4_1 : cpm::Cdd::V2_1_1;
   o.version = version == "auto" ? 0 : std::stoi(version);
   o.only = only;
   if (*max_opt) o.max_size = max_size;

@@ -69,6 +69,54 @@ assert v["CPM2-TIM-001"]["verdict"] == "PASS"
 EOF
 check "json: the FAIL with its frame and evidence" test $? = 0
 
+# CPM v2 in CDD 4.x (vanetza, Artery, Wireshark >= 4.4): a station at 10 Hz whose first object is a
+# 4.x pedestrian (it decodes only in 4.x), sensor information every 1 s; crafted with --cdd 2.4.1.
+# mk_cdd OUT CLASS...: 50 lines, 100 ms apart; the first object's pedestrian SUBPROFILE:CONFIDENCE
+# per line, the CLASSes in turn.
+mk_cdd() {
+  local out=$1 jer
+  shift
+  jer=$("$dump" --format jer "$v2")
+  python3 - "$t0" "$jer" "$@" >"$out" <<'PY'
+import json, sys
+t0, jer, classes = int(sys.argv[1]), json.loads(sys.argv[2]), sys.argv[3:]
+for k in range(50):
+    m = json.loads(json.dumps(jer))
+    t = t0 + k / 10
+    m["payload"]["managementContainer"]["referenceTime"] = round((t - 1072915200 + 5) * 1000)
+    cs = [c for c in m["payload"]["cpmContainers"] if c["containerId"] != 3 or k % 10 == 0]
+    for c in cs:
+        if c["containerId"] == 5:
+            sub, conf = classes[k % len(classes)].split(":")
+            c["containerData"]["perceivedObjects"][0]["classification"] = [
+                {"objectClass": {"vruSubClass": {"pedestrian": int(sub) if sub.isdigit() else sub}}, "confidence": int(conf)}]
+    m["payload"]["cpmContainers"] = cs
+    print(json.dumps({"time": t, "cpm": m}))
+PY
+}
+mk_cdd "$tmp/cdd4.jsonl" 1:100
+"$craft" --cdd 2.4.1 --from jer --format pcap --output "$tmp/cdd4.pcap" "$tmp/cdd4.jsonl"
+check "crafted: a CDD 4.x station at 10 Hz" test $? = 0
+check "the 4.x capture's CPMs decode only in 4.x" test "$("$dump" --format jsonl "$tmp/cdd4.pcap" | grep -c '"cdd":"4.x"')" = 50
+"$conform" "$tmp/cdd4.pcap" >"$tmp/cdd4.txt"
+check "CDD 4.x station at 10 Hz: exit 0" test $? = 0
+check "CDD 4.x station: the summary says 4.x" grep -q "; CDD 4.x$" "$tmp/cdd4.txt"
+check "CDD 4.x station: CPM2-FMT-012 PASS" grep -q "CPM2-FMT-012 *PASS" "$tmp/cdd4.txt"
+check "CDD 4.x station: TIM-001/002 PASS" test "$(grep -c 'CPM2-TIM-00[12] *PASS' "$tmp/cdd4.txt")" = 2
+"$conform" --format json "$tmp/cdd4.pcap" | python3 -c "import json,sys; s=json.load(sys.stdin)['stations'][0]; assert s['cdd']=='4.x' and s['cdd_ambiguous']==0, s"
+check "CDD 4.x station: json cdd" test $? = 0
+check "--cdd 2.1.1 on the 4.x capture: exit 1 (it does not decode in 3.1)" test "$(status "$conform" --cdd 2.1.1 "$tmp/cdd4.pcap")" = 1
+check "--cdd 2.4.1 on it: exit 0" test "$(status "$conform" --cdd 2.4.1 "$tmp/cdd4.pcap")" = 0
+check "bad --cdd: exit 2" test "$(status "$conform" --cdd 3.1 "$tmp/cdd4.pcap")" = 2
+# A 3.1 road-worker (confidence 60: CDD 4.x reads 120) in every other message: the station mixes dialects.
+mk_cdd "$tmp/mixed.jsonl" 1:100 road-worker:60
+"$craft" --from jer --format pcap --output "$tmp/mixed.pcap" "$tmp/mixed.jsonl"
+check "crafted: 4.x and 3.1 messages" test $? = 0
+"$conform" "$tmp/mixed.pcap" >"$tmp/mixed.txt"
+check "mixed dialects: exit 1" test $? = 1
+check "mixed dialects: CPM2-FMT-012 FAIL naming both frames" grep -q "CPM2-FMT-012 *FAIL *frame 2: decodes only in CDD 3.1, but frame 1 decodes only in CDD 4.x" "$tmp/mixed.txt"
+check "mixed dialects: the summary says so" grep -q "; CDD mixed$" "$tmp/mixed.txt"
+
 # --only, --version
 "$conform" --only 'CPM2-TIM-*' --format json "$tmp/silence.pcap" >"$tmp/only.json"
 python3 -c "import json,sys; ids=[v['id'] for v in json.load(open(sys.argv[1]))['verdicts']]; assert ids and all(i.startswith('CPM2-TIM-') for i in ids), ids" "$tmp/only.json"

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "cpm/capture/capture_reader.hpp"
+#include "cpm/codec.hpp"
 #include "cpm/conform/catalogue.hpp"
 
 namespace cpm::conform {
@@ -25,6 +26,9 @@ struct Options {
   /// MTU_CPM in octets as the user states it (CPMn-SEG-003 then FAILs above
   /// it); nullopt: the default limit, and only a WARN.
   std::optional<std::size_t> max_size;
+  /// v2: the CDD dialect to read every CPM in (CPM2-FMT-012 is then not observed); nullopt:
+  /// each station's, worked out from its frames (Judge).
+  std::optional<Cdd> cdd;
 };
 
 /// One line of the verdict table: a test purpose for a station.
@@ -54,6 +58,14 @@ struct StationSummary {
   std::uint64_t objects = 0;         ///< perceived objects listed, over all messages
   std::uint64_t max_size = 0;        ///< largest message, octets
   std::string cpm_containers_length;  ///< v2: the length form(s) used; empty for v1
+  /// v2: the CDD dialect of the station's messages: "3.1", "4.x", "either" (no value whose bits
+  /// the dialects read differently), "mixed" (messages of both), "undetermined" (only messages
+  /// that decode in both to different values besides "either" ones); empty for v1 or when
+  /// nothing decoded. With Options::cdd: the given dialect.
+  std::string cdd;
+  /// v2: messages that decode completely in both dialects to different values, of which
+  /// `cdd_undetermined` were judged in the CDD 3.1 reading because nothing decided the dialect.
+  std::uint64_t cdd_ambiguous = 0, cdd_undetermined = 0;
 };
 
 struct CaptureSummary {
@@ -72,6 +84,15 @@ struct Report {
   std::vector<VerdictLine> verdicts;     ///< by station, then catalogue order
   bool any_fail() const;
 };
+
+/// CPM v2 dialects (CPM2-FMT-012): a station's dialect is that of its first message that decodes
+/// completely in only one of CDD 3.1 and CDD 4.x; its messages that decode in both to different
+/// values (ambiguous) are read in it. An ambiguous message that arrives before the station's
+/// dialect is known is held, with the station's messages after it (their order is kept), until
+/// a message decides the dialect; at most kMaxHeldPerStation messages, or to the end of the
+/// capture: then the held ambiguous ones are judged in the CDD 3.1 reading (what TS 103 324
+/// imports) and CPM2-FMT-012 is INCONC naming the first. Memory stays bounded per station.
+inline constexpr std::size_t kMaxHeldPerStation = 64;
 
 class Judge {
  public:
