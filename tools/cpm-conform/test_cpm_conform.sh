@@ -97,7 +97,7 @@ PY
 mk_cdd "$tmp/cdd4.jsonl" 1:100
 "$craft" --cdd 2.4.1 --from jer --format pcap --output "$tmp/cdd4.pcap" "$tmp/cdd4.jsonl"
 check "crafted: a CDD 4.x station at 10 Hz" test $? = 0
-check "the 4.x capture's CPMs decode only in 4.x" test "$("$dump" --format jsonl "$tmp/cdd4.pcap" | grep -c '"cdd":"4.x"')" = 50
+check "the 4.x capture's CPMs decode only in 4.x" test "$("$dump" --format jer "$tmp/cdd4.pcap" | grep -c '"cdd":"4.x"')" = 50
 "$conform" "$tmp/cdd4.pcap" >"$tmp/cdd4.txt"
 check "CDD 4.x station at 10 Hz: exit 0" test $? = 0
 check "CDD 4.x station: the summary says 4.x" grep -q "; CDD 4.x$" "$tmp/cdd4.txt"
