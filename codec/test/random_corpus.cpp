@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
   cpm::testkit::GenConfig cfg;
   cfg.unknown_extensions = false;
   bool cpm_message_id = false;  // header message id cpm(14), which dissectors need to look further
+  cpm::Cdd cdd = cpm::Cdd::V2_1_1;  // v2: the CDD dialect of the values and of the encoding
   for (int i = 1; i < argc; ++i) {
     std::string a = argv[i];
     auto next = [&]() -> std::string {
@@ -41,10 +42,16 @@ int main(int argc, char** argv) {
       if (f == "with-extension-bit") form = cpm::CpmContainersLength::WithExtensionBit;
       else if (f == "without-extension-bit") form = cpm::CpmContainersLength::WithoutExtensionBit;
       else { std::cerr << "cpm-random-corpus: unknown form " << f << "\n"; return 2; }
+    } else if (a == "--cdd") {
+      std::string d = next();
+      if (d == "2.1.1") cdd = cpm::Cdd::V2_1_1;
+      else if (d == "2.4.1") cdd = cpm::Cdd::V2_4_1;
+      else { std::cerr << "cpm-random-corpus: unknown CDD edition " << d << " (2.1.1 or 2.4.1)\n"; return 2; }
     } else if (a == "--help") {
       std::cout << "usage: cpm-random-corpus --version 1|2 --count N --seed S --out DIR\n"
                    "       [--cpm-containers-length with-extension-bit|without-extension-bit]\n"
-                   "       [--unknown-extensions] [--no-extension-values] [--cpm-message-id] [--max-list N]\n";
+                   "       [--unknown-extensions] [--no-extension-values] [--cpm-message-id] [--max-list N]\n"
+                   "       [--cdd 2.1.1|2.4.1]   v2: values and encoding of CDD 3.1 (default) or CDD 4.x\n";
       return 0;
     } else { std::cerr << "cpm-random-corpus: unknown argument " << a << "\n"; return 2; }
   }
@@ -52,6 +59,7 @@ int main(int argc, char** argv) {
     std::cerr << "cpm-random-corpus: --out DIR and --version 1|2 are required\n";
     return 2;
   }
+  cfg.cdd4 = cdd == cpm::Cdd::V2_4_1;
   std::filesystem::create_directories(out);
   std::mt19937_64 rng(seed);
   for (std::size_t i = 0; i < count; ++i) {
@@ -60,7 +68,7 @@ int main(int argc, char** argv) {
       if (auto* m1 = std::get_if<cpm::v1::CPM>(&m)) m1->header.messageID = 14;
       else std::get<cpm::v2::CollectivePerceptionMessage>(m).header.messageId = 14;
     }
-    auto e = cpm::encode(m, cpm::EncodeOptions{.cpm_containers_length = form});
+    auto e = cpm::encode(m, cpm::EncodeOptions{.cpm_containers_length = form, .cdd = cdd});
     if (!e) {
       std::cerr << "cpm-random-corpus: message " << i << ": " << e.error->to_string() << "\n";
       return 1;
@@ -70,6 +78,8 @@ int main(int argc, char** argv) {
     std::ofstream f(std::filesystem::path(out) / name, std::ios::binary);
     f.write(reinterpret_cast<const char*>(e.bytes->data()), static_cast<std::streamsize>(e.bytes->size()));
   }
-  std::cout << "cpm-random-corpus: wrote " << count << " v" << version << " messages to " << out << "\n";
+  std::cout << "cpm-random-corpus: wrote " << count << " v" << version << " messages";
+  if (version == 2) std::cout << " (CDD " << (cfg.cdd4 ? "4.x" : "3.1") << ")";
+  std::cout << " to " << out << "\n";
   return 0;
 }

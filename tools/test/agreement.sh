@@ -20,25 +20,61 @@ if [ "$version" = 1 ]; then
 else
   vectors=("$interop/erlang-checked-v2-3containers.uper" "$interop/tshark-checked-v2-vehicle.uper")
 fi
-"$corpus" --version "$version" --count 60 --seed 11 --no-extension-values --cpm-message-id --out "$work/random" >/dev/null
-"$bench" "$version" 128 1 "$work/128.pcap"
-{
-  for f in "${vectors[@]}" "$work"/random/*.uper; do "$dump" --format jer "$f"; done
-  "$dump" --format jer "$work/128.pcap"
-} >"$work/in.jsonl" 2>"$work/warnings.txt"  # random CPMs break semantic rules (warnings)
+if [ "$version" = 1 ]; then
+  "$corpus" --version 1 --count 60 --seed 11 --no-extension-values --cpm-message-id --out "$work/random" >/dev/null
+  "$bench" 1 128 1 "$work/128.pcap"
+  {
+    for f in "${vectors[@]}" "$work"/random/*.uper; do "$dump" --format jer "$f"; done
+    "$dump" --format jer "$work/128.pcap"
+  } >"$work/in.jsonl" 2>"$work/warnings.txt"  # random CPMs break semantic rules (warnings)
+else
+  # v2 in the CDD 4.x dialect, the one tshark 4.4 reads (its CDD is TS 102 894-2 V2.2.1): random
+  # CPMs with 4.x values, encoded in 4.x; the vectors (dialect-neutral) and the 128-object CPM
+  # (CDD 3.1 bits) are read in their own dialect and written again in 4.x by cpm-craft.
+  "$corpus" --version 2 --cdd 2.4.1 --count 60 --seed 11 --no-extension-values --cpm-message-id \
+    --out "$work/random" >/dev/null
+  "$bench" 2 128 1 "$work/128.pcap"
+  {
+    for f in "${vectors[@]}"; do "$dump" --format jer "$f"; done
+    for f in "$work"/random/*.uper; do "$dump" --cdd 2.4.1 --format jer "$f"; done
+    "$dump" --format jer "$work/128.pcap"
+  } >"$work/in-any.jsonl" 2>"$work/warnings.txt"
+  "$craft" --cdd 2.4.1 --from jer "$work/in-any.jsonl" --format pcap --output "$work/in4.pcap" 2>>"$work/warnings.txt"
+  "$dump" --cdd 2.4.1 --format jer "$work/in4.pcap" >"$work/in.jsonl" 2>>"$work/warnings.txt"
+  # Rewriting in 4.x changed none of the random CPMs (already 4.x), and every line is read as 4.x.
+  python3 - "$work/in-any.jsonl" "$work/in.jsonl" ${#vectors[@]} <<'PY'
+import json, sys
+a = [json.loads(l) for l in open(sys.argv[1])]
+b = [json.loads(l) for l in open(sys.argv[2])]
+k = int(sys.argv[3])
+assert len(a) == len(b), (len(a), len(b))
+for i in range(k, len(a) - 1):
+    assert a[i] == b[i]["cpm"], f"line {i + 1}: the 4.x rewrite changed a 4.x CPM"
+assert all(x.get("cdd") == "4.x" for x in b), "a line not read in CDD 4.x"
+PY
+fi
 n=$(wc -l <"$work/in.jsonl")
 expected=$(( ${#vectors[@]} + 60 + 1 ))
 [ "$n" = "$expected" ] || { echo "agreement: cpm-dump printed $n lines, expected $expected"; exit 1; }
-# v2: tshark 4.4 reads a few TS 103 324 V2.1.1 constructs differently (its CDD is TS 102 894-2
-# V2.2.1, and it drops a SIZE constraint on a referenced type); wireshark_flaws.py takes them out
-# (or replaces them) and says how many it changed. v1 goes to tshark as it is.
+# v2: tshark 4.4 misreads the vertex count of a PolygonalShape (asn2wrs ignores the SIZE(3..16,...)
+# applied to SequenceOfCartesianPosition3d); wireshark_flaws.py replaces those shapes and says how
+# many it changed. v1 goes to tshark as it is.
 craft_in=$work/in.jsonl
 if [ "$version" = 2 ]; then
   craft_in=$work/in-for-tshark44.jsonl
   python3 "$here/wireshark_flaws.py" "$work/in.jsonl" "$craft_in"
 fi
+# v2: the constructs CDD 3.1 and 4.x encode differently must be among the fields compared.
+require=()
+if [ "$version" = 2 ]; then
+  for id in pedestrian motorcyclist animal bicyclistAndLightVruVehicle lowerTriangularCorrelationMatrices matrix; do
+    require+=(--require "$id")
+  done
+fi
 "$craft" --from jer "$craft_in" --format pcap --output "$work/all.pcap" 2>>"$work/warnings.txt"
-"$dump" --format jer "$work/all.pcap" >"$work/all.jsonl" 2>>"$work/warnings.txt"
+dump_cdd=()
+[ "$version" = 2 ] && dump_cdd=(--cdd 2.4.1)   # JER in 4.x names and value forms, as tshark 4.4 shows them
+"$dump" "${dump_cdd[@]}" --format jer "$work/all.pcap" >"$work/all.jsonl" 2>>"$work/warnings.txt"
 # The capture gives back exactly the messages that went in.
 python3 - "$craft_in" "$work/all.jsonl" <<'PY'
 import json, sys
@@ -50,8 +86,8 @@ for i, (x, y) in enumerate(zip(a, b)):
     assert x == y["cpm"], f"frame {i + 1}: the capture holds another CPM"
 print(f"agreement: {len(b)} CPMs through cpm-craft's pcap unchanged")
 PY
-python3 "$here/tshark_agree.py" --tshark "$tshark" --pcap "$work/all.pcap" --jer "$work/all.jsonl" --min-fields 1000
+python3 "$here/tshark_agree.py" --tshark "$tshark" --pcap "$work/all.pcap" --jer "$work/all.jsonl" --min-fields 1000 "${require[@]}"
 # The same frames as secured packets (TS 103 097 signed data): tshark and cpm-dump look inside alike.
 python3 "$here/sign_frames.py" "$work/all.pcap" "$work/signed.pcap"
-"$dump" --format jer "$work/signed.pcap" >"$work/signed.jsonl" 2>>"$work/warnings.txt"
-python3 "$here/tshark_agree.py" --tshark "$tshark" --pcap "$work/signed.pcap" --jer "$work/signed.jsonl" --min-fields 1000
+"$dump" "${dump_cdd[@]}" --format jer "$work/signed.pcap" >"$work/signed.jsonl" 2>>"$work/warnings.txt"
+python3 "$here/tshark_agree.py" --tshark "$tshark" --pcap "$work/signed.pcap" --jer "$work/signed.jsonl" --min-fields 1000 "${require[@]}"

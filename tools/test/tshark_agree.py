@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """Checks that Wireshark's tshark and our decoder (cpm-dump's JER) agree on every CPM of a capture.
 
-usage: tshark_agree.py --tshark BIN --pcap FILE --jer FILE.jsonl [--min-fields N] [--verbose]
+usage: tshark_agree.py --tshark BIN --pcap FILE --jer FILE.jsonl [--min-fields N]
+                      [--require IDENTIFIER ...] [--verbose]
 
 FILE is a pcap of radio frames (Ethernet + GeoNetworking + BTP-B + CPM) or of bare UPER CPMs
 (linktype USER0 = 147, handed to tshark's "its" dissector). FILE.jsonl holds one JSON object per
@@ -32,17 +33,21 @@ used here is the field's registered name (tshark -G fields), which keeps the "-"
 a further dot (its.AccelerationControl.accEngaged) are named bits of a BIT STRING and are ignored,
 as are PER encoding details (per.*). tshark 4.4 renamed a few v1 CPM identifiers with a "v1" suffix
 (vehicleWidthv1, ...); they are mapped back (V1_SUFFIX_NAMES). tshark 4.4 dissects a v2 CPM with the
-CDD of TS 102 894-2 V2.2.1, which renamed three components the JER (V2.1.1) shows under their old
-names with the same bits (RadialShape's horizontalOpeningAngleStart/End, RectangularShape's
-shapeReferencePoint); they are mapped back by their parent (V221_RENAMED). Constructs that 4.4
-really decodes differently are taken out of the messages beforehand (wireshark_flaws.py).
+CDD of TS 102 894-2 V2.2.1, i.e. in the CDD 4.x dialect: give it a JER of the 4.x reading
+(cpm-dump --cdd 2.4.1), which uses tshark's names. A JER in CDD 3.1 names (a message without
+dialect-dependent bits, read by cpm-dump --cdd auto or 2.1.1) has three components under their 3.1
+names with the same bits (RadialShape's stationaryHorizontalOpeningAngleStart/End, RectangularShape's
+centerPoint); they are mapped back by their parent (V221_RENAMED). The one construct tshark 4.4
+misreads in either dialect, a PolygonalShape's vertex count, is taken out of the messages
+beforehand (wireshark_flaws.py).
 
 Identifiers only one side shows are listed, not compared (e.g. the JER's header/cpm/payload, the
 type-named SEQUENCE OF items of tshark, or a DEFAULT member the JER spells out although it was absent
 on the wire: that one shows as a different number of occurrences when tshark shows it elsewhere).
 
-Exit status: 0 agreement; 1 a mismatch, a malformed/error frame, a frame count difference, or fewer
-than --min-fields (default 1) numeric fields compared; 2 usage error (tshark missing, unreadable
+Exit status: 0 agreement; 1 a mismatch, a malformed/error frame, a frame count difference, fewer
+than --min-fields (default 1) numeric fields compared, or an identifier given with --require (may
+be repeated) compared in no frame; 2 usage error (tshark missing, unreadable
 file, bad JSONL, tshark failing on the capture).
 """
 
@@ -55,7 +60,7 @@ import subprocess
 import sys
 import tempfile
 import xml.etree.ElementTree as ET
-from collections import OrderedDict
+from collections import Counter, OrderedDict
 
 PROG = "tshark_agree"
 USER0_UAT = 'uat:user_dlts:"User 0 (DLT=147)","its","0","","0",""'
@@ -73,9 +78,9 @@ V1_SUFFIX_NAMES = {
     "vehicleLengthv1": "vehicleLength",
     "vehicleWidthv1": "vehicleWidth",
 }
-# tshark 4.4 dissects a v2 CPM with TS 102 894-2 V2.2.1's names for these components of the CDD
-# V2.1.1 types (same position, same bits; see wireshark_flaws.py): (tshark's parent, tshark's
-# identifier) -> the V2.1.1 identifier. Applied only where the JER has the V2.1.1 identifier.
+# tshark 4.4 dissects a v2 CPM with TS 102 894-2 V2.2.1 (CDD 4.x), whose names for these
+# components differ from CDD 3.1's (same position, same bits): (tshark's parent, tshark's
+# identifier) -> the CDD 3.1 identifier. Applied only where the JER has the 3.1 identifier.
 V221_RENAMED = {
     ("radial", "horizontalOpeningAngleStart"): "stationaryHorizontalOpeningAngleStart",
     ("radial", "horizontalOpeningAngleEnd"): "stationaryHorizontalOpeningAngleEnd",
@@ -258,6 +263,8 @@ def main(argv):
     ap.add_argument("--pcap", required=True, help="capture (pcap/pcapng)")
     ap.add_argument("--jer", required=True, help="JSONL, one cpm-dump JSON object per frame")
     ap.add_argument("--min-fields", type=int, default=1, help="fail when fewer numeric fields were compared")
+    ap.add_argument("--require", action="append", default=[], metavar="IDENTIFIER",
+                    help="fail unless this identifier was compared at least once (repeatable)")
     ap.add_argument("--verbose", "-v", action="store_true", help="list every comparison")
     try:
         args = ap.parse_args(argv)
@@ -307,7 +314,7 @@ def main(argv):
         jer_by_number = {r["frame"]: (n, r) for n, r in records}
         if len(jer_by_number) != len(records):
             failures.append("the JSONL has the same \"frame\" number twice")
-    compared, identifiers, skipped, log = 0, set(), 0, []
+    compared, identifiers, skipped, log = 0, Counter(), 0, []
     tshark_only, jer_only, case_mapped = {}, {}, set()
     for index, (number, problems, tocc) in enumerate(frames):
         for p in problems:
@@ -367,7 +374,7 @@ def main(argv):
                     skipped += 1
                     continue
                 compared += 1
-                identifiers.add(name)
+                identifiers[name] += 1
                 msg = compare(t, j)
                 if args.verbose:
                     shown = f"{t.value}" + ("" if t.label is None else f" ({t.label})")
@@ -379,10 +386,16 @@ def main(argv):
 
     if compared < args.min_fields:
         failures.append(f"only {compared} numeric fields compared, fewer than --min-fields {args.min_fields}")
+    for name in args.require:
+        if not identifiers[name]:
+            failures.append(f"{name}: compared in no frame (--require)")
     print(f"{PROG}: compared {compared} numeric fields ({len(identifiers)} identifiers); "
           f"{skipped} non-numeric occurrences (SEQUENCE, strings) only counted")
+    if args.require:
+        print(f"{PROG}: required identifiers compared: "
+              + ", ".join(f"{n} x{identifiers[n]}" for n in args.require))
     if case_mapped:
-        print(f"{PROG}: matched by case or V2.2.1 name (tshark->JER): " + ", ".join(sorted(case_mapped)))
+        print(f"{PROG}: matched by case or CDD 3.1 name (tshark->JER): " + ", ".join(sorted(case_mapped)))
     if tshark_only:
         print(f"{PROG}: only in tshark (not compared): "
               + ", ".join(f"{k} x{v}" for k, v in sorted(tshark_only.items())))

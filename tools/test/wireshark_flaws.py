@@ -1,71 +1,58 @@
 #!/usr/bin/env python3
-"""Removes from CPM v2 JER the constructs that Wireshark 4.4 decodes differently from TS 103 324 V2.1.1.
+"""Takes out of CPM v2 JER the one construct Wireshark 4.4 misreads: a PolygonalShape's vertex count.
 
 usage: wireshark_flaws.py [IN.jsonl [OUT.jsonl]]      (default: standard input / standard output)
 
 IN holds JSON Lines: a bare X.697 JER CPM (an object with "header") or a cpm-dump capture line
 ({"frame", "time", ..., "cpm": JER}; a bare v1 JER also has a top-level "cpm" member, so the two
 are told apart by "header"). OUT gets the same lines, in the same order and form, with every v2
-CPM (header.protocolVersion 2) edited as below; v1 lines pass through unchanged. How many edits of
-each kind were made goes to standard error. Every edit keeps the message a valid value of the
-TS 103 324 V2.1.1 schema and changes as little as possible; nothing else is touched, so the rest
-of the message is still compared field by field (tools/test/agreement.sh, tshark_agree.py).
+CPM (header.protocolVersion 2) edited as below; v1 lines pass through unchanged. How many edits
+were made goes to standard error. The edit keeps the message a valid value of both CDD dialects
+and nothing else is touched, so the rest of the message is still compared field by field
+(tools/test/agreement.sh, tshark_agree.py). The JER may use the member names of either dialect.
 
-Why Wireshark 4.4 differs. Its CPM v2 dissector is generated (asn2wrs) from the TS 103 324 V2.1.1
-CPM modules, which import the CDD by object identifier `ETSI-ITS-CDD {... major-version-3 (3)
-minor-version-1 (1)}` (TS 102 894-2 V2.1.1, the modules this project builds). But Wireshark's copy
-of ETSI-ITS-CDD (epan/dissectors/asn1/its/ETSI-ITS-CDD.asn) is `major-version-4 (4) minor-version-1
-(1)`, i.e. TS 102 894-2 V2.2.1, and asn2wrs resolves types by name, ignoring the import's module
-identifier. The container modules import the CDD types they use (PerceivedObject, Shape, ...)
-without WITH SUCCESSORS, i.e. exactly major-version-3 minor-version-1, and V2.2.1 changed the
-encoding of some of them (its @revision notes say so), so Wireshark's reading is not TS 103 324
-V2.1.1. On top of that, asn2wrs drops a SIZE constraint applied to a referenced SEQUENCE OF type.
-Our codec agrees with X.691 and the V2.1.1 modules in each case (and with asn1c and with Erlang/OTP
-asn1 once its own flaws are patched, codec/test/erlang/erlang-modules.patch).
+Which dialect Wireshark reads. Wireshark 4.4 and 4.6 compile the TS 103 324 V2.1.1 CPM modules
+against their own copy of ETSI-ITS-CDD, which is TS 102 894-2 V2.2.1 (CDD 4.1), not the V2.1.1
+(CDD 3.1) the modules import; so they read CPM v2 in the CDD 4.x dialect, as vanetza and Artery
+send it (../shared/etsi-asn1/CDD-EDITIONS.md). The differences an earlier version of this script
+took out (the VRU sub-profiles of pedestrians, motorcyclists and animals read with 4 bits instead
+of 3, the bicyclist code 9 read as roadbike instead of max, the extension bit before the count of
+a correlation matrix's columns) are exactly the five wire differences between CDD 3.1 and 4.x: the
+3.1 dialect read as 4.x, not faults of Wireshark. asn1c and Erlang/OTP agreed with the 3.1
+reading only because they were compiled from the 3.1 modules. agreement.sh now sends tshark 4.4
+its messages in the 4.x dialect, and tshark agrees on all of those fields.
 
-The constructs (bits shown for the example in each; "ours" = X.691 + the V2.1.1 modules):
+The one real flaw (asn2wrs, present in the 4.x dialect as in 3.1: the text is the same in CDD
+V2.1.1, V2.2.1 and V2.4.1). PolygonalShape.polygon (the Shape of
+SensorInformation.perceptionRegionShape and of PerceptionRegion.perceptionRegionShape) is
+    polygon  SequenceOfCartesianPosition3d (SIZE(3..16,...))
+    SequenceOfCartesianPosition3d ::= SEQUENCE (SIZE(1..16, ...)) OF CartesianPosition3d
+The constraint applied to the referenced type makes the effective root SIZE(3..16) (whichever of
+the two extension markers counts), so X.691 clause 20 (11.9.4.1) encodes a count n of 3..16 as the
+extension bit 0 and n-3 in 4 bits; asn1c and Erlang/OTP do the same. Wireshark 4.4 reads the 4 bits
+with the bounds of SequenceOfCartesianPosition3d: its PER tree (-o
+per.display_internal_per_fields:TRUE) shows "Min: 1, Range: 16, Bitfield length: 4" and n-3+1,
+i.e. n-2 vertices, although its field table names the type SequenceOfCartesianPosition3d_SIZE_3_16_
+(asn2wrs saw the constraint, the generated SEQUENCE OF dissector does not use it). Measured with
+tshark 4.4.19 on a PerceptionRegion whose polygon has n = 3..16 vertices (CDD 4.x encoding):
 
- 1. vru-pedestrian, vru-motorcyclist, vru-animal (ObjectClass.vruSubClass):
-    V2.1.1: VruSubProfilePedestrian ::= ENUMERATED {unavailable(0), ordinary-pedestrian(1),
-    road-worker(2), first-responder(3), max(15)}: 5 root enumerators, so X.691 clause 14 encodes
-    the enumeration index (0..4) as a 3-bit constrained whole number; Motorcyclist has 6 (3 bits),
-    Animal 5 (3 bits). V2.2.1 ("type changed from ENUMERATED to INTEGER in V2.2.1") makes all of
-    them INTEGER {...} (0..15): 4 bits. ordinary-pedestrian, confidence 83: ours 001 1010010,
-    Wireshark reads 0011 = first-responder(3), then confidence 0100100 + 1 = 37, and every later
-    field one bit off (usually "Malformed Packet"). No value of these types is read right, so the
-    classification entry is dropped (the classification member too when no entry is left:
-    ObjectClassDescription is SIZE(1..8)).
- 2. vru-bicyclist-max: VruSubProfileBicyclist is ENUMERATED with 10 root enumerators in V2.1.1
-    (4-bit index; max(15) has index 9) and INTEGER (0..15) in V2.2.1, also 4 bits. Values 0..8 have
-    index = value and agree; max is sent as index 9 = 1001, which Wireshark shows as 9 = roadbike
-    (a value V2.2.1 added). Only that entry is dropped.
- 3. lowerTriangularCorrelationMatrices (PerceivedObject): V2.1.1 has
-    LowerTriangularPositiveSemidefiniteMatrixColumns ::= SEQUENCE SIZE (1..13) OF CorrelationColumn
-    (no extension marker: a 4-bit count); V2.2.1 made it SIZE (1..13,...) ("extension indicator
-    added in V2.2.1"), so Wireshark reads an extension bit before the count and is one bit off from
-    there on. One column holding one cell 50: ours count 0000, column ext 0 + count 0000, cell
-    10010110; Wireshark: ext 0, count 000|0 = 1 column, column ext 0, count 000|1 = 2 cells, ...
-    No matrix is read right, so the OPTIONAL member is dropped.
- 4. polygonal->circular (Shape of SensorInformation.perceptionRegionShape and
-    PerceptionRegion.perceptionRegionShape): PolygonalShape.polygon is
-    `SequenceOfCartesianPosition3d (SIZE(3..16,...))` with SequenceOfCartesianPosition3d ::=
-    SEQUENCE (SIZE(1..16, ...)) OF CartesianPosition3d (same text in Wireshark's copy). The
-    constraint applied to the referenced type makes the effective root 3..16 (whichever of the two
-    extension markers counts), so X.691 clause 20 encodes the count as extension bit + 4 bits of
-    n-3. asn2wrs emits dissect_per_size_constrained_type() for it, which only pushes the bounds on
-    a stack that a hand-written .cnf hook must read (get_size_constraint_from_stack); the generated
-    SEQUENCE OF dissector keeps its own bounds, so Wireshark reads n-1 (it shows "Min: 1, Range: 16"):
-    3 vertices = 0 0000, shown as 1 vertex, and the rest of the shape is read from the wrong bits.
-    No count is read right, so the shape is replaced by a CircularShape (an alternative
-    whose fields have the same names and encoding on both sides): the same shapeReferencePoint and
-    height when present, radius = the largest vertex distance (CartesianCoordinate 0.01 m,
-    StandardLength12b 0.1 m, rounded up, at most 4095).
+    n    bits after the two presence bits (ext, count)    tshark shows
+    3    0 0000                                            1 item
+    4    0 0001                                            2 items
+    ...
+    16   0 1101                                            14 items
 
-Not edited (same bits, only other identifiers, so tshark_agree.py maps them back): RadialShape's
-stationaryHorizontalOpeningAngleStart/End (Wgs84AngleValue 0..3601) are named
-horizontalOpeningAngleStart/End (CartesianAngleValue 0..3601) in V2.2.1, and RectangularShape's
-centerPoint is named shapeReferencePoint; RectangularShape/EllipticalShape.orientation changed
-from Wgs84AngleValue to CartesianAngleValue, both 0..3601. Also known and handled elsewhere:
+The vertices tshark does not count and everything after them in the shape (height,
+shadowingApplies, ... of that region or sensor) are then read from the wrong bits; the open type
+of the container ends the damage, so tshark usually flags no malformed packet. No count of 3..16
+is read right (counts beyond 16, in the extension, are encoded alike by both readings), so the
+shape is replaced by a CircularShape, whose fields have the same names and encoding on both sides:
+the same shapeReferencePoint and height when present, radius = the largest vertex distance
+(CartesianCoordinate 0.01 m, StandardLength12b 0.1 m, rounded up, at most 4095).
+
+Not edited: the names CDD 4.x gave to components with the same bits (RadialShape's
+horizontalOpeningAngleStart/End, RectangularShape's shapeReferencePoint): cpm-dump --cdd 2.4.1
+prints them as tshark 4.4 does, and tshark_agree.py maps them back for a JER in 3.1 names.
 Wireshark reads WrappedCpmContainers without the extension bit (cpm-craft's default form).
 """
 
@@ -75,7 +62,6 @@ import sys
 from collections import Counter
 
 PROG = "wireshark_flaws"
-SUBPROFILES_READ_WITH_4_BITS = ("pedestrian", "motorcyclist", "animal")   # construct 1
 
 
 class Filter:
@@ -83,7 +69,7 @@ class Filter:
         self.edits = Counter()
 
     def shape(self, shape):
-        """Construct 4: a polygonal Shape becomes a circular one (in place)."""
+        """A polygonal Shape becomes a circular one (in place)."""
         if not isinstance(shape, dict) or "polygonal" not in shape:
             return
         polygonal = shape["polygonal"]
@@ -99,37 +85,6 @@ class Filter:
         shape["circular"] = circular
         self.edits["polygonal->circular"] += 1
 
-    @staticmethod
-    def misread_class(entry):
-        """The kind of a classification entry Wireshark reads wrong (constructs 1, 2), or None."""
-        vru = entry.get("objectClass", {}).get("vruSubClass")
-        if not isinstance(vru, dict) or len(vru) != 1:
-            return None
-        (profile, subprofile), = vru.items()
-        if profile in SUBPROFILES_READ_WITH_4_BITS:
-            return "vru-" + profile
-        if profile == "bicyclistAndLightVruVehicle" and subprofile == "max":
-            return "vru-bicyclist-max"
-        return None
-
-    def perceived_object(self, obj):
-        if "lowerTriangularCorrelationMatrices" in obj:                      # construct 3
-            del obj["lowerTriangularCorrelationMatrices"]
-            self.edits["lowerTriangularCorrelationMatrices dropped"] += 1
-        if isinstance(obj.get("classification"), list):                     # constructs 1, 2
-            kept = []
-            for entry in obj["classification"]:
-                kind = self.misread_class(entry)
-                if kind is None:
-                    kept.append(entry)
-                else:
-                    self.edits[f"classification entry dropped ({kind})"] += 1
-            if kept:
-                obj["classification"] = kept
-            else:
-                del obj["classification"]
-                self.edits["classification dropped (no entry left)"] += 1
-
     def cpm_v2(self, cpm):
         for container in cpm["payload"]["cpmContainers"]:
             cid, data = container.get("containerId"), container.get("containerData")
@@ -140,9 +95,6 @@ class Filter:
             elif cid == 4 and isinstance(data, list):        # PerceptionRegionContainer
                 for region in data:
                     self.shape(region.get("perceptionRegionShape"))
-            elif cid == 5 and isinstance(data, dict):        # PerceivedObjectContainer
-                for obj in data.get("perceivedObjects", []):
-                    self.perceived_object(obj)
 
     def line(self, text):
         record = json.loads(text)
