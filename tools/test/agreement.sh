@@ -64,6 +64,29 @@ if [ "$version" = 2 ]; then
   craft_in=$work/in-for-tshark44.jsonl
   python3 "$here/wireshark_flaws.py" "$work/in.jsonl" "$craft_in"
 fi
+# v2: the polygon flaw is still there (else wireshark_flaws.py's edit must go): a PerceptionRegion
+# with n = 3..16 vertices, in 4.x, is shown with n-2 (asn2wrs reads the count with SIZE(1..16)).
+if [ "$version" = 2 ]; then
+  python3 - "$work/in.jsonl" "$work/polygons.jsonl" <<'PY'
+import json, sys
+base = json.loads(open(sys.argv[1]).readlines()[1])["cpm"]   # tshark-checked-v2-vehicle
+with open(sys.argv[2], "w") as out:
+    for n in range(3, 17):
+        m = json.loads(json.dumps(base))
+        region = {"measurementDeltaTime": 0, "perceptionRegionConfidence": 50, "shadowingApplies": False,
+                  "perceptionRegionShape": {"polygonal": {"polygon": [
+                      {"xCoordinate": 100 * (i + 1), "yCoordinate": -50 * (i + 1)} for i in range(n)]}}}
+        m["payload"]["cpmContainers"].insert(1, {"containerId": 4, "containerData": [region]})
+        out.write(json.dumps(m) + "\n")
+PY
+  "$craft" --cdd 2.4.1 --from jer "$work/polygons.jsonl" --format pcap --output "$work/polygons.pcap"
+  shown=$(WIRESHARK_CONFIG_DIR=${WIRESHARK_CONFIG_DIR:-$work} "$tshark" -n -r "$work/polygons.pcap" \
+            -T fields -e its.polygon 2>/dev/null | tr '\n' ' ')
+  [ "$shown" = "1 2 3 4 5 6 7 8 9 10 11 12 13 14 " ] || {
+    echo "agreement: tshark shows polygons of 3..16 vertices with counts '$shown', not n-2 as in 4.4.19:"
+    echo "agreement: if it now reads them right, drop the polygon edit of wireshark_flaws.py"; exit 1; }
+  echo "agreement: tshark still shows a polygon of n = 3..16 vertices with n-2 (wireshark_flaws.py)"
+fi
 # v2: the constructs CDD 3.1 and 4.x encode differently must be among the fields compared.
 require=()
 if [ "$version" = 2 ]; then

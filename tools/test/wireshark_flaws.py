@@ -28,8 +28,9 @@ SensorInformation.perceptionRegionShape and of PerceptionRegion.perceptionRegion
     polygon  SequenceOfCartesianPosition3d (SIZE(3..16,...))
     SequenceOfCartesianPosition3d ::= SEQUENCE (SIZE(1..16, ...)) OF CartesianPosition3d
 The constraint applied to the referenced type makes the effective root SIZE(3..16) (whichever of
-the two extension markers counts), so X.691 clause 20 (11.9.4.1) encodes a count n of 3..16 as the
-extension bit 0 and n-3 in 4 bits; asn1c and Erlang/OTP do the same. Wireshark 4.4 reads the 4 bits
+the two extension markers counts), so X.691 clause 20 encodes a count n of 3..16 as the
+extension bit 0 and n-3 in 4 bits; so does asn1c (its code generated from the 4.x modules has
+{ APC_CONSTRAINED | APC_EXTENSIBLE, 4, 4, 3, 16 } for polygon). Wireshark 4.4 reads the 4 bits
 with the bounds of SequenceOfCartesianPosition3d: its PER tree (-o
 per.display_internal_per_fields:TRUE) shows "Min: 1, Range: 16, Bitfield length: 4" and n-3+1,
 i.e. n-2 vertices, although its field table names the type SequenceOfCartesianPosition3d_SIZE_3_16_
@@ -42,9 +43,13 @@ tshark 4.4.19 on a PerceptionRegion whose polygon has n = 3..16 vertices (CDD 4.
     ...
     16   0 1101                                            14 items
 
-The vertices tshark does not count and everything after them in the shape (height,
-shadowingApplies, ... of that region or sensor) are then read from the wrong bits; the open type
-of the container ends the damage, so tshark usually flags no malformed packet. No count of 3..16
+In that example tshark then reads the first vertex right (zCoordinate absent 0, x 1000000001100100
+= 100, y 0111111111001110 = -50) and takes the first bit of the second vertex as shadowingApplies:
+whatever follows the vertices it counts (the rest of the shape, the region's or sensor's later
+fields) is read from the wrong bits. The container's open-type length keeps the damage inside that
+container. Without this edit, agreement.sh's 63 v2 CPMs (4.x) disagree with tshark in exactly the
+40 that hold a polygon, 36 of them "Malformed Packet"; the others agree. agreement.sh also checks
+the n-2 reading above, so it notices when a Wireshark reads the count right. No count of 3..16
 is read right (counts beyond 16, in the extension, are encoded alike by both readings), so the
 shape is replaced by a CircularShape, whose fields have the same names and encoding on both sides:
 the same shapeReferencePoint and height when present, radius = the largest vertex distance
