@@ -90,7 +90,7 @@ fi
 # v2: the constructs CDD 3.1 and 4.x encode differently must be among the fields compared.
 require=()
 if [ "$version" = 2 ]; then
-  for id in pedestrian motorcyclist animal bicyclistAndLightVruVehicle lowerTriangularCorrelationMatrices matrix; do
+  for id in pedestrian motorcyclist animal bicyclistAndLightVruVehicle lowerTriangularCorrelationMatrices matrix "matrix[][]"; do
     require+=(--require "$id")
   done
 fi

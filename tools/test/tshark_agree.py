@@ -24,6 +24,10 @@ The check runs `BIN -r FILE -T pdml` and asserts
       JER object with one member = the name tshark displays for the CHOICE index (CHOICE)
     Occurrences where tshark's field is not numeric (SEQUENCE/NULL: FT_NONE; OCTET/BIT STRING:
     FT_BYTES; strings) only count towards the number of occurrences.
+  * the items of a SEQUENCE OF are compared too, under the identifier of the SEQUENCE OF with "[]"
+    appended (sensorIdList[], matrix[][] for the cells of a correlation matrix's columns): in the
+    JER they are the array's elements, in tshark the fields named after their type
+    (its.Identifier1B, its.CorrelationCellValue) inside an "Item N" of the SEQUENCE OF.
 
 tshark field naming: an abbreviation is <module prefix>.<identifier>[_element]: ItsPduHeader
 under "its", the v1 CPM (TR 103 562) under "cpm" in 4.0 and "cpmv1" in 4.4, the v2 CPM (TS 103
@@ -41,9 +45,10 @@ centerPoint); they are mapped back by their parent (V221_RENAMED). The one const
 misreads in either dialect, a PolygonalShape's vertex count, is taken out of the messages
 beforehand (wireshark_flaws.py).
 
-Identifiers only one side shows are listed, not compared (e.g. the JER's header/cpm/payload, the
-type-named SEQUENCE OF items of tshark, or a DEFAULT member the JER spells out although it was absent
-on the wire: that one shows as a different number of occurrences when tshark shows it elsewhere).
+Identifiers only one side shows are listed, not compared (e.g. the JER's header/cpm/payload,
+tshark's type-named fields outside a SEQUENCE OF (CpmPayload), or a DEFAULT member the JER spells
+out although it was absent on the wire: that one shows as a different number of occurrences when
+tshark shows it elsewhere).
 
 Exit status: 0 agreement; 1 a mismatch, a malformed/error frame, a frame count difference, fewer
 than --min-fields (default 1) numeric fields compared, or an identifier given with --require (may
@@ -158,13 +163,15 @@ def tshark_frames(tshark, pcap, table, env):
             continue
         body = [False]
 
-        def walk(node, path):
+        def walk(node, path, owner="", in_item=False):
+            # owner: the nearest enclosing component identifier (a SEQUENCE OF's name); in_item:
+            # node is an "Item N" of a SEQUENCE OF, whose field is named after its type
             for child in node:
                 if child.tag != "field":
                     continue
                 abbrev = child.get("name", "")
                 if abbrev == "":            # "Item N" of a SEQUENCE OF
-                    walk(child, path + "/" + (child.get("show") or "item").replace(" ", ""))
+                    walk(child, path + "/" + (child.get("show") or "item").replace(" ", ""), owner, True)
                     continue
                 prefix, _, rest = abbrev.partition(".")
                 name, types = table.get(abbrev, ("", None))
@@ -172,12 +179,14 @@ def tshark_frames(tshark, pcap, table, env):
                         or not ASN1_IDENTIFIER.match(name)):
                     # expert items, PER details, undissected bytes, named bits of a BIT STRING,
                     # other non-ASN.1 items (its.no_subdissector)
-                    walk(child, path)
+                    walk(child, path, owner, in_item)
                     continue
                 if prefix in ("cpm", "cpmv1"):
                     body[0] = True
                 if prefix == "cpmv1":
                     name = V1_SUFFIX_NAMES.get(name, name)
+                if in_item and name[0].isupper() and owner:
+                    name = owner + "[]"     # an item of the SEQUENCE OF `owner` (JER: owner[])
                 show = child.get("show", "")
                 where = f"{path}/{name}"
                 if types == {"FT_BOOLEAN"}:
@@ -190,7 +199,7 @@ def tshark_frames(tshark, pcap, table, env):
                     o = Occurrence("other", show, where=where)
                 o.seq = sum(len(v) for v in occ.values())
                 occ.setdefault(name, []).append(o)
-                walk(child, where)
+                walk(child, where, name if name[0].islower() else owner)
 
         walk(its[0], "")
         if not body[0]:
@@ -208,18 +217,20 @@ def jer_occurrences(value):
         return (isinstance(v, dict) and set(v) == {"value", "length"}
                 and isinstance(v["value"], str) and isinstance(v["length"], int))
 
-    def walk(v):
+    def walk(v, key):
         if isinstance(v, dict):
             if is_bitstring(v):
                 return
-            for key, member in v.items():
-                occ.setdefault(key, []).append(member)
-                walk(member)
+            for k, member in v.items():
+                occ.setdefault(k, []).append(member)
+                walk(member, k)
         elif isinstance(v, list):
-            for item in v:
-                walk(item)
+            for item in v:              # the items of SEQUENCE OF `key` are named key[]
+                if key is not None:
+                    occ.setdefault(key + "[]", []).append(item)
+                walk(item, None if key is None else key + "[]")
 
-    walk(value)
+    walk(value, None)
     return occ
 
 
