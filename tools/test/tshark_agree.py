@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """Checks that Wireshark's tshark and our decoder (cpm-dump's JER) agree on every CPM of a capture.
 
-usage: tshark_agree.py --tshark BIN --pcap FILE --jer FILE.jsonl [--min-fields N] [--verbose]
+usage: tshark_agree.py --tshark BIN --pcap FILE --jer FILE.jsonl [--min-fields N]
+                      [--require IDENTIFIER ...] [--verbose]
 
 FILE is a pcap of radio frames (Ethernet + GeoNetworking + BTP-B + CPM) or of bare UPER CPMs
 (linktype USER0 = 147, handed to tshark's "its" dissector). FILE.jsonl holds one JSON object per
@@ -23,6 +24,10 @@ The check runs `BIN -r FILE -T pdml` and asserts
       JER object with one member = the name tshark displays for the CHOICE index (CHOICE)
     Occurrences where tshark's field is not numeric (SEQUENCE/NULL: FT_NONE; OCTET/BIT STRING:
     FT_BYTES; strings) only count towards the number of occurrences.
+  * the items of a SEQUENCE OF are compared too, under the identifier of the SEQUENCE OF with "[]"
+    appended (sensorIdList[], matrix[][] for the cells of a correlation matrix's columns): in the
+    JER they are the array's elements, in tshark the fields named after their type
+    (its.Identifier1B, its.CorrelationCellValue) inside an "Item N" of the SEQUENCE OF.
 
 tshark field naming: an abbreviation is <module prefix>.<identifier>[_element]: ItsPduHeader
 under "its", the v1 CPM (TR 103 562) under "cpm" in 4.0 and "cpmv1" in 4.4, the v2 CPM (TS 103
@@ -32,17 +37,22 @@ used here is the field's registered name (tshark -G fields), which keeps the "-"
 a further dot (its.AccelerationControl.accEngaged) are named bits of a BIT STRING and are ignored,
 as are PER encoding details (per.*). tshark 4.4 renamed a few v1 CPM identifiers with a "v1" suffix
 (vehicleWidthv1, ...); they are mapped back (V1_SUFFIX_NAMES). tshark 4.4 dissects a v2 CPM with the
-CDD of TS 102 894-2 V2.2.1, which renamed three components the JER (V2.1.1) shows under their old
-names with the same bits (RadialShape's horizontalOpeningAngleStart/End, RectangularShape's
-shapeReferencePoint); they are mapped back by their parent (V221_RENAMED). Constructs that 4.4
-really decodes differently are taken out of the messages beforehand (wireshark_flaws.py).
+CDD of TS 102 894-2 V2.2.1, i.e. in the CDD 4.x dialect: give it a JER of the 4.x reading
+(cpm-dump --cdd 2.4.1), which uses tshark's names. A JER in CDD 3.1 names (a message without
+dialect-dependent bits, read by cpm-dump --cdd auto or 2.1.1) has three components under their 3.1
+names with the same bits (RadialShape's stationaryHorizontalOpeningAngleStart/End, RectangularShape's
+centerPoint); they are mapped back by their parent (V221_RENAMED). The one construct tshark 4.4
+misreads in either dialect, a PolygonalShape's vertex count, is taken out of the messages
+beforehand (wireshark_flaws.py).
 
-Identifiers only one side shows are listed, not compared (e.g. the JER's header/cpm/payload, the
-type-named SEQUENCE OF items of tshark, or a DEFAULT member the JER spells out although it was absent
-on the wire: that one shows as a different number of occurrences when tshark shows it elsewhere).
+Identifiers only one side shows are listed, not compared (e.g. the JER's header/cpm/payload,
+tshark's type-named fields outside a SEQUENCE OF (CpmPayload), or a DEFAULT member the JER spells
+out although it was absent on the wire: that one shows as a different number of occurrences when
+tshark shows it elsewhere).
 
-Exit status: 0 agreement; 1 a mismatch, a malformed/error frame, a frame count difference, or fewer
-than --min-fields (default 1) numeric fields compared; 2 usage error (tshark missing, unreadable
+Exit status: 0 agreement; 1 a mismatch, a malformed/error frame, a frame count difference, fewer
+than --min-fields (default 1) numeric fields compared, or an identifier given with --require (may
+be repeated) compared in no frame; 2 usage error (tshark missing, unreadable
 file, bad JSONL, tshark failing on the capture).
 """
 
@@ -55,7 +65,7 @@ import subprocess
 import sys
 import tempfile
 import xml.etree.ElementTree as ET
-from collections import OrderedDict
+from collections import Counter, OrderedDict
 
 PROG = "tshark_agree"
 USER0_UAT = 'uat:user_dlts:"User 0 (DLT=147)","its","0","","0",""'
@@ -73,9 +83,9 @@ V1_SUFFIX_NAMES = {
     "vehicleLengthv1": "vehicleLength",
     "vehicleWidthv1": "vehicleWidth",
 }
-# tshark 4.4 dissects a v2 CPM with TS 102 894-2 V2.2.1's names for these components of the CDD
-# V2.1.1 types (same position, same bits; see wireshark_flaws.py): (tshark's parent, tshark's
-# identifier) -> the V2.1.1 identifier. Applied only where the JER has the V2.1.1 identifier.
+# tshark 4.4 dissects a v2 CPM with TS 102 894-2 V2.2.1 (CDD 4.x), whose names for these
+# components differ from CDD 3.1's (same position, same bits): (tshark's parent, tshark's
+# identifier) -> the CDD 3.1 identifier. Applied only where the JER has the 3.1 identifier.
 V221_RENAMED = {
     ("radial", "horizontalOpeningAngleStart"): "stationaryHorizontalOpeningAngleStart",
     ("radial", "horizontalOpeningAngleEnd"): "stationaryHorizontalOpeningAngleEnd",
@@ -153,13 +163,15 @@ def tshark_frames(tshark, pcap, table, env):
             continue
         body = [False]
 
-        def walk(node, path):
+        def walk(node, path, owner="", in_item=False):
+            # owner: the nearest enclosing component identifier (a SEQUENCE OF's name); in_item:
+            # node is an "Item N" of a SEQUENCE OF, whose field is named after its type
             for child in node:
                 if child.tag != "field":
                     continue
                 abbrev = child.get("name", "")
                 if abbrev == "":            # "Item N" of a SEQUENCE OF
-                    walk(child, path + "/" + (child.get("show") or "item").replace(" ", ""))
+                    walk(child, path + "/" + (child.get("show") or "item").replace(" ", ""), owner, True)
                     continue
                 prefix, _, rest = abbrev.partition(".")
                 name, types = table.get(abbrev, ("", None))
@@ -167,12 +179,14 @@ def tshark_frames(tshark, pcap, table, env):
                         or not ASN1_IDENTIFIER.match(name)):
                     # expert items, PER details, undissected bytes, named bits of a BIT STRING,
                     # other non-ASN.1 items (its.no_subdissector)
-                    walk(child, path)
+                    walk(child, path, owner, in_item)
                     continue
                 if prefix in ("cpm", "cpmv1"):
                     body[0] = True
                 if prefix == "cpmv1":
                     name = V1_SUFFIX_NAMES.get(name, name)
+                if in_item and name[0].isupper() and owner:
+                    name = owner + "[]"     # an item of the SEQUENCE OF `owner` (JER: owner[])
                 show = child.get("show", "")
                 where = f"{path}/{name}"
                 if types == {"FT_BOOLEAN"}:
@@ -185,7 +199,7 @@ def tshark_frames(tshark, pcap, table, env):
                     o = Occurrence("other", show, where=where)
                 o.seq = sum(len(v) for v in occ.values())
                 occ.setdefault(name, []).append(o)
-                walk(child, where)
+                walk(child, where, name if name[0].islower() else owner)
 
         walk(its[0], "")
         if not body[0]:
@@ -203,18 +217,20 @@ def jer_occurrences(value):
         return (isinstance(v, dict) and set(v) == {"value", "length"}
                 and isinstance(v["value"], str) and isinstance(v["length"], int))
 
-    def walk(v):
+    def walk(v, key):
         if isinstance(v, dict):
             if is_bitstring(v):
                 return
-            for key, member in v.items():
-                occ.setdefault(key, []).append(member)
-                walk(member)
+            for k, member in v.items():
+                occ.setdefault(k, []).append(member)
+                walk(member, k)
         elif isinstance(v, list):
-            for item in v:
-                walk(item)
+            for item in v:              # the items of SEQUENCE OF `key` are named key[]
+                if key is not None:
+                    occ.setdefault(key + "[]", []).append(item)
+                walk(item, None if key is None else key + "[]")
 
-    walk(value)
+    walk(value, None)
     return occ
 
 
@@ -258,6 +274,8 @@ def main(argv):
     ap.add_argument("--pcap", required=True, help="capture (pcap/pcapng)")
     ap.add_argument("--jer", required=True, help="JSONL, one cpm-dump JSON object per frame")
     ap.add_argument("--min-fields", type=int, default=1, help="fail when fewer numeric fields were compared")
+    ap.add_argument("--require", action="append", default=[], metavar="IDENTIFIER",
+                    help="fail unless this identifier was compared at least once (repeatable)")
     ap.add_argument("--verbose", "-v", action="store_true", help="list every comparison")
     try:
         args = ap.parse_args(argv)
@@ -307,7 +325,7 @@ def main(argv):
         jer_by_number = {r["frame"]: (n, r) for n, r in records}
         if len(jer_by_number) != len(records):
             failures.append("the JSONL has the same \"frame\" number twice")
-    compared, identifiers, skipped, log = 0, set(), 0, []
+    compared, identifiers, skipped, log = 0, Counter(), 0, []
     tshark_only, jer_only, case_mapped = {}, {}, set()
     for index, (number, problems, tocc) in enumerate(frames):
         for p in problems:
@@ -367,7 +385,7 @@ def main(argv):
                     skipped += 1
                     continue
                 compared += 1
-                identifiers.add(name)
+                identifiers[name] += 1
                 msg = compare(t, j)
                 if args.verbose:
                     shown = f"{t.value}" + ("" if t.label is None else f" ({t.label})")
@@ -379,10 +397,16 @@ def main(argv):
 
     if compared < args.min_fields:
         failures.append(f"only {compared} numeric fields compared, fewer than --min-fields {args.min_fields}")
+    for name in args.require:
+        if not identifiers[name]:
+            failures.append(f"{name}: compared in no frame (--require)")
     print(f"{PROG}: compared {compared} numeric fields ({len(identifiers)} identifiers); "
           f"{skipped} non-numeric occurrences (SEQUENCE, strings) only counted")
+    if args.require:
+        print(f"{PROG}: required identifiers compared: "
+              + ", ".join(f"{n} x{identifiers[n]}" for n in args.require))
     if case_mapped:
-        print(f"{PROG}: matched by case or V2.2.1 name (tshark->JER): " + ", ".join(sorted(case_mapped)))
+        print(f"{PROG}: matched by case or CDD 3.1 name (tshark->JER): " + ", ".join(sorted(case_mapped)))
     if tshark_only:
         print(f"{PROG}: only in tshark (not compared): "
               + ", ".join(f"{k} x{v}" for k, v in sorted(tshark_only.items())))
