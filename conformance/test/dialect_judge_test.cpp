@@ -97,12 +97,19 @@ bool make(ct::Tx& tx, Kind kind) {
     tx.payload = b.value_or(cpm::Bytes{});
     return true;
   }
-  // Search a motorcyclist code and the two confidences for bits both dialects decode.
-  for (std::int64_t code : {3, 5, 7, 1})
+  // Search a motorcyclist code and the two confidences for bits both dialects decode completely
+  // (canonically: a reading that needs a non-zero padding bit loses). Written in 4.x, the 3.1
+  // reading ends one bit early; written in 3.1 (motorcyclist more confident there), the 4.x
+  // reading takes one padding bit, so whichever the container's last bits allow.
+  for (Cdd enc : {Cdd::V2_4_1, Cdd::V2_1_1})
+  for (std::int64_t code : {3, 5, 7, 1, 2, 4})
     for (std::int64_t cm = 40; cm <= 70; cm += 2)
       for (std::int64_t co = cm + 2; co <= 100; co += 3) {
-        p->classification = v2::ObjectClassDescription{other(co), vru(static_cast<v2::VruSubProfileMotorcyclist>(code), cm)};
-        auto b = encoded(m, Cdd::V2_4_1);
+        if (enc == Cdd::V2_1_1 && code > 4) continue;  // 3.1's motorcyclist codes are 0..4 (and 15)
+        auto first = enc == Cdd::V2_4_1 ? other(co) : other(cm);
+        auto second = vru(static_cast<v2::VruSubProfileMotorcyclist>(code), enc == Cdd::V2_4_1 ? cm : co);
+        p->classification = v2::ObjectClassDescription{first, second};
+        auto b = encoded(m, enc);
         if (!b) continue;
         auto d = cpm::decode(*b);
         if (!d || !d.cdd_ambiguous) continue;
