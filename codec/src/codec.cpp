@@ -64,9 +64,10 @@ struct Attempt {
   bool cdd_ambiguous = false;
 };
 
+// `trace` (auto dialect, the CDD 3.1 reading): records what the 4.x probe needs (uper::CddTrace).
 template <class T, class F>
 Attempt decode_pdu(std::span<const std::uint8_t> bytes, const DecodeOptions& opt, bool ext_bit, bool cdd4,
-                   F&& decode_fn) {
+                   F&& decode_fn, uper::CddTrace* trace = nullptr) {
   Attempt a;
   uper::Path path;
   path.cdd4 = cdd4;
@@ -79,6 +80,12 @@ Attempt decode_pdu(std::span<const std::uint8_t> bytes, const DecodeOptions& opt
   s.cdd4 = cdd4;
   s.cdd_sensitive = &a.cdd_sensitive;
   s.max_elements = opt.max_elements;
+  if (trace) {
+    s.trace = trace;
+    s.trace_opens = true;
+    trace->cpm_containers_ext_bit = ext_bit;
+    trace->max_elements = opt.max_elements;
+  }
   try {
     T msg{};
     decode_fn(s, msg);
@@ -121,19 +128,27 @@ template <class Run>
 Attempt decode_v2_dialects(const DecodeOptions& options, Run&& run) {
   if (options.cdd) {
     bool cdd4 = *options.cdd == Cdd::V2_4_1;
-    Attempt a = run(cdd4);
+    Attempt a = run(cdd4, nullptr);
     a.cdd = cdd4 ? CddReading::Cdd4 : CddReading::Cdd3;
     return a;
   }
   // CDD 3.1 first: it is what the TS imports. Until a dialect-dependent value
   // is read the bits mean the same in both, so a message without one (or one
   // that fails before reaching one) is decoded once.
-  Attempt a3 = run(false);
+  uper::CddTrace trace;
+  Attempt a3 = run(false, &trace);
   if (!a3.cdd_sensitive) {
     if (a3.message && a3.breaks_cdd4_rules) a3.cdd = CddReading::Cdd3;  // e.g. one vertical opening angle
     return a3;
   }
-  Attempt a4 = run(true);
+  // A complete 3.1 reading whose sensitive values were all read inside cpmContainers:
+  // the 4.x reading differs only in those containers, so first check, cheaply, whether
+  // it decodes there (uper::probe_cdd4). If not, the 3.1 reading is the one, as below.
+  if (a3.message && trace.reads_in_opens == trace.sensitive_reads && !uper::probe_cdd4(trace)) {
+    a3.cdd = CddReading::Cdd3;
+    return a3;
+  }
+  Attempt a4 = run(true, nullptr);
   if (!a4.message) {
     if (a3.message || !got_further(a4, a3)) {
       a3.cdd = CddReading::Cdd3;
@@ -197,10 +212,10 @@ DecodeResult decode(std::span<const std::uint8_t> bytes, const DecodeOptions& op
     a = decode_pdu<v1::CPM>(bytes, options, false, false, [](auto& s, v1::CPM& m) { detail::decode_v1(s, m); });
   } else if (version == 2) {
     auto run = [&](CpmContainersLength f) {
-      return decode_v2_dialects(options, [&](bool cdd4) {
+      return decode_v2_dialects(options, [&](bool cdd4, uper::CddTrace* trace) {
         return decode_pdu<v2::CollectivePerceptionMessage>(
             bytes, options, f == CpmContainersLength::WithExtensionBit, cdd4,
-            [](auto& s, v2::CollectivePerceptionMessage& m) { detail::decode_v2(s, m); });
+            [](auto& s, v2::CollectivePerceptionMessage& m) { detail::decode_v2(s, m); }, trace);
       });
     };
     if (options.cpm_containers_length) {

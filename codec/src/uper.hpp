@@ -103,6 +103,39 @@ void with_index(std::size_t index, F&& f) {
 // ------------------------------------------------------------------ decoder
 inline constexpr std::size_t kReserveElements = 16;  // SEQUENCE OF elements reserved ahead of decoding
 
+// Auto CDD dialect (codec.cpp decode_v2_dialects). When the CDD 3.1 reading of a
+// v2 message is complete but read a dialect-sensitive value, what matters is
+// whether the CDD 4.x reading decodes too. The bits of the open types (the
+// cpmContainers) are delimited the same in both dialects, and decoding a type
+// from the same bits gives the same result in both until a sensitive value is
+// read. So the 3.1 reading records here which open types at the PDU's level read
+// a sensitive value (keeping their octets), and for each SEQUENCE OF at the top
+// of them (not one inside an element of another) where its first elements ended,
+// as long as they read none. The 4.x probe (probe_cdd4) decodes only those open
+// types, in probe mode (no exception, no text), and jumps over those elements.
+struct CddTrace {
+  struct List {
+    const void* type;       // type_tag<element type>
+    std::size_t start;      // bit position of its first element in the open type's octets
+    std::size_t first = 0;  // ends[first, first + count): where its first `count` elements end
+    std::size_t count = 0;
+  };
+  struct Open {
+    Bytes bytes;                                  // the open type's octets
+    bool (*probe)(const CddTrace&, const Open&);  // decodes them in CDD 4.x in probe mode: true if that succeeds
+    std::size_t first, last;                      // its lists: lists[first, last)
+  };
+  std::uint64_t sensitive_reads = 0;  // DecodeState::sensitive() calls, anywhere
+  std::uint64_t reads_in_opens = 0;   // those inside the open types in `opens`
+  std::vector<List> lists;
+  std::vector<std::size_t> ends;
+  std::vector<Open> opens;
+  bool cpm_containers_ext_bit = false;  // the reading's settings, for the probe
+  std::size_t max_elements = 4096;
+};
+template <class T>
+inline constexpr char type_tag = 0;
+
 struct DecodeState {
   const std::uint8_t* data = nullptr;
   std::size_t nbits = 0;
@@ -117,22 +150,83 @@ struct DecodeState {
   bool* cdd_sensitive = nullptr;
   void sensitive() const {
     if (cdd_sensitive) *cdd_sensitive = true;
+    if (trace) ++trace->sensitive_reads;
   }
   std::size_t max_elements = 4096;
+  // CddTrace: recorded by the CDD 3.1 reading of auto mode (counts in every state;
+  // trace_opens: this state records its open-type members; trace_elements: this
+  // state records its SEQUENCE OFs); skip_*: the probe's lists to jump into.
+  CddTrace* trace = nullptr;
+  bool trace_opens = false;
+  bool trace_elements = false;
+  const CddTrace::List* skip_begin = nullptr;
+  const CddTrace::List* skip_end = nullptr;
+  const std::size_t* skip_ends = nullptr;
+  // Probe mode: a failure does not throw and builds no text. It marks the state
+  // failed and ends its input there (nbits = pos), so that every later read fails
+  // at once and reads 0; loops stop on `failed`, and decode_contained passes the
+  // failure to the outer state. Warnings are not kept.
+  bool probe = false;
+  bool failed = false;
+  std::size_t failed_at = Diagnostic::npos;  // bit offset of the first failure
 
-  [[noreturn]] void fail(Code code, std::string msg) const {
+  void fail(Code code, std::string msg) {
+    if (probe) {
+      stop();
+      return;
+    }
     throw CodecFailure{Diagnostic{Severity::Error, code, path->str(), std::move(msg), base + pos}};
   }
+  void stop() {
+    if (!failed) {
+      failed = true;
+      failed_at = base + pos;
+    }
+    nbits = pos;
+  }
+  // An inner state (open type contents) failed: so does this one.
+  void adopt_failure(const DecodeState& in) {
+    if (!failed) {
+      failed = true;
+      failed_at = in.failed_at;
+    }
+    nbits = pos;
+  }
   void warn(Code code, std::string msg) const {
+    if (probe) return;
     warnings->push_back(Diagnostic{Severity::Warning, code, path->str(), std::move(msg), base + pos});
   }
-  void need(std::size_t n) const {
-    if (nbits - pos < n)
-      fail(Code::Truncated, "input ends after " + std::to_string(nbits) + " bits; " + std::to_string(n) +
-                                " more needed here");
+  [[gnu::always_inline]] bool need(std::size_t n) {
+    if (nbits - pos >= n) [[likely]]
+      return true;
+    need_failed(n);
+    return false;
   }
-  std::uint64_t bits(unsigned n) {
-    need(n);
+  [[gnu::noinline, gnu::cold]] void need_failed(std::size_t n) {
+    if (probe) {
+      stop();
+      return;
+    }
+    fail(Code::Truncated, "input ends after " + std::to_string(nbits) + " bits; " + std::to_string(n) +
+                              " more needed here");
+  }
+  [[gnu::always_inline]] std::uint64_t bits(unsigned n) {
+    if (!need(n)) return 0;
+    if constexpr (std::endian::native == std::endian::little) {
+      // Fast path: one 8-octet load when the value lies inside it and the input has those octets.
+      std::size_t at = pos >> 3;
+      unsigned skip = pos & 7;
+      if (n != 0 && skip + n <= 64 && at + 8 <= (nbits >> 3)) [[likely]] {
+        std::uint64_t w;
+        std::memcpy(&w, data + at, 8);
+        w = __builtin_bswap64(w);
+        pos += n;
+        return (w << skip) >> (64 - n);
+      }
+    }
+    return bits_slow(n);
+  }
+  [[gnu::noinline]] std::uint64_t bits_slow(unsigned n) {
     std::uint64_t v = 0;
     while (n > 0) {
       std::size_t byte = pos >> 3;
@@ -162,7 +256,10 @@ inline Length read_length(DecodeState& s) {
     return {n, false};
   }
   auto m = s.bits(6);
-  if (m < 1 || m > 4) s.fail(Code::InvalidEncoding, "fragment length multiplier " + std::to_string(m) + " (1..4)");
+  if (m < 1 || m > 4) {
+    s.fail(Code::InvalidEncoding, "fragment length multiplier " + std::to_string(m) + " (1..4)");
+    return {0, false};  // (probe mode)
+  }
   return {static_cast<std::size_t>(m) * 16384, true};
 }
 
@@ -170,10 +267,16 @@ inline Length read_length(DecodeState& s) {
 inline std::size_t read_nsnnwn(DecodeState& s) {
   if (!s.bit()) return static_cast<std::size_t>(s.bits(6));
   Length len = read_length(s);
-  if (len.more || len.n == 0 || len.n > 8) s.fail(Code::LimitExceeded, "normally small number of " + std::to_string(len.n) + " octets");
+  if (len.more || len.n == 0 || len.n > 8) {
+    s.fail(Code::LimitExceeded, "normally small number of " + std::to_string(len.n) + " octets");
+    return 0;  // (probe mode)
+  }
   std::uint64_t v = s.bits(static_cast<unsigned>(8 * len.n));
   if (v < 64) s.warn(Code::NonCanonical, "small number " + std::to_string(v) + " not in the 6-bit form");
-  if (v > (1u << 20)) s.fail(Code::LimitExceeded, "index " + std::to_string(v) + " too large");
+  if (v > (1u << 20)) {
+    s.fail(Code::LimitExceeded, "index " + std::to_string(v) + " too large");
+    return 0;  // (probe mode)
+  }
   return static_cast<std::size_t>(v);
 }
 
@@ -185,6 +288,7 @@ inline long long read_constrained(DecodeState& s, long long lb, long long ub) {
     s.pos -= n;
     s.fail(Code::ConstraintViolation, "value " + std::to_string(static_cast<long long>(lb + v)) + " outside (" +
                                           std::to_string(lb) + ".." + std::to_string(ub) + ")");
+    return lb;  // (probe mode: in range, e.g. for an enumerator index)
   }
   return static_cast<long long>(static_cast<unsigned long long>(lb) + v);
 }
@@ -195,6 +299,7 @@ inline long long read_octets_integer(DecodeState& s, bool is_signed, long long l
   if (len.more) s.fail(Code::LimitExceeded, "integer longer than 16K octets");
   if (len.n == 0) s.fail(Code::InvalidEncoding, "integer encoded in zero octets");
   if (len.n > 8) s.fail(Code::LimitExceeded, "integer of " + std::to_string(len.n) + " octets (at most 8 supported)");
+  if (s.failed) return lb;  // (probe mode)
   std::uint64_t raw = s.bits(static_cast<unsigned>(8 * len.n));
   if (len.n > 1) {
     unsigned top9 = static_cast<unsigned>(raw >> (8 * len.n - 9));
@@ -232,7 +337,7 @@ inline Bytes read_open(DecodeState& s) {
   Bytes out;
   for (;;) {
     Length len = read_length(s);
-    s.need(len.n * 8);
+    if (!s.need(len.n * 8)) return {};  // (probe mode)
     std::size_t start = out.size();
     out.resize(start + len.n);
     if (len.n == 0) {
@@ -251,24 +356,127 @@ inline Bytes read_open(DecodeState& s) {
   return out;
 }
 
+// read_open without keeping the octets (probe mode: the same checks, nothing copied).
+inline void skip_open(DecodeState& s) {
+  std::size_t total = 0;
+  for (;;) {
+    Length len = read_length(s);
+    if (!s.need(len.n * 8)) return;
+    s.pos += len.n * 8;
+    total += len.n;
+    if (!len.more) break;
+  }
+  if (total == 0) s.fail(Code::InvalidEncoding, "open type of zero octets (at least one is required)");
+}
+
 template <class D>
 void decode(DecodeState& s, typename D::value_type& v);
 
 // Decodes a complete inner encoding (open type contents) as type D.
+// trace_elements / skip_*: see CddTrace (only the open types at the PDU's level).
 template <class D>
-void decode_contained(DecodeState& outer, const Bytes& bytes, typename D::value_type& v) {
+void decode_contained(DecodeState& outer, const Bytes& bytes, typename D::value_type& v, bool trace_elements = false,
+                      const CddTrace* skip = nullptr, const CddTrace::Open* skip_open = nullptr) {
   DecodeState in = outer;
   in.data = bytes.data();
   in.nbits = bytes.size() * 8;
   in.pos = 0;
   in.base = outer.base + outer.pos - bytes.size() * 8;
-  if (bytes.empty()) outer.fail(Code::InvalidEncoding, "open type of zero octets (at least one is required)");
+  in.trace_opens = false;
+  in.trace_elements = trace_elements;
+  in.skip_begin = skip ? skip->lists.data() + skip_open->first : nullptr;
+  in.skip_end = skip ? skip->lists.data() + skip_open->last : nullptr;
+  in.skip_ends = skip ? skip->ends.data() : nullptr;
+  if (bytes.empty()) {
+    outer.fail(Code::InvalidEncoding, "open type of zero octets (at least one is required)");
+    return;  // (probe mode)
+  }
   decode<D>(in, v);
   std::size_t rest = in.nbits - in.pos;
   if (rest >= 8)
     in.fail(Code::TrailingData, std::to_string(rest / 8) + " octet(s) after the value inside its open type");
-  if (rest > 0 && in.bits(static_cast<unsigned>(rest)) != 0)
+  else if (rest > 0 && in.bits(static_cast<unsigned>(rest)) != 0)
     outer.warn(Code::NonCanonical, "non-zero padding bits at the end of an open type");
+  if (in.failed) outer.adopt_failure(in);
+}
+
+// The CDD 4.x probe of one recorded open type (CddTrace::Open::probe).
+template <class T>
+bool probe_open(const CddTrace& t, const CddTrace::Open& o) {
+  Path path;
+  path.cdd4 = true;
+  DecodeState s;
+  s.path = &path;
+  s.cdd4 = true;
+  s.probe = true;
+  s.cpm_containers_ext_bit = t.cpm_containers_ext_bit;
+  s.max_elements = t.max_elements;
+  s.pos = s.nbits = o.bytes.size() * 8;  // (decode_contained's outer state: only for the base offset)
+  typename T::value_type v{};
+  decode_contained<T>(s, o.bytes, v, false, &t, &o);
+  return !s.failed;
+}
+
+// Whether the CDD 4.x reading of a message decodes (PER only, no WITH COMPONENTS
+// rules), given the trace of its complete CDD 3.1 reading. Only valid when every
+// sensitive value was read inside a recorded open type (reads_in_opens == sensitive_reads).
+inline bool probe_cdd4(const CddTrace& t) {
+  for (const auto& o : t.opens)
+    if (!o.probe(t, o)) return false;
+  return true;
+}
+
+// The elements of one SEQUENCE OF (fragment) in probe mode (no path: nothing is
+// reported) or when the state records its lists (CddTrace). Only lists of a
+// constructed type are recorded or jumped into, and only at the top of the open
+// type: the elements are decoded without tracing.
+template <class E, class V>
+void decode_traced_elements(DecodeState& s, V& v, std::size_t start, std::size_t n) {
+  constexpr bool constructed = E::kind == Kind::Sequence || E::kind == Kind::SequenceOf || E::kind == Kind::Choice;
+  std::size_t i = 0;
+  std::size_t list = static_cast<std::size_t>(-1);  // index in s.trace->lists while its elements read no sensitive value
+  if constexpr (constructed) {
+    if (start == 0 && s.skip_begin) {
+      // The CDD 3.1 reading decoded elements of this type from this bit, the first
+      // `count` without a sensitive value: the 4.x reading of those is the same.
+      for (auto* l = s.skip_begin; l != s.skip_end; ++l)
+        if (l->start == s.pos && l->type == &type_tag<E> && l->count > 0) {
+          std::size_t k = std::min(l->count, n);
+          for (; i < k; ++i) v.emplace_back();  // (the values are not kept)
+          s.pos = s.skip_ends[l->first + k - 1];
+          break;
+        }
+    } else if (start == 0 && s.trace_elements) {
+      auto& t = *s.trace;
+      list = t.lists.size();
+      t.lists.push_back({&type_tag<E>, s.pos, t.ends.size(), 0});
+    }
+  }
+  const CddTrace::List* skip_begin = s.skip_begin;
+  bool trace_elements = s.trace_elements;
+  s.skip_begin = nullptr;
+  s.trace_elements = false;
+  for (; i < n; ++i) {
+    v.emplace_back();
+    if (s.probe) {
+      decode<E>(s, v.back());
+      if (s.failed) break;
+      continue;
+    }
+    PathGuard g(*s.path, start + i);
+    std::uint64_t reads = s.trace->sensitive_reads;
+    decode<E>(s, v.back());
+    if (list != static_cast<std::size_t>(-1)) {
+      if (s.trace->sensitive_reads == reads) {
+        s.trace->ends.push_back(s.pos);
+        ++s.trace->lists[list].count;
+      } else {
+        list = static_cast<std::size_t>(-1);
+      }
+    }
+  }
+  s.skip_begin = skip_begin;
+  s.trace_elements = trace_elements;
 }
 
 template <class D, class Parent>
@@ -285,7 +493,22 @@ void decode_open_member(DecodeState& s, typename D::value_type& v, std::int64_t 
   }
   with_index<D::alternatives::size>(index, [&](auto I) {
     using A = typename At<I(), typename D::alternatives>::type;
-    decode_contained<typename A::type>(s, bytes, v.template emplace<I()>());
+    if (!s.trace_opens) {
+      decode_contained<typename A::type>(s, bytes, v.template emplace<I()>());
+      return;
+    }
+    // CddTrace: keep the octets of an open type that read a sensitive value, and its elements.
+    CddTrace& t = *s.trace;
+    std::uint64_t reads = t.sensitive_reads;
+    std::size_t first = t.lists.size(), first_end = t.ends.size();
+    decode_contained<typename A::type>(s, bytes, v.template emplace<I()>(), true);
+    if (t.sensitive_reads == reads) {
+      t.lists.resize(first);
+      t.ends.resize(first_end);
+    } else {
+      t.reads_in_opens += t.sensitive_reads - reads;
+      t.opens.push_back({std::move(bytes), &probe_open<typename A::type>, first, t.lists.size()});
+    }
   });
 }
 
@@ -302,7 +525,10 @@ void decode_sequence(DecodeState& s, typename D::value_type& v) {
   [&]<class... M>(schema::List<M...>) {
     ((optional_count += (!M::extension && M::presence != Presence::Required) ? 1 : 0), ...);
   }(typename D::members{});
-  if (optional_count > 64) s.fail(Code::LimitExceeded, "more than 64 optional members");
+  if (optional_count > 64) {
+    s.fail(Code::LimitExceeded, "more than 64 optional members");
+    return;  // (probe mode)
+  }
   preamble = s.bits(optional_count);
   unsigned bit_index = optional_count;
   [&]<class... M>(schema::List<M...>) {
@@ -345,10 +571,13 @@ void decode_extensions(DecodeState& s, typename D::value_type& v) {
     n = static_cast<std::size_t>(s.bits(6)) + 1;
   } else {
     Length len = read_length(s);
-    if (len.more || len.n == 0) s.fail(Code::LimitExceeded, "extension bitmap length");
+    if (len.more || len.n == 0) {
+      s.fail(Code::LimitExceeded, "extension bitmap length");
+      return;  // (probe mode)
+    }
     n = len.n;
   }
-  s.need(n);
+  if (!s.need(n)) return;  // (probe mode)
   std::vector<bool> present(n);
   bool any = false;
   for (std::size_t i = 0; i < n; ++i) any |= (present[i] = s.bit());
@@ -375,7 +604,12 @@ void decode_extensions(DecodeState& s, typename D::value_type& v) {
   if (n > known) {
     v.unknown_extensions.count = n - known;
     for (std::size_t i = known; i < n; ++i)
-      if (present[i]) v.unknown_extensions.present.emplace_back(i - known, read_open(s));
+      if (present[i]) {
+        if (s.probe)
+          skip_open(s);
+        else
+          v.unknown_extensions.present.emplace_back(i - known, read_open(s));
+      }
   }
 }
 
@@ -475,7 +709,7 @@ void decode(DecodeState& s, typename D::value_type& v) {
     v = BitString{};
     for (;;) {
       Length len = read_size(s, D::size, D::size.extensible);
-      s.need(len.n);
+      if (!s.need(len.n)) return;  // (probe mode)
       for (std::size_t i = 0; i < len.n; ++i) v.set(v.size, s.bit());
       if (!len.more) break;
     }
@@ -483,7 +717,7 @@ void decode(DecodeState& s, typename D::value_type& v) {
     v.clear();
     for (;;) {
       Length len = read_size(s, D::size, D::size.extensible);
-      s.need(len.n * 8);
+      if (!s.need(len.n * 8)) return;  // (probe mode)
       for (std::size_t i = 0; i < len.n; ++i) v.push_back(static_cast<typename D::value_type::value_type>(s.bits(8)));
       if (!len.more) break;
     }
@@ -491,7 +725,7 @@ void decode(DecodeState& s, typename D::value_type& v) {
     v.clear();
     for (;;) {
       Length len = read_size(s, D::size, D::size.extensible);
-      s.need(len.n * 7);
+      if (!s.need(len.n * 7)) return;  // (probe mode)
       for (std::size_t i = 0; i < len.n; ++i) v.push_back(static_cast<char>(s.bits(7)));
       if (!len.more) break;
     }
@@ -506,13 +740,21 @@ void decode(DecodeState& s, typename D::value_type& v) {
     v.clear();
     for (;;) {
       Length len = read_size(s, size, extensible);
-      if (v.size() + len.n > s.max_elements)
+      if (v.size() + len.n > s.max_elements) {
         s.fail(Code::LimitExceeded, std::to_string(v.size() + len.n) + " elements (the cap is " +
                                         std::to_string(s.max_elements) + ")");
+        return;  // (probe mode)
+      }
       std::size_t start = v.size();
       // Reserve no more than a few elements on the length alone: a hostile length
       // would otherwise cost its full allocation before the input runs out.
       v.reserve(start + std::min<std::size_t>({len.n, s.nbits - s.pos + 1, kReserveElements}));
+      if (s.probe || s.trace_elements) [[unlikely]] {
+        decode_traced_elements<typename D::element>(s, v, start, len.n);
+        if (s.failed) return;  // (probe mode)
+        if (!len.more) break;
+        continue;
+      }
       for (std::size_t i = 0; i < len.n; ++i) {
         PathGuard g(*s.path, start + i);
         v.emplace_back();

@@ -20,6 +20,7 @@
 #include "support/files.hpp"
 #include "support/messages.hpp"
 #include "support/random_message.hpp"
+#include "messages.hpp"  // the benchmark scene (codec/bench)
 
 using namespace cpm;
 
@@ -331,4 +332,88 @@ RC_GTEST_PROP(DialectProperties, Asn1c4xAgreesBitForBit, ()) {
   auto theirs = testkit::Asn1cOracle::get(2, Cdd::V2_4_1).reencode(*e.bytes);
   if (!theirs) RC_FAIL("asn1c (CDD 4.x) cannot decode " + testkit::hex(*e.bytes));
   RC_ASSERT(testkit::hex(*theirs) == testkit::hex(*e.bytes));
+}
+
+namespace {
+
+// Auto detection (decode_v2_dialects) against the readings with each dialect given: a reading
+// that is complete in one dialect only is the one; one complete in both is read as the canonical
+// one, else as 3.1, ambiguous when the values differ. This holds whatever shortcut auto takes
+// (the CDD 4.x probe of the containers with a dialect-sensitive value), also on damaged bytes.
+void auto_agrees_with_given(const Bytes& b) {
+  DecodeOptions o{.cpm_containers_length = CpmContainersLength::WithoutExtensionBit};
+  DecodeOptions o3 = o, o4 = o;
+  o3.cdd = Cdd::V2_1_1;
+  o4.cdd = Cdd::V2_4_1;
+  auto d = decode(b, o), d3 = decode(b, o3), d4 = decode(b, o4);
+  auto canonical = [](const DecodeResult& r) { return find_code(r.warnings, Code::NonCanonical) == nullptr; };
+  if (!d3 && !d4) {
+    RC_ASSERT(!d);
+    return;
+  }
+  if (!d) RC_FAIL("auto refuses what a given dialect reads: " + d.error->to_string() + " in " + testkit::hex(b));
+  if (d3 && !d4) {
+    RC_ASSERT(*d.message == *d3.message);
+    RC_ASSERT(!d.cdd_ambiguous);
+    RC_ASSERT(d.cdd == CddReading::Cdd3);
+  } else if (!d3 && d4) {
+    RC_ASSERT(*d.message == *d4.message);
+    RC_ASSERT(d.cdd == CddReading::Cdd4);
+  } else if (canonical(d3) != canonical(d4)) {
+    RC_ASSERT(*d.message == (canonical(d3) ? *d3.message : *d4.message));
+    RC_ASSERT(d.cdd == (canonical(d3) ? CddReading::Cdd3 : CddReading::Cdd4));
+    RC_ASSERT(!d.cdd_ambiguous);
+  } else if (*d3.message == *d4.message) {
+    RC_ASSERT(*d.message == *d3.message);
+    RC_ASSERT(d.cdd == CddReading::Either);
+    RC_ASSERT(!d.cdd_ambiguous);
+  } else {
+    RC_ASSERT(*d.message == *d3.message);
+    RC_ASSERT(d.cdd_ambiguous);
+    RC_ASSERT(d.cdd == CddReading::Cdd3);
+  }
+}
+
+void auto_agrees_with_given_on(Cdd cdd, bool damage) {
+  testkit::GenConfig cfg;
+  cfg.cdd4 = cdd == Cdd::V2_4_1;
+  Message m = gen_message(cfg);
+  auto e = encode(m, EncodeOptions{.cdd = cdd});
+  if (!e) RC_FAIL(e.error->to_string());
+  Bytes b = *e.bytes;
+  if (damage && b.size() > 1) {
+    // Flip a few bits after the header: the readings then fail (or not) anywhere.
+    auto flips = *rc::gen::inRange<int>(1, 4);
+    for (int i = 0; i < flips; ++i) {
+      auto bit = *rc::gen::inRange<std::size_t>(8, b.size() * 8);
+      b[bit / 8] ^= static_cast<std::uint8_t>(0x80u >> (bit % 8));
+    }
+  }
+  auto_agrees_with_given(b);
+}
+
+}  // namespace
+
+RC_GTEST_PROP(DialectProperties, AutoAgreesWithTheGivenDialectsOn3_1, ()) { auto_agrees_with_given_on(Cdd::V2_1_1, false); }
+RC_GTEST_PROP(DialectProperties, AutoAgreesWithTheGivenDialectsOn4x, ()) { auto_agrees_with_given_on(Cdd::V2_4_1, false); }
+RC_GTEST_PROP(DialectProperties, AutoAgreesWithTheGivenDialectsOnDamaged3_1, ()) {
+  auto_agrees_with_given_on(Cdd::V2_1_1, true);
+}
+RC_GTEST_PROP(DialectProperties, AutoAgreesWithTheGivenDialectsOnDamaged4x, ()) {
+  auto_agrees_with_given_on(Cdd::V2_4_1, true);
+}
+
+// The benchmark scene (3.1 messages with pedestrians, whose 4.x reading fails): read as 3.1.
+TEST(Dialects, TheBenchmarkSceneIsReadAs3_1) {
+  for (std::size_t n : {1, 5, 8, 32, 128}) {
+    Message m = cpm_bench::make_message(2, n);
+    Bytes b = encode(m).bytes.value();
+    auto d = decode(b);
+    ASSERT_TRUE(d) << d.error->to_string();
+    EXPECT_EQ(*d.message, m);
+    EXPECT_FALSE(d.cdd_ambiguous);
+    EXPECT_EQ(d.cdd, n > 3 ? CddReading::Cdd3 : CddReading::Either) << n;
+    EXPECT_TRUE(d.warnings.empty());
+    if (n > 3) EXPECT_FALSE(decode(b, DecodeOptions{.cdd = Cdd::V2_4_1})) << n;  // from the first pedestrian on
+  }
 }
