@@ -441,15 +441,16 @@ void decode_traced_elements(DecodeState& s, V& v, std::size_t start, std::size_t
       // `count` without a sensitive value: the 4.x reading of those is the same.
       for (auto* l = s.skip_begin; l != s.skip_end; ++l)
         if (l->start == s.pos && l->type == &type_tag<E> && l->count > 0) {
-          std::size_t k = std::min(l->count, n);
-          for (; i < k; ++i) v.emplace_back();  // (the values are not kept)
-          s.pos = s.skip_ends[l->first + k - 1];
+          i = std::min(l->count, n);  // (the values are not kept: no elements for them)
+          s.pos = s.skip_ends[l->first + i - 1];
           break;
         }
     } else if (start == 0 && s.trace_elements) {
       auto& t = *s.trace;
       list = t.lists.size();
+      if (t.lists.empty()) t.lists.reserve(4);
       t.lists.push_back({&type_tag<E>, s.pos, t.ends.size(), 0});
+      t.ends.reserve(t.ends.size() + std::min<std::size_t>(n, 64));
     }
   }
   const CddTrace::List* skip_begin = s.skip_begin;
