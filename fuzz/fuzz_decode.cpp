@@ -3,10 +3,15 @@
 // a value that decodes the same (check.hpp). v1/v2 force header.protocolVersion
 // so the fuzzer spends its time inside one schema; the octet it replaces picks
 // the CDD dialect, and auto detection is checked against the dialect it reports.
+// Lenient reading (cpm-dump --lenient) of the same input: it agrees with decode()
+// on valid input, and what it prints of the rest is one line of valid JSON.
 #include <cstdint>
+#include <nlohmann/json.hpp>
 #include <vector>
 
 #include "check.hpp"
+#include "cpm/jer.hpp"
+#include "cpm/text.hpp"
 
 #ifndef CPM_FUZZ_VERSION
 #define CPM_FUZZ_VERSION 0
@@ -30,5 +35,14 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   strict.strict = true;
   auto s = cpm::decode(in, strict);
   if (s && !d) cpm::fuzz::finding("strict decoding accepts what lax decoding refuses");
+  auto l = cpm::decode_lenient(in, options);
+  if (l.valid() != d.message.has_value()) cpm::fuzz::finding("lenient reading and decode() disagree on validity");
+  if (d && !(*l.message == *d.message)) cpm::fuzz::finding("lenient reading of a valid message differs");
+  if (!l.message && !l.stopped) cpm::fuzz::finding("lenient reading gave neither a message nor a stop");
+  std::string jer, text;
+  cpm::append_jer(jer, l);
+  cpm::append_text(text, l);
+  if (!nlohmann::json::accept(jer) || jer.find('\n') != std::string::npos)
+    cpm::fuzz::finding("lenient JER is not one line of JSON");
   return 0;
 }

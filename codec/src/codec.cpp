@@ -55,6 +55,10 @@ namespace {
 
 struct Attempt {
   std::optional<Message> message;
+  // Lenient reading: what was read when `error` stopped it, and the violations.
+  std::optional<Message> partial;
+  Diagnostics violations;
+  std::size_t reach = 0;  // bit where a lenient reading ended (npos: at the end of the input)
   std::optional<Diagnostic> error;
   Diagnostics warnings;
   Diagnostics findings;        // validate()'s, of the reading in `message`
@@ -66,7 +70,7 @@ struct Attempt {
 
 template <class T, class F>
 Attempt decode_pdu(std::span<const std::uint8_t> bytes, const DecodeOptions& opt, bool ext_bit, bool cdd4,
-                   F&& decode_fn) {
+                   F&& decode_fn, bool lenient = false) {
   Attempt a;
   uper::Path path;
   path.cdd4 = cdd4;
@@ -79,21 +83,44 @@ Attempt decode_pdu(std::span<const std::uint8_t> bytes, const DecodeOptions& opt
   s.cdd4 = cdd4;
   s.cdd_sensitive = &a.cdd_sensitive;
   s.max_elements = opt.max_elements;
+  if (lenient) s.violations = &a.violations;
+  T msg{};
   try {
-    T msg{};
     decode_fn(s, msg);
     std::size_t rest = s.nbits - s.pos;
-    if (rest >= 8)
-      s.fail(Code::TrailingData, std::to_string(rest / 8) + " octet(s) after the end of the PDU (" +
-                                     std::to_string((s.pos + 7) / 8) + " octet(s))");
-    if (rest > 0 && s.bits(static_cast<unsigned>(rest)) != 0)
+    a.reach = rest >= 8 ? s.pos : Diagnostic::npos;
+    if (rest >= 8) {
+      std::string text = std::to_string(rest / 8) + " octet(s) after the end of the PDU (" +
+                         std::to_string((s.pos + 7) / 8) + " octet(s))";
+      if (!lenient) s.fail(Code::TrailingData, std::move(text));
+      a.violations.push_back(Diagnostic{Severity::Error, Code::TrailingData, "", std::move(text), s.pos,
+                                        "no octets after the PDU"});
+    } else if (rest > 0 && s.bits(static_cast<unsigned>(rest)) != 0) {
       s.warn(Code::NonCanonical, "non-zero padding bits after the end of the PDU");
+    }
     a.message = std::move(msg);
   } catch (uper::CodecFailure& f) {
     a.error = std::move(f.diag);
-    a.warnings.clear();
+    a.reach = a.error->bit_offset;
+    if (lenient) a.partial = std::move(msg);
+    else a.warnings.clear();
   }
-  if (a.message) {
+  if (a.message && lenient) {
+    // The WITH COMPONENTS rules broken are violations too; the rest are warnings.
+    if (auto* m2 = std::get_if<v2::CollectivePerceptionMessage>(&*a.message))
+      detail::validate_v2(*m2, a.findings, cdd4);
+    else
+      a.findings = validate(*a.message);
+    for (auto& d : a.findings) {
+      if (d.severity == Severity::Error) {
+        d.rule = "WITH COMPONENTS";
+        a.violations.push_back(std::move(d));
+      } else {
+        a.warnings.push_back(std::move(d));
+      }
+    }
+    a.findings.clear();
+  } else if (a.message) {
     // A reading that breaks a rule PER cannot see (WITH COMPONENTS) is no complete reading:
     // that matters when choosing between dialects.
     if (auto* m2 = std::get_if<v2::CollectivePerceptionMessage>(&*a.message))
@@ -251,6 +278,70 @@ DecodeResult decode(std::span<const std::uint8_t> bytes, const DecodeOptions& op
   }
   r.message = std::move(a.message);
   return r;
+}
+
+LenientResult decode_lenient(std::span<const std::uint8_t> bytes, const DecodeOptions& options) {
+  LenientResult out;
+  DecodeOptions opt = options;
+  opt.strict = false;
+  DecodeResult r = decode(bytes, opt);
+  if (r.message) {
+    out.message = std::move(r.message);
+    out.warnings = std::move(r.warnings);
+    out.cpm_containers_length = r.cpm_containers_length;
+    out.cdd = r.cdd;
+    return out;
+  }
+  if (bytes.empty() || (bytes[0] != 1 && bytes[0] != 2)) {
+    out.stopped = std::move(r.error);
+    return out;
+  }
+  struct Reading {
+    Attempt a;
+    std::optional<CpmContainersLength> form;
+    std::optional<CddReading> cdd;
+  };
+  std::vector<Reading> readings;
+  if (bytes[0] == 1) {
+    readings.push_back({decode_pdu<v1::CPM>(bytes, opt, false, false,
+                                            [](auto& s, v1::CPM& m) { detail::decode_v1(s, m); }, true),
+                        std::nullopt, std::nullopt});
+  } else {
+    std::vector<CpmContainersLength> forms{CpmContainersLength::WithoutExtensionBit,
+                                           CpmContainersLength::WithExtensionBit};
+    if (opt.cpm_containers_length) forms = {*opt.cpm_containers_length};
+    std::vector<Cdd> dialects{Cdd::V2_1_1, Cdd::V2_4_1};
+    if (opt.cdd) dialects = {*opt.cdd};
+    for (auto f : forms)
+      for (auto c : dialects) {
+        const bool cdd4 = c == Cdd::V2_4_1;
+        Attempt a = decode_pdu<v2::CollectivePerceptionMessage>(
+            bytes, opt, f == CpmContainersLength::WithExtensionBit, cdd4,
+            [](auto& s, v2::CollectivePerceptionMessage& m) { detail::decode_v2(s, m); }, true);
+        // A reading with no value that the dialects read otherwise is the same in both.
+        if (!opt.cdd && cdd4 && !a.cdd_sensitive) continue;
+        CddReading reading = !a.cdd_sensitive && !opt.cdd ? CddReading::Either
+                             : cdd4                       ? CddReading::Cdd4
+                                                          : CddReading::Cdd3;
+        readings.push_back({std::move(a), f, reading});
+      }
+  }
+  // The reading that gets furthest (to the end of the input: complete and no octets
+  // after it), then the one with the fewest violations.
+  Reading* best = &readings.front();
+  for (auto& x : readings) {
+    if (x.a.reach > best->a.reach ||
+        (x.a.reach == best->a.reach && x.a.violations.size() < best->a.violations.size()))
+      best = &x;
+  }
+  Attempt& a = best->a;
+  out.message = a.message ? std::move(a.message) : std::move(a.partial);
+  if (!a.message) out.stopped = std::move(a.error);
+  out.violations = std::move(a.violations);
+  out.warnings = std::move(a.warnings);
+  out.cpm_containers_length = best->form;
+  out.cdd = best->cdd;
+  return out;
 }
 
 EncodeResult encode(const Message& message, const EncodeOptions& options) {

@@ -11,6 +11,7 @@
 #include "cpm/v1/schema.hpp"
 #include "cpm/v2/schema.hpp"
 #include "internal.hpp"
+#include "marks.hpp"
 
 namespace cpm {
 namespace {
@@ -21,10 +22,27 @@ using schema::Presence;
 
 constexpr const char* kHex = "0123456789ABCDEF";
 
+void append_json_string(std::string& out, std::string_view s) {
+  out += '"';
+  for (unsigned char c : s) {
+    if (c == '"' || c == '\\') {
+      out += '\\';
+      out += static_cast<char>(c);
+    } else if (c < 0x20 || c == 0x7f) {
+      out += "\\u00";
+      out += kHex[c >> 4];
+      out += kHex[c & 15];
+    } else {
+      out += static_cast<char>(c);
+    }
+  }
+  out += '"';
+}
+
 // ------------------------------------------------------------------ writer
 class Writer {
  public:
-  Writer(std::string& out, bool cdd4) : out_(out), cdd4_(cdd4) {}
+  Writer(std::string& out, bool cdd4, detail::Marks* marks = nullptr) : out_(out), cdd4_(cdd4), marks_(marks) {}
 
   template <class D>
   void value(const typename D::value_type& v) {
@@ -43,6 +61,9 @@ class Writer {
       out_ += '"';
       if (name) {
         out_ += name;
+      } else if (is_outside_root_enumerator(x)) {  // lenient reading only
+        out_ += "_outsideRoot";
+        number(x - outside_root_enumerator(0));
       } else {
         out_ += "_unknownEnumerator";
         number(x - unknown_enumerator(0));
@@ -71,10 +92,15 @@ class Writer {
     } else if constexpr (D::kind == Kind::SequenceOf) {
       out_ += '[';
       bool first = true;
-      for (auto& e : v) {
+      for (std::size_t i = 0; i < v.size(); ++i) {
+        std::optional<uper::PathGuard> g;
+        if (marks_) {
+          g.emplace(marks_->path, i);
+          if (marks_->enter() != detail::Marks::At::Print) continue;
+        }
         if (!first) out_ += ',';
         first = false;
-        value<typename D::element>(e);
+        value<typename D::element>(v[i]);
       }
       out_ += ']';
     } else if constexpr (D::kind == Kind::Sequence) {
@@ -85,13 +111,10 @@ class Writer {
             [&] {
               using T = typename M::type;
               const auto& field = M::get(v);
-              if constexpr (M::presence == Presence::Required && !M::extension) {
-                key(schema::name_in<M>(cdd4_), first);
-                value<T>(field);
-              } else if (field) {
-                key(schema::name_in<M>(cdd4_), first);
-                value<T>(*field);
-              }
+              if constexpr (M::presence == Presence::Required && !M::extension)
+                member<T>(schema::name_in<M>(cdd4_), field, first);
+              else if (field)
+                member<T>(schema::name_in<M>(cdd4_), *field, first);
             }(),
             ...);
       }(typename D::members{});
@@ -133,7 +156,12 @@ class Writer {
         out_ += "{\"";
         out_ += schema::name_in<A>(cdd4_);
         out_ += "\":";
-        value<typename A::type>(std::get<I()>(v));
+        std::optional<uper::PathGuard> g;
+        if (marks_) g.emplace(marks_->path, schema::name_in<A>(cdd4_));
+        if (marks_ && marks_->enter() != detail::Marks::At::Print)
+          out_ += "null";  // reading stopped in it
+        else
+          value<typename A::type>(std::get<I()>(v));
         out_ += '}';
       });
     } else if constexpr (D::kind == Kind::OpenType) {
@@ -155,6 +183,18 @@ class Writer {
  private:
   std::string& out_;
   bool cdd4_;
+  detail::Marks* marks_;  // lenient reading: leave out what was not read
+
+  template <class T>
+  void member(const char* name, const typename T::value_type& v, bool& first) {
+    std::optional<uper::PathGuard> g;
+    if (marks_) {
+      g.emplace(marks_->path, name);
+      if (marks_->enter() != detail::Marks::At::Print) return;
+    }
+    key(name, first);
+    value<T>(v);
+  }
 
   void key(const char* name, bool& first) {
     if (!first) out_ += ',';
@@ -176,22 +216,7 @@ class Writer {
     }
     out_ += '"';
   }
-  void string(const std::string& s) {
-    out_ += '"';
-    for (unsigned char c : s) {
-      if (c == '"' || c == '\\') {
-        out_ += '\\';
-        out_ += static_cast<char>(c);
-      } else if (c < 0x20 || c == 0x7f) {
-        out_ += "\\u00";
-        out_ += kHex[c >> 4];
-        out_ += kHex[c & 15];
-      } else {
-        out_ += static_cast<char>(c);
-      }
-    }
-    out_ += '"';
-  }
+  void string(const std::string& s) { append_json_string(out_, s); }
 };
 
 // ------------------------------------------------------------------ reader
@@ -556,6 +581,52 @@ void append_jer(std::string& out, const Message& message, Cdd names) {
     w.value<v1::schema::CPM>(*m1);
   else
     w.value<v2::schema::CollectivePerceptionMessage>(std::get<v2::CollectivePerceptionMessage>(message));
+}
+
+void append_jer(std::string& out, const LenientResult& r) {
+  const bool cdd4 = names_of(r.cdd.value_or(CddReading::Either)) == Cdd::V2_4_1;
+  detail::Marks marks(r, cdd4);
+  if (r.message && !marks.stopped_at_root()) {
+    Writer w(out, cdd4, &marks);
+    if (auto* m1 = std::get_if<v1::CPM>(&*r.message))
+      w.value<v1::schema::CPM>(*m1);
+    else
+      w.value<v2::schema::CollectivePerceptionMessage>(std::get<v2::CollectivePerceptionMessage>(*r.message));
+  } else {
+    out += "{}";
+  }
+  // What the reading found, under names that no ASN.1 identifier can take.
+  out.pop_back();
+  bool first = out.back() == '{';
+  auto finding = [&](const Diagnostic& d, bool with_rule) {
+    out += "{\"path\":";
+    append_json_string(out, d.path);
+    out += ",\"bit\":";
+    out += d.bit_offset == Diagnostic::npos ? std::string("null") : std::to_string(d.bit_offset);
+    if (with_rule) {
+      out += ",\"rule\":";
+      append_json_string(out, d.rule.empty() ? cpm::to_string(d.code) : d.rule);
+    }
+    out += ",\"message\":";
+    append_json_string(out, d.message);
+    out += '}';
+  };
+  if (r.stopped) {
+    out += first ? "" : ",";
+    first = false;
+    out += "\"_stopped\":";
+    finding(*r.stopped, false);
+  }
+  if (!r.violations.empty()) {
+    out += first ? "" : ",";
+    out += "\"_violations\":[";
+    for (std::size_t i = 0; i < r.violations.size(); ++i) {
+      if (i) out += ',';
+      finding(r.violations[i], true);
+    }
+    out += ']';
+  }
+  out += '}';
 }
 
 std::string to_jer(const Message& message, Cdd names) {

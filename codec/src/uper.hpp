@@ -119,6 +119,15 @@ struct DecodeState {
     if (cdd_sensitive) *cdd_sensitive = true;
   }
   std::size_t max_elements = 4096;
+  // Lenient reading (decode_lenient): a value outside its constraint whose bits
+  // still fix it is recorded here and kept, instead of failing.
+  Diagnostics* violations = nullptr;
+
+  // Records a violation of `rule` by the value that starts at bit `at` (of `data`).
+  void violation(std::string msg, std::string rule, std::size_t at) const {
+    violations->push_back(
+        Diagnostic{Severity::Error, Code::ConstraintViolation, path->str(), std::move(msg), base + at, std::move(rule)});
+  }
 
   [[noreturn]] void fail(Code code, std::string msg) const {
     throw CodecFailure{Diagnostic{Severity::Error, code, path->str(), std::move(msg), base + pos}};
@@ -177,14 +186,25 @@ inline std::size_t read_nsnnwn(DecodeState& s) {
   return static_cast<std::size_t>(v);
 }
 
-inline long long read_constrained(DecodeState& s, long long lb, long long ub) {
+// What a constrained whole number is. When reading leniently, a value or size
+// beyond ub is a violation to record and keep (the bits fix it); an index
+// beyond its alternatives (a CHOICE) loses the structure.
+enum class Whole { Index, Value, Size };
+
+inline long long read_constrained(DecodeState& s, long long lb, long long ub, Whole what = Whole::Index) {
   auto span = static_cast<unsigned long long>(ub) - static_cast<unsigned long long>(lb);
   unsigned n = bits_for_range(span);
   std::uint64_t v = s.bits(n);
   if (v > span) {
-    s.pos -= n;
-    s.fail(Code::ConstraintViolation, "value " + std::to_string(static_cast<long long>(lb + v)) + " outside (" +
-                                          std::to_string(lb) + ".." + std::to_string(ub) + ")");
+    std::string bounds = "(" + std::to_string(lb) + ".." + std::to_string(ub) + ")";
+    std::string text = std::string(what == Whole::Size ? "size " : "value ") +
+                       std::to_string(static_cast<long long>(lb + v)) + " outside " + bounds;
+    if (what != Whole::Index && s.violations) {
+      s.violation(std::move(text), what == Whole::Size ? "SIZE" + bounds : bounds, s.pos - n);
+    } else {
+      s.pos -= n;
+      s.fail(Code::ConstraintViolation, std::move(text));
+    }
   }
   return static_cast<long long>(static_cast<unsigned long long>(lb) + v);
 }
@@ -219,11 +239,15 @@ inline Length read_size(DecodeState& s, const Range& r, bool extensible) {
   }
   if (r.constrained && r.upper < 65536) {
     if (r.lower == r.upper) return {static_cast<std::size_t>(r.lower), false};
-    return {static_cast<std::size_t>(read_constrained(s, r.lower, r.upper)), false};
+    return {static_cast<std::size_t>(read_constrained(s, r.lower, r.upper, Whole::Size)), false};
   }
+  std::size_t at = s.pos;
   Length len = read_length(s);
-  if (!len.more && !r.contains(static_cast<long long>(len.n)))
-    s.fail(Code::ConstraintViolation, "size " + std::to_string(len.n) + " outside " + range_text(r));
+  if (!len.more && !r.contains(static_cast<long long>(len.n))) {
+    std::string text = "size " + std::to_string(len.n) + " outside " + range_text(r);
+    if (!s.violations) s.fail(Code::ConstraintViolation, std::move(text));
+    s.violation(std::move(text), "SIZE" + range_text(r), at);
+  }
   return len;
 }
 
@@ -418,7 +442,7 @@ long long read_integer(DecodeState& s) {
     return v;
   }
   if constexpr (r.constrained) {
-    return read_constrained(s, r.lower, r.upper);
+    return read_constrained(s, r.lower, r.upper, Whole::Value);
   } else if constexpr (r.semi) {
     return read_octets_integer(s, false, r.lower);
   } else {
@@ -465,8 +489,23 @@ void decode(DecodeState& s, typename D::value_type& v) {
         v = static_cast<E>(unknown_enumerator(k));
       return;
     }
-    auto k = read_constrained(s, 0, static_cast<long long>(D::root.size()) - 1);
-    v = static_cast<E>(D::root[static_cast<std::size_t>(k)].value);
+    constexpr std::size_t nroot = D::root.size();
+    const std::size_t at = s.pos;
+    auto k = static_cast<std::size_t>(s.bits(bits_for_range(nroot - 1)));
+    if (k < nroot) {
+      v = static_cast<E>(D::root[k].value);
+    } else {
+      const std::string bounds = "(0.." + std::to_string(nroot - 1) + ")";
+      if (!s.violations) {
+        s.pos = at;
+        s.fail(Code::ConstraintViolation, "value " + std::to_string(k) + " outside " + bounds);
+      }
+      // Lenient: the index is kept, to be shown as it is.
+      s.violation("index " + std::to_string(k) + " beyond the " + std::to_string(nroot) + " enumerators of " +
+                      D::name + (D::extensible ? "'s root" : ""),
+                  "ENUMERATED root " + bounds, at);
+      v = static_cast<E>(outside_root_enumerator(k));
+    }
   } else if constexpr (D::kind == Kind::Boolean) {
     v = s.bit();
   } else if constexpr (D::kind == Kind::Null) {
@@ -536,6 +575,10 @@ struct EncodeState {
   Path* path = nullptr;
   bool cpm_containers_ext_bit = false;
   bool cdd4 = false;  // write v2 in the CDD 4.x dialect
+  // The CPMs of a faulty sender, for testing lenient reading (codec/test only):
+  // a value, size or ENUMERATED index outside its constraint is written where the
+  // bits of its root form can hold it.
+  bool unchecked = false;
 
   [[noreturn]] void fail(Code code, std::string msg) const {
     throw CodecFailure{Diagnostic{Severity::Error, code, path->str(), std::move(msg), Diagnostic::npos}};
@@ -616,6 +659,16 @@ inline void write_octets_integer(EncodeState& s, long long v, bool is_signed, lo
 inline void write_size(EncodeState& s, std::size_t n, const Range& r, bool extensible, const char* what) {
   bool in_root = r.contains(static_cast<long long>(n));
   if (extensible) s.put_bit(!in_root);
+  if (!in_root && !extensible && s.unchecked && r.constrained && r.upper < 65536 &&
+      static_cast<long long>(n) >= r.lower &&
+      static_cast<unsigned long long>(static_cast<long long>(n) - r.lower) >> bits_for_range(span_of(r)) == 0) {
+    s.put(static_cast<std::uint64_t>(static_cast<long long>(n) - r.lower), bits_for_range(span_of(r)));
+    return;
+  }
+  if (!in_root && !extensible && s.unchecked && !(r.constrained && r.upper < 65536) && n < 16384) {
+    write_length(s, n);
+    return;
+  }
   if (!in_root) {
     if (!extensible) s.fail(Code::ConstraintViolation, std::string(what) + " " + std::to_string(n) + " outside " + range_text(r));
     if (n >= 16384) s.fail(Code::LimitExceeded, std::string(what) + " of 16K or more");
@@ -650,6 +703,7 @@ Bytes encode_contained(EncodeState& outer, const typename D::value_type& v) {
   in.path = outer.path;
   in.cpm_containers_ext_bit = outer.cpm_containers_ext_bit;
   in.cdd4 = outer.cdd4;
+  in.unchecked = outer.unchecked;
   encode<D>(in, v);
   return in.complete();
 }
@@ -801,6 +855,13 @@ void write_integer(EncodeState& s, long long v) {
       return;
     }
   }
+  if constexpr (r.constrained) {
+    if (!in_root && s.unchecked && v >= r.lower &&
+        (static_cast<std::uint64_t>(v) - static_cast<std::uint64_t>(r.lower)) >> bits_for_range(span_of(r)) == 0) {
+      s.put(static_cast<std::uint64_t>(v) - static_cast<std::uint64_t>(r.lower), bits_for_range(span_of(r)));
+      return;
+    }
+  }
   if (!in_root) s.fail(Code::ConstraintViolation, "value " + std::to_string(v) + " outside " + range_text(r));
   if constexpr (r.constrained) {
     s.put(static_cast<std::uint64_t>(v) - static_cast<std::uint64_t>(r.lower), bits_for_range(span_of(r)));
@@ -829,6 +890,14 @@ void encode(EncodeState& s, const typename D::value_type& v) {
         s.put(k, bits_for_range(D::root.size() - 1));
         return;
       }
+    if (s.unchecked && is_outside_root_enumerator(value)) {
+      auto k = static_cast<std::uint64_t>(value - outside_root_enumerator(0));
+      if (k >> bits_for_range(D::root.size() - 1) == 0) {
+        if constexpr (D::extensible) s.put_bit(false);
+        s.put(k, bits_for_range(D::root.size() - 1));
+        return;
+      }
+    }
     if constexpr (D::extensible) {
       for (std::size_t k = 0; k < D::additions.size(); ++k)
         if (D::additions[k].value == value) {

@@ -1,5 +1,6 @@
 // cpm-random-corpus: writes random valid CPMs (one bare UPER PDU per file) for
-// the external oracles and as fuzz seeds. Test tool; not installed.
+// the external oracles and as fuzz seeds, or (--violations) CPMs of a faulty
+// sender for lenient reading. Test tool; not installed.
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
@@ -9,6 +10,7 @@
 #include <string>
 
 #include "support/random_message.hpp"
+#include "support/unchecked.hpp"
 
 int main(int argc, char** argv) {
   int version = 1;
@@ -37,6 +39,7 @@ int main(int argc, char** argv) {
     else if (a == "--no-extension-values") cfg.extension_values = false;
     else if (a == "--cpm-message-id") cpm_message_id = true;
     else if (a == "--max-list") cfg.max_list = std::stoul(next());
+    else if (a == "--violations") cfg.violations = std::stod(next());
     else if (a == "--cpm-containers-length") {
       std::string f = next();
       if (f == "with-extension-bit") form = cpm::CpmContainersLength::WithExtensionBit;
@@ -51,7 +54,10 @@ int main(int argc, char** argv) {
       std::cout << "usage: cpm-random-corpus --version 1|2 --count N --seed S --out DIR\n"
                    "       [--cpm-containers-length with-extension-bit|without-extension-bit]\n"
                    "       [--unknown-extensions] [--no-extension-values] [--cpm-message-id] [--max-list N]\n"
-                   "       [--cdd 2.1.1|2.4.1]   v2: values and encoding of CDD 3.1 (default) or CDD 4.x\n";
+                   "       [--cdd 2.1.1|2.4.1]   v2: values and encoding of CDD 3.1 (default) or CDD 4.x\n"
+                   "       [--violations P]      each value, size or ENUMERATED index outside its constraint with\n"
+                   "                             probability P where its bits can hold it; only messages that\n"
+                   "                             decode() rejects are written\n";
       return 0;
     } else { std::cerr << "cpm-random-corpus: unknown argument " << a << "\n"; return 2; }
   }
@@ -68,7 +74,12 @@ int main(int argc, char** argv) {
       if (auto* m1 = std::get_if<cpm::v1::CPM>(&m)) m1->header.messageID = 14;
       else std::get<cpm::v2::CollectivePerceptionMessage>(m).header.messageId = 14;
     }
-    auto e = cpm::encode(m, cpm::EncodeOptions{.cpm_containers_length = form, .cdd = cdd});
+    const cpm::EncodeOptions eopt{.cpm_containers_length = form, .cdd = cdd};
+    auto e = cfg.violations > 0 ? cpm::testkit::encode_unchecked(m, eopt) : cpm::encode(m, eopt);
+    if (cfg.violations > 0 && e && cpm::decode(*e.bytes, cpm::DecodeOptions{.cpm_containers_length = form, .cdd = cdd})) {
+      --i;  // no violation came out: draw again
+      continue;
+    }
     if (!e) {
       std::cerr << "cpm-random-corpus: message " << i << ": " << e.error->to_string() << "\n";
       return 1;

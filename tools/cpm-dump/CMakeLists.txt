@@ -10,6 +10,10 @@ if(CPM_BUILD_TESTS)
   # CPM v2's two CDD dialects: detection, ambiguity, refusal, names, re-encoding, captures.
   add_test(NAME cpm_dump_cdd
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_cpm_dump_cdd.sh $<TARGET_FILE:cpm-dump> $<TARGET_FILE:cpm-craft>)
+  # --lenient: CPMs with out-of-range values shown whole, with every violation.
+  add_test(NAME cpm_dump_lenient
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_cpm_dump_lenient.sh $<TARGET_FILE:cpm-dump>
+                   $<TARGET_FILE:cpm-random-corpus>)
   # Bad inputs and outputs: exit 2 with a one-line error, never an abort or a hang.
   add_test(NAME cpm_dump_faults
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_cpm_dump_faults.sh $<TARGET_FILE:cpm-dump>

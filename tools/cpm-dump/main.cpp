@@ -30,6 +30,7 @@ using namespace cpm::tools;
 struct Options {
   std::string format = "jer";
   bool strict = false;
+  bool lenient = false;
   std::string form = "without-extension-bit";
   std::string cdd = "auto";
   std::string btp_port = "2009";
@@ -136,10 +137,30 @@ class Dumper {
     } else {
       bytes.assign(data.begin(), data.end());
     }
+    decoded(bytes, label, label, nullptr);
+  }
+
+  struct FrameInfo {
+    const cpm::capture::Frame* frame;
+    const cpm::capture::ItsPacket* packet;
+  };
+
+  // One CPM of an input or frame: printed, or its error reported.
+  void decoded(std::span<const std::uint8_t> bytes, const std::string& label, const std::string& where,
+               const FrameInfo* f) {
     auto r = cpm::decode(bytes, dopt_);
-    for (auto& w : r.warnings) problem_warning(label, w);
-    if (!r) return problem(kInvalid, label + ": " + r.error->to_string());
-    print(r, label, nullptr);
+    for (auto& w : r.warnings) problem_warning(where, w);
+    if (r) return print(&r, nullptr, label, f);
+    if (!opt_.lenient) return problem(kInvalid, where + ": " + r.error->to_string());
+    // --lenient: the whole message as far as its bits go, with every violation.
+    auto l = cpm::decode_lenient(bytes, dopt_);
+    if (l.valid()) {  // it failed only through --strict
+      problem(kInvalid, where + ": " + r.error->to_string());
+    } else {
+      for (auto& v : l.violations) problem(kInvalid, where + ": " + v.to_string());
+      if (l.stopped) problem(kInvalid, where + ": reading stopped: " + l.stopped->to_string());
+    }
+    if (l.message || l.stopped) print(nullptr, &l, label, f);
   }
 
   void problem_warning(const std::string& where, const cpm::Diagnostic& w) {
@@ -148,16 +169,17 @@ class Dumper {
     std::fprintf(stderr, "cpm-dump: %s: %s\n", where.c_str(), w.to_string().c_str());
   }
 
-  struct FrameInfo {
-    const cpm::capture::Frame* frame;
-    const cpm::capture::ItsPacket* packet;
-  };
-
-  void print(const cpm::DecodeResult& r, const std::string& label, const FrameInfo* f) {
-    const cpm::Message& m = *r.message;
+  // A decoded message (`r`), or a lenient reading with violations (`l`).
+  void print(const cpm::DecodeResult* r, const cpm::LenientResult* l, const std::string& label, const FrameInfo* f) {
     std::string& o = out_.buf;
+    const auto form = r ? r->cpm_containers_length : l->cpm_containers_length;
+    const auto cdd = r ? r->cdd : l->cdd;
     // Names, value forms and re-encoding follow the dialect the message was read in.
-    const cpm::Cdd names = cpm::names_of(r.cdd.value_or(cpm::CddReading::Either));
+    const cpm::Cdd names = cpm::names_of(cdd.value_or(cpm::CddReading::Either));
+    auto jer = [&] {
+      if (r) cpm::append_jer(o, *r->message, names);
+      else cpm::append_jer(o, *l);
+    };
     if (opt_.format == "jer") {
       if (f) {
         o += "{\"frame\":";
@@ -179,38 +201,50 @@ class Dumper {
         }
         o += ",\"signed\":";
         o += f->packet->is_signed ? "true" : "false";
-        if (r.cpm_containers_length) {
+        if (form) {
           o += ",\"cpmContainersLength\":\"";
-          o += cpm::to_string(*r.cpm_containers_length);
+          o += cpm::to_string(*form);
           o += '"';
         }
-        if (r.cdd) {
+        if (cdd) {
           o += ",\"cdd\":\"";
-          o += cpm::to_string(*r.cdd);
+          o += cpm::to_string(*cdd);
           o += '"';
         }
         o += ",\"cpm\":";
-        cpm::append_jer(o, m, names);
+        jer();
         o += "}\n";
       } else {
-        cpm::append_jer(o, m, names);
+        jer();
         o += '\n';
       }
     } else if (opt_.format == "xer" || opt_.format == "text") {
-      int v = cpm::version_of(m);
       std::string about = label;
       if (f) about += ": " + frame_summary(*f);
-      about += std::string(": CPM v") + (v == 1 ? "1 (ETSI TR 103 562)" : "2 (ETSI TS 103 324)");
-      if (r.cpm_containers_length) about += std::string(", cpmContainers length ") + cpm::to_string(*r.cpm_containers_length);
-      if (r.cdd) about += std::string(", CDD ") + cpm::to_string(*r.cdd) + (r.cdd_ambiguous ? " (ambiguous)" : "");
+      const int v = r ? cpm::version_of(*r->message) : (l->message ? cpm::version_of(*l->message) : 0);
+      if (v) about += std::string(": CPM v") + (v == 1 ? "1 (ETSI TR 103 562)" : "2 (ETSI TS 103 324)");
+      if (form) about += std::string(", cpmContainers length ") + cpm::to_string(*form);
+      if (cdd) about += std::string(", CDD ") + cpm::to_string(*cdd) + (r && r->cdd_ambiguous ? " (ambiguous)" : "");
+      if (l) {
+        about += ", read leniently: " + std::to_string(l->violations.size()) +
+                 (l->violations.size() == 1 ? " violation" : " violations");
+        if (l->stopped) about += ", reading stopped at bit " + std::to_string(l->stopped->bit_offset);
+      }
       if (opt_.format == "xer") {
         o += "<!-- " + about + " -->\n";
-        o += cpm::to_xer(m, names);
+        o += cpm::to_xer(*r->message, names);
       } else {
         o += "# " + about + "\n";
-        cpm::append_text(o, m, 0, names);
+        if (r) cpm::append_text(o, *r->message, 0, names);
+        else cpm::append_text(o, *l, 0);
       }
     } else {
+      if (l)
+        return problem(kInvalid, label + ": not re-encoded (--format " + opt_.format + "): " +
+                                     (l->stopped ? "reading stopped before its end"
+                                                 : "it breaks its constraints (" + std::to_string(l->violations.size()) +
+                                                       " violations)"));
+      const cpm::Message& m = *r->message;
       cpm::EncodeOptions eopt = eopt_;
       eopt.cdd = names;
       auto e = cpm::encode(m, eopt);
@@ -260,15 +294,9 @@ class Dumper {
       if (p.status == S::Error) {
         problem(kInvalid, where + ": " + p.message);
       } else if (p.status == S::Packet) {
-        auto r = cpm::decode(p.packet->payload, dopt_);
-        for (auto& w : r.warnings) problem_warning(where, w);
-        if (!r) {
-          problem(kInvalid, where + ": " + r.error->to_string());
-        } else {
-          ++cpms;
-          FrameInfo info{&*frame, &*p.packet};
-          print(r, label, &info);
-        }
+        ++cpms;
+        FrameInfo info{&*frame, &*p.packet};
+        decoded(p.packet->payload, label, where, &info);
       }
       if (progress_ && (frame->number & 1023) == 0) {
         auto now = std::chrono::steady_clock::now();
@@ -319,6 +347,15 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"jer", "xer", "text", "uper", "hex"}))
       ->capture_default_str();
   app.add_flag("--strict", o.strict, "Treat warnings (non-canonical encodings, semantic findings) as errors");
+  app.add_flag("--lenient", o.lenient,
+               "Show an invalid CPM whole: read on past every constraint violation whose bits still fix the\n"
+               "value (an INTEGER outside its range, an ENUMERATED index beyond its root, a SIZE outside its\n"
+               "bounds, a WITH COMPONENTS rule broken), stopping only where the structure is lost (e.g. at\n"
+               "truncation), and print what was read. Each violation goes to stderr with its path, bit offset\n"
+               "and rule, and is shown in the output: jer, in the message's object, \"_violations\": [{\"path\",\n"
+               "\"bit\", \"rule\", \"message\"}] and \"_stopped\" (an index beyond the root: \"_outsideRoot<k>\");\n"
+               "text, marked on the member's line. The exit status stays 1; uper/hex refuse such a message;\n"
+               "not with --format xer.");
   app.add_option("--cpm-containers-length", o.form,
                  "v2 only: form of the cpmContainers length when re-encoding (uper, hex). Input in either form\n"
                  "is accepted; the form it used is reported.\n"
@@ -347,6 +384,10 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     int rc = app.exit(e);
     return rc == 0 ? kOk : kUsage;
+  }
+  if (o.lenient && o.format == "xer") {
+    std::fprintf(stderr, "cpm-dump: --lenient shows violations in jer and text output; xer has no place for them\n");
+    return kUsage;
   }
 
   Out out;

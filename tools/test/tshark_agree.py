@@ -18,7 +18,8 @@ The check runs `BIN -r FILE -T pdml` and asserts
     (FT_[U]INTn, FT_BOOLEAN) the values agree:
       JER number   = tshark value              (INTEGER; tshark's 'show' is the raw value, the
                                                 units and names in its display are ignored)
-      JER string   = tshark value's name       (ENUMERATED: the name tshark displays, "name (n)")
+      JER string   = tshark value's name       (ENUMERATED: the name tshark displays, "name (n)";
+                                                cpm-dump --lenient's "_outsideRoot<k>" = tshark's index k)
       JER boolean  = tshark boolean            (BOOLEAN)
       JER array    = tshark value as a count   (SEQUENCE OF: tshark's field is the item count)
       JER object with one member = the name tshark displays for the CHOICE index (CHOICE)
@@ -44,6 +45,9 @@ names with the same bits (RadialShape's stationaryHorizontalOpeningAngleStart/En
 centerPoint); they are mapped back by their parent (V221_RENAMED). The one construct tshark 4.4
 misreads in either dialect, a PolygonalShape's vertex count, is taken out of the messages
 beforehand (wireshark_flaws.py).
+
+Members whose name starts with "_" (cpm-dump's "_violations", "_stopped") are no ASN.1 identifiers
+and are left out.
 
 Identifiers only one side shows are listed, not compared (e.g. the JER's header/cpm/payload,
 tshark's type-named fields outside a SEQUENCE OF (CpmPayload), or a DEFAULT member the JER spells
@@ -222,6 +226,8 @@ def jer_occurrences(value):
             if is_bitstring(v):
                 return
             for k, member in v.items():
+                if k.startswith("_"):   # not an ASN.1 identifier: cpm-dump's own members (_violations)
+                    continue
                 occ.setdefault(k, []).append(member)
                 walk(member, k)
         elif isinstance(v, list):
@@ -254,6 +260,8 @@ def compare(t, j):
         return None if int(j) == t.value else f"tshark {shown}, JER {describe(j)}"
     if isinstance(j, int):
         return None if j == t.value else f"tshark {shown}, JER {describe(j)}"
+    if isinstance(j, str) and j.startswith("_outsideRoot"):   # cpm-dump --lenient: index k beyond the root
+        return None if j == f"_outsideRoot{t.value}" else f"tshark index {shown}, JER {describe(j)}"
     if isinstance(j, str):          # ENUMERATED
         if t.label is None:
             return f"tshark {shown} has no name, JER {describe(j)}"

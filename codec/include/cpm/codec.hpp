@@ -107,6 +107,37 @@ struct EncodeResult {
 /// warnings (errors with `strict`).
 DecodeResult decode(std::span<const std::uint8_t> bytes, const DecodeOptions& options = {});
 
+/// What decode_lenient() read of a CPM that may break its constraints.
+struct LenientResult {
+  /// What was read: the whole message, or (with `stopped`) what was read before
+  /// the structure was lost; its members from that point on hold no data (the
+  /// writers given this result leave them out). Unset only when nothing was read
+  /// (an empty input, an unknown protocolVersion).
+  std::optional<Message> message;
+  /// Where reading stopped because the bits no longer fix the structure
+  /// (truncation, a CHOICE index without an alternative, a zero-length integer).
+  std::optional<Diagnostic> stopped;
+  /// Every constraint the message breaks, in the order read, each with its path,
+  /// bit offset and `rule`: values outside their range (kept as the bits give
+  /// them, an ENUMERATED index as outside_root_enumerator()), sizes outside their
+  /// bounds, WITH COMPONENTS rules, octets after the PDU. Empty: valid.
+  Diagnostics violations;
+  /// Non-canonical encodings and semantic findings, as decode() gives them.
+  Diagnostics warnings;
+  std::optional<CpmContainersLength> cpm_containers_length;
+  std::optional<CddReading> cdd;
+  /// Read as decode() reads it: no violation, nothing lost.
+  bool valid() const { return message && !stopped && violations.empty(); }
+};
+
+/// Reads a CPM the way an interop engineer needs to see a broken one: past every
+/// constraint violation whose bits still fix the value, stopping only where the
+/// structure is lost. A message that decode() accepts reads the same (`strict`
+/// is not applied). Otherwise, of the cpmContainers forms and CDD dialects the
+/// options leave open, the reading that gets furthest with the fewest
+/// violations is kept (the default form and CDD 3.1 first on a tie).
+LenientResult decode_lenient(std::span<const std::uint8_t> bytes, const DecodeOptions& options = {});
+
 /// Validates, then encodes. Never returns bytes that decode() would reject.
 EncodeResult encode(const Message& message, const EncodeOptions& options = {});
 

@@ -2,6 +2,7 @@
 #pragma once
 #include <cstddef>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace cpm {
@@ -28,11 +29,18 @@ const char* to_string(Code c);
 /// `bit_offset` is the position in the input where decoding noticed it (npos
 /// when it does not come from decoding bytes).
 struct Diagnostic {
+  Diagnostic() = default;
+  Diagnostic(Severity s, Code c, std::string p, std::string m, std::size_t bit = npos, std::string r = {})
+      : severity(s), code(c), path(std::move(p)), message(std::move(m)), bit_offset(bit), rule(std::move(r)) {}
+
   Severity severity = Severity::Error;
   Code code = Code::InvalidEncoding;
   std::string path;
   std::string message;
   std::size_t bit_offset = npos;
+  /// The constraint broken, in ASN.1 notation ("(1..101)", "SIZE(1..16)",
+  /// "ENUMERATED root (0..4)"), where the finding is a constraint violation.
+  std::string rule;
 
   static constexpr std::size_t npos = static_cast<std::size_t>(-1);
   /// "error: payload.cpmContainers[0].containerId: value 17 outside (1..16) [constraint-violation, bit 95]"

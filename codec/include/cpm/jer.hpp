@@ -30,6 +30,14 @@ namespace cpm {
 /// e.g. `horizontalOpeningAngleStart` and a numeric pedestrian sub-profile).
 void append_jer(std::string& out, const Message& message, Cdd names = Cdd::V2_1_1);
 std::string to_jer(const Message& message, Cdd names = Cdd::V2_1_1);
+/// The JER of a lenient reading (decode_lenient), in the names of the dialect it
+/// was read in: the members read (none after the point where reading stopped),
+/// an ENUMERATED index beyond its root as "_outsideRoot<k>", and in the message's
+/// object two members that no ASN.1 identifier can be:
+///   "_stopped":    {"path", "bit", "message"}            (where reading stopped)
+///   "_violations": [{"path", "bit", "rule", "message"}]  (every violation)
+/// ("bit" is null where no bit offset applies). Still one line of valid JSON.
+void append_jer(std::string& out, const LenientResult& reading);
 
 /// Decodes JER text. The version comes from header.protocolVersion. Errors
 /// carry the path of the offending member ("payload.cpmContainers[1].

@@ -28,6 +28,11 @@ struct GenConfig {
   /// v2: values of the CDD 4.x dialect (any 0..15 VRU sub-profile, its column
   /// counts) and its WITH COMPONENTS rules; else CDD 3.1's.
   bool cdd4 = false;
+  /// Probability that a value, size or ENUMERATED index is outside its (non-
+  /// extensible) constraint where the bits of its root form can hold it: the
+  /// CPMs of a faulty sender, for lenient reading. Encode them with
+  /// encode_unchecked (support/unchecked.hpp); encode() refuses them.
+  double violations = 0;
 };
 
 /// Source of randomness: RapidCheck's (inside a property) or a seeded engine.
@@ -48,6 +53,11 @@ class Generator {
           v = static_cast<E>(integer(D::cdd4::value));
           return fixup<D>(v);
         }
+      }
+      const std::size_t room = (std::size_t{1} << uper::bits_for_range(D::root.size() - 1)) - D::root.size();
+      if (room > 0 && cfg_.violations > 0 && chance(cfg_.violations)) {
+        v = static_cast<E>(outside_root_enumerator(D::root.size() + pick(0, room - 1)));
+        return;
       }
       std::size_t n = D::root.size() + D::additions.size();
       std::size_t k = pick(0, n - 1 + (D::extensible && cfg_.unknown_extensions ? 1 : 0));
@@ -127,7 +137,17 @@ class Generator {
     return b;
   }
 
+  // Beyond `r.upper` but within the bits of its root form: how many such values (0: none).
+  static unsigned long long room_above(const schema::Range& r) {
+    if (!r.constrained || r.extensible) return 0;
+    const auto span = uper::span_of(r);
+    const unsigned bits = uper::bits_for_range(span);
+    return bits >= 63 ? 0 : (1ULL << bits) - 1 - span;
+  }
+
   long long integer(const schema::Range& r) {
+    if (const auto room = room_above(r); room > 0 && cfg_.violations > 0 && chance(cfg_.violations))
+      return r.upper + 1 + static_cast<long long>(pick(0, static_cast<std::size_t>(std::min<unsigned long long>(room - 1, 1000))));
     if (r.extensible && cfg_.extension_values && chance(0.1)) {
       // outside the root, on either side when there is one
       if (r.constrained) return chance(0.5) ? r.upper + 1 + static_cast<long long>(pick(0, 1000)) : r.lower - 1 - static_cast<long long>(pick(0, 1000));
@@ -149,6 +169,9 @@ class Generator {
   }
 
   std::size_t size(const schema::Range& r, std::size_t cap) {
+    if (const auto room = room_above(r); room > 0 && r.upper < 300 && list_depth_ <= 1 && cfg_.violations > 0 &&
+                                         chance(cfg_.violations))
+      return static_cast<std::size_t>(r.upper) + 1 + pick(0, static_cast<std::size_t>(std::min<unsigned long long>(room - 1, 2)));
     if (r.extensible && cfg_.extension_values && r.constrained && chance(0.05) &&
         static_cast<std::size_t>(r.upper) + 1 <= 300 && list_depth_ <= 1)
       return static_cast<std::size_t>(r.upper) + 1;  // just beyond the root
