@@ -11,6 +11,9 @@ endif()
 option(CPM_BUILD_TESTS "Build the test suites" ON)
 option(CPM_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(CPM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+# OFF: the sanitizer stage of scripts/test.sh, which covers the parsers of untrusted input;
+# the reference pipeline and its scenarios are tested once, in the normal build.
+option(CPM_BUILD_REFERENCE "Build the reference pipeline (reference/estimation, reference/tracking, cpm-reference)" ON)
 option(CPM_FUZZ "Build the libFuzzer targets fuzz_* (needs clang: CC=clang-14 CXX=clang++-14)" OFF)
 
 if(CPM_SANITIZE)

@@ -151,12 +151,13 @@ function(cpm_asn1c_generate)
   target_include_directories(cpm_asn1c_${v}_obj PUBLIC "${gen}" PRIVATE ${PROJECT_SOURCE_DIR}/asn1/shim)
   target_compile_definitions(cpm_asn1c_${v}_obj PRIVATE CPM_SHIM_PREFIX=cpm_asn1c_${v}_)
   # Generated code is not ours to lint; hidden visibility lets objcopy localize it.
-  target_compile_options(cpm_asn1c_${v}_obj PRIVATE -w -fvisibility=hidden)
-  if(CPM_SANITIZE)
-    # asn1c 0.9.28's runtime shifts signed values (per_support.c `buf[0] << 24` on an int,
-    # INTEGER.c `(-1) << 8`; vlm/asn1c#489): defined by GCC, reported by UBSan. It is only the
-    # test oracle, so its shifts are not what the sanitizer run is for.
-    target_compile_options(cpm_asn1c_${v}_obj PRIVATE -fno-sanitize=shift)
+  # -g0: nobody debugs it here, and its ~1000 files compile faster without.
+  target_compile_options(cpm_asn1c_${v}_obj PRIVATE -w -fvisibility=hidden -g0)
+  if(CPM_SANITIZE OR CPM_FUZZ)
+    # It is the test oracle and modelgen's input, not the code under test: not instrumented.
+    # (asn1c 0.9.28's runtime also shifts signed values, per_support.c `buf[0] << 24` on an
+    # int, INTEGER.c `(-1) << 8`, vlm/asn1c#489: defined by GCC, reported by UBSan.)
+    target_compile_options(cpm_asn1c_${v}_obj PRIVATE -fno-sanitize=all)
   endif()
   set_target_properties(cpm_asn1c_${v}_obj PROPERTIES POSITION_INDEPENDENT_CODE ON)
 

@@ -1,3 +1,7 @@
+# generation (synthetic scenes) also feeds the conformance tests; the pipeline's
+# stages only with CPM_BUILD_REFERENCE.
 add_subdirectory(generation)
-add_subdirectory(estimation)
-add_subdirectory(tracking)
+if(CPM_BUILD_REFERENCE)
+  add_subdirectory(estimation)
+  add_subdirectory(tracking)
+endif()

@@ -14,9 +14,11 @@ ctest --output-on-failure -j"$(nproc)"
 # sanitizer report fails a test even where the test expects a tool to exit non-zero. The
 # end-to-end runs against other implementations (Erlang, tshark) and the reference scenarios
 # ran above; here the parsers of untrusted input, the unit and property tests and the CLI tests.
-# -O1 -g1: compiles in about half the time of -O2 -g; line numbers stay in the reports.
+# The reference pipeline (estimation, tracking, cpm-reference: Eigen-heavy, no untrusted input
+# of its own) is not built again. -O1 -g1: compiles in about half the time of -O2 -g; line
+# numbers stay in the reports.
 cmake -S "$here" -B "$here/build-asan" -DCMAKE_BUILD_TYPE=None -DCMAKE_C_FLAGS="-O1 -g1" \
-  -DCMAKE_CXX_FLAGS="-O1 -g1" -DCPM_SANITIZE=ON -DCPM_BUILD_BENCHMARKS=OFF
+  -DCMAKE_CXX_FLAGS="-O1 -g1" -DCPM_SANITIZE=ON -DCPM_BUILD_BENCHMARKS=OFF -DCPM_BUILD_REFERENCE=OFF
 cmake --build "$here/build-asan" -j"$(nproc)"
 (cd "$here/build-asan" &&
   ASAN_OPTIONS=exitcode=86:detect_leaks=1:abort_on_error=0 \
