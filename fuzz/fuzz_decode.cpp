@@ -3,8 +3,10 @@
 // a value that decodes the same (check.hpp). v1/v2 force header.protocolVersion
 // so the fuzzer spends its time inside one schema; the octet it replaces picks
 // the CDD dialect, and auto detection is checked against the dialect it reports.
-// Lenient reading (cpm-dump --lenient) of the same input: it agrees with decode()
-// on valid input, and what it prints of the rest is one line of valid JSON.
+// fuzz_decode also reads the input leniently (cpm-dump --lenient): that agrees with
+// decode() on valid input, and what it prints of the rest is one line of valid JSON.
+// (Only there: a lenient reading of garbage goes on much further, at about a tenth
+// of the executions per second, which decode_v1/v2 keep for the strict decoder.)
 #include <cstdint>
 #include <nlohmann/json.hpp>
 #include <vector>
@@ -35,6 +37,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   strict.strict = true;
   auto s = cpm::decode(in, strict);
   if (s && !d) cpm::fuzz::finding("strict decoding accepts what lax decoding refuses");
+  if (CPM_FUZZ_VERSION != 0) return 0;
   auto l = cpm::decode_lenient(in, options);
   if (l.valid() != d.message.has_value()) cpm::fuzz::finding("lenient reading and decode() disagree on validity");
   if (d && !(*l.message == *d.message)) cpm::fuzz::finding("lenient reading of a valid message differs");
