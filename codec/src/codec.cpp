@@ -365,9 +365,19 @@ EncodeResult encode(const Message& message, const EncodeOptions& options) {
     r.warnings.clear();
     return r;
   }
+  EncodeResult e = detail::encode_unvalidated(message, options, false);
+  if (!e) r.warnings.clear();
+  r.bytes = std::move(e.bytes);
+  r.error = std::move(e.error);
+  return r;
+}
+
+EncodeResult detail::encode_unvalidated(const Message& message, const EncodeOptions& options, bool unchecked) {
+  EncodeResult r;
   uper::Path path;
   uper::EncodeState s;
   s.path = &path;
+  s.unchecked = unchecked;
   s.cpm_containers_ext_bit = options.cpm_containers_length == CpmContainersLength::WithExtensionBit;
   s.cdd4 = options.cdd == Cdd::V2_4_1 && version_of(message) == 2;
   path.cdd4 = s.cdd4;
@@ -379,7 +389,6 @@ EncodeResult encode(const Message& message, const EncodeOptions& options) {
       detail::encode_v2(s, std::get<v2::CollectivePerceptionMessage>(message));
   } catch (uper::CodecFailure& f) {
     r.error = std::move(f.diag);
-    r.warnings.clear();
     return r;
   }
   r.bytes = s.complete();

@@ -11,6 +11,10 @@ void encode_v1(uper::EncodeState& s, const v1::CPM& in);
 void decode_v2(uper::DecodeState& s, v2::CollectivePerceptionMessage& out);
 void encode_v2(uper::EncodeState& s, const v2::CollectivePerceptionMessage& in);
 
+/// PER encoding without validate(); `unchecked`: EncodeState::unchecked (the
+/// test corpora of faulty senders, codec/test/support/unchecked.hpp).
+EncodeResult encode_unvalidated(const Message& message, const EncodeOptions& options, bool unchecked);
+
 void validate_v1(const v1::CPM& m, Diagnostics& out);
 /// `breaks_cdd4_rules` (optional, with cdd4 false): set when a rule only CDD 4.x has
 /// is broken, i.e. the message is valid in 3.1 only.

@@ -55,14 +55,7 @@ check "truncated: the stop on stderr" grep -q "reading stopped: error: .*\[trunc
 check "truncated: text marks the stop last" test "$(grep -n '<--' "$tmp/cut.txt" | tail -1 | grep -c 'reading stopped here')" = 1
 
 # A capture: one JER line per frame, each with its violations.
-python3 - "$tmp/bad.pcap" "$tmp"/bad/*.uper <<'PY'
-import struct, sys
-with open(sys.argv[1], "wb") as out:
-    out.write(struct.pack("<IHHiIII", 0xa1b2c3d4, 2, 4, 0, 0, 65535, 147))
-    for i, name in enumerate(sys.argv[2:]):
-        b = open(name, "rb").read()
-        out.write(struct.pack("<IIII", 1700000000 + i, 0, len(b), len(b)) + b)
-PY
+python3 "$(dirname "$0")/../test/user0_pcap.py" "$tmp/bad.pcap" "$tmp"/bad/*.uper
 "$dump" --lenient "$tmp/bad.pcap" >"$tmp/cap.jsonl" 2>/dev/null; rc=$?
 check "capture: exit 1" test "$rc" = 1
 check "capture: every frame with its violations" python3 -c '

@@ -17,17 +17,9 @@ foreach(_v 1 2)
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/agreement.sh ${_tshark} ${_v}
                    $<TARGET_FILE:cpm-dump> $<TARGET_FILE:cpm-craft> $<TARGET_FILE:cpm-random-corpus>
                    $<TARGET_FILE:cpm-bench-capture> ${CPM_INTEROP_DIR} ${CMAKE_CURRENT_BINARY_DIR}/agreement-v${_v})
-  set_tests_properties(tshark_agreement_v${_v} PROPERTIES SKIP_RETURN_CODE 77 LABELS tshark)
-endforeach()
-# cpm-dump --lenient on CPMs with out-of-range values: tshark shows the same values.
-foreach(_v 1 2)
-  if(_v EQUAL 1)
-    set(_tshark ${CPM_TSHARK})
-  else()
-    set(_tshark ${CPM_TSHARK44})
-  endif()
+  # cpm-dump --lenient on CPMs with out-of-range values: tshark shows the same values.
   add_test(NAME tshark_lenient_v${_v}
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/lenient_agreement.sh ${_tshark} ${_v} $<TARGET_FILE:cpm-dump>
                    $<TARGET_FILE:cpm-random-corpus> ${CMAKE_CURRENT_BINARY_DIR}/lenient-v${_v})
-  set_tests_properties(tshark_lenient_v${_v} PROPERTIES SKIP_RETURN_CODE 77 LABELS tshark)
+  set_tests_properties(tshark_agreement_v${_v} tshark_lenient_v${_v} PROPERTIES SKIP_RETURN_CODE 77 LABELS tshark)
 endforeach()

@@ -27,14 +27,7 @@ for f in "$work"/all/*.uper; do
 done
 [ "$kept" -ge 20 ] || { echo "lenient agreement: only $kept CPMs without polygons"; exit 1; }
 # A pcap of LINKTYPE_USER0 frames, one bare CPM each.
-python3 - "$work/faulty.pcap" "$work"/cpms/*.uper <<'PY'
-import struct, sys
-with open(sys.argv[1], "wb") as out:
-    out.write(struct.pack("<IHHiIII", 0xa1b2c3d4, 2, 4, 0, 0, 65535, 147))
-    for i, name in enumerate(sys.argv[2:]):
-        b = open(name, "rb").read()
-        out.write(struct.pack("<IIII", 1700000000 + i, 0, len(b), len(b)) + b)
-PY
+python3 "$(dirname "$0")/user0_pcap.py" "$work/faulty.pcap" "$work"/cpms/*.uper
 set +e
 "$dump" "${cdd[@]}" "$work/faulty.pcap" >"$work/strict.jsonl" 2>/dev/null; strict_rc=$?
 "$dump" --lenient "${cdd[@]}" "$work/faulty.pcap" >"$work/lenient.jsonl" 2>"$work/violations.txt"; rc=$?
