@@ -27,6 +27,13 @@ struct Difference;
 std::optional<Difference> first_difference_v2(const v2::CollectivePerceptionMessage& cdd3,
                                               const v2::CollectivePerceptionMessage& cdd4);
 
+/// For the tests of skim<D> (codec/test/skim_test.cpp), the contents of each known
+/// cpmContainers open type of `m` encoded in a dialect, with its containerId, and
+/// the reading of such contents by decode<T> (`skim` false) or skim<T>: the bit where
+/// it ends, none if it fails (trailing octets included).
+std::vector<std::pair<std::int64_t, Bytes>> encode_v2_containers(const v2::CollectivePerceptionMessage& m, bool cdd4);
+std::optional<std::size_t> read_v2_container(std::int64_t id, const Bytes& bytes, bool cdd4, bool skim);
+
 // Splits semantic findings into the result; errors and (strict) warnings fail it.
 template <class R>
 inline bool apply_findings(R& r, Diagnostics findings, bool strict) {

@@ -112,7 +112,7 @@ inline constexpr std::size_t kReserveElements = 16;  // SEQUENCE OF elements res
 // a sensitive value (keeping their octets), and for each SEQUENCE OF at the top
 // of them (not one inside an element of another) where its first elements ended,
 // as long as they read none. The 4.x probe (probe_cdd4) decodes only those open
-// types, in probe mode (no exception, no text), and jumps over those elements.
+// types (skim<T>: in probe mode, no value kept), and jumps over those elements.
 struct CddTrace {
   struct List {
     const void* type;       // type_tag<element type>
@@ -122,7 +122,7 @@ struct CddTrace {
   };
   struct Open {
     Bytes bytes;                                  // the open type's octets
-    bool (*probe)(const CddTrace&, const Open&);  // decodes them in CDD 4.x in probe mode: true if that succeeds
+    bool (*probe)(const CddTrace&, const Open&);  // skims them in CDD 4.x: true if they decode
     std::size_t first, last;                      // its lists: lists[first, last)
   };
   std::uint64_t sensitive_reads = 0;  // DecodeState::sensitive() calls, anywhere
@@ -171,13 +171,12 @@ struct DecodeState {
   const CddTrace::List* skip_begin = nullptr;
   const CddTrace::List* skip_end = nullptr;
   const std::size_t* skip_ends = nullptr;
-  // Probe mode: a failure does not throw and builds no text. It marks the state
-  // failed and ends its input there (nbits = pos), so that every later read fails
-  // at once and reads 0; loops stop on `failed`, and decode_contained passes the
-  // failure to the outer state. Warnings are not kept.
+  // Probe mode (skim<D>): a failure does not throw and builds no text. It marks
+  // the state failed and ends its input there (nbits = pos), so that every later
+  // read fails at once and reads 0; loops stop on `failed`, and skim_open passes
+  // the failure to the outer state. Warnings are not kept.
   bool probe = false;
   bool failed = false;
-  std::size_t failed_at = Diagnostic::npos;  // bit offset of the first failure
 
   void fail(Code code, std::string msg) {
     if (probe) {
@@ -187,18 +186,7 @@ struct DecodeState {
     throw CodecFailure{Diagnostic{Severity::Error, code, path->str(), std::move(msg), base + pos}};
   }
   void stop() {
-    if (!failed) {
-      failed = true;
-      failed_at = base + pos;
-    }
-    nbits = pos;
-  }
-  // An inner state (open type contents) failed: so does this one.
-  void adopt_failure(const DecodeState& in) {
-    if (!failed) {
-      failed = true;
-      failed_at = in.failed_at;
-    }
+    failed = true;
     nbits = pos;
   }
   void warn(Code code, std::string msg) const {
@@ -400,10 +388,9 @@ template <class D>
 void decode(DecodeState& s, typename D::value_type& v);
 
 // Decodes a complete inner encoding (open type contents) as type D.
-// trace_elements / skip_*: see CddTrace (only the open types at the PDU's level).
+// trace_elements: see CddTrace (only the open types at the PDU's level).
 template <class D>
-void decode_contained(DecodeState& outer, const Bytes& bytes, typename D::value_type& v, bool trace_elements = false,
-                      const CddTrace* skip = nullptr, const CddTrace::Open* skip_open = nullptr) {
+void decode_contained(DecodeState& outer, const Bytes& bytes, typename D::value_type& v, bool trace_elements = false) {
   DecodeState in = outer;
   in.data = bytes.data();
   in.nbits = bytes.size() * 8;
@@ -411,37 +398,37 @@ void decode_contained(DecodeState& outer, const Bytes& bytes, typename D::value_
   in.base = outer.base + outer.pos - bytes.size() * 8;
   in.trace_opens = false;
   in.trace_elements = trace_elements;
-  in.skip_begin = skip ? skip->lists.data() + skip_open->first : nullptr;
-  in.skip_end = skip ? skip->lists.data() + skip_open->last : nullptr;
-  in.skip_ends = skip ? skip->ends.data() : nullptr;
-  if (bytes.empty()) {
-    outer.fail(Code::InvalidEncoding, "open type of zero octets (at least one is required)");
-    return;  // (probe mode)
-  }
+  if (bytes.empty()) outer.fail(Code::InvalidEncoding, "open type of zero octets (at least one is required)");
   decode<D>(in, v);
   std::size_t rest = in.nbits - in.pos;
   if (rest >= 8)
     in.fail(Code::TrailingData, std::to_string(rest / 8) + " octet(s) after the value inside its open type");
   else if (rest > 0 && in.bits(static_cast<unsigned>(rest)) != 0)
     outer.warn(Code::NonCanonical, "non-zero padding bits at the end of an open type");
-  if (in.failed) outer.adopt_failure(in);
 }
 
-// The CDD 4.x probe of one recorded open type (CddTrace::Open::probe).
+template <class D>
+void skim(DecodeState& s);
+
+// The CDD 4.x probe of one recorded open type (CddTrace::Open::probe): skims it
+// (skim<T>, below) as decode_contained<T> would decode it.
 template <class T>
 bool probe_open(const CddTrace& t, const CddTrace::Open& o) {
   Path path;
-  path.cdd4 = true;
   DecodeState s;
   s.path = &path;
   s.cdd4 = true;
   s.probe = true;
   s.cpm_containers_ext_bit = t.cpm_containers_ext_bit;
   s.max_elements = t.max_elements;
-  s.pos = s.nbits = o.bytes.size() * 8;  // (decode_contained's outer state: only for the base offset)
-  typename T::value_type v{};
-  decode_contained<T>(s, o.bytes, v, false, &t, &o);
-  return !s.failed;
+  s.data = o.bytes.data();
+  s.nbits = o.bytes.size() * 8;
+  s.skip_begin = t.lists.data() + o.first;
+  s.skip_end = t.lists.data() + o.last;
+  s.skip_ends = t.ends.data();
+  if (o.bytes.empty()) return false;
+  skim<T>(s);
+  return !s.failed && s.nbits - s.pos < 8;  // (8 or more bits left: trailing octets)
 }
 
 // Whether the CDD 4.x reading of a message decodes (PER only, no WITH COMPONENTS
@@ -453,58 +440,38 @@ inline bool probe_cdd4(const CddTrace& t) {
   return true;
 }
 
-// The elements of one SEQUENCE OF (fragment) in probe mode (no path: nothing is
-// reported) or when the state records its lists (CddTrace). Only lists of a
-// constructed type are recorded or jumped into, and only at the top of the open
-// type: the elements are decoded without tracing.
+// The elements of one SEQUENCE OF (fragment) when the state records its lists
+// (CddTrace). Only lists of a constructed type are recorded, and only at the top
+// of the open type: the elements are decoded without tracing.
 template <class E, class V>
 void decode_traced_elements(DecodeState& s, V& v, std::size_t start, std::size_t n) {
   constexpr bool constructed = E::kind == Kind::Sequence || E::kind == Kind::SequenceOf || E::kind == Kind::Choice;
-  std::size_t i = 0;
   std::size_t list = static_cast<std::size_t>(-1);  // index in s.trace->lists while its elements read no sensitive value
+  auto& t = *s.trace;
   if constexpr (constructed) {
-    if (start == 0 && s.skip_begin) {
-      // The CDD 3.1 reading decoded elements of this type from this bit, the first
-      // `count` without a sensitive value: the 4.x reading of those is the same.
-      for (auto* l = s.skip_begin; l != s.skip_end; ++l)
-        if (l->start == s.pos && l->type == &type_tag<E> && l->count > 0) {
-          i = std::min(l->count, n);  // (the values are not kept: no elements for them)
-          s.pos = s.skip_ends[l->first + i - 1];
-          break;
-        }
-    } else if (start == 0 && s.trace_elements) {
-      auto& t = *s.trace;
+    if (start == 0) {
       list = t.lists.size();
       if (t.lists.empty()) t.lists.reserve(4);
       t.lists.push_back({&type_tag<E>, s.pos, t.ends.size(), 0});
       t.ends.reserve(t.ends.size() + std::min<std::size_t>(n, 64));
     }
   }
-  const CddTrace::List* skip_begin = s.skip_begin;
-  bool trace_elements = s.trace_elements;
-  s.skip_begin = nullptr;
   s.trace_elements = false;
-  for (; i < n; ++i) {
+  for (std::size_t i = 0; i < n; ++i) {
     v.emplace_back();
-    if (s.probe) {
-      decode<E>(s, v.back());
-      if (s.failed) break;
-      continue;
-    }
     PathGuard g(*s.path, start + i);
-    std::uint64_t reads = s.trace->sensitive_reads;
+    std::uint64_t reads = t.sensitive_reads;
     decode<E>(s, v.back());
     if (list != static_cast<std::size_t>(-1)) {
-      if (s.trace->sensitive_reads == reads) {
-        s.trace->ends.push_back(s.pos);
-        ++s.trace->lists[list].count;
+      if (t.sensitive_reads == reads) {
+        t.ends.push_back(s.pos);
+        ++t.lists[list].count;
       } else {
         list = static_cast<std::size_t>(-1);
       }
     }
   }
-  s.skip_begin = skip_begin;
-  s.trace_elements = trace_elements;
+  s.trace_elements = true;
 }
 
 template <class D, class Parent>
@@ -555,7 +522,7 @@ void decode_sequence(DecodeState& s, typename D::value_type& v) {
   }(typename D::members{});
   if (optional_count > 64) {
     s.fail(Code::LimitExceeded, "more than 64 optional members");
-    return;  // (probe mode)
+    return;
   }
   preamble = s.bits(optional_count);
   unsigned bit_index = optional_count;
@@ -601,11 +568,11 @@ void decode_extensions(DecodeState& s, typename D::value_type& v) {
     Length len = read_length(s);
     if (len.more || len.n == 0) {
       s.fail(Code::LimitExceeded, "extension bitmap length");
-      return;  // (probe mode)
+      return;
     }
     n = len.n;
   }
-  if (!s.need(n)) return;  // (probe mode)
+  if (!s.need(n)) return;
   std::vector<bool> present(n);
   bool any = false;
   for (std::size_t i = 0; i < n; ++i) any |= (present[i] = s.bit());
@@ -632,12 +599,7 @@ void decode_extensions(DecodeState& s, typename D::value_type& v) {
   if (n > known) {
     v.unknown_extensions.count = n - known;
     for (std::size_t i = known; i < n; ++i)
-      if (present[i]) {
-        if (s.probe)
-          skip_open(s);
-        else
-          v.unknown_extensions.present.emplace_back(i - known, read_open(s));
-      }
+      if (present[i]) v.unknown_extensions.present.emplace_back(i - known, read_open(s));
   }
 }
 
@@ -737,7 +699,7 @@ void decode(DecodeState& s, typename D::value_type& v) {
       if (!s.violations) {
         s.pos = at;
         s.fail(Code::ConstraintViolation, "value " + std::to_string(k) + " outside " + bounds);
-        v = static_cast<E>(D::root[0].value);  // (probe mode)
+        v = static_cast<E>(D::root[0].value);
         return;
       }
       // Lenient: the index is kept, to be shown as it is.
@@ -754,7 +716,7 @@ void decode(DecodeState& s, typename D::value_type& v) {
     v = BitString{};
     for (;;) {
       Length len = read_size(s, D::size, D::size.extensible);
-      if (!s.need(len.n)) return;  // (probe mode)
+      if (!s.need(len.n)) return;
       for (std::size_t i = 0; i < len.n; ++i) v.set(v.size, s.bit());
       if (!len.more) break;
     }
@@ -762,7 +724,7 @@ void decode(DecodeState& s, typename D::value_type& v) {
     v.clear();
     for (;;) {
       Length len = read_size(s, D::size, D::size.extensible);
-      if (!s.need(len.n * 8)) return;  // (probe mode)
+      if (!s.need(len.n * 8)) return;
       for (std::size_t i = 0; i < len.n; ++i) v.push_back(static_cast<typename D::value_type::value_type>(s.bits(8)));
       if (!len.more) break;
     }
@@ -770,7 +732,7 @@ void decode(DecodeState& s, typename D::value_type& v) {
     v.clear();
     for (;;) {
       Length len = read_size(s, D::size, D::size.extensible);
-      if (!s.need(len.n * 7)) return;  // (probe mode)
+      if (!s.need(len.n * 7)) return;
       for (std::size_t i = 0; i < len.n; ++i) v.push_back(static_cast<char>(s.bits(7)));
       if (!len.more) break;
     }
@@ -788,15 +750,14 @@ void decode(DecodeState& s, typename D::value_type& v) {
       if (v.size() + len.n > s.max_elements) {
         s.fail(Code::LimitExceeded, std::to_string(v.size() + len.n) + " elements (the cap is " +
                                         std::to_string(s.max_elements) + ")");
-        return;  // (probe mode)
+        return;
       }
       std::size_t start = v.size();
       // Reserve no more than a few elements on the length alone: a hostile length
       // would otherwise cost its full allocation before the input runs out.
       v.reserve(start + std::min<std::size_t>({len.n, s.nbits - s.pos + 1, kReserveElements}));
-      if (s.probe || s.trace_elements) [[unlikely]] {
+      if (s.trace_elements) [[unlikely]] {
         decode_traced_elements<typename D::element>(s, v, start, len.n);
-        if (s.failed) return;  // (probe mode)
         if (!len.more) break;
         continue;
       }
@@ -811,6 +772,221 @@ void decode(DecodeState& s, typename D::value_type& v) {
     decode_sequence<D>(s, v);
   } else if constexpr (D::kind == Kind::Choice) {
     decode_choice<D>(s, v);
+  } else {
+    static_assert(D::kind != D::kind, "unsupported kind");
+  }
+}
+
+// ------------------------------------------------------------------ skimmer
+// The CDD 4.x probe (probe_open) needs only whether a reading decodes, not its
+// values. skim<D> reads exactly the bits decode<D> reads, with the same PER checks
+// (constraints, sizes, the element cap, open-type lengths and trailing octets),
+// but keeps no value and no path, so it costs a fraction of decoding. It runs in
+// probe mode only: a failure stops the state (DecodeState::fail). Held to decode<D>
+// by codec/test/skim_test.cpp; the auto-dialect properties (dialect_test) cover its use.
+
+// An open type's contents, skimmed as type D in place (decode_contained's checks).
+template <class D>
+void skim_open(DecodeState& s) {
+  const std::size_t at = s.pos;
+  Length len = read_length(s);
+  if (s.failed) return;
+  if (len.more) {
+    // Fragmented (64K octets or more): its contents are not contiguous, so skim a copy.
+    s.pos = at;
+    Bytes bytes = read_open(s);
+    if (s.failed) return;
+    DecodeState in = s;
+    in.data = bytes.data();
+    in.pos = 0;
+    in.nbits = bytes.size() * 8;
+    in.skip_begin = nullptr;
+    skim<D>(in);
+    if (in.failed || in.nbits - in.pos >= 8) s.stop();
+    return;
+  }
+  if (len.n == 0) {
+    s.fail(Code::InvalidEncoding, "open type of zero octets (at least one is required)");
+    return;
+  }
+  if (!s.need(len.n * 8)) return;
+  DecodeState in = s;
+  in.nbits = s.pos + len.n * 8;
+  in.skip_begin = nullptr;  // (only the lists at the top of the probed open type)
+  skim<D>(in);
+  if (in.failed || in.nbits - in.pos >= 8) {
+    s.stop();
+    return;
+  }
+  s.pos += len.n * 8;
+}
+
+template <class D>
+void skim_sequence(DecodeState& s) {
+  bool ext = false;
+  if constexpr (D::extensible) ext = s.bit();
+  constexpr unsigned optional_count = []<class... M>(schema::List<M...>) {
+    return ((!M::extension && M::presence != Presence::Required ? 1u : 0u) + ... + 0u);
+  }(typename D::members{});
+  if constexpr (optional_count > 64) {
+    s.stop();
+    return;
+  } else {
+    const std::uint64_t preamble = s.bits(optional_count);
+    unsigned bit_index = optional_count;
+    [&]<class... M>(schema::List<M...>) {
+      (
+          [&] {
+            if constexpr (!M::extension) {
+              using T = typename M::type;
+              // An open-type member's type follows another member's value, which is not kept.
+              static_assert(T::kind != Kind::OpenType, "skim: an open-type member inside a probed open type");
+              if (s.failed) return;
+              if constexpr (M::presence == Presence::Required) {
+                skim<T>(s);
+              } else {
+                --bit_index;
+                if ((preamble >> bit_index) & 1) skim<T>(s);
+              }
+            }
+          }(),
+          ...);
+    }(typename D::members{});
+  }
+  if constexpr (D::extensible) {
+    if (!ext || s.failed) return;
+    // decode_extensions: the bitmap, then one open type per present addition.
+    std::size_t n;
+    if (!s.bit()) {
+      n = static_cast<std::size_t>(s.bits(6)) + 1;
+    } else {
+      Length len = read_length(s);
+      if (len.more || len.n == 0) s.stop();
+      n = len.n;
+    }
+    if (s.failed || !s.need(n)) return;
+    const std::size_t map = s.pos;
+    s.pos += n;
+    auto present = [&](std::size_t i) { return (s.data[(map + i) >> 3] >> (7 - ((map + i) & 7))) & 1; };
+    std::size_t idx = 0;
+    [&]<class... M>(schema::List<M...>) {
+      (
+          [&] {
+            if constexpr (M::extension) {
+              if (idx < n && present(idx) && !s.failed) skim_open<typename M::type>(s);
+              ++idx;
+            }
+          }(),
+          ...);
+    }(typename D::members{});
+    for (std::size_t i = idx; i < n && !s.failed; ++i)
+      if (present(i)) skip_open(s);
+  }
+}
+
+template <class D>
+void skim_choice(DecodeState& s) {
+  constexpr std::size_t total = D::alternatives::size;
+  constexpr std::size_t nroot = []<class... A>(schema::List<A...>) {
+    return ((A::extension ? 0u : 1u) + ... + 0u);
+  }(typename D::alternatives{});
+  bool ext = false;
+  if constexpr (D::extensible) ext = s.bit();
+  std::size_t index;
+  if (!ext) {
+    index = static_cast<std::size_t>(read_constrained(s, 0, static_cast<long long>(nroot) - 1));
+  } else {
+    index = nroot + read_nsnnwn(s);
+    if (index >= total) {
+      skip_open(s);
+      return;
+    }
+  }
+  if (s.failed) return;
+  with_index<total>(index, [&](auto I) {
+    using A = typename At<I(), typename D::alternatives>::type;
+    if (ext)
+      skim_open<typename A::type>(s);
+    else
+      skim<typename A::type>(s);
+  });
+}
+
+template <class D>
+void skim(DecodeState& s) {
+  if constexpr (D::kind == Kind::Integer) {
+    read_integer<D::value>(s);
+  } else if constexpr (D::kind == Kind::Enumerated) {
+    if constexpr (schema::HasCdd4<D>) {
+      if (s.cdd4) {
+        read_integer<D::cdd4::value>(s);
+        return;
+      }
+    }
+    if (D::extensible && s.bit()) {
+      read_nsnnwn(s);  // (any index: an unknown enumerator is kept)
+      return;
+    }
+    constexpr std::size_t nroot = D::root.size();
+    const std::size_t at = s.pos;
+    if (s.bits(bits_for_range(nroot - 1)) >= nroot) {
+      s.pos = at;
+      s.stop();
+    }
+  } else if constexpr (D::kind == Kind::Boolean) {
+    s.bit();
+  } else if constexpr (D::kind == Kind::Null) {
+  } else if constexpr (D::kind == Kind::BitString || D::kind == Kind::OctetString ||
+                       D::kind == Kind::Utf8String || D::kind == Kind::Ia5String) {
+    constexpr std::size_t unit = D::kind == Kind::BitString ? 1 : D::kind == Kind::Ia5String ? 7 : 8;
+    for (;;) {
+      Length len = read_size(s, D::size, D::size.extensible);
+      if (!s.need(len.n * unit)) return;
+      s.pos += len.n * unit;
+      if (!len.more) break;
+    }
+  } else if constexpr (D::kind == Kind::SequenceOf) {
+    using E = typename D::element;
+    Range size = D::size;
+    if constexpr (schema::HasCdd4<D>) {
+      if (s.cdd4) size = D::cdd4::size;
+    }
+    bool extensible = size.extensible;
+    if constexpr (D::interop_size_split) extensible = s.cpm_containers_ext_bit;
+    constexpr bool constructed = E::kind == Kind::Sequence || E::kind == Kind::SequenceOf || E::kind == Kind::Choice;
+    std::size_t count = 0;
+    for (;;) {
+      Length len = read_size(s, size, extensible);
+      if (s.failed) return;
+      if (count + len.n > s.max_elements) {
+        s.stop();
+        return;
+      }
+      std::size_t i = 0;
+      if constexpr (constructed) {
+        if (count == 0 && s.skip_begin) {
+          // The CDD 3.1 reading decoded elements of this type from this bit, the first
+          // `count` without a sensitive value: the 4.x reading of those is the same.
+          for (auto* l = s.skip_begin; l != s.skip_end; ++l)
+            if (l->start == s.pos && l->type == &type_tag<E> && l->count > 0) {
+              i = std::min(l->count, len.n);
+              s.pos = s.skip_ends[l->first + i - 1];
+              break;
+            }
+        }
+      }
+      const CddTrace::List* skip_begin = s.skip_begin;
+      s.skip_begin = nullptr;  // (only the lists at the top of the open type)
+      for (; i < len.n && !s.failed; ++i) skim<E>(s);
+      s.skip_begin = skip_begin;
+      if (s.failed) return;
+      count += len.n;
+      if (!len.more) break;
+    }
+  } else if constexpr (D::kind == Kind::Sequence) {
+    skim_sequence<D>(s);
+  } else if constexpr (D::kind == Kind::Choice) {
+    skim_choice<D>(s);
   } else {
     static_assert(D::kind != D::kind, "unsupported kind");
   }

@@ -114,13 +114,14 @@ endif()
 if(NOT _cpm_cdd4_skip)
   set(_cpm_cdd4_env "ESCRIPT=${CPM_ESCRIPT_EXECUTABLE}" "PYTHON=${CPM_PYTHON3_EXECUTABLE}")
   # The same with a stand-in that adds 1 to a number: the test must report mismatches.
+  # (--no-oracle: Erlang's own re-decoding of the vectors is checked by erlang_cdd4_cpm_dump.)
   add_test(NAME erlang_cdd4_vectors_selftest_detects
     COMMAND "${CPM_SH_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/run_cdd4_vectors.sh"
             "${CMAKE_CURRENT_SOURCE_DIR}/fake_cpm_dump.py"
             "${CMAKE_CURRENT_BINARY_DIR}/cdd4-vectors/selftest-detects"
             "${_cpm_cdd4_asn1_dir}" "${CPM_ERLANG_WORK_DIR}" 2.4.1)
   set_tests_properties(erlang_cdd4_vectors_selftest_detects PROPERTIES TIMEOUT 900 LABELS "erlang;cdd4"
-    ENVIRONMENT "${_cpm_cdd4_env};FAKE_CPM_DUMP_BREAK=value;CDD4_RUNS=default;CDD4_GENERATOR_ARGS=--cpm-containers-length without-extension-bit"
+    ENVIRONMENT "${_cpm_cdd4_env};FAKE_CPM_DUMP_BREAK=value;CDD4_RUNS=default;CDD4_GENERATOR_ARGS=--cpm-containers-length without-extension-bit --no-oracle"
     PASS_REGULAR_EXPRESSION "FAIL: mismatch .*expected [0-9]+, got [0-9]+.*[0-9]+ passed, [1-9][0-9]* failed")
   # cpm-dump is defined later (tools/), so no if(TARGET) here: the generator
   # expression fails the generate step if it does not exist.
