@@ -26,6 +26,14 @@ set(CPM_ETSI_ASN1_MIRROR "" CACHE STRING
 
 cpm_etsi_modules_fetch(OUT_DIR ${CMAKE_CURRENT_BINARY_DIR}/etsi)
 
+set(CPM_ASN1_REUSE_BUILD "" CACHE PATH
+    "A build tree of these sources whose asn1c libraries and generated model this build uses instead of making its own (CI: the sanitizer and fuzz builds reuse the first build's)")
+if(CPM_ASN1_REUSE_BUILD)
+  get_filename_component(_reuse "${CPM_ASN1_REUSE_BUILD}" ABSOLUTE)
+  cpm_asn1c_reuse(BUILD_DIR "${_reuse}" PATCH_DIR ${CMAKE_CURRENT_SOURCE_DIR}/patches)
+  return()  # (asn1/test checks the generation, which that build ran)
+endif()
+
 foreach(v IN LISTS CPM_ASN1C_SETS)
   cpm_asn1c_generate(VERSION ${v} MODULE_DIR ${CMAKE_CURRENT_BINARY_DIR}/etsi
                      PATCH ${CMAKE_CURRENT_SOURCE_DIR}/patches/${v}-asn1c-0.9.28.patch)

@@ -55,21 +55,9 @@ function(cpm_etsi_modules_fetch)
   endforeach()
 endfunction()
 
-# Patches one module set (CPM_ASN1C_FILES_<set>: "folder/file" entries of the
-# manifest, read from MODULE_DIR), runs asn1c on them and defines
-#   cpm_asn1c_<set>_obj  OBJECT library of the generated C (internal use: modelgen)
-#   cpm_asn1c_<set>      STATIC library: same code as one object with every
-#                        symbol but the shim's localized (links beside the other sets)
-# and sets CPM_ASN1C_<set>_GEN_DIR / CPM_ASN1C_<set>_PATCHED_FILES in the parent scope.
-# Line ends are made LF before patching (CDD V2.4.1 is published with CRLF);
-# asn1c and the patch see the same text either way.
-function(cpm_asn1c_generate)
-  cmake_parse_arguments(A "" "VERSION;MODULE_DIR;PATCH" "" ${ARGN})
-  set(v ${A_VERSION})
-  set(patched "${CMAKE_CURRENT_BINARY_DIR}/patched/${v}")
-  set(gen "${CMAKE_CURRENT_BINARY_DIR}/gen/${v}")
-  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${A_PATCH}")
-
+# The stamp of one module set's generated code: asn1c, the sha256 of every module
+# file and of the patch. OUT: the stamp; FILES_OUT: the set's "folder/file" entries.
+function(cpm_asn1c_stamp v patch out files_out)
   set(files "")
   set(stamp_in "asn1c=${ASN1C_EXECUTABLE}")
   foreach(rel IN LISTS CPM_ASN1C_FILES_${v})
@@ -88,9 +76,30 @@ function(cpm_asn1c_generate)
     list(APPEND files "${rel}")
     string(APPEND stamp_in ";${rel}=${sha}")
   endforeach()
-  file(SHA256 "${A_PATCH}" patch_sha)
+  file(SHA256 "${patch}" patch_sha)
   string(APPEND stamp_in ";patch=${patch_sha}")
   string(SHA256 stamp "${stamp_in}")
+
+  set(${out} "${stamp}" PARENT_SCOPE)
+  set(${files_out} "${files}" PARENT_SCOPE)
+endfunction()
+
+# Patches one module set (CPM_ASN1C_FILES_<set>: "folder/file" entries of the
+# manifest, read from MODULE_DIR), runs asn1c on them and defines
+#   cpm_asn1c_<set>_obj  OBJECT library of the generated C (internal use: modelgen)
+#   cpm_asn1c_<set>      STATIC library: same code as one object with every
+#                        symbol but the shim's localized (links beside the other sets)
+# and sets CPM_ASN1C_<set>_GEN_DIR / CPM_ASN1C_<set>_PATCHED_FILES in the parent scope.
+# Line ends are made LF before patching (CDD V2.4.1 is published with CRLF);
+# asn1c and the patch see the same text either way.
+function(cpm_asn1c_generate)
+  cmake_parse_arguments(A "" "VERSION;MODULE_DIR;PATCH" "" ${ARGN})
+  set(v ${A_VERSION})
+  set(patched "${CMAKE_CURRENT_BINARY_DIR}/patched/${v}")
+  set(gen "${CMAKE_CURRENT_BINARY_DIR}/gen/${v}")
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${A_PATCH}")
+
+  cpm_asn1c_stamp(${v} "${A_PATCH}" stamp files)
 
   set(stamp_file "${gen}/.cpm-stamp")
   set(old_stamp "")
@@ -180,4 +189,44 @@ function(cpm_asn1c_generate)
     list(APPEND pf "${patched}/${name}")
   endforeach()
   set(CPM_ASN1C_${v}_PATCHED_FILES "${pf}" PARENT_SCOPE)
+endfunction()
+
+# CPM_ASN1_REUSE_BUILD: instead of generating, use another build tree's products
+# (made from the same sources, checked here): its symbol-isolated cpm_asn1c_<set>
+# libraries and its generated model, with empty cpm_model_<v> targets.
+function(cpm_asn1c_reuse)
+  cmake_parse_arguments(A "" "BUILD_DIR;PATCH_DIR" "" ${ARGN})
+  set(r "${A_BUILD_DIR}")
+  if(NOT EXISTS "${r}/CMakeCache.txt")
+    message(FATAL_ERROR "CPM_ASN1_REUSE_BUILD: ${r} is not a build tree (no CMakeCache.txt)")
+  endif()
+  file(STRINGS "${r}/CMakeCache.txt" home REGEX "^CMAKE_HOME_DIRECTORY:INTERNAL=")
+  string(REPLACE "CMAKE_HOME_DIRECTORY:INTERNAL=" "" home "${home}")
+  if(NOT home STREQUAL PROJECT_SOURCE_DIR)
+    message(FATAL_ERROR "CPM_ASN1_REUSE_BUILD: ${r} was configured from ${home}, not from ${PROJECT_SOURCE_DIR}")
+  endif()
+  foreach(v IN LISTS CPM_ASN1C_SETS)
+    cpm_asn1c_stamp(${v} "${A_PATCH_DIR}/${v}-asn1c-0.9.28.patch" stamp files)
+    set(old_stamp "")
+    if(EXISTS "${r}/asn1/gen/${v}/.cpm-stamp")
+      file(READ "${r}/asn1/gen/${v}/.cpm-stamp" old_stamp)
+    endif()
+    set(lib "${r}/asn1/libcpm_asn1c_${v}.a")
+    if(NOT old_stamp STREQUAL stamp OR NOT EXISTS "${lib}")
+      message(FATAL_ERROR "CPM_ASN1_REUSE_BUILD: ${r} has no up-to-date asn1c ${v} build (build it first)")
+    endif()
+    add_library(cpm_asn1c_${v} STATIC IMPORTED GLOBAL)
+    set_target_properties(cpm_asn1c_${v} PROPERTIES IMPORTED_LOCATION "${lib}" IMPORTED_LINK_INTERFACE_LANGUAGES C
+                          INTERFACE_INCLUDE_DIRECTORIES "${PROJECT_SOURCE_DIR}/asn1/shim")
+  endforeach()
+  foreach(v v1 v2)
+    foreach(f model.hpp schema.hpp)
+      if(NOT EXISTS "${r}/generated/include/cpm/${v}/${f}")
+        message(FATAL_ERROR "CPM_ASN1_REUSE_BUILD: ${r} has no generated ${v}/${f} (build it first)")
+      endif()
+    endforeach()
+    add_custom_target(cpm_model_${v})
+  endforeach()
+  set(CPM_GENERATED_INCLUDE "${r}/generated/include" CACHE INTERNAL "")
+  message(STATUS "Reusing the asn1c libraries and the generated model of ${r}")
 endfunction()

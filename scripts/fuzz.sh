@@ -5,6 +5,8 @@
 # fails the run; the input is kept under BUILD/fuzz-artifacts/ and belongs in
 # fuzz/regressions/<target>/ once the defect is fixed (ctest replays it).
 # Usage: scripts/fuzz.sh [SECONDS] [TARGET...]   (BUILD: $CPM_FUZZ_BUILD or build-fuzz)
+# CPM_ASN1_REUSE_BUILD=DIR: take the generated model from that build tree of these
+# sources (built first) instead of generating it again (scripts/test.sh does).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 seconds=${1:-60}
@@ -16,7 +18,8 @@ if [ ${#targets[@]} -eq 0 ]; then targets=(decode decode_v1 decode_v2 jer captur
 # than -O2 -g; -DNDEBUG as in the release build the targets stand for.
 CC=clang-14 CXX=clang++-14 cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=None \
   -DCMAKE_C_FLAGS="-O1 -gline-tables-only -DNDEBUG" -DCMAKE_CXX_FLAGS="-O1 -gline-tables-only -DNDEBUG" \
-  -DCPM_FUZZ=ON -DCPM_BUILD_TESTS=OFF -DCPM_BUILD_BENCHMARKS=OFF >/dev/null
+  -DCPM_FUZZ=ON -DCPM_BUILD_TESTS=OFF -DCPM_BUILD_BENCHMARKS=OFF \
+  -DCPM_ASN1_REUSE_BUILD="${CPM_ASN1_REUSE_BUILD:-}" >/dev/null
 cmake --build "$build" -j"$(nproc)" --target "${targets[@]/#/fuzz_}"
 mkdir -p "$build/fuzz-artifacts"
 printf '%-12s %12s %10s %8s %s\n' target executions exec/s "rss MiB" result

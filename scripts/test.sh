@@ -16,13 +16,15 @@ ctest --output-on-failure -j"$(nproc)"
 # ran above; here the parsers of untrusted input, the unit and property tests and the CLI tests.
 # The reference pipeline (estimation, tracking, cpm-reference: Eigen-heavy, no untrusted input
 # of its own) is not built again. -O1 -g1: compiles in about half the time of -O2 -g; line
-# numbers stay in the reports.
+# numbers stay in the reports. The asn1c libraries (the test oracle, never instrumented) and the
+# generated model are the first build's (CPM_ASN1_REUSE_BUILD), not made again.
 cmake -S "$here" -B "$here/build-asan" -DCMAKE_BUILD_TYPE=None -DCMAKE_C_FLAGS="-O1 -g1" \
-  -DCMAKE_CXX_FLAGS="-O1 -g1" -DCPM_SANITIZE=ON -DCPM_BUILD_BENCHMARKS=OFF -DCPM_BUILD_REFERENCE=OFF
+  -DCMAKE_CXX_FLAGS="-O1 -g1" -DCPM_SANITIZE=ON -DCPM_BUILD_BENCHMARKS=OFF -DCPM_BUILD_REFERENCE=OFF \
+  -DCPM_ASN1_REUSE_BUILD="$here/build"
 cmake --build "$here/build-asan" -j"$(nproc)"
 (cd "$here/build-asan" &&
   ASAN_OPTIONS=exitcode=86:detect_leaks=1:abort_on_error=0 \
   UBSAN_OPTIONS=exitcode=86:halt_on_error=1:print_stacktrace=1 \
   ctest --output-on-failure -j"$(nproc)" -LE 'erlang|tshark|scenario')
 # Fuzzing (docs/fuzzing.md): every libFuzzer target for 60 s with ASan + UBSan.
-"$here/scripts/fuzz.sh" "${CPM_FUZZ_SECONDS:-60}"
+CPM_ASN1_REUSE_BUILD="$here/build" "$here/scripts/fuzz.sh" "${CPM_FUZZ_SECONDS:-60}"

@@ -14,7 +14,12 @@ if [ ! -x "$tshark" ]; then
 fi
 rm -rf "$work" && mkdir -p "$work/cpms"
 cdd=(); [ "$version" = 2 ] && cdd=(--cdd 2.4.1)
-"$corpus" --version "$version" "${cdd[@]}" --count 80 --seed 21 --violations 0.03 --no-extension-values \
+# v1 has three non-extensible ENUMERATED types with codes beyond their root (DriveDirection,
+# YawRateConfidence, VehicleLengthConfidenceIndication): at 0.1 such indexes come up, and the
+# check below requires one. The CPM v2 types of CDD 4.x have none (their VRU sub-profiles are
+# INTEGERs there).
+rate=0.03 want_enumerated=0; [ "$version" = 1 ] && rate=0.1 want_enumerated=1
+"$corpus" --version "$version" "${cdd[@]}" --count 80 --seed 21 --violations "$rate" --no-extension-values \
   --cpm-message-id --out "$work/all" >/dev/null
 # tshark 4.4 misreads a PolygonalShape's vertex count in any CPM (wireshark_flaws.py): leave those out.
 kept=0
@@ -35,7 +40,7 @@ set -e
 [ "$strict_rc" = 1 ] && [ ! -s "$work/strict.jsonl" ] || { echo "lenient agreement: without --lenient, exit $strict_rc and output"; exit 1; }
 [ "$rc" = 1 ] || { echo "lenient agreement: cpm-dump --lenient exited $rc, expected 1"; exit 1; }
 # Every frame printed whole (no stop), each with its violations, each violation also on stderr.
-python3 - "$work/lenient.jsonl" "$work/violations.txt" "$kept" <<'PY'
+python3 - "$work/lenient.jsonl" "$work/violations.txt" "$kept" "$want_enumerated" <<'PY'
 import collections, json, sys
 lines = [json.loads(l) for l in open(sys.argv[1])]
 err = open(sys.argv[2]).read()
@@ -50,5 +55,6 @@ for n, l in enumerate(lines, 1):
         assert f": {x['path']}: {x['message']} " in err, f"line {n}: not on stderr: {x}"
         kinds["enumerated" if x["rule"].startswith("ENUMERATED") else "size" if x["rule"].startswith("SIZE") else "value"] += 1
 print("lenient agreement: %d CPMs, violations: %s" % (len(lines), dict(kinds)))
+assert kinds["enumerated"] >= int(sys.argv[4]), "no ENUMERATED index beyond its root came up"
 PY
 python3 "$here/tshark_agree.py" --tshark "$tshark" --pcap "$work/faulty.pcap" --jer "$work/lenient.jsonl" --min-fields 1000
