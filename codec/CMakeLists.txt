@@ -28,3 +28,7 @@ target_link_libraries(cpm_codec PRIVATE Eigen3::Eigen)
 if(CPM_BUILD_TESTS)
   add_subdirectory(test)
 endif()
+
+# The libraries of this layer beside the codec: capture framing and the SI model.
+add_subdirectory(capture)
+add_subdirectory(physical)

@@ -34,7 +34,7 @@ function(cpm_fuzz_sources name out_src out_defs)
 endfunction()
 
 function(cpm_fuzz_link target)
-  target_link_libraries(${target} PRIVATE cpm_codec cpm_capture cpm_physical cpm_tools_common)
+  target_link_libraries(${target} PRIVATE cpm_codec cpm_capture cpm_physical)
   target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
     ${PROJECT_SOURCE_DIR}/codec/test ${PROJECT_SOURCE_DIR}/codec/src)
   # FuzzedDataProvider.h is header-only; GCC cannot take clang's whole include
@@ -53,7 +53,7 @@ if(CPM_FUZZ)
   set(CPM_FUZZ_ENGINE "-fsanitize=fuzzer" CACHE STRING "Link flags of the fuzzing engine")
   set(CPM_FUZZ_FLAGS "-fsanitize=fuzzer-no-link;-fsanitize=address,undefined;-fno-sanitize-recover=undefined;-fno-omit-frame-pointer"
       CACHE STRING "Coverage and sanitizer flags of the fuzzed code (empty when CXXFLAGS carry them)")
-  foreach(lib cpm_codec cpm_capture cpm_physical cpm_tools_common)
+  foreach(lib cpm_codec cpm_capture cpm_physical)
     target_compile_options(${lib} PRIVATE ${CPM_FUZZ_FLAGS})
     # whatever links an instrumented library (the tools too) needs the sanitizer runtimes
     target_link_options(${lib} INTERFACE ${CPM_FUZZ_FLAGS})

@@ -8,7 +8,6 @@
 #include "check.hpp"
 #include "cpm/capture/capture_reader.hpp"
 #include "cpm/capture/its_packet.hpp"
-#include "io.hpp"
 
 namespace {
 void packet(int linktype, std::span<const std::uint8_t> frame) {
@@ -27,7 +26,7 @@ void packet(int linktype, std::span<const std::uint8_t> frame) {
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   static constexpr int kLinktypes[] = {1, 105, 113, 127, 147, 276};
-  if (cpm::tools::is_capture_magic({data, size})) {
+  if (cpm::capture::is_capture_magic({data, size})) {
     std::FILE* f = fmemopen(const_cast<std::uint8_t*>(data), size, "rb");
     if (!f) return 0;
     auto opened = cpm::capture::CaptureReader::open(f, "fuzz");

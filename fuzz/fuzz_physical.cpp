@@ -4,7 +4,7 @@
 #include <nlohmann/json.hpp>
 
 #include "check.hpp"
-#include "physical.hpp"
+#include "cpm/physical.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   auto j = nlohmann::json::parse(data, data + size, nullptr, false);

@@ -1,5 +1,4 @@
 add_subdirectory(common)
-add_subdirectory(capture)
 add_subdirectory(cpm-craft)
 add_subdirectory(cpm-dump)
 add_subdirectory(cpm-conform)

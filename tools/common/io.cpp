@@ -153,14 +153,6 @@ std::optional<std::string> read_all(const std::string& name, std::string& error,
   return data;
 }
 
-bool is_capture_magic(std::span<const unsigned char> h) {
-  if (h.size() < 4) return false;
-  auto m = [&](unsigned a, unsigned b, unsigned c, unsigned d) { return h[0] == a && h[1] == b && h[2] == c && h[3] == d; };
-  return m(0xd4, 0xc3, 0xb2, 0xa1) || m(0xa1, 0xb2, 0xc3, 0xd4) ||  // pcap, microseconds
-         m(0x4d, 0x3c, 0xb2, 0xa1) || m(0xa1, 0xb2, 0x3c, 0x4d) ||  // pcap, nanoseconds
-         m(0x0a, 0x0d, 0x0d, 0x0a);                                  // pcapng section header block
-}
-
 namespace {
 struct Replay {
   std::string prefix;

@@ -3,7 +3,6 @@
 #include <cstddef>
 #include <cstdio>
 #include <optional>
-#include <span>
 #include <string>
 #include <string_view>
 
@@ -43,9 +42,6 @@ std::optional<std::string> read_all(const std::string& name, std::string& error,
 /// A FILE* over a descriptor from open_input() that first yields `head` (the bytes already
 /// read from it), then the rest; closing it closes fd. For libpcap.
 std::FILE* input_file(int fd, std::string head);
-
-/// The first bytes of a pcap (either byte order, µs or ns) or pcapng file.
-bool is_capture_magic(std::span<const unsigned char> head);
 
 /// Standard input as a FILE* that first yields `prefix` (bytes already read
 /// from it to tell the input's kind), then the rest of stdin. For handing a

@@ -1,20 +1,4 @@
-# physical JSON (SI units) -> CPM of either version (docs/physical-input.md).
-find_package(nlohmann_json 3.10 REQUIRED)
-add_library(cpm_physical STATIC physical.cpp)
-target_include_directories(cpm_physical PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(cpm_physical PUBLIC cpm_codec nlohmann_json::nlohmann_json)
-target_compile_options(cpm_physical PRIVATE -Wall -Wextra)
-
-if(CPM_BUILD_TESTS)
-  add_executable(cpm_physical_tests physical_test.cpp)
-  target_link_libraries(cpm_physical_tests PRIVATE cpm_physical GTest::gtest GTest::gtest_main rapidcheck rapidcheck_gtest)
-  # The JSON examples of docs/physical-input.md are tested as written.
-  target_compile_definitions(cpm_physical_tests PRIVATE CPM_PHYSICAL_DOC="${PROJECT_SOURCE_DIR}/docs/physical-input.md")
-  include(GoogleTest)
-  gtest_discover_tests(cpm_physical_tests TEST_PREFIX "physical." DISCOVERY_TIMEOUT 60
-                       PROPERTIES ENVIRONMENT "RC_PARAMS=max_success=300")
-endif()
-
+# cpm-craft: the command line of cpm::physical (codec/physical) and of the JER reader.
 find_package(CLI11 REQUIRED)
 add_executable(cpm-craft main.cpp)
 target_link_libraries(cpm-craft PRIVATE cpm_physical cpm_capture cpm_tools_common CLI11::CLI11)

@@ -22,7 +22,7 @@
 #include "cpm/hex.hpp"
 #include "cpm/jer.hpp"
 #include "io.hpp"
-#include "physical.hpp"
+#include "cpm/physical.hpp"
 
 namespace {
 

@@ -91,7 +91,7 @@ class Dumper {
       got += static_cast<std::size_t>(n);
     }
     head.resize(got);
-    if (err.empty() && is_capture_magic({reinterpret_cast<const unsigned char*>(head.data()), head.size()})) {
+    if (err.empty() && cpm::capture::is_capture_magic({reinterpret_cast<const unsigned char*>(head.data()), head.size()})) {
       capture(name, label, head, fd);
       return;
     }

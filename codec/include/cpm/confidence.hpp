@@ -31,7 +31,7 @@
 //    (idempotent).
 //
 // Not in this file: value DEs (positions, speeds, angles themselves); they are
-// rounded to nearest by the caller (tools/cpm-craft/physical.cpp).
+// rounded to nearest by the caller (codec/physical/src/physical.cpp).
 #pragma once
 #include <cstddef>
 #include <cstdint>

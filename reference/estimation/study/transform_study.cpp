@@ -16,7 +16,7 @@
 #include "cpm/codec.hpp"
 #include "cpm/confidence.hpp"
 #include "cpm/reference/cpm_gaussians.hpp"
-#include "physical.hpp"
+#include "cpm/physical.hpp"
 
 namespace cpm::reference::study {
 namespace {

@@ -6,7 +6,7 @@
 
 #include "cpm/confidence.hpp"
 #include "cpm/reference/cpm_gaussians.hpp"
-#include "physical.hpp"
+#include "cpm/physical.hpp"
 
 using namespace cpm::reference;
 using nlohmann::json;

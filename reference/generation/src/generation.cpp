@@ -6,7 +6,7 @@
 #include <stdexcept>
 #include <unordered_set>
 
-#include "physical.hpp"
+#include "cpm/physical.hpp"
 
 namespace cpm::reference {
 namespace {

@@ -3,7 +3,7 @@
 // paths, the explicit semantic overrides, and a RapidCheck property over
 // random physical documents of both versions (values within one DE unit,
 // conf95 >= 1.96 sigma, no validation warnings).
-#include "physical.hpp"
+#include "cpm/physical.hpp"
 
 #include <gtest/gtest.h>
 #include <rapidcheck.h>

@@ -1,6 +1,6 @@
 #include <gtest/gtest.h>
 
-#include "../../../conformance/test/capture_builder.hpp"
+#include "capture_builder.hpp"
 #include "cpm/codec.hpp"
 #include "cpm/reference/generation.hpp"
 #include "cpm/view.hpp"

@@ -10,7 +10,7 @@
 // the DE's range is an error. Confidences always go through
 // cpm/confidence.hpp (rounded up, outOfRange / unavailable codes).
 #include <algorithm>
-#include "physical.hpp"
+#include "cpm/physical.hpp"
 
 #include <array>
 #include <cmath>

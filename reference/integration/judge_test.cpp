@@ -5,7 +5,7 @@
 #include <functional>
 #include <nlohmann/json.hpp>
 
-#include "../../reference/generation/test/scene.hpp"
+#include "scene.hpp"
 #include "capture_builder.hpp"
 #include "cpm/codec.hpp"
 #include "cpm/reference/generation.hpp"

@@ -23,6 +23,9 @@ struct Frame {
   std::span<const std::uint8_t> bytes;
 };
 
+/// Whether `head` starts like a capture: pcap (either byte order, µs or ns) or pcapng.
+bool is_capture_magic(std::span<const unsigned char> head);
+
 struct CaptureOpenResult;
 
 class CaptureReader {

@@ -6,8 +6,8 @@
 
 #include <optional>
 
-#include "../../reference/generation/test/scene.hpp"
-#include "../src/facts.hpp"
+#include "scene.hpp"
+#include "facts.hpp"  // conformance/src: the Type-A rule (issue 13: into the one header of the standard's rules)
 #include "capture_builder.hpp"
 #include "cpm/codec.hpp"
 #include "cpm/reference/generation.hpp"
