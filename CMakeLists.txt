@@ -8,8 +8,10 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
 endif()
 
-option(CPM_BUILD_TESTS "Build the test suites" ON)
-option(CPM_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+# Tests and benchmarks by default only when this is the project being built, not a
+# subproject of another (add_subdirectory, FetchContent).
+option(CPM_BUILD_TESTS "Build the test suites" ${PROJECT_IS_TOP_LEVEL})
+option(CPM_BUILD_BENCHMARKS "Build the Google Benchmark programs" ${PROJECT_IS_TOP_LEVEL})
 option(CPM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 # OFF: the sanitizer stage of scripts/test.sh, which covers the parsers of untrusted input;
 # the reference pipeline and its scenarios are tested once, in the normal build.

@@ -6,9 +6,21 @@
 #    replay_main.cpp instead of libFuzzer) replays fuzz/corpus/<name> and
 #    fuzz/regressions/<name> as ctest tests, so a fixed bug stays fixed.
 set(CPM_FUZZ_TARGETS decode decode_v1 decode_v2 jer capture physical roundtrip)
-set(_clang_include /usr/lib/llvm-14/lib/clang/14.0.6/include)  # fuzzer/FuzzedDataProvider.h (header only)
+# fuzzer/FuzzedDataProvider.h (header only) is among clang's resource headers: ask clang where
+# they are, else look where Debian's clang packages put them.
+set(_fdp_hints "")
+find_program(CPM_CLANG_EXECUTABLE NAMES clang-14 clang)
+if(CPM_CLANG_EXECUTABLE)
+  execute_process(COMMAND ${CPM_CLANG_EXECUTABLE} -print-resource-dir OUTPUT_VARIABLE _resource_dir
+                  OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+  list(APPEND _fdp_hints "${_resource_dir}/include")
+endif()
+file(GLOB _fdp_paths LIST_DIRECTORIES true /usr/lib/llvm-*/lib/clang/*/include)
+find_path(CPM_FUZZED_DATA_PROVIDER_INCLUDE fuzzer/FuzzedDataProvider.h HINTS ${_fdp_hints} PATHS ${_fdp_paths}
+          NO_DEFAULT_PATH)
+set(_clang_include "${CPM_FUZZED_DATA_PROVIDER_INCLUDE}")
 
-if(EXISTS ${_clang_include}/fuzzer/FuzzedDataProvider.h)
+if(_clang_include AND EXISTS ${_clang_include}/fuzzer/FuzzedDataProvider.h)
   file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/include/fuzzer)
   file(CREATE_LINK ${_clang_include}/fuzzer/FuzzedDataProvider.h
        ${CMAKE_CURRENT_BINARY_DIR}/include/fuzzer/FuzzedDataProvider.h SYMBOLIC)

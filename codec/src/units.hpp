@@ -10,7 +10,7 @@
 // "INTEGER": v1 ItsPduHeader protocolVersion/messageID, v2 MessageRateHz
 // mantissa/exponent) have no entry.
 //
-// Sources: the modules in /work/shared/etsi-asn1 (v1: TR103562v211-CPM.asn,
+// Sources: the ETSI modules (CPM_ETSI_ASN1_DIR; v1: TR103562v211-CPM.asn,
 // ITS-Container.asn, CAM-PDU-Descriptions.asn, ISO_TS_19091_CPM.asn; v2:
 // ETSI-ITS-CDD.asn and the CPM-*.asn). The v1 modules carry no descriptive
 // comments, only named numbers (e.g. `oneCentimeter(1), outOfRange(4094),

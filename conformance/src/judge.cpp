@@ -180,7 +180,6 @@ struct Judge::Impl {
   Options opt;
   CaptureSummary capture;
   std::map<std::pair<std::uint32_t, int>, Station> stations;
-  bool finished = false;
 
   Station& station(std::uint32_t id, int version) {
     auto [it, fresh] = stations.try_emplace({id, version});
@@ -471,11 +470,9 @@ void Judge::Impl::judge(Station& s, const MessageFacts& f, const DecodeResult& d
 
   // TIM-005: measurement times within what the DEs express
   {
-    bool any = false;
     auto warn = [&](const std::string& what) { s.tally[TIM005].see(Verdict::Warn, frame, [&] { return fmt("frame %llu: %s", (unsigned long long)frame, what.c_str()); }); };
     for (std::size_t i = 0; i < f.objects.size(); ++i) {
       auto& o = f.objects[i];
-      any = true;
       if (s.version == 2) {
         if (o.measurement_raw == -2048 || o.measurement_raw == 2047)
           warn(fmt("perceivedObjects[%zu].measurementDeltaTime %lld (saturated)", i, (long long)o.measurement_raw));
@@ -491,13 +488,11 @@ void Judge::Impl::judge(Station& s, const MessageFacts& f, const DecodeResult& d
       }
     }
     for (std::size_t i = 0; i < f.regions.size(); ++i) {
-      any = true;
       if (f.regions[i].measurement_raw == -2048 || f.regions[i].measurement_raw == 2047)
         warn(fmt("perceptionRegions[%zu].measurementDeltaTime %lld (saturated)", i, (long long)f.regions[i].measurement_raw));
       else
         s.tally[TIM005].see(Verdict::Pass, frame, [] { return std::string(); });
     }
-    (void)any;
   }
 
   // FMT-009: sensor references; FMT-011: free space addenda
@@ -967,7 +962,6 @@ Report Judge::finish() {
       r.verdicts.push_back(std::move(line));
     }
   }
-  I.finished = true;
   return r;
 }
 

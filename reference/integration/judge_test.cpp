@@ -128,7 +128,9 @@ class Judge : public ::testing::TestWithParam<int> {
     EXPECT_EQ(verdict(good, v(), tp), Verdict::Pass) << tp << " on the clean capture: " << evidence(good, v(), tp);
     auto bad = ct::judge(damaged, o);
     EXPECT_EQ(verdict(bad, v(), tp), expected) << tp << ": " << evidence(bad, v(), tp);
-    EXPECT_EQ(bad.any_fail(), expected == Verdict::Fail || bad.any_fail());
+    // cpm-conform's exit status: 0 on the clean capture, 1 wherever a FAIL is expected.
+    EXPECT_FALSE(good.any_fail()) << tp << " on the clean capture: " << ct::dump(good);
+    if (expected == Verdict::Fail) EXPECT_TRUE(bad.any_fail()) << tp;
   }
 };
 
