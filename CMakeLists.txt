@@ -39,3 +39,21 @@ if(CPM_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
   add_subdirectory(codec/bench)
 endif()
+
+# The package other CMake projects find with find_package(cpm) (examples/consumer).
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+set(CPM_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/cpm)
+install(EXPORT cpmTargets NAMESPACE cpm:: DESTINATION ${CPM_INSTALL_CMAKEDIR})
+configure_package_config_file(cmake/cpmConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/cpmConfig.cmake
+                              INSTALL_DESTINATION ${CPM_INSTALL_CMAKEDIR})
+# 0.x: a minor version may change the API.
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/cpmConfigVersion.cmake COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/cpmConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/cpmConfigVersion.cmake
+        DESTINATION ${CPM_INSTALL_CMAKEDIR})
+if(CPM_BUILD_TESTS)
+  # Installs this build into a staged prefix and builds examples/consumer against it.
+  add_test(NAME package_consumer
+           COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/test-consumer.sh ${CMAKE_BINARY_DIR} ${CMAKE_BINARY_DIR}/package-test)
+  set_tests_properties(package_consumer PROPERTIES LABELS package)
+endif()

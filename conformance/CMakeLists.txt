@@ -1,15 +1,11 @@
 # cpm_conform: the catalogue of test purposes and the judge that applies them to a
 # capture (cpm-conform, tools/cpm-conform, is its command line).
-add_library(cpm_conform
+cpm_add_library(conform EXPORT SOURCES
   src/catalogue.cpp
   src/facts.cpp
   src/judge.cpp
   src/report.cpp)
-add_library(cpm::conform ALIAS cpm_conform)
-target_include_directories(cpm_conform PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
-                                       PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(cpm_conform PUBLIC cpm_codec cpm_capture)
-target_compile_options(cpm_conform PRIVATE -Wall -Wextra)
 
 if(CPM_BUILD_TESTS)
   # (the judge on the generation service's captures: reference/integration)

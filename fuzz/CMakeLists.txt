@@ -46,9 +46,8 @@ function(cpm_fuzz_sources name out_src out_defs)
 endfunction()
 
 function(cpm_fuzz_link target)
-  target_link_libraries(${target} PRIVATE cpm_codec cpm_capture cpm_physical)
-  target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
-    ${PROJECT_SOURCE_DIR}/codec/test ${PROJECT_SOURCE_DIR}/codec/src)
+  target_link_libraries(${target} PRIVATE cpm_codec cpm_capture cpm_physical cpm::testkit)
+  target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   # FuzzedDataProvider.h is header-only; GCC cannot take clang's whole include
   # folder, so the replay builds see just that header through a link.
   if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")

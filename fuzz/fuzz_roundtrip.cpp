@@ -1,5 +1,5 @@
 // fuzz_roundtrip: structure-aware. The fuzz input drives the schema-driven
-// generator of the tests (codec/test/support/random_message.hpp) through a
+// generator of the tests (codec/testkit: cpm/testkit/random_message.hpp) through a
 // random-number source that reads the input, so libFuzzer's mutations become
 // changes of a valid message, of either CDD dialect for v2. Checks encode ->
 // decode identity in both cpmContainers forms, that the encoder never emits
@@ -10,7 +10,7 @@
 #include <limits>
 
 #include "check.hpp"
-#include "support/random_message.hpp"
+#include "cpm/testkit/random_message.hpp"
 
 namespace {
 // A UniformRandomBitGenerator over the fuzz input. Once the input is used up

@@ -25,6 +25,6 @@ cmake --build "$here/build-asan" -j"$(nproc)"
 (cd "$here/build-asan" &&
   ASAN_OPTIONS=exitcode=86:detect_leaks=1:abort_on_error=0 \
   UBSAN_OPTIONS=exitcode=86:halt_on_error=1:print_stacktrace=1 \
-  ctest --output-on-failure -j"$(nproc)" -LE 'erlang|tshark|scenario')
+  ctest --output-on-failure -j"$(nproc)" -LE 'erlang|tshark|scenario|package')
 # Fuzzing (docs/fuzzing.md): every libFuzzer target for 60 s with ASan + UBSan.
 CPM_ASN1_REUSE_BUILD="$here/build" "$here/scripts/fuzz.sh" "${CPM_FUZZ_SECONDS:-60}"

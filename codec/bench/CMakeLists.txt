@@ -6,10 +6,10 @@
 #                        prepared encode or decode N times, for instruction
 #                        counts per call under valgrind --tool=callgrind.
 add_executable(cpm_codec_bench codec_bench.cpp)
-target_link_libraries(cpm_codec_bench PRIVATE cpm_codec benchmark::benchmark)
+target_link_libraries(cpm_codec_bench PRIVATE cpm::testkit benchmark::benchmark)
 target_compile_options(cpm_codec_bench PRIVATE -Wall -Wextra)
 
 add_executable(cpm_codec_callgrind codec_bench.cpp)
 target_compile_definitions(cpm_codec_callgrind PRIVATE CPM_BENCH_CALLGRIND)
-target_link_libraries(cpm_codec_callgrind PRIVATE cpm_codec)
+target_link_libraries(cpm_codec_callgrind PRIVATE cpm::testkit)
 target_compile_options(cpm_codec_callgrind PRIVATE -Wall -Wextra)

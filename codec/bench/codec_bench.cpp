@@ -20,7 +20,7 @@
 #include <exception>
 #include <string>
 
-#include "messages.hpp"
+#include "cpm/testkit/bench_scene.hpp"
 
 #ifndef CPM_BENCH_CALLGRIND
 // ================================================================ Google Benchmark
@@ -97,7 +97,7 @@ namespace {
 // anything else is a broken benchmark, so stop loudly (not only in Debug).
 cpm::Bytes checked_wire(const cpm::Message& m) {
   try {
-    return cpm_bench::encode_checked(m);
+    return cpm::testkit::bench::encode_checked(m);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "benchmark setup: %s\n", e.what());
     std::abort();
@@ -116,7 +116,7 @@ void report(benchmark::State& state, std::size_t objects, std::size_t wire_size,
 template <int Version>
 void BM_Encode(benchmark::State& state) {
   auto objects = static_cast<std::size_t>(state.range(0));
-  const cpm::Message message = cpm_bench::make_message(Version, objects);
+  const cpm::Message message = cpm::testkit::bench::make_message(Version, objects);
   const cpm::Bytes wire = checked_wire(message);
   std::uint64_t a0 = g_allocs.load(), b0 = g_alloc_bytes.load();
   for (auto _ : state) {
@@ -130,7 +130,7 @@ void BM_Encode(benchmark::State& state) {
 template <int Version>
 void BM_Decode(benchmark::State& state) {
   auto objects = static_cast<std::size_t>(state.range(0));
-  const cpm::Message message = cpm_bench::make_message(Version, objects);
+  const cpm::Message message = cpm::testkit::bench::make_message(Version, objects);
   const cpm::Bytes wire = checked_wire(message);
   std::uint64_t a0 = g_allocs.load(), b0 = g_alloc_bytes.load();
   for (auto _ : state) {
@@ -144,7 +144,7 @@ void BM_Decode(benchmark::State& state) {
 // v2 with the CDD dialect given: the baseline the default (auto) decode is held to.
 void BM_DecodeV2GivenDialect(benchmark::State& state) {
   auto objects = static_cast<std::size_t>(state.range(0));
-  const cpm::Message message = cpm_bench::make_message(2, objects);
+  const cpm::Message message = cpm::testkit::bench::make_message(2, objects);
   const cpm::Bytes wire = checked_wire(message);
   cpm::DecodeOptions given;
   given.cdd = cpm::Cdd::V2_1_1;
@@ -216,8 +216,8 @@ int main(int argc, char** argv) {
   cpm::Message message;
   cpm::Bytes wire;
   try {
-    message = cpm_bench::make_message(std::stoi(ver), objects);
-    wire = cpm_bench::encode_checked(message);
+    message = cpm::testkit::bench::make_message(std::stoi(ver), objects);
+    wire = cpm::testkit::bench::encode_checked(message);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "setup: %s\n", e.what());
     return 1;

@@ -5,7 +5,7 @@
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(LIBPCAP REQUIRED IMPORTED_TARGET libpcap)
 
-add_library(cpm_capture
+cpm_add_library(capture EXPORT SOURCES
   src/capture_reader.cpp
   src/pcap_writer.cpp
   src/link.cpp
@@ -16,13 +16,8 @@ add_library(cpm_capture
   src/security.cpp
   src/its_packet.cpp
   src/its_frame.cpp)
-add_library(cpm::capture ALIAS cpm_capture)
-target_include_directories(cpm_capture
-  PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
-  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 # libpcap stays private: the public headers do not include pcap.h.
 target_link_libraries(cpm_capture PRIVATE PkgConfig::LIBPCAP)
-target_compile_options(cpm_capture PRIVATE -Wall -Wextra)
 
 if(CPM_BUILD_TESTS)
   add_executable(cpm_capture_tests

@@ -1,11 +1,8 @@
 # cpm_physical: a CPM of either version from its content in SI units (the JSON of
 # docs/physical-input.md), each value turned into its DE; the inverse of cpm::view.
 find_package(nlohmann_json 3.10 REQUIRED)
-add_library(cpm_physical STATIC src/physical.cpp)
-add_library(cpm::physical ALIAS cpm_physical)
-target_include_directories(cpm_physical PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
+cpm_add_library(physical EXPORT SOURCES src/physical.cpp)
 target_link_libraries(cpm_physical PUBLIC cpm_codec nlohmann_json::nlohmann_json)
-target_compile_options(cpm_physical PRIVATE -Wall -Wextra)
 
 if(CPM_BUILD_TESTS)
   add_executable(cpm_physical_tests test/physical_test.cpp)

@@ -12,7 +12,7 @@ void decode_v2(uper::DecodeState& s, v2::CollectivePerceptionMessage& out);
 void encode_v2(uper::EncodeState& s, const v2::CollectivePerceptionMessage& in);
 
 /// PER encoding without validate(); `unchecked`: EncodeState::unchecked (the
-/// test corpora of faulty senders, codec/test/support/unchecked.hpp).
+/// test corpora of faulty senders, cpm/testkit/unchecked.hpp).
 EncodeResult encode_unvalidated(const Message& message, const EncodeOptions& options, bool unchecked);
 
 void validate_v1(const v1::CPM& m, Diagnostics& out);

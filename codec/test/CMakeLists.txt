@@ -1,15 +1,6 @@
-get_filename_component(CPM_INTEROP_DIR "${PROJECT_SOURCE_DIR}/../shared/interop" ABSOLUTE)
-set(CPM_INTEROP_DIR "${CPM_INTEROP_DIR}" CACHE PATH "Folder with the CPMs of other encoders (SOURCES.md)")
-
-add_library(cpm_test_support STATIC support/asn1c_oracle.cpp)
-target_include_directories(cpm_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/codec/src)
-target_link_libraries(cpm_test_support PUBLIC cpm_codec cpm_asn1c_v1 cpm_asn1c_v2 cpm_asn1c_v2cdd4)
-target_compile_definitions(cpm_test_support PUBLIC CPM_INTEROP_DIR="${CPM_INTEROP_DIR}")
-
 add_executable(cpm_codec_tests golden_test.cpp container_test.cpp property_test.cpp view_test.cpp jer_test.cpp
                dialect_test.cpp lenient_test.cpp skim_test.cpp)
-target_include_directories(cpm_codec_tests PRIVATE ${PROJECT_SOURCE_DIR}/codec/bench)  # the benchmark scene
-target_link_libraries(cpm_codec_tests PRIVATE cpm_test_support GTest::gtest GTest::gtest_main rapidcheck rapidcheck_gtest)
+target_link_libraries(cpm_codec_tests PRIVATE cpm::testkit_oracle GTest::gtest GTest::gtest_main rapidcheck rapidcheck_gtest)
 include(GoogleTest)
 # RapidCheck runs 100 cases by default; CI runs more.
 gtest_discover_tests(cpm_codec_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "RC_PARAMS=max_success=1000")
@@ -26,7 +17,7 @@ gtest_discover_tests(cpm_units_test DISCOVERY_TIMEOUT 60)
 
 # Random valid CPMs as files, for the external oracles (Erlang) and fuzz seeds.
 add_executable(cpm-random-corpus random_corpus.cpp)
-target_link_libraries(cpm-random-corpus PRIVATE cpm_test_support)
+target_link_libraries(cpm-random-corpus PRIVATE cpm::testkit_oracle)
 
 # Erlang/OTP asn1 as an independent UPER implementation (where erl is installed).
 add_subdirectory(erlang)

@@ -3,8 +3,8 @@
 #include <gtest/gtest.h>
 
 #include "cpm/codec.hpp"
-#include "support/files.hpp"
-#include "support/messages.hpp"
+#include "cpm/testkit/files.hpp"
+#include "cpm/testkit/messages.hpp"
 
 using namespace cpm;
 

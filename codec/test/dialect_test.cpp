@@ -16,11 +16,11 @@
 #include "cpm/view.hpp"
 #include "cpm/v2/schema.hpp"
 #include "cpm/xer.hpp"
-#include "support/asn1c_oracle.hpp"
-#include "support/files.hpp"
-#include "support/messages.hpp"
-#include "support/random_message.hpp"
-#include "messages.hpp"  // the benchmark scene (codec/bench)
+#include "cpm/testkit/asn1c_oracle.hpp"
+#include "cpm/testkit/files.hpp"
+#include "cpm/testkit/messages.hpp"
+#include "cpm/testkit/random_message.hpp"
+#include "cpm/testkit/bench_scene.hpp"
 
 using namespace cpm;
 
@@ -406,7 +406,7 @@ RC_GTEST_PROP(DialectProperties, AutoAgreesWithTheGivenDialectsOnDamaged4x, ()) 
 // The benchmark scene (3.1 messages with pedestrians, whose 4.x reading fails): read as 3.1.
 TEST(Dialects, TheBenchmarkSceneIsReadAs3_1) {
   for (std::size_t n : {1, 5, 8, 32, 128}) {
-    Message m = cpm_bench::make_message(2, n);
+    Message m = cpm::testkit::bench::make_message(2, n);
     Bytes b = encode(m).bytes.value();
     auto d = decode(b);
     ASSERT_TRUE(d) << d.error->to_string();

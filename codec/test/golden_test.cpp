@@ -4,8 +4,8 @@
 
 #include "cpm/codec.hpp"
 #include "cpm/xer.hpp"
-#include "support/asn1c_oracle.hpp"
-#include "support/files.hpp"
+#include "cpm/testkit/asn1c_oracle.hpp"
+#include "cpm/testkit/files.hpp"
 
 using namespace cpm;
 using cpm::testkit::interop;

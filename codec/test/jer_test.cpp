@@ -9,10 +9,10 @@
 
 #include "cpm/codec.hpp"
 #include "cpm/jer.hpp"
-#include "messages.hpp"
-#include "support/asn1c_oracle.hpp"
-#include "support/files.hpp"
-#include "support/random_message.hpp"
+#include "cpm/testkit/bench_scene.hpp"
+#include "cpm/testkit/asn1c_oracle.hpp"
+#include "cpm/testkit/files.hpp"
+#include "cpm/testkit/random_message.hpp"
 
 using namespace cpm;
 using nlohmann::json;
@@ -186,7 +186,7 @@ TEST(Jer, Asn1cEncoded128ObjectCpmsSurviveJer) {
   for (int version : {1, 2}) {
     SCOPED_TRACE(version);
     const auto form = CpmContainersLength::WithExtensionBit;  // the oracle's v2 schema is patched that way
-    auto ours = encode(cpm_bench::make_message(version, 128), EncodeOptions{.cpm_containers_length = form});
+    auto ours = encode(cpm::testkit::bench::make_message(version, 128), EncodeOptions{.cpm_containers_length = form});
     ASSERT_TRUE(ours);
     auto theirs = testkit::Asn1cOracle::get(version).reencode(*ours.bytes);
     ASSERT_TRUE(theirs.has_value());

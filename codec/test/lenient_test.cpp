@@ -12,9 +12,9 @@
 #include "cpm/codec.hpp"
 #include "cpm/jer.hpp"
 #include "cpm/text.hpp"
-#include "support/messages.hpp"
-#include "support/random_message.hpp"
-#include "support/unchecked.hpp"
+#include "cpm/testkit/messages.hpp"
+#include "cpm/testkit/random_message.hpp"
+#include "cpm/testkit/unchecked.hpp"
 
 using namespace cpm;
 

@@ -1,4 +1,4 @@
-// Properties over random valid messages of both versions (support/random_message.hpp
+// Properties over random valid messages of both versions (cpm/testkit/random_message.hpp
 // reaches every optional member, alternative, enumerator and SIZE bound).
 #include <gtest/gtest.h>
 #include <rapidcheck.h>
@@ -8,9 +8,9 @@
 
 #include "cpm/codec.hpp"
 #include "cpm/xer.hpp"
-#include "support/asn1c_oracle.hpp"
-#include "support/files.hpp"
-#include "support/random_message.hpp"
+#include "cpm/testkit/asn1c_oracle.hpp"
+#include "cpm/testkit/files.hpp"
+#include "cpm/testkit/random_message.hpp"
 
 using namespace cpm;
 

@@ -9,8 +9,8 @@
 #include <random>
 #include <string>
 
-#include "support/random_message.hpp"
-#include "support/unchecked.hpp"
+#include "cpm/testkit/random_message.hpp"
+#include "cpm/testkit/unchecked.hpp"
 
 int main(int argc, char** argv) {
   int version = 1;

@@ -8,7 +8,7 @@
 #include <random>
 
 #include "internal.hpp"
-#include "support/random_message.hpp"
+#include "cpm/testkit/random_message.hpp"
 
 using namespace cpm;
 

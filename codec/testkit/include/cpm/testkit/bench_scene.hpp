@@ -19,7 +19,7 @@
 
 #include "cpm/codec.hpp"
 
-namespace cpm_bench {
+namespace cpm::testkit::bench {
 
 // Munich, Marienplatz: latitude/longitude in 0.1 microdegree.
 inline constexpr std::int64_t kLatitude = 481372600;
@@ -203,4 +203,4 @@ inline cpm::Bytes encode_checked(const cpm::Message& m) {
   return *e.bytes;
 }
 
-}  // namespace cpm_bench
+}  // namespace cpm::testkit::bench

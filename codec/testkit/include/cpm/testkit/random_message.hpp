@@ -31,7 +31,7 @@ struct GenConfig {
   /// Probability that a value, size or ENUMERATED index is outside its (non-
   /// extensible) constraint where the bits of its root form can hold it: the
   /// CPMs of a faulty sender, for lenient reading. Encode them with
-  /// encode_unchecked (support/unchecked.hpp); encode() refuses them.
+  /// encode_unchecked (cpm/testkit/unchecked.hpp); encode() refuses them.
   double violations = 0;
 };
 

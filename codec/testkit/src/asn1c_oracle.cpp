@@ -1,4 +1,4 @@
-#include "asn1c_oracle.hpp"
+#include "cpm/testkit/asn1c_oracle.hpp"
 
 #include <cstdlib>
 #include <stdexcept>
