@@ -38,6 +38,22 @@ std::string Diagnostic::to_string() const {
   return s;
 }
 
+std::string path_member(std::string_view path, std::string_view member) {
+  std::string s(path);
+  if (!s.empty()) s += '.';
+  return s += member;
+}
+
+std::string path_element(std::string_view path, std::size_t index) {
+  return std::string(path) + '[' + std::to_string(index) + ']';
+}
+
+std::string path_join(std::string_view path, std::string_view relative) {
+  if (relative.empty()) return std::string(path);
+  if (relative.front() == '[') return std::string(path) + std::string(relative);
+  return path_member(path, relative);
+}
+
 const char* to_string(Cdd c) { return c == Cdd::V2_4_1 ? "2.4.1" : "2.1.1"; }
 
 const char* to_string(CddReading r) {

@@ -22,7 +22,7 @@ std::string value_text(const typename D::value_type& v, bool cdd4) {
     return std::to_string(v);
   } else if constexpr (D::kind == Kind::Enumerated) {
     auto n = static_cast<long long>(v);
-    const char* name = schema::enumerator_name<D>(n);
+    const char* name = schema::enumerator_or_cdd4_name<D>(n);
     if constexpr (schema::HasCdd4<D>) {
       if (cdd4) return std::to_string(n) + (name ? std::string(" (") + name + ")" : "");
     }

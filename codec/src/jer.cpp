@@ -53,11 +53,7 @@ class Writer {
       if constexpr (schema::HasCdd4<D>) {
         if (cdd4_) return number(x);  // an INTEGER in CDD 4.x
       }
-      const char* name = nullptr;
-      for (auto& e : D::root)
-        if (e.value == x) name = e.name;
-      for (auto& e : D::additions)
-        if (e.value == x) name = e.name;
+      const char* name = schema::enumerator_name<D>(x);
       out_ += '"';
       if (name) {
         out_ += name;
@@ -258,10 +254,7 @@ class Reader {
       }
       if (!j.is_string()) fail(Code::InvalidEncoding, "expected an enumerator name (a string), got " + kind_of(j));
       const auto& name = j.get_ref<const std::string&>();
-      for (auto& e : D::root)
-        if (name == e.name) return void(v = static_cast<typename D::value_type>(e.value));
-      for (auto& e : D::additions)
-        if (name == e.name) return void(v = static_cast<typename D::value_type>(e.value));
+      if (auto x = schema::enumerator_value<D>(name)) return void(v = static_cast<typename D::value_type>(*x));
       constexpr std::string_view unknown = "_unknownEnumerator";
       if (D::extensible && name.starts_with(unknown)) {
         long long k = -1;
@@ -271,10 +264,7 @@ class Reader {
             static_cast<std::size_t>(k) >= D::additions.size() && k < (1 << 20))
           return void(v = static_cast<typename D::value_type>(unknown_enumerator(static_cast<std::size_t>(k))));
       }
-      std::string names;
-      for (auto& e : D::root) names += std::string(names.empty() ? "" : ", ") + e.name;
-      for (auto& e : D::additions) names += std::string(", ") + e.name;
-      fail(Code::ConstraintViolation, "\"" + name + "\" is not one of " + names);
+      fail(Code::ConstraintViolation, "\"" + name + "\" is not one of " + schema::enumerator_names<D>());
     } else if constexpr (D::kind == Kind::Boolean) {
       if (!j.is_boolean()) fail(Code::InvalidEncoding, "expected true or false, got " + kind_of(j));
       v = j.get<bool>();

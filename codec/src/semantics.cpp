@@ -25,9 +25,7 @@ struct Sink {
     out.push_back({Severity::Warning, Code::SemanticRule, join(p, field), std::move(msg), Diagnostic::npos});
   }
   static std::string join(const uper::Path& p, const std::string& field) {
-    std::string s = p.str();
-    if (!field.empty()) s += (s.empty() || field[0] == '[' ? "" : ".") + field;
-    return s;
+    return path_join(p.str(), field);
   }
 };
 
@@ -39,7 +37,7 @@ void unique_ids(Sink& sink, const uper::Path& p, const List& list, const char* f
     if (!id) continue;
     auto [it, fresh] = seen.emplace(*id, i);
     if (!fresh)
-      sink.warn(p, "[" + std::to_string(i) + "]." + field,
+      sink.warn(p, path_member(path_element("", i), field),
                 std::string(field) + " " + std::to_string(*id) + " repeats that of element " + std::to_string(it->second));
   }
 }
@@ -107,8 +105,8 @@ struct V2Rules {
         rsu |= id == 2;
         auto [it, fresh] = seen.emplace(id, i);
         if (!fresh)
-          sink.warn(p, "cpmContainers[" + std::to_string(i) + "].containerId",
-                    "containerId " + std::to_string(id) + " repeats that of cpmContainers[" + std::to_string(it->second) + "]");
+          sink.warn(p, path_member(path_element("cpmContainers", i), "containerId"),
+                    "containerId " + std::to_string(id) + " repeats that of " + path_element("cpmContainers", it->second));
       }
       if (vehicle && rsu)
         sink.warn(p, "cpmContainers",
@@ -121,7 +119,7 @@ struct V2Rules {
                       " objects listed in perceivedObjects");
       for (std::size_t i = 0; i < n; ++i)
         if (!v.perceivedObjects[i].objectId)
-          sink.error(p, "perceivedObjects[" + std::to_string(i) + "].objectId",
+          sink.error(p, path_member(path_element("perceivedObjects", i), "objectId"),
                      "must be PRESENT (WITH COMPONENTS constraint of PerceivedObjects)");
       uper::Path q = p;
       q.push("perceivedObjects");
@@ -132,10 +130,11 @@ struct V2Rules {
       unique_ids(sink, p, v, "sensorId", [](auto& o) { return std::optional<std::int64_t>(o.sensorId); });
     } else if constexpr (std::is_same_v<D, s::TrailerDataSet>) {
       for (std::size_t i = 0; i < v.size(); ++i) {
-        std::string at = "[" + std::to_string(i) + "].";
-        if (v[i].frontOverhang) sink.error(p, at + "frontOverhang", "must be ABSENT (WITH COMPONENTS constraint of TrailerDataSet)");
-        if (v[i].rearOverhang) sink.error(p, at + "rearOverhang", "must be ABSENT (WITH COMPONENTS constraint of TrailerDataSet)");
-        if (v[i].trailerWidth) sink.error(p, at + "trailerWidth", "must be ABSENT (WITH COMPONENTS constraint of TrailerDataSet)");
+        std::string at = path_element("", i);
+        for (auto [present, member] : {std::pair{v[i].frontOverhang.has_value(), "frontOverhang"},
+                                       {v[i].rearOverhang.has_value(), "rearOverhang"},
+                                       {v[i].trailerWidth.has_value(), "trailerWidth"}})
+          if (present) sink.error(p, path_member(at, member), "must be ABSENT (WITH COMPONENTS constraint of TrailerDataSet)");
       }
     } else if constexpr (std::is_same_v<T, v2::MapPosition>) {
       if (v.laneId.has_value() == v.connectionId.has_value())

@@ -196,19 +196,13 @@ class TextWriter {
       auto x = static_cast<long long>(v);
       if constexpr (schema::HasCdd4<D>) {
         if (cdd4_) {  // an INTEGER in CDD 4.x: the number, and its name where 4.x gives one
-          const char* n4 = nullptr;
-          for (auto& e : D::cdd4::named)
-            if (e.value == x) n4 = e.name;
+          const char* n4 = schema::cdd4_name<D>(x);
           out_ += std::to_string(x);
           if (n4) out_ += std::string("  (") + n4 + ")";
           return;
         }
       }
-      const char* name = nullptr;
-      for (auto& e : D::root)
-        if (e.value == x) name = e.name;
-      for (auto& e : D::additions)
-        if (e.value == x) name = e.name;
+      const char* name = schema::enumerator_name<D>(x);
       if (name) {
         out_ += name;
         out_ += " (" + std::to_string(x) + ")";

@@ -37,16 +37,7 @@ class Path {
   void pop() { segs_.pop_back(); }
   std::string str() const {
     std::string s;
-    for (auto& seg : segs_) {
-      if (seg.name) {
-        if (!s.empty()) s += '.';
-        s += seg.name;
-      } else {
-        s += '[';
-        s += std::to_string(seg.index);
-        s += ']';
-      }
-    }
+    for (auto& seg : segs_) s = seg.name ? path_member(s, seg.name) : path_element(s, static_cast<std::size_t>(seg.index));
     return s;
   }
 
@@ -1338,7 +1329,7 @@ void encode(EncodeState& s, const typename D::value_type& v) {
     }
     if constexpr (schema::HasCdd4<D>) {
       if (D::cdd4::value.contains(value)) {
-        const char* n = schema::enumerator_name<D>(value);
+        const char* n = schema::enumerator_or_cdd4_name<D>(value);
         s.fail(Code::ConstraintViolation, "value " + std::to_string(value) + (n ? std::string(" (") + n + ")" : "") +
                                               " exists only in CDD 4.x: " + D::name +
                                               " of CDD 3.1 (TS 102 894-2 V2.1.1) has no such enumerator; encode "

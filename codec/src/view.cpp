@@ -276,7 +276,7 @@ PerceptionView view_v1(const v1::CPM& m) {
   if (p.perceivedObjectContainer)
     for (std::size_t i = 0; i < p.perceivedObjectContainer->size(); ++i) {
       out.objects.push_back(v1_object((*p.perceivedObjectContainer)[i]));
-      out.objects.back().path = "cpm.cpmParameters.perceivedObjectContainer[" + std::to_string(i) + "]";
+      out.objects.back().path = path_element("cpm.cpmParameters.perceivedObjectContainer", i);
     }
   return out;
 }
@@ -380,7 +380,7 @@ std::string vru_sub(const char* profile, typename D::value_type e) {
   auto i = static_cast<std::int64_t>(e);
   std::string s = std::string("vru/") + profile;
   if (i == 0) return s;  // subprofile unavailable
-  const char* n = schema::enumerator_name<D>(i);
+  const char* n = schema::enumerator_or_cdd4_name<D>(i);
   return s + "/" + (n ? std::string(n) : std::to_string(i));
 }
 
@@ -481,8 +481,8 @@ PerceptionView view_v2(const v2::CollectivePerceptionMessage& m) {
     } else if (const auto* po = std::get_if<v2::PerceivedObjectContainer>(&d)) {
       for (std::size_t i = 0; i < po->perceivedObjects.size(); ++i) {
         out.objects.push_back(v2_object(po->perceivedObjects[i]));
-        out.objects.back().path = "payload.cpmContainers[" + std::to_string(k) + "].containerData.perceivedObjects[" +
-                                  std::to_string(i) + "]";
+        out.objects.back().path =
+            path_element(path_member(path_element("payload.cpmContainers", k), "containerData.perceivedObjects"), i);
       }
     }
   }

@@ -26,11 +26,7 @@ class Writer {
       if constexpr (schema::HasCdd4<D>) {
         if (cdd4) return void(out += std::to_string(x));  // an INTEGER in CDD 4.x
       }
-      const char* name = nullptr;
-      for (auto& e : D::root)
-        if (e.value == x) name = e.name;
-      for (auto& e : D::additions)
-        if (e.value == x) name = e.name;
+      const char* name = schema::enumerator_name<D>(x);
       if (name) {
         out += '<';
         out += name;

@@ -2,6 +2,7 @@
 #pragma once
 #include <cstddef>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -48,5 +49,14 @@ struct Diagnostic {
 };
 
 using Diagnostics = std::vector<Diagnostic>;
+
+// Field paths in the form of Diagnostic::path, built by these everywhere (codec, physical,
+// estimation): path_member("payload", "managementContainer") is "payload.managementContainer",
+// path_element("perceivedObjects", 5) is "perceivedObjects[5]"; an empty path gives the bare
+// member ("objectId") or index ("[5]").
+std::string path_member(std::string_view path, std::string_view member);
+std::string path_element(std::string_view path, std::size_t index);
+/// `path` followed by a relative path: "objectId" after a dot, "[3].objectId" without one.
+std::string path_join(std::string_view path, std::string_view relative);
 
 }  // namespace cpm

@@ -5,6 +5,9 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <optional>
+#include <string>
+#include <string_view>
 
 namespace cpm::schema {
 
@@ -52,19 +55,55 @@ constexpr const char* name_in(bool cdd4) {
     return M::name;
 }
 
-/// The name of an ENUMERATED value, or of a named number CDD 4.x gives it; nullptr if none.
+// The one lookup of ENUMERATED identifiers (JER, XER, text, view and the encoder's
+// messages all name values through these).
+
+/// The identifier of an ENUMERATED value of this schema (root or extension
+/// additions); nullptr if none.
 template <class D>
 constexpr const char* enumerator_name(long long value) {
   for (auto& e : D::root)
     if (e.value == value) return e.name;
   for (auto& e : D::additions)
     if (e.value == value) return e.name;
+  return nullptr;
+}
+
+/// The name CDD 4.x gives the number `value` of a type that is an INTEGER there; nullptr if none.
+template <class D>
+constexpr const char* cdd4_name(long long value) {
   if constexpr (HasCdd4<D>) {
     if constexpr (requires { D::cdd4::named; })
       for (auto& e : D::cdd4::named)
         if (e.value == value) return e.name;
   }
   return nullptr;
+}
+
+/// The name of a value in either dialect: the enumerator, else the number CDD 4.x names.
+template <class D>
+constexpr const char* enumerator_or_cdd4_name(long long value) {
+  const char* n = enumerator_name<D>(value);
+  return n ? n : cdd4_name<D>(value);
+}
+
+/// The value of an enumerator identifier (root or additions).
+template <class D>
+constexpr std::optional<long long> enumerator_value(std::string_view name) {
+  for (auto& e : D::root)
+    if (name == e.name) return e.value;
+  for (auto& e : D::additions)
+    if (name == e.name) return e.value;
+  return std::nullopt;
+}
+
+/// "a, b, c": the identifiers of the root, then of the additions.
+template <class D>
+std::string enumerator_names() {
+  std::string out;
+  for (auto& e : D::root) out += std::string(out.empty() ? "" : ", ") + e.name;
+  for (auto& e : D::additions) out += std::string(", ") + e.name;
+  return out;
 }
 
 }  // namespace cpm::schema

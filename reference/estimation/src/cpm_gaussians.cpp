@@ -116,7 +116,7 @@ CpmGaussiansResult cpm_gaussians(const Message& m, const LocalFrame& local, cons
 
   for (const auto& o : v.objects) {
     auto skip = [&](const char* field, std::string message) {
-      g.skipped.push_back(problem(Severity::Warning, o.path + "." + field, std::move(message)));
+      g.skipped.push_back(problem(Severity::Warning, path_member(o.path, field), std::move(message)));
     };
     const char* xf = v1 ? "xDistance" : "position.xCoordinate";
     const char* yf = v1 ? "yDistance" : "position.yCoordinate";
