@@ -56,4 +56,8 @@ if(CPM_BUILD_TESTS)
   add_test(NAME package_consumer
            COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/test-consumer.sh ${CMAKE_BINARY_DIR} ${CMAKE_BINARY_DIR}/package-test)
   set_tests_properties(package_consumer PROPERTIES LABELS package)
+  # The includes keep to the layers (README "Layout"): no library below tools/ includes tools/,
+  # no include cycle between components, no test folder or private header of another one.
+  find_package(Python3 REQUIRED COMPONENTS Interpreter)
+  add_test(NAME layers COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/check-layers.py ${PROJECT_SOURCE_DIR})
 endif()

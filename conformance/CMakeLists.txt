@@ -15,7 +15,3 @@ if(CPM_BUILD_TESTS)
   include(GoogleTest)
   gtest_discover_tests(cpm_conform_tests)
 endif()
-
-# The capture cpm-conform is benchmarked on (scripts/bench-conform.sh, docs/benchmarks.md).
-add_executable(cpm-bench-conform-capture bench/make_conform_capture.cpp)
-target_link_libraries(cpm-bench-conform-capture PRIVATE cpm_generation cpm_capture)

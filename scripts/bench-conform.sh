@@ -11,7 +11,7 @@ runs=${RUNS:-3}
 cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release -DCPM_BUILD_TESTS=OFF -DCPM_BUILD_BENCHMARKS=OFF >/dev/null
 cmake --build "$build" -j"$(nproc)" --target cpm-conform cpm-bench-conform-capture >/dev/null
 conform=$build/tools/cpm-conform/cpm-conform
-make=$build/conformance/cpm-bench-conform-capture
+make=$build/tools/bench/cpm-bench-conform-capture
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 measure() {  # best wall time (s) and its peak RSS (KiB) over $runs runs

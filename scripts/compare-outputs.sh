@@ -35,7 +35,9 @@ while IFS= read -r f; do inputs+=("$f"); done < <(find "$old/codec/test/erlang" 
   inputs+=("$work/inputs/bench-v2.pcap")
 captures=()
 for v in 1 2; do
-  "$old/conformance/cpm-bench-conform-capture" "$v" 2 20 "$work/inputs/conform-v$v.pcap" >/dev/null 2>&1 &&
+  make_conform=$old/tools/bench/cpm-bench-conform-capture
+  [ -x "$make_conform" ] || make_conform=$old/conformance/cpm-bench-conform-capture  # before it moved
+  "$make_conform" "$v" 2 20 "$work/inputs/conform-v$v.pcap" >/dev/null 2>&1 &&
     captures+=("$work/inputs/conform-v$v.pcap")
 done
 

@@ -16,7 +16,7 @@ examples=("$here"/examples/*.uper)
 "$craft" --from jer "$here/build/examples.jsonl" --format pcap --output "$here/build/examples.pcap"
 "$dump" --format jer "$here/build/examples.pcap" | cut -c1-160
 # 30 s of an RSU running the reference generation service at 10 Hz, judged by cpm-conform.
-"$here/build/conformance/cpm-bench-conform-capture" 2 1 30 "$here/build/rsu-30s.pcap" >/dev/null
+"$here/build/tools/bench/cpm-bench-conform-capture" 2 1 30 "$here/build/rsu-30s.pcap" >/dev/null
 "$here/build/tools/cpm-conform/cpm-conform" "$here/build/rsu-30s.pcap"
 # The paper's transformation study (test 1, V2I beside V2V) through real CPMs: ellipses.csv, summary.json, figures.
 "$here/build/tools/cpm-reference/cpm-reference" transform-study --test 1 --case v2i --output "$here/build/transform-study" >/dev/null
