@@ -8,6 +8,7 @@ add_library(cpm_codec
   src/text.cpp
   src/hex.cpp
   src/view.cpp
+  src/rules.cpp
   src/units.cpp
   src/confidence.cpp)
 add_library(cpm::codec ALIAS cpm_codec)

@@ -7,7 +7,7 @@ target_link_libraries(cpm_test_support PUBLIC cpm_codec cpm_asn1c_v1 cpm_asn1c_v
 target_compile_definitions(cpm_test_support PUBLIC CPM_INTEROP_DIR="${CPM_INTEROP_DIR}")
 
 add_executable(cpm_codec_tests golden_test.cpp container_test.cpp property_test.cpp view_test.cpp jer_test.cpp
-               dialect_test.cpp lenient_test.cpp skim_test.cpp)
+               dialect_test.cpp lenient_test.cpp skim_test.cpp rules_test.cpp)
 target_include_directories(cpm_codec_tests PRIVATE ${PROJECT_SOURCE_DIR}/codec/bench)  # the benchmark scene
 target_link_libraries(cpm_codec_tests PRIVATE cpm_test_support GTest::gtest GTest::gtest_main rapidcheck rapidcheck_gtest)
 include(GoogleTest)

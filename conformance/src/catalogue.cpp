@@ -3,8 +3,6 @@
 #include <algorithm>
 #include <array>
 
-#include "limits.hpp"
-
 namespace cpm::conform {
 
 const char* to_string(Verdict v) {

@@ -4,24 +4,11 @@
 #include <functional>
 #include <numbers>
 
+#include "cpm/rules.hpp"
 #include "cpm/view.hpp"
 
 namespace cpm::conform {
 namespace {
-
-// TS 103 324 clause 6.1.2.3: Type-A are VRU pedestrians, bicyclists and animals, groups and
-// "other"; motorcyclists and vehicles are Type-B. v1 has persons and animals. The class that
-// counts is the most confident one.
-bool type_a(const PerceptionView::Object& o) {
-  const PerceptionView::Class* best = nullptr;
-  for (auto& c : o.classes)
-    if (!best || c.confidence.value_or(0) > best->confidence.value_or(0)) best = &c;
-  if (!best) return false;
-  const std::string& n = best->name;
-  auto starts = [&](const char* p) { return n.rfind(p, 0) == 0; };
-  if (starts("vru/motorcyclist")) return false;
-  return starts("vru/") || starts("group") || starts("other/") || starts("person/") || starts("animal/");
-}
 
 void add_view(MessageFacts& f, const PerceptionView& v, bool rotate_by_heading) {
   f.latitude_deg = v.reference_position.latitude_deg;
@@ -50,7 +37,7 @@ void add_view(MessageFacts& f, const PerceptionView& v, bool rotate_by_heading) 
       of.speed_mps = std::hypot(ve, vn);
       of.direction_deg = std::atan2(vn, ve) * 180 / std::numbers::pi;
     }
-    of.type_a = type_a(o);
+    of.type_a = rules::type_a(o);
     if (o.age_s) of.age_ms = *o.age_s * 1000;
     for (int id : o.sensor_ids) of.sensor_ids.push_back(id);
     f.objects.push_back(std::move(of));
@@ -104,7 +91,7 @@ MessageFacts facts_v1(const v1::CPM& m) {
       auto& o = (*p.perceivedObjectContainer)[i];
       f.objects[i].measurement_raw = o.timeOfMeasurement;
       f.objects[i].age_raw = o.objectAge;
-      f.objects[i].age_at_cap = o.objectAge && *o.objectAge >= 1500;
+      f.objects[i].age_at_cap = o.objectAge && *o.objectAge >= rules::kObjectAgeMax_ms;
     }
   }
   return f;
@@ -149,7 +136,7 @@ MessageFacts facts_v2(const v2::CollectivePerceptionMessage& m) {
   for (std::size_t i = 0; i < f.objects.size() && i < raw.size(); ++i) {
     f.objects[i].measurement_raw = raw[i]->measurementDeltaTime;
     f.objects[i].age_raw = raw[i]->objectAge;
-    f.objects[i].age_at_cap = raw[i]->objectAge && *raw[i]->objectAge >= 1500;
+    f.objects[i].age_at_cap = raw[i]->objectAge && *raw[i]->objectAge >= rules::kObjectAgeMax_ms;
   }
   return f;
 }

@@ -13,6 +13,7 @@
 
 #include "cpm/capture/its_frame.hpp"
 #include "cpm/capture/its_packet.hpp"
+#include "cpm/rules.hpp"
 #include "facts.hpp"
 #include "limits.hpp"
 
@@ -397,7 +398,7 @@ void Judge::Impl::judge(Station& s, const MessageFacts& f, const DecodeResult& d
 
   // Does this message continue the open event (another segment of it)?
   bool same_event = s.open && s.cur.segmented && f.segment && f.reference == s.cur.reference &&
-                    t_ms - s.cur.t_ms < static_cast<double>(kGenCpmMax);
+                    t_ms - s.cur.t_ms < static_cast<double>(rules::kGenCpmMax_ms);
   if (!same_event) begin_event(s, f, frame, t_ms);
   Event& ev = s.cur;
 
@@ -476,7 +477,7 @@ void Judge::Impl::judge(Station& s, const MessageFacts& f, const DecodeResult& d
       if (s.version == 2) {
         if (o.measurement_raw == -2048 || o.measurement_raw == 2047)
           warn(fmt("perceivedObjects[%zu].measurementDeltaTime %lld (saturated)", i, (long long)o.measurement_raw));
-        else if (o.age_raw && *o.age_raw > 1500)
+        else if (o.age_raw && *o.age_raw > rules::kObjectAgeMax_ms)
           warn(fmt("perceivedObjects[%zu].objectAge %lld above 1500", i, (long long)*o.age_raw));
         else
           s.tally[TIM005].see(Verdict::Pass, frame, [] { return std::string(); });
@@ -520,13 +521,13 @@ void Judge::Impl::judge(Station& s, const MessageFacts& f, const DecodeResult& d
     for (std::size_t i = 0; i < f.free_space_sensor_ids.size(); ++i) check(f.free_space_sensor_ids[i], "free space addendum", i);
     if (f.has_free_space) {
       bool recent = f.has_sensor_information || ev.sensor_information ||
-                    (s.last_sensor_ms && t_ms - *s.last_sensor_ms <= static_cast<double>(kAddSensorInformation + kJitter));
+                    (s.last_sensor_ms && t_ms - *s.last_sensor_ms <= static_cast<double>(rules::kAddSensorInformation_ms + kJitter));
       if (recent)
         s.tally[FMT011].see(Verdict::Pass, frame, [] { return std::string(); });
       else
         s.tally[FMT011].see(Verdict::Warn, frame, [&] {
           return fmt("frame %llu: a free space addendum without sensor information in the last %lld ms", (unsigned long long)frame,
-                     (long long)kAddSensorInformation);
+                     (long long)rules::kAddSensorInformation_ms);
         });
     }
   }
@@ -561,10 +562,10 @@ void Judge::Impl::judge(Station& s, const MessageFacts& f, const DecodeResult& d
         });
       }
     }
-    if (f.regions.size() > static_cast<std::size_t>(kMaxPerceptionRegions)) {
+    if (f.regions.size() > static_cast<std::size_t>(rules::kMaxPerceptionRegions)) {
       clean = false;
       s.tally[FMT010].see(Verdict::Warn, frame, [&] {
-        return fmt("frame %llu: %zu perception regions (MaxPerceptionRegions is %d)", (unsigned long long)frame, f.regions.size(), kMaxPerceptionRegions);
+        return fmt("frame %llu: %zu perception regions (MaxPerceptionRegions is %d)", (unsigned long long)frame, f.regions.size(), rules::kMaxPerceptionRegions);
       });
     }
     if (clean) s.tally[FMT010].see(Verdict::Pass, frame, [] { return std::string(); });
@@ -694,15 +695,15 @@ void Judge::Impl::begin_event(Station& s, const MessageFacts& f, std::uint64_t f
       ++s.intervals;
       sum.interval_min_ms = std::min(sum.interval_min_ms.value_or(interval), interval);
       sum.interval_max_ms = std::max(sum.interval_max_ms.value_or(interval), interval);
-      if (interval < static_cast<double>(kGenCpmMin - kJitter))
+      if (interval < static_cast<double>(rules::kGenCpmMin_ms - kJitter))
         at(TIM001, Verdict::Fail, fmt("%.1f ms after the previous CPM (frame %llu); T_GenCpmMin is %lld ms", interval,
-                                      (unsigned long long)p.frame, (long long)kGenCpmMin));
+                                      (unsigned long long)p.frame, (long long)rules::kGenCpmMin_ms));
       else
         at(TIM001, Verdict::Pass, "");
-      if (interval > static_cast<double>(kGenCpmMax + kEventGranularity))
+      if (interval > static_cast<double>(rules::kGenCpmMax_ms + kEventGranularity))
         at(TIM002, opt.lossy ? Verdict::Inconc : Verdict::Fail,
            fmt("%.1f ms after the previous CPM (frame %llu); T_GenCpmMax is %lld ms", interval, (unsigned long long)p.frame,
-               (long long)kGenCpmMax));
+               (long long)rules::kGenCpmMax_ms));
       else
         at(TIM002, Verdict::Pass, "");
     }
@@ -756,7 +757,7 @@ void Judge::Impl::close_event(Station& s) {
     double since_ref = s.last_sensor_ms.value_or(s.first_event_ms.value_or(ev.t_ms));
     double since = ev.t_ms - since_ref;
     if (ev.sensor_information) {
-      if (s.last_sensor_ms && since < static_cast<double>(kAddSensorInformation - kJitter) &&
+      if (s.last_sensor_ms && since < static_cast<double>(rules::kAddSensorInformation_ms - kJitter) &&
           ev.sensor_fingerprint == s.last_sensor_fingerprint)
         at(CAD002, Verdict::Warn, fmt("unchanged sensor information again %.1f ms after frame %llu", since, (unsigned long long)s.last_sensor_frame));
       else if (s.prev)
@@ -764,7 +765,7 @@ void Judge::Impl::close_event(Station& s) {
       s.last_sensor_ms = ev.t_ms;
       s.last_sensor_frame = ev.sensor_frame;
       s.last_sensor_fingerprint = ev.sensor_fingerprint;
-    } else if (since >= static_cast<double>(kAddSensorInformation + kJitter)) {
+    } else if (since >= static_cast<double>(rules::kAddSensorInformation_ms + kJitter)) {
       at(CAD002, opt.lossy ? Verdict::Inconc : Verdict::Fail,
          s.last_sensor_ms ? fmt("no sensor information container %.1f ms after the last one (frame %llu)", since, (unsigned long long)s.last_sensor_frame)
                           : fmt("no sensor information container %.1f ms after the station's first CPM", since));
@@ -791,7 +792,7 @@ void Judge::Impl::close_event(Station& s) {
       at(SEG002, Verdict::Pass, "");
   }
   s.event_times.push_back(ev.t_ms);
-  while (!s.event_times.empty() && s.event_times.front() < ev.t_ms - static_cast<double>(kObjectMemory + kGenCpmMax))
+  while (!s.event_times.empty() && s.event_times.front() < ev.t_ms - static_cast<double>(kObjectMemory + rules::kGenCpmMax_ms))
     s.event_times.pop_front();
   if (++s.events_since_prune >= 64) {
     s.events_since_prune = 0;
@@ -820,7 +821,7 @@ void Judge::Impl::objects(Station& s, const MessageFacts& f, std::uint64_t frame
   for (auto& o : f.objects) {
     if (!o.type_a || !o.id) continue;
     auto it = s.objects.find(*o.id);
-    if (it != s.objects.end() && t - it->second.last_ms >= static_cast<double>(kTypeAPeriod - kJitter)) ev.type_a_due = true;
+    if (it != s.objects.end() && t - it->second.last_ms >= static_cast<double>(rules::kTypeAPeriod_ms - kJitter)) ev.type_a_due = true;
   }
   auto at = [&](Tp tp, Verdict v, auto&& what) { s.tally[tp].see(v, frame, [&] { return fmt("frame %llu: ", (unsigned long long)frame) + what(); }); };
   for (auto& o : f.objects) {
@@ -856,7 +857,7 @@ void Judge::Impl::objects(Station& s, const MessageFacts& f, std::uint64_t frame
     } else {
       ObjectState& st = it->second;
       const double gap = t - st.last_ms;
-      const double period = static_cast<double>(o.type_a ? kTypeAPeriod : kGenCpmMax);
+      const double period = static_cast<double>(o.type_a ? rules::kTypeAPeriod_ms : rules::kGenCpmMax_ms);
       bool redetected = o.age_ms && !o.age_at_cap && *o.age_ms < gap - static_cast<double>(kJitter);
       bool late = !redetected && event_between(s, st.last_ms + period + static_cast<double>(kJitter), t);
       Tp late_tp = o.type_a ? OBJ003 : OBJ002;
@@ -866,7 +867,7 @@ void Judge::Impl::objects(Station& s, const MessageFacts& f, std::uint64_t frame
                      (long long)id, gap, (unsigned long long)st.last_frame, period);
         });
       if (o.type_a) {
-        if (!late && gap < static_cast<double>(kTypeAPeriod - kJitter) && !ev.type_a_due)
+        if (!late && gap < static_cast<double>(rules::kTypeAPeriod_ms - kJitter) && !ev.type_a_due)
           at(OBJ003, Verdict::Warn, [&] {
             return fmt("Type-A object %lld re-included %.0f ms after frame %llu though no Type-A object was due", (long long)id, gap,
                        (unsigned long long)st.last_frame);
@@ -876,18 +877,18 @@ void Judge::Impl::objects(Station& s, const MessageFacts& f, std::uint64_t frame
       } else {
         if (!late) at(OBJ002, Verdict::Pass, [] { return std::string(); });
         // OBJ-001: a re-inclusion within T_GenCpmMax needs a trigger
-        if (gap < static_cast<double>(kGenCpmMax - kJitter)) {
+        if (gap < static_cast<double>(rules::kGenCpmMax_ms - kJitter)) {
           if (!east || !st.east) {
             at(OBJ001, Verdict::Inconc, [&] { return fmt("object %lld: no position to compare", (long long)id); });
           } else {
             double moved = std::hypot(*east - *st.east, *north - *st.north);
             double dv = o.speed_mps && st.speed ? std::abs(*o.speed_mps - *st.speed) : 0.0;
-            double dd = o.direction_deg && st.direction && *o.speed_mps >= kMinSpeedForDirection_mps &&
-                                *st.speed >= kMinSpeedForDirection_mps
+            double dd = o.direction_deg && st.direction && *o.speed_mps >= rules::kMinSpeedForDirection_mps &&
+                                *st.speed >= rules::kMinSpeedForDirection_mps
                             ? std::abs(wrap_deg(*o.direction_deg - *st.direction))
                             : 0.0;
-            if (moved > kPositionChange_m - kPositionSlack_m || dv > kSpeedChange_mps - kSpeedSlack_mps ||
-                dd > kDirectionChange_deg - kDirectionSlack_deg)
+            if (moved > rules::kPositionChange_m - kPositionSlack_m || dv > rules::kSpeedChange_mps - kSpeedSlack_mps ||
+                dd > rules::kDirectionChange_deg - kDirectionSlack_deg)
               at(OBJ001, Verdict::Pass, [] { return std::string(); });
             else
               at(OBJ001, Verdict::Warn, [&] {

@@ -5,7 +5,6 @@
 # of CPMs fed to the judge) are their support.
 add_executable(cpm_integration_tests judge_test.cpp dialect_judge_test.cpp generation_test.cpp)
 target_link_libraries(cpm_integration_tests PRIVATE cpm_conform cpm_generation GTest::gtest_main)
-# dialect_judge_test reads the judge's Type-A rule from conformance/src/facts.hpp.
-target_include_directories(cpm_integration_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/conformance/src)
+target_include_directories(cpm_integration_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 include(GoogleTest)
 gtest_discover_tests(cpm_integration_tests DISCOVERY_TIMEOUT 60)

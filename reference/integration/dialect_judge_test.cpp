@@ -7,10 +7,11 @@
 #include <optional>
 
 #include "scene.hpp"
-#include "facts.hpp"  // conformance/src: the Type-A rule (issue 13: into the one header of the standard's rules)
 #include "capture_builder.hpp"
 #include "cpm/codec.hpp"
 #include "cpm/reference/generation.hpp"
+#include "cpm/rules.hpp"
+#include "cpm/view.hpp"
 
 namespace ct = cpm::conform::test;
 using cpm::Cdd;
@@ -68,9 +69,10 @@ v2::ObjectClassWithConfidence other(std::int64_t confidence) {
   return {v2::ObjectClass{std::in_place_index<3>, 0}, confidence};  // otherSubClass unknown(0)
 }
 
+// Type-A as the judge reads it: the rule on the most confident class.
 bool type_a_of(const cpm::DecodeResult& d) {
-  for (auto& o : cpm::conform::facts_of(*d.message).objects)
-    if (o.id == kPedestrian) return o.type_a;
+  for (auto& o : cpm::view(*d.message).objects)
+    if (o.id == kPedestrian) return cpm::rules::type_a(o);
   ADD_FAILURE() << "no pedestrian";
   return false;
 }

@@ -7,14 +7,10 @@
 #include <unordered_set>
 
 #include "cpm/physical.hpp"
+#include "cpm/rules.hpp"
 
 namespace cpm::reference {
 namespace {
-
-// TS 103 324 Annex F, in ms and SI units.
-constexpr std::int64_t kGenCpmMax = 1000, kTypeAPeriod = 500, kAddSensorInformation = 1000;
-constexpr double kPositionChange = 4.0, kSpeedChange = 0.5, kDirectionChange = 4.0, kMinSpeedForDirection = 0.5;
-constexpr double kMaxAge_s = 1.5;  // objectAge saturates at 1500 ms in both versions
 
 double direction_deg(double vx, double vy) { return std::atan2(vy, vx) * 180 / std::numbers::pi; }
 
@@ -29,21 +25,17 @@ double wrap_deg(double d) {
 GenerationService::GenerationService(StationConfig config) : cfg_(std::move(config)) {}
 
 bool GenerationService::type_a(const PerceivedObject& o) const {
-  const std::string& n = o.class_name;
-  auto starts = [&](const char* p) { return n.rfind(p, 0) == 0; };
-  if (starts("vru/motorcyclist")) return false;
-  return starts("vru/") || starts("group") || starts("other/") || starts("person/") || starts("animal/") ||
-         n == "pedestrian";
+  return rules::type_a(o.class_name) || o.class_name == "pedestrian";
 }
 
 bool GenerationService::due(const PerceivedObject& o, const Last* last, std::int64_t now_ms) const {
   if (!last) return true;  // first detected since the last generation event
-  if (now_ms - last->t_ms >= kGenCpmMax) return true;
+  if (now_ms - last->t_ms >= rules::kGenCpmMax_ms) return true;
   double speed = std::hypot(o.vx_mps, o.vy_mps);
-  if (std::hypot(o.x_m - last->x, o.y_m - last->y) > kPositionChange) return true;
-  if (std::abs(speed - last->speed) > kSpeedChange) return true;
-  return speed >= kMinSpeedForDirection && last->speed >= kMinSpeedForDirection &&
-         std::abs(wrap_deg(direction_deg(o.vx_mps, o.vy_mps) - last->direction_deg)) > kDirectionChange;
+  if (std::hypot(o.x_m - last->x, o.y_m - last->y) > rules::kPositionChange_m) return true;
+  if (std::abs(speed - last->speed) > rules::kSpeedChange_mps) return true;
+  return speed >= rules::kMinSpeedForDirection_mps && last->speed >= rules::kMinSpeedForDirection_mps &&
+         std::abs(wrap_deg(direction_deg(o.vx_mps, o.vy_mps) - last->direction_deg)) > rules::kDirectionChange_deg;
 }
 
 Message GenerationService::build(std::int64_t now_ms, bool with_sensors, std::span<const PerceivedObject* const> objects) const {
@@ -67,7 +59,7 @@ Message GenerationService::build(std::int64_t now_ms, bool with_sensors, std::sp
     for (auto* o : objects)
       doc["perceivedObjects"].push_back(
           {{"id", o->id},
-           {"age_s", std::clamp(o->age_s, 0.0, kMaxAge_s)},
+           {"age_s", std::clamp(o->age_s, 0.0, rules::kObjectAgeMax_ms / 1000.0)},
            {"position", {{"x_m", o->x_m}, {"y_m", o->y_m}, {"sigma_m", {o->sigma_position_m, o->sigma_position_m}}}},
            {"velocity", {{"x_mps", o->vx_mps}, {"y_mps", o->vy_mps}, {"sigma_mps", {o->sigma_velocity_mps, o->sigma_velocity_mps}}}},
            {"classification", {{{"class", o->class_name}, {"confidence", o->class_confidence}}}},
@@ -83,7 +75,7 @@ std::vector<Bytes> GenerationService::generate(std::int64_t now_ms, std::span<co
   bool type_a_due = false;
   for (auto& o : objects) {
     auto it = last_.find(o.id);
-    if (type_a(o) && it != last_.end() && now_ms - it->second.t_ms >= kTypeAPeriod) type_a_due = true;
+    if (type_a(o) && it != last_.end() && now_ms - it->second.t_ms >= rules::kTypeAPeriod_ms) type_a_due = true;
   }
   std::vector<const PerceivedObject*> selected;
   for (auto& o : objects) {
@@ -91,7 +83,7 @@ std::vector<Bytes> GenerationService::generate(std::int64_t now_ms, std::span<co
     const Last* last = it == last_.end() ? nullptr : &it->second;
     if (type_a(o) ? (!last || type_a_due) : due(o, last, now_ms)) selected.push_back(&o);
   }
-  const bool sensors = !cfg_.sensors.empty() && (!last_sensor_ms_ || now_ms - *last_sensor_ms_ >= kAddSensorInformation);
+  const bool sensors = !cfg_.sensors.empty() && (!last_sensor_ms_ || now_ms - *last_sensor_ms_ >= rules::kAddSensorInformation_ms);
   std::vector<Bytes> out;
   if (selected.empty() && !sensors) {
     std::erase_if(last_, [&](auto& kv) {

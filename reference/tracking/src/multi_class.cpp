@@ -5,31 +5,6 @@
 
 namespace cpm::reference {
 
-std::string_view to_string(RoadUserClass c) {
-  switch (c) {
-    case RoadUserClass::vehicle: return "vehicle";
-    case RoadUserClass::pedestrian: return "pedestrian";
-    case RoadUserClass::cyclist: return "cyclist";
-    case RoadUserClass::animal: return "animal";
-    case RoadUserClass::other: return "other";
-  }
-  return "other";
-}
-
-std::optional<RoadUserClass> road_user_class(std::string_view name) {
-  auto is = [&](std::string_view p) { return name == p || (name.substr(0, p.size()) == p && name[p.size()] == '/'); };
-  if (name.empty() || name == "unknown") return std::nullopt;
-  // v2 "vehicle/<TrafficParticipantType>" also names road users that are not vehicles.
-  if (is("vehicle/pedestrian") || is("vru/pedestrian") || is("person/pedestrian")) return RoadUserClass::pedestrian;
-  if (is("vehicle/cyclist") || is("vehicle/lightVruVehicle") || is("vru/bicyclistAndLightVruVehicle") ||
-      is("person/cyclist"))
-    return RoadUserClass::cyclist;
-  if (is("vehicle/animal") || is("vru/animal") || is("animal")) return RoadUserClass::animal;
-  if (is("vehicle/roadSideUnit")) return RoadUserClass::other;
-  if (is("vehicle") || is("vru/motorcyclist")) return RoadUserClass::vehicle;  // motorised two-wheelers too
-  return RoadUserClass::other;
-}
-
 MultiClassTracker::MultiClassTracker(const std::map<RoadUserClass, GmPhdParameters>& classes) {
   if (classes.empty()) throw std::invalid_argument("MultiClassTracker: no class to track");
   for (const auto& [c, p] : classes) filters_.emplace(c, GmPhdFilter(p));

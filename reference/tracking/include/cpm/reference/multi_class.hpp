@@ -10,24 +10,20 @@
 #include <vector>
 
 #include "cpm/reference/gm_phd.hpp"
+#include "cpm/rules.hpp"
 
 namespace cpm::reference {
 
-enum class RoadUserClass { vehicle, pedestrian, cyclist, animal, other };
+/// The road-user kinds of cpm::rules (vehicle, pedestrian, cyclist, animal, other).
+using RoadUserClass = rules::RoadUserKind;
+using rules::to_string;
 
-std::string_view to_string(RoadUserClass c);
-
-/// The class of a cpm::view class name ("<class>/<subclass>[/...]", docs of cpm::PerceptionView):
-///  pedestrian: "vru/pedestrian...", "person/pedestrian", v2 "vehicle/pedestrian";
-///  cyclist: "vru/bicyclistAndLightVruVehicle...", "person/cyclist", v2 "vehicle/cyclist",
-///           "vehicle/lightVruVehicle";
-///  animal: "animal/...", "vru/animal...", v2 "vehicle/animal";
-///  vehicle: every other "vehicle/..." (mopeds and motorcycles too: vehicle dynamics), and
-///           "vru/motorcyclist...";
-///  other: anything else with a class ("other/...", "group", the other "person/..." and "vru/...",
-///         v2 "vehicle/roadSideUnit").
+/// The class of a cpm::view class name: cpm::rules::road_user_kind (the kind of road user,
+/// not the standard's Type-A / Type-B: a v2 "vehicle/pedestrian" is tracked as a pedestrian).
 /// nullopt for "unknown" and "" (no class to sort the detection by).
-std::optional<RoadUserClass> road_user_class(std::string_view view_class_name);
+inline std::optional<RoadUserClass> road_user_class(std::string_view view_class_name) {
+  return rules::road_user_kind(view_class_name);
+}
 
 struct ClassifiedMeasurement {
   RoadUserClass cls = RoadUserClass::other;
