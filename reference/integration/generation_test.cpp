@@ -1,5 +1,8 @@
 #include <gtest/gtest.h>
 
+#include <map>
+#include <vector>
+
 #include "capture_builder.hpp"
 #include "cpm/codec.hpp"
 #include "cpm/reference/generation.hpp"
@@ -83,6 +86,38 @@ TEST_P(Generation, IncludesObjectsByTheRules) {
   EXPECT_EQ(n[1], 6);          // 10 m/s: every 0.5 s (moved > 4 m)
   EXPECT_EQ(n[4], 6);          // pedestrian: Type-A every 500 ms
   EXPECT_GT(n[3], 3);          // turning bus: its direction changes 1 degree per event
+}
+
+// The inclusion rule reads the class the message carries: a short name the physical input takes
+// ("pedestrian", "bicyclist") follows the rule of the class it names. Parked objects: Type-A
+// ones go every 500 ms with the group, Type-B ones every T_GenCpmMax.
+TEST_P(Generation, ShortClassNamesFollowTheRuleOfTheirClass) {
+  struct Case {
+    const char* name;
+    bool type_a;
+  };
+  const std::vector<Case> cases =
+      GetParam() == 1
+          ? std::vector<Case>{{"pedestrian", true}, {"cyclist", true}, {"personGroup", true}, {"passengerCar", false}, {"moped", false}}
+          : std::vector<Case>{{"pedestrian", true}, {"bicyclist", true}, {"road-worker", true}, {"passengerCar", false}, {"moped", false}};
+  cpm::reference::StationConfig c;
+  c.version = GetParam();
+  GenerationService g(c);
+  std::vector<cpm::reference::PerceivedObject> objs;
+  for (std::size_t i = 0; i < cases.size(); ++i) {
+    cpm::reference::PerceivedObject o;
+    o.id = static_cast<std::int64_t>(i + 1), o.x_m = 10.0 * static_cast<double>(i), o.class_name = cases[i].name;
+    objs.push_back(o);
+  }
+  std::map<int, int> n;
+  const std::int64_t t0 = ct::its_ms(1767225600.0);
+  for (int k = 0; k < 30; ++k)
+    for (auto& b : g.generate(t0 + 100 * k, objs)) {
+      auto d = cpm::decode(b);
+      ASSERT_TRUE(d);
+      for (auto& o : cpm::view(*d.message).objects) ++n[*o.id];
+    }
+  for (std::size_t i = 0; i < cases.size(); ++i) EXPECT_EQ(n[static_cast<int>(i + 1)], cases[i].type_a ? 6 : 3) << cases[i].name;
 }
 
 INSTANTIATE_TEST_SUITE_P(Versions, Generation, ::testing::Values(1, 2), [](auto& i) { return "v" + std::to_string(i.param); });

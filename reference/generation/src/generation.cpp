@@ -8,6 +8,7 @@
 
 #include "cpm/physical.hpp"
 #include "cpm/rules.hpp"
+#include "cpm/view.hpp"
 
 namespace cpm::reference {
 namespace {
@@ -24,8 +25,18 @@ double wrap_deg(double d) {
 
 GenerationService::GenerationService(StationConfig config) : cfg_(std::move(config)) {}
 
-bool GenerationService::type_a(const PerceivedObject& o) const {
-  return rules::type_a(o.class_name) || o.class_name == "pedestrian";
+// The rule goes by the class the message carries, and class_name may be any name the physical
+// input takes ("pedestrian" for "vru/pedestrian"): each name is read back once from a message
+// holding only that class.
+bool GenerationService::type_a(const PerceivedObject& o) {
+  auto it = type_a_.find(o.class_name);
+  if (it == type_a_.end()) {
+    PerceivedObject probe;
+    probe.class_name = o.class_name;
+    const PerceivedObject* one[] = {&probe};
+    it = type_a_.emplace(o.class_name, rules::type_a(view(build(0, false, one)).objects.at(0))).first;
+  }
+  return it->second;
 }
 
 bool GenerationService::due(const PerceivedObject& o, const Last* last, std::int64_t now_ms) const {

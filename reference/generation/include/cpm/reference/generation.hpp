@@ -23,7 +23,9 @@ struct PerceivedObject {
   double x_m = 0, y_m = 0;       ///< East, North
   double vx_mps = 0, vy_mps = 0;
   double sigma_position_m = 0.3, sigma_velocity_mps = 0.3;
-  /// cpm::view class name ("vehicle/passengerCar", "vru/pedestrian"; v1 "person/pedestrian").
+  /// cpm::view class name ("vehicle/passengerCar", "vru/pedestrian"; v1 "person/pedestrian"), or
+  /// any short form the physical input takes ("pedestrian"); the inclusion rule reads the class
+  /// the message carries (cpm::rules::type_a).
   std::string class_name = "vehicle/passengerCar";
   double class_confidence = 0.9;
   double age_s = 0;  ///< since first detection
@@ -60,13 +62,14 @@ class GenerationService {
     std::int64_t t_ms = 0;
     double x = 0, y = 0, speed = 0, direction_deg = 0;
   };
-  bool type_a(const PerceivedObject& o) const;
+  bool type_a(const PerceivedObject& o);
   bool due(const PerceivedObject& o, const Last* last, std::int64_t now_ms) const;
   Message build(std::int64_t now_ms, bool with_sensors, std::span<const PerceivedObject* const> objects) const;
 
   StationConfig cfg_;
   std::optional<std::int64_t> last_sensor_ms_;
   std::unordered_map<std::int64_t, Last> last_;
+  std::unordered_map<std::string, bool> type_a_;  ///< by class_name
 };
 
 }  // namespace cpm::reference
