@@ -9,6 +9,7 @@ cpm_add_library(codec EXPORT SOURCES
   src/text.cpp
   src/hex.cpp
   src/view.cpp
+  src/rules.cpp
   src/units.cpp
   src/confidence.cpp)
 add_dependencies(cpm_codec cpm_model_v1 cpm_model_v2)
