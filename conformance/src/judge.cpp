@@ -55,23 +55,11 @@ enum Tp {
   TRN001, TRN002,
   kTpCount
 };
-constexpr std::array<const char*, kTpCount> kTpName = {
+// The judge's tallies by catalogue key (TestPurpose::key).
+constexpr std::array<std::string_view, kTpCount> kTpName = {
     "FMT-001", "FMT-002", "FMT-003", "FMT-004", "FMT-005", "FMT-006", "FMT-007", "FMT-008", "FMT-009", "FMT-010",
     "FMT-011", "FMT-012", "TIM-001", "TIM-002", "TIM-003", "TIM-004", "TIM-005", "CAD-001", "CAD-002", "CAD-003", "OBJ-001",
     "OBJ-002", "OBJ-003", "OBJ-004", "SEG-001", "SEG-002", "SEG-003", "SEG-004", "TRN-001", "TRN-002"};
-// Evidence of an INCONC that no observation produced.
-constexpr std::array<const char*, kTpCount> kUnobserved = {
-    "no decodable message", "no message", "no decodable message", "no decodable message",
-    "no decodable message", "no perceived object container", "no message with two or more objects",
-    "no sensor information container", "no object, region or free space addendum names a sensor",
-    "no perception region container", "no free space addendum container",
-    "no decodable message",
-    "a single generation event", "a single generation event", "a single generation event", "no decodable message",
-    "no object or perception region", "no decodable message", "a single generation event",
-    "no segmented event carries sensor information or perception regions", "no Type-B object re-included",
-    "no Type-B object seen twice", "no Type-A object seen twice", "no new object with an objectAge after the first event",
-    "no segmented message", "no segmented event", "no decodable message", "no segmented event",
-    "no CPM frame", "no CPM frame"};
 
 std::string fmt(const char* f, auto... a) {
   char buf[512];
@@ -931,10 +919,13 @@ Report Judge::finish() {
       else sum.cdd = sum.cdd_undetermined ? "undetermined" : "either";
     }
     r.stations.push_back(sum);
-    for (int tp = 0; tp < kTpCount; ++tp) {
-      std::string id = "CPM" + std::to_string(s.version) + "-" + kTpName[tp];
-      const TestPurpose* t = find_test_purpose(id);
-      if (!t) continue;
+    for (const TestPurpose& entry : catalogue()) {
+      if (entry.version != s.version) continue;
+      const TestPurpose* t = &entry;
+      const std::string id(t->id);
+      auto name = std::find(kTpName.begin(), kTpName.end(), t->key());
+      if (name == kTpName.end()) continue;  // (Catalogue.EveryEntryIsJudged keeps this from happening)
+      const int tp = static_cast<int>(name - kTpName.begin());
       if (!I.opt.only.empty() &&
           std::none_of(I.opt.only.begin(), I.opt.only.end(), [&](const std::string& p) { return matches(p, id); }))
         continue;
@@ -951,7 +942,7 @@ Report Judge::finish() {
         }
       if (worst < 0) {
         line.verdict = Verdict::Inconc;
-        line.evidence = kUnobserved[tp];
+        line.evidence = std::string(t->unobserved);
       } else {
         line.verdict = static_cast<Verdict>(worst);
         line.count = ta.n[worst];

@@ -5,8 +5,11 @@
 #include <set>
 #include <sstream>
 
+#include "cpm/capture/capture_reader.hpp"
+#include "cpm/capture/types.hpp"
 #include "cpm/conform/catalogue.hpp"
 #include "cpm/conform/judge.hpp"
+#include "cpm/testkit/bench_scene.hpp"
 
 namespace cc = cpm::conform;
 
@@ -32,6 +35,41 @@ TEST(Catalogue, IdsAreUniqueWellFormedAndComplete) {
       EXPECT_TRUE(std::any_of(cc::catalogue().begin(), cc::catalogue().end(),
                               [&](auto& t) { return t.group == g && t.version == v; }))
           << g << " v" << v;
+}
+
+// The judge keys its observations by catalogue key: an entry it has no tally for would be
+// missing from every report. One station per version, a few bare CPMs 100 ms apart.
+TEST(Catalogue, EveryEntryIsJudged) {
+  for (int version : {1, 2}) {
+    cc::Judge judge;
+    std::vector<cpm::Bytes> frames;
+    for (int i = 0; i < 3; ++i) frames.push_back(cpm::testkit::bench::encode_checked(cpm::testkit::bench::make_message(version, 2)));
+    for (std::size_t i = 0; i < frames.size(); ++i) {
+      cpm::capture::Frame f;
+      f.number = i + 1;
+      f.time = {1'700'000'000 + static_cast<std::int64_t>(i / 10), static_cast<std::uint32_t>(i % 10) * 100'000'000u};
+      f.linktype = cpm::capture::linktype::user0;
+      f.caplen = f.len = static_cast<std::uint32_t>(frames[i].size());
+      f.bytes = frames[i];
+      judge.add(f);
+    }
+    cc::Report r = judge.finish();
+    ASSERT_EQ(r.stations.size(), 1u) << "v" << version;
+    std::set<std::string> judged;
+    for (auto& line : r.verdicts) {
+      EXPECT_TRUE(judged.insert(line.id).second) << line.id << " twice";
+      EXPECT_FALSE(line.evidence.empty()) << line.id;
+    }
+    std::size_t entries = 0;
+    for (auto& t : cc::catalogue()) {
+      if (t.version != version) continue;
+      ++entries;
+      EXPECT_TRUE(judged.count(std::string(t.id))) << t.id << " is in the catalogue but the judge gave it no verdict";
+      EXPECT_FALSE(t.unobserved.empty()) << t.id;
+      EXPECT_EQ(t.key(), std::string_view(t.id).substr(5));
+    }
+    EXPECT_EQ(judged.size(), entries) << "v" << version;
+  }
 }
 
 TEST(Catalogue, DocsConformanceMdIsTheGeneratedTable) {

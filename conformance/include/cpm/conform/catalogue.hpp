@@ -22,6 +22,10 @@ struct TestPurpose {
   std::string_view requirement;  ///< one sentence
   std::string_view observation;  ///< how it is observed from a capture
   std::string_view verdicts;     ///< the verdict logic
+  /// The evidence of an INCONC when the capture gave no observation ("a single generation event").
+  std::string_view unobserved;
+  /// The version-independent part of the id, which the judge keys its observations by: "TIM-001".
+  constexpr std::string_view key() const { return id.substr(5); }
 };
 
 /// Every test purpose, v1 then v2, each version in id order.
