@@ -5,11 +5,9 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 # Debian's libgeographiclib-dev ships a find module, not a package config.
 list(APPEND CMAKE_MODULE_PATH /usr/share/cmake/geographiclib)
 find_package(GeographicLib REQUIRED)
-add_library(cpm_estimation src/object_transform.cpp src/cpm_gaussians.cpp)
-target_include_directories(cpm_estimation PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
-                                                 ${GeographicLib_INCLUDE_DIRS})
+cpm_add_library(estimation SOURCES src/object_transform.cpp src/cpm_gaussians.cpp)
+target_include_directories(cpm_estimation PUBLIC ${GeographicLib_INCLUDE_DIRS})
 target_link_libraries(cpm_estimation PUBLIC Eigen3::Eigen cpm_codec ${GeographicLib_LIBRARIES})
-target_compile_options(cpm_estimation PRIVATE -Wall -Wextra)
 
 # The paper's numerical study through real CPMs (cpm-reference transform-study).
 find_package(nlohmann_json 3.10 REQUIRED)

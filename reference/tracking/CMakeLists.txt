@@ -2,11 +2,9 @@
 # birth, update, reduction, labels, extraction), a multi-class front, the OSPA metric with its own
 # optimal assignment, the Vo & Ma scenario generator, and the tracking study (docs/tracking.md).
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
-add_library(cpm_tracking STATIC src/gm_phd.cpp src/multi_class.cpp src/ospa.cpp src/tracking_scenario.cpp
-                                src/track_study.cpp)
-target_include_directories(cpm_tracking PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
+cpm_add_library(tracking SOURCES src/gm_phd.cpp src/multi_class.cpp src/ospa.cpp src/tracking_scenario.cpp
+                                 src/track_study.cpp)
 target_link_libraries(cpm_tracking PUBLIC Eigen3::Eigen cpm_codec)  # cpm::rules: the road-user kinds
-target_compile_options(cpm_tracking PRIVATE -Wall -Wextra)
 
 if(CPM_BUILD_TESTS)
   add_executable(cpm_tracking_tests test/gm_phd_test.cpp test/ospa_test.cpp test/scenario_test.cpp

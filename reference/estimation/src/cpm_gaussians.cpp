@@ -4,6 +4,7 @@
 #include <numbers>
 
 #include "cpm/confidence.hpp"
+#include "cpm/rules.hpp"
 
 namespace cpm::reference {
 namespace {
@@ -28,14 +29,6 @@ std::string v2_container_path(const Message& m, int container_id) {
   for (std::size_t k = 0; k < c.size(); ++k)
     if (c[k].containerId == container_id) return "payload.cpmContainers[" + std::to_string(k) + "].containerData";
   return "payload.cpmContainers";
-}
-
-const std::string& best_class(const std::vector<PerceptionView::Class>& classes) {
-  static const std::string none;
-  const PerceptionView::Class* best = nullptr;
-  for (const auto& c : classes)
-    if (!best || c.confidence.value_or(0) > best->confidence.value_or(0)) best = &c;
-  return best ? best->name : none;
 }
 
 }  // namespace
@@ -138,7 +131,7 @@ CpmGaussiansResult cpm_gaussians(const Message& m, const LocalFrame& local, cons
     out.path = o.path;
     out.id = o.id;
     out.measurement_time_offset_s = o.measurement_time_offset_s;
-    out.class_name = best_class(o.classes);
+    if (const auto* c = rules::most_confident_class(o)) out.class_name = c->name;
     const double sx = *o.x_m->conf95 / confidence::k1_95, sy = *o.y_m->conf95 / confidence::k1_95;
     double th = 0, sth = options.unknown_yaw_sigma_deg * kDeg;
     out.yaw_known = o.yaw_deg && usable(o.yaw_deg->conf95) && !o.yaw_deg->value_out_of_range;
