@@ -4,6 +4,12 @@ cpm_add_library(conform EXPORT SOURCES
   src/catalogue.cpp
   src/facts.cpp
   src/judge.cpp
+  src/judge_format.cpp
+  src/judge_timing.cpp
+  src/judge_cadence.cpp
+  src/judge_inclusion.cpp
+  src/judge_segmentation.cpp
+  src/judge_transport.cpp
   src/report.cpp)
 target_link_libraries(cpm_conform PUBLIC cpm_codec cpm_capture)
 
