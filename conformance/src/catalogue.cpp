@@ -2,6 +2,13 @@
 
 #include <algorithm>
 #include <array>
+#include <cstdio>
+#include <string>
+#include <type_traits>
+
+#include "cpm/conform/judge.hpp"
+#include "cpm/rules.hpp"
+#include "limits.hpp"
 
 namespace cpm::conform {
 
@@ -16,6 +23,27 @@ const char* to_string(Verdict v) {
 }
 
 namespace {
+
+// The limits the texts name are the constants the judge applies (cpm::rules, limits.hpp), so the
+// two cannot drift apart. cat() writes integers as such and other numbers in their shortest form.
+template <class... A>
+std::string cat(const A&... a) {
+  std::string out;
+  auto one = [&](const auto& x) {
+    using T = std::decay_t<decltype(x)>;
+    if constexpr (std::is_integral_v<T>) {
+      out += std::to_string(x);
+    } else if constexpr (std::is_floating_point_v<T>) {
+      char buf[32];
+      std::snprintf(buf, sizeof buf, "%g", static_cast<double>(x));
+      out += buf;
+    } else {
+      out += x;
+    }
+  };
+  (one(a), ...);
+  return out;
+}
 
 // Clauses: v2 from TS 103 324 V2.1.1 (Annex A is its ASN.1); v1 from TR 103 562 V2.1.1 as open
 // implementations cite it (docs/conformance.md says which were not checked against the TR's text).
@@ -36,31 +64,31 @@ constexpr std::string_view kFmt007Ver = "FAIL: an identifier appears twice in on
 constexpr std::string_view kFmt008Ver = "FAIL: two sensors of one sensor information container share an identifier. PASS otherwise; INCONC when no message carries the container.";
 constexpr std::string_view kFmt009Obs = "Every sensor identifier that an object (or a region / free space addendum) lists is looked up in the same message's sensor information container, else in the station's latest one.";
 constexpr std::string_view kFmt009Ver = "WARN: an identifier found in neither (identifiers may change between messages, so this is not proof). INCONC: no sensor information seen yet. PASS otherwise.";
-constexpr std::string_view kTim001Req = "Consecutive CPMs of a station (other than segments of one generation event) are at least T_GenCpmMin = 100 ms apart.";
-constexpr std::string_view kTim001Obs = "Capture-time interval between the first messages of consecutive generation events of one station; tolerance 10 ms for timestamping and channel access.";
-constexpr std::string_view kTim001Ver = "FAIL: an interval < 90 ms. PASS otherwise; INCONC for a station with a single event. A lost frame cannot shorten an interval, so --lossy does not change this verdict.";
-constexpr std::string_view kTim002Req = "A station that sends CPMs sends the next at most T_GenCpmMax = 1000 ms after the previous one (its sensor information alone is due every 1000 ms).";
-constexpr std::string_view kTim002Obs = "Capture-time interval between consecutive generation events of one station; tolerance 100 ms (one T_GenCpmMin: the next generation event may fall just after the deadline).";
-constexpr std::string_view kTim002Ver = "FAIL: an interval > 1100 ms (--lossy: INCONC, a lost frame could explain it). PASS otherwise; INCONC for a station with a single event.";
+const std::string kTim001Req = cat("Consecutive CPMs of a station (other than segments of one generation event) are at least T_GenCpmMin = ", rules::kGenCpmMin_ms, " ms apart.");
+const std::string kTim001Obs = cat("Capture-time interval between the first messages of consecutive generation events of one station; tolerance ", limits::kJitter, " ms", " for timestamping and channel access.");
+const std::string kTim001Ver = cat("FAIL: an interval < ", rules::kGenCpmMin_ms - limits::kJitter, " ms. PASS otherwise; INCONC for a station with a single event. A lost frame cannot shorten an interval, so --lossy does not change this verdict.");
+const std::string kTim002Req = cat("A station that sends CPMs sends the next at most T_GenCpmMax = ", rules::kGenCpmMax_ms, " ms after the previous one (its sensor information alone is due every ", rules::kAddSensorInformation_ms, " ms).");
+const std::string kTim002Obs = cat("Capture-time interval between consecutive generation events of one station; tolerance ", limits::kEventGranularity, " ms", " (one T_GenCpmMin: the next generation event may fall just after the deadline).");
+const std::string kTim002Ver = cat("FAIL: an interval > ", rules::kGenCpmMax_ms + limits::kEventGranularity, " ms (--lossy: INCONC, a lost frame could explain it). PASS otherwise; INCONC for a station with a single event.");
 constexpr std::string_view kTim003Ver = "FAIL: the reference time goes back between generation events (a lost frame cannot cause that). WARN: it stays the same without segmentation information (a repeated message, not a new event). PASS otherwise.";
-constexpr std::string_view kTim004Ver = "WARN: an offset beyond 1000 ms (the GeoNetworking packet lifetime of a CPM), or an offset that drifts by more than 1000 ms over the capture; the evidence names a -5 s offset as UTC used without leap seconds, and a reference time on the Unix clock (since 1970). Not FAIL: the capturing clock may be wrong. PASS otherwise.";
+const std::string kTim004Ver = cat("WARN: an offset beyond ", limits::kTimeOffset, " ms (the GeoNetworking packet lifetime of a CPM), or an offset that drifts by more than ", limits::kTimeOffset, " ms over the capture; the evidence names a -5 s offset as UTC used without leap seconds, and a reference time on the Unix clock (since 1970). Not FAIL: the capturing clock may be wrong. PASS otherwise.");
 constexpr std::string_view kCad001Req = "The first CPM a station generates includes the sensor information container.";
 constexpr std::string_view kCad001Obs = "The station's first generation event in the capture (a capture is assumed to start before the station does).";
 constexpr std::string_view kCad001Ver = "FAIL: no message of that event carries the container (--lossy: INCONC, the capture may have started late). PASS otherwise.";
-constexpr std::string_view kCad002Req = "A CPM generated when T_AddSensorInformation = 1000 ms or more has passed since the sensor information container was last included includes it again.";
-constexpr std::string_view kCad002Obs = "At each generation event, the capture time since the station's last event with the container; tolerance 10 ms. An unchanged container repeated before 1000 ms is redundancy.";
-constexpr std::string_view kCad002Ver = "FAIL: an event 1010 ms or more after the last inclusion without the container (--lossy: INCONC). WARN: an unchanged container repeated less than 990 ms after the last. PASS otherwise.";
-constexpr std::string_view kObj001Obs = "Per object identifier: its absolute position (reference position plus the object's offset, rotated by the heading for a v1 vehicle), ground speed and velocity direction at its last inclusion, compared at each re-inclusion within 1000 ms; tolerance 10 ms.";
-constexpr std::string_view kObj001Ver = "WARN: re-included within 990 ms with none of the triggers (redundant; the sender may predict or use its own rules, so never FAIL). PASS otherwise; INCONC when no object is re-included.";
-constexpr std::string_view kObj002Obs = "Per object identifier seen again: whether the station had a generation event 1010 ms or more after its last inclusion without it.";
+const std::string kCad002Req = cat("A CPM generated when T_AddSensorInformation = ", rules::kAddSensorInformation_ms, " ms or more has passed since the sensor information container was last included includes it again.");
+const std::string kCad002Obs = cat("At each generation event, the capture time since the station's last event with the container; tolerance ", limits::kJitter, " ms", ". An unchanged container repeated before ", rules::kAddSensorInformation_ms, " ms is redundancy.");
+const std::string kCad002Ver = cat("FAIL: an event ", rules::kAddSensorInformation_ms + limits::kJitter, " ms or more after the last inclusion without the container (--lossy: INCONC). WARN: an unchanged container repeated less than ", rules::kAddSensorInformation_ms - limits::kJitter, " ms after the last. PASS otherwise.");
+const std::string kObj001Obs = cat("Per object identifier: its absolute position (reference position plus the object's offset, rotated by the heading for a v1 vehicle), ground speed and velocity direction at its last inclusion, compared at each re-inclusion within ", rules::kGenCpmMax_ms, " ms", "; tolerance ", limits::kJitter, " ms", ".");
+const std::string kObj001Ver = cat("WARN: re-included within ", rules::kGenCpmMax_ms - limits::kJitter, " ms with none of the triggers (redundant; the sender may predict or use its own rules, so never FAIL). PASS otherwise; INCONC when no object is re-included.");
+const std::string kObj002Obs = cat("Per object identifier seen again: whether the station had a generation event ", rules::kGenCpmMax_ms + limits::kJitter, " ms or more after its last inclusion without it.");
 constexpr std::string_view kObj002Ver = "WARN: such an event (the object was probably still perceived; an objectAge younger than the gap shows a new detection and exempts it); --lossy: INCONC. PASS otherwise; INCONC when no object is seen twice.";
-constexpr std::string_view kObj003Obs = "Type-A objects (v2: VRU pedestrian, bicyclist, animal, group, other; v1: person, animal) by their most confident class: late when the station had an event 510 ms or more after the object's last inclusion without it; redundant when re-included before 490 ms although no Type-A object of that event was due.";
+const std::string kObj003Obs = cat("Type-A objects (v2: VRU pedestrian, bicyclist, animal, group, other; v1: person, animal) by their most confident class: late when the station had an event ", rules::kTypeAPeriod_ms + limits::kJitter, " ms or more after the object's last inclusion without it; redundant when re-included before ", rules::kTypeAPeriod_ms - limits::kJitter, " ms although no Type-A object of that event was due.");
 constexpr std::string_view kObj003Ver = "WARN: late or redundant (a \"should\" rule). PASS otherwise; INCONC when no Type-A object is seen twice.";
 constexpr std::string_view kObj004Req = "An object first detected after the last generation event is included in the next CPM.";
-constexpr std::string_view kObj004Obs = "For an identifier not seen before, its objectAge at first inclusion against the time since the station's previous event; tolerance 10 ms.";
+const std::string kObj004Obs = cat("For an identifier not seen before, its objectAge at first inclusion against the time since the station's previous event; tolerance ", limits::kJitter, " ms", ".");
 constexpr std::string_view kObj004Ver = "WARN: the object was already older than the previous event (it was detected before it but not sent). INCONC: no objectAge, the station's first event, or an age at its cap. PASS otherwise.";
 constexpr std::string_view kSeg003Req = "A CPM does not exceed MTU_CPM, the size left for it by the access layer; larger content is segmented.";
-constexpr std::string_view kSeg003Obs = "The UPER size of each message against --max-size (default 1100 octets, the segmentation threshold TR 103 562 simulates).";
+const std::string kSeg003Obs = cat("The UPER size of each message against --max-size (default ", limits::kDefaultMaxSize, " octets, the segmentation threshold TR 103 562 simulates).");
 constexpr std::string_view kSeg003Ver = "FAIL: larger than a --max-size the user gave (the user states MTU_CPM); WARN: larger than the default. PASS otherwise.";
 constexpr std::string_view kSeg004Req = "The segments of one generation event carry disjoint sets of objects.";
 constexpr std::string_view kSeg004Ver = "WARN: an object identifier in two segments of one event (redundant). PASS otherwise; INCONC when no event is segmented.";
@@ -71,7 +99,21 @@ constexpr std::string_view kTrn002Req = "CPMs are sent as GeoNetworking single-h
 constexpr std::string_view kTrn002Obs = "The GeoNetworking common header type of every CPM frame.";
 constexpr std::string_view kTrn002Ver = "FAIL: any other packet type (TSB, GBC, ...). INCONC: no GeoNetworking header in the capture. PASS otherwise.";
 
-constexpr std::array kCatalogue = {
+// Texts of single entries that name a limit.
+const std::string kFmt011V1Ver = cat("WARN: a free space addendum without sensor information in the same message or the last ", rules::kAddSensorInformation_ms, " ms (the receiver has no detection area to amend). INCONC when no message carries one. PASS otherwise.");
+const std::string kTim005V1Obs = cat("timeOfMeasurement of every object (objectAge at ", rules::kObjectAgeMax_ms, " only says the object is old, which is no finding).");
+const std::string kTim005V2Req = cat("measurementDeltaTime of objects and regions and objectAge stay within what they can express: not at -2048 (2.048 s or more before) or 2047 (more than 2.046 s after), ", "objectAge at most ", rules::kObjectAgeMax_ms, " ms", ".");
+const std::string kTim005V2Ver = cat("WARN: a saturated measurementDeltaTime or an objectAge above ", rules::kObjectAgeMax_ms, ". PASS otherwise.");
+const std::string kObj001V1Req = cat("An object not of class person or animal is re-included within T_GenCpmMax only when it moved more than ", rules::kPositionChange_m, " m", ", its speed changed by more than ", rules::kSpeedChange_mps, " m/s", " or its velocity direction by more than ", rules::kDirectionChange_deg, " degrees", " since its last inclusion.");
+const std::string kObj002V1Req = cat("An object not of class person or animal is re-included once more than T_GenCpmMax = ", rules::kGenCpmMax_ms, " ms has passed since its last inclusion.");
+const std::string kObj003V1Req = cat("When a person or animal object has not been included for ", rules::kTypeAPeriod_ms, " ms, all person and animal objects should be included; otherwise they are not re-included.");
+const std::string kObj001V2Req = cat("A Type-B object (vehicle, motorcyclist, or unclassified) is re-included within T_GenCpmMax only when it moved more than ", rules::kPositionChange_m, " m", ", its ground speed changed by more than ", rules::kSpeedChange_mps, " m/s", " or its velocity direction by more than ", rules::kDirectionChange_deg, " degrees", " since its last inclusion.");
+const std::string kObj002V2Req = cat("A Type-B object is re-included once T_GenCpmMax = ", rules::kGenCpmMax_ms, " ms or more has passed since its last inclusion.");
+const std::string kObj003V2Req = cat("When a Type-A object has not been included for T_GenCpmMax / 2 = ", rules::kTypeAPeriod_ms, " ms or more, all Type-A objects should be included; otherwise they are not re-included.");
+const std::string kFmt012V2Obs = cat("Each decodable message in both dialects: 3.1 or 4.x when it decodes completely in only one, either when it has no value whose bits the dialects read differently, ambiguous when it decodes in both to different values. The station's dialect is that of its first message of one dialect, and its ambiguous messages are judged in it (the codec's ambiguity warning is then no finding). An ambiguous message that comes before anything decided the dialect is held, with the station's messages after it (order kept), until a message decides it, ", "for at most ", kMaxHeldPerStation, " messages", " or to the end of the capture; the station summary names the dialect: 3.1, 4.x, either, mixed or undetermined (only ambiguous and either messages). With --cdd every message is read in the given dialect.");
+const std::string kFmt012V2Ver = cat("FAIL: messages that decode only in CDD 3.1 and messages that decode only in CDD 4.x from one station (evidence: the first of each; the station's ambiguous messages are read in the dialect it used first). INCONC: an ambiguous message whose dialect nothing decided ", "within ", kMaxHeldPerStation, " messages", " or by the end of the capture (it is judged in the CDD 3.1 reading, which TS 103 324 imports; evidence: the message and the first field the readings differ in), or --cdd given. PASS otherwise (every message 3.1, or every message 4.x, or either).");
+
+const std::array kCatalogue = {
     // ------------------------------------------------------------------ v1: TR 103 562
     TestPurpose{"CPM1-FMT-001", 1, "format", "TR 103 562 Annex A; ETSI TS 102 894-2 (ItsPduHeader)",
                 "The ITS PDU header says protocolVersion 1 and messageID cpm (14).",
@@ -104,7 +146,7 @@ constexpr std::array kCatalogue = {
     TestPurpose{"CPM1-FMT-011", 1, "format", "TR 103 562 clause 4.3.4 (free space addendum container)",
                 "A free space addendum describes free space the receiver could not derive from the sensor information: it comes with sensor information sent within the last second.",
                 "Messages with a freeSpaceAddendumContainer against the time since the station's last sensor information container.",
-                "WARN: a free space addendum without sensor information in the same message or the last 1000 ms (the receiver has no detection area to amend). INCONC when no message carries one. PASS otherwise.",
+                kFmt011V1Ver,
                 "no free space addendum container"},
     TestPurpose{"CPM1-TIM-001", 1, "timing", "TR 103 562 clause 4.3.4.1 (T_GenCpmMin)", kTim001Req, kTim001Obs, kTim001Ver,
                 "a single generation event"},
@@ -122,7 +164,7 @@ constexpr std::array kCatalogue = {
                 "no decodable message"},
     TestPurpose{"CPM1-TIM-005", 1, "timing", "TR 103 562 Annex A (timeOfMeasurement)",
                 "timeOfMeasurement stays within what it can express: a measurement less than 1.5 s from the generation time.",
-                "timeOfMeasurement of every object (objectAge at 1500 only says the object is old, which is no finding).",
+                kTim005V1Obs,
                 "WARN: a value at the limit of its range (the true value may lie beyond: stale data). PASS otherwise.",
                 "no object or perception region"},
     TestPurpose{"CPM1-CAD-001", 1, "cadence", "TR 103 562 Annex D.3 (sensor information container inclusion)", kCad001Req, kCad001Obs, kCad001Ver,
@@ -130,15 +172,15 @@ constexpr std::array kCatalogue = {
     TestPurpose{"CPM1-CAD-002", 1, "cadence", "TR 103 562 Annex D.3 (T_AddSensorInformation)", kCad002Req, kCad002Obs, kCad002Ver,
                 "a single generation event"},
     TestPurpose{"CPM1-OBJ-001", 1, "inclusion", "TR 103 562 clause 4.3.4.2 (perceived object inclusion)",
-                "An object not of class person or animal is re-included within T_GenCpmMax only when it moved more than 4 m, its speed changed by more than 0.5 m/s or its velocity direction by more than 4 degrees since its last inclusion.",
+                kObj001V1Req,
                 kObj001Obs, kObj001Ver,
                 "no Type-B object re-included"},
     TestPurpose{"CPM1-OBJ-002", 1, "inclusion", "TR 103 562 clause 4.3.4.2 (T_GenCpmMax)",
-                "An object not of class person or animal is re-included once more than T_GenCpmMax = 1000 ms has passed since its last inclusion.",
+                kObj002V1Req,
                 kObj002Obs, kObj002Ver,
                 "no Type-B object seen twice"},
     TestPurpose{"CPM1-OBJ-003", 1, "inclusion", "TR 103 562 clause 4.3.4.2 (person and animal objects)",
-                "When a person or animal object has not been included for 500 ms, all person and animal objects should be included; otherwise they are not re-included.",
+                kObj003V1Req,
                 kObj003Obs, kObj003Ver,
                 "no Type-A object seen twice"},
     TestPurpose{"CPM1-OBJ-004", 1, "inclusion", "TR 103 562 clause 4.3.4.2 (newly detected objects)", kObj004Req, kObj004Obs, kObj004Ver,
@@ -204,8 +246,8 @@ constexpr std::array kCatalogue = {
                 "no perception region container"},
     TestPurpose{"CPM2-FMT-012", 2, "format", "TS 103 324 Annex A (IMPORTS of ETSI-ITS-CDD); ETSI TS 102 894-2 V2.1.1 and V2.2.1 to V2.4.1",
                 "All CPMs of a station are encoded against one edition of the Common Data Dictionary: CDD 3.1 (TS 102 894-2 V2.1.1, which TS 103 324 V2.1.1 imports) or CDD 4.x (V2.2.1 to V2.4.1, which vanetza, Artery and Wireshark >= 4.4 use), whose encodings of the VRU sub-profiles and of the correlation matrix columns differ.",
-                "Each decodable message in both dialects: 3.1 or 4.x when it decodes completely in only one, either when it has no value whose bits the dialects read differently, ambiguous when it decodes in both to different values. The station's dialect is that of its first message of one dialect, and its ambiguous messages are judged in it (the codec's ambiguity warning is then no finding). An ambiguous message that comes before anything decided the dialect is held, with the station's messages after it (order kept), until a message decides it, for at most 64 messages or to the end of the capture; the station summary names the dialect: 3.1, 4.x, either, mixed or undetermined (only ambiguous and either messages). With --cdd every message is read in the given dialect.",
-                "FAIL: messages that decode only in CDD 3.1 and messages that decode only in CDD 4.x from one station (evidence: the first of each; the station's ambiguous messages are read in the dialect it used first). INCONC: an ambiguous message whose dialect nothing decided within 64 messages or by the end of the capture (it is judged in the CDD 3.1 reading, which TS 103 324 imports; evidence: the message and the first field the readings differ in), or --cdd given. PASS otherwise (every message 3.1, or every message 4.x, or either).",
+                kFmt012V2Obs,
+                kFmt012V2Ver,
                 "no decodable message"},
     TestPurpose{"CPM2-TIM-001", 2, "timing", "TS 103 324 clause 6.1.2.1 (T_GenCpmMin)", kTim001Req, kTim001Obs, kTim001Ver,
                 "a single generation event"},
@@ -220,9 +262,9 @@ constexpr std::array kCatalogue = {
                 "Offset of referenceTime from the capture time converted to TimestampIts (leap seconds inserted).", kTim004Ver,
                 "no decodable message"},
     TestPurpose{"CPM2-TIM-005", 2, "timing", "TS 103 324 Annex A (measurementDeltaTime, objectAge)",
-                "measurementDeltaTime of objects and regions and objectAge stay within what they can express: not at -2048 (2.048 s or more before) or 2047 (more than 2.046 s after), objectAge at most 1500 ms.",
+                kTim005V2Req,
                 "measurementDeltaTime of every object and perception region, objectAge of every object.",
-                "WARN: a saturated measurementDeltaTime or an objectAge above 1500. PASS otherwise.",
+                kTim005V2Ver,
                 "no object or perception region"},
     TestPurpose{"CPM2-CAD-001", 2, "cadence", "TS 103 324 clause 6.1.2.2", kCad001Req, kCad001Obs, kCad001Ver,
                 "no decodable message"},
@@ -234,15 +276,15 @@ constexpr std::array kCatalogue = {
                 "WARN: carried only by a later segment (a receiver missing that segment loses them). PASS otherwise; INCONC when no segmented event carries them.",
                 "no segmented event carries sensor information or perception regions"},
     TestPurpose{"CPM2-OBJ-001", 2, "inclusion", "TS 103 324 clause 6.1.2.3 (Type-B objects)",
-                "A Type-B object (vehicle, motorcyclist, or unclassified) is re-included within T_GenCpmMax only when it moved more than 4 m, its ground speed changed by more than 0.5 m/s or its velocity direction by more than 4 degrees since its last inclusion.",
+                kObj001V2Req,
                 kObj001Obs, kObj001Ver,
                 "no Type-B object re-included"},
     TestPurpose{"CPM2-OBJ-002", 2, "inclusion", "TS 103 324 clause 6.1.2.3 (Type-B objects, T_GenCpmMax)",
-                "A Type-B object is re-included once T_GenCpmMax = 1000 ms or more has passed since its last inclusion.",
+                kObj002V2Req,
                 kObj002Obs, kObj002Ver,
                 "no Type-B object seen twice"},
     TestPurpose{"CPM2-OBJ-003", 2, "inclusion", "TS 103 324 clause 6.1.2.3 (Type-A objects)",
-                "When a Type-A object has not been included for T_GenCpmMax / 2 = 500 ms or more, all Type-A objects should be included; otherwise they are not re-included.",
+                kObj003V2Req,
                 kObj003Obs, kObj003Ver,
                 "no Type-A object seen twice"},
     TestPurpose{"CPM2-OBJ-004", 2, "inclusion", "TS 103 324 clause 6.1.2.3 (newly detected objects)", kObj004Req, kObj004Obs, kObj004Ver,
@@ -309,17 +351,23 @@ std::string catalogue_markdown() {
       "decode completely in both, to different values) in it, and names it in the station summary (3.1,\n"
       "4.x, either, mixed, undetermined); CPM2-FMT-012 says how. An ambiguous message that comes before\n"
       "the station's dialect is known waits, with the station's later messages, until one decides it (at\n"
-      "most 64 messages per station); what nothing decides is judged in the CDD 3.1 reading and\n"
+      "most " + std::to_string(kMaxHeldPerStation) + " messages per station); what nothing decides is judged in the CDD 3.1 reading and\n"
       "CPM2-FMT-012 is INCONC. `--cdd 2.1.1|2.4.1` reads every v2 message in the given dialect instead.\n\n"
       "## Tolerances\n\n"
       "| what | value | why |\n|---|---|---|\n"
-      "| capture-time jitter | 10 ms | timestamping and channel access delay the frame, not the generation |\n"
-      "| T_GenCpmMax deadline | 1000 + 100 ms | the next generation event can come one T_GenCpmMin after a deadline |\n"
-      "| reference time vs capture time | 1000 ms | a CPM's GeoNetworking lifetime is at most 1 s |\n"
-      "| UTC-instead-of-TAI hint | -5000 +- 300 ms | TimestampIts counts the 5 leap seconds inserted since 2004 |\n"
-      "| object change thresholds | 4 m - 5 cm, 0.5 - 0.03 m/s, 4 - 0.5 deg | what the DEs' rounding (0.01 m, 0.01 m/s) can hide |\n"
-      "| velocity direction | ignored below 0.5 m/s | the direction of a near-zero velocity is noise |\n"
-      "| object memory | 10 s | an identifier unseen for longer is a new object (memory bounded by live objects) |\n\n"
+      + cat("| capture-time jitter | ", limits::kJitter, " ms | timestamping and channel access delay the frame, not the generation |\n") +
+      cat("| T_GenCpmMax deadline | ", rules::kGenCpmMax_ms, " + ", limits::kEventGranularity,
+          " ms | the next generation event can come one T_GenCpmMin after a deadline |\n") +
+      cat("| reference time vs capture time | ", limits::kTimeOffset, " ms | a CPM's GeoNetworking lifetime is at most 1 s |\n") +
+      cat("| UTC-instead-of-TAI hint | -5000 +- ", limits::kLeapSecondSlack,
+          " ms | TimestampIts counts the 5 leap seconds inserted since 2004 |\n") +
+      cat("| object change thresholds | ", rules::kPositionChange_m, " m - ", limits::kPositionSlack_m * 100, " cm, ",
+          rules::kSpeedChange_mps, " - ", limits::kSpeedSlack_mps, " m/s, ", rules::kDirectionChange_deg, " - ",
+          limits::kDirectionSlack_deg, " deg | what the DEs' rounding (0.01 m, 0.01 m/s) can hide |\n") +
+      cat("| velocity direction | ignored below ", rules::kMinSpeedForDirection_mps,
+          " m/s | the direction of a near-zero velocity is noise |\n") +
+      cat("| object memory | ", limits::kObjectMemory / 1000,
+          " s | an identifier unseen for longer is a new object (memory bounded by live objects) |\n\n") +
       "Object positions are compared in a local East/North frame around the station's first reference\n"
       "position: the reference position plus the object's offset (v2: East/North already; v1: the station's\n"
       "frame, rotated by the heading for a vehicle). Type-A objects (TS 103 324 clause 6.1.2.3: VRU\n"
