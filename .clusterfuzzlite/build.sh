@@ -25,6 +25,5 @@ for bin in "$build"/fuzz/fuzz_*; do
   fi
   case $name in
     jer) cp "$src/fuzz/dict/jer.dict" "$OUT/$t.dict" ;;
-    physical) cp "$src/fuzz/dict/physical.dict" "$OUT/$t.dict" ;;
   esac
 done

@@ -203,7 +203,25 @@ function(cpm_asn1c_reuse)
   file(STRINGS "${r}/CMakeCache.txt" home REGEX "^CMAKE_HOME_DIRECTORY:INTERNAL=")
   string(REPLACE "CMAKE_HOME_DIRECTORY:INTERNAL=" "" home "${home}")
   if(NOT home STREQUAL PROJECT_SOURCE_DIR)
-    message(FATAL_ERROR "CPM_ASN1_REUSE_BUILD: ${r} was configured from ${home}, not from ${PROJECT_SOURCE_DIR}")
+    # Another checkout (a git worktree) may share the products when its asn1/ (modules
+    # manifest, patches, modelgen) is the same committed tree with no local changes.
+    set(same_asn1 FALSE)
+    find_package(Git QUIET)
+    if(GIT_FOUND)
+      execute_process(COMMAND ${GIT_EXECUTABLE} -C "${home}" rev-parse HEAD:asn1 OUTPUT_VARIABLE theirs
+                      OUTPUT_STRIP_TRAILING_WHITESPACE RESULT_VARIABLE rc1 ERROR_QUIET)
+      execute_process(COMMAND ${GIT_EXECUTABLE} -C "${PROJECT_SOURCE_DIR}" rev-parse HEAD:asn1 OUTPUT_VARIABLE ours
+                      OUTPUT_STRIP_TRAILING_WHITESPACE RESULT_VARIABLE rc2 ERROR_QUIET)
+      execute_process(COMMAND ${GIT_EXECUTABLE} -C "${home}" diff --quiet HEAD -- asn1 RESULT_VARIABLE rc3 ERROR_QUIET)
+      execute_process(COMMAND ${GIT_EXECUTABLE} -C "${PROJECT_SOURCE_DIR}" diff --quiet HEAD -- asn1 RESULT_VARIABLE rc4
+                      ERROR_QUIET)
+      if(rc1 EQUAL 0 AND rc2 EQUAL 0 AND rc3 EQUAL 0 AND rc4 EQUAL 0 AND theirs STREQUAL ours)
+        set(same_asn1 TRUE)
+      endif()
+    endif()
+    if(NOT same_asn1)
+      message(FATAL_ERROR "CPM_ASN1_REUSE_BUILD: ${r} was configured from ${home}, not from ${PROJECT_SOURCE_DIR}")
+    endif()
   endif()
   foreach(v IN LISTS CPM_ASN1C_SETS)
     cpm_asn1c_stamp(${v} "${A_PATCH_DIR}/${v}-asn1c-0.9.28.patch" stamp files)

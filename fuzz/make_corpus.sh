@@ -1,13 +1,12 @@
 #!/usr/bin/env bash
 # (Re)creates the seed corpora of the libFuzzer targets fuzz_<name> (fuzz/corpus/<name>/) and the
-# dictionaries fuzz/dict/jer.dict and fuzz/dict/physical.dict.
+# dictionary fuzz/dict/jer.dict.
 #
 # Usage: fuzz/make_corpus.sh BUILD_DIR
 #
 # BUILD_DIR is a configured and built tree with tools/cpm-dump/cpm-dump, tools/cpm-craft/cpm-craft,
 # tools/bench/cpm-bench-capture and codec/test/cpm-random-corpus. Inputs: the interop vectors of
-# ../shared/interop (beside the checkout), examples/*.uper and the two ```json blocks of
-# docs/physical-input.md. The output is deterministic: every run writes the same files, so the
+# ../shared/interop (beside the checkout) and examples/*.uper. The output is deterministic: every run writes the same files, so the
 # corpora can be committed and a re-run shows up as a diff only when an input or a tool changed.
 #
 # Every target folder listed in TARGETS is removed and written anew; other files under
@@ -250,51 +249,13 @@ for n, t in jv.items():
     out("fuzz_jer", n, t)
 
 # --- fuzz_physical ----------------------------------------------------------------------------
-doc = open(physdoc, encoding="utf-8").read()
-blocks = re.findall(r"```json\n(.*?)```", doc, re.S)
-if len(blocks) != 2:
-    sys.exit("make_corpus: expected two ```json blocks in docs/physical-input.md, found %d" % len(blocks))
-p1, p2 = (json.loads(b) for b in blocks)
-if p1.get("version") != 1 or p2.get("version") != 2:
-    sys.exit("make_corpus: the json blocks of docs/physical-input.md are not the v1 and v2 examples")
-pv = {}
-pv["doc-example-v1.json"] = compact(p1)
-pv["doc-example-v2.json"] = compact(p2)
-pv["minimal-v1.json"] = compact({"version": 1, "stationId": 1, "stationType": "passengerCar", "timestamp_ms": 0,
-                                 "referencePosition": {"latitude_deg": 0, "longitude_deg": 0}})
-pv["minimal-v2.json"] = compact({"version": 2, "stationId": 1, "timestamp_ms": 0,
-                                 "referencePosition": {"latitude_deg": 0, "longitude_deg": 0},
-                                 "perceivedObjects": []})
-pv["missing-member-stationId-v1.json"] = edit(p1, drop(["stationId"]))
-pv["missing-member-referencePosition-v2.json"] = edit(p2, drop(["referencePosition"]))
-pv["missing-member-object-position-v1.json"] = edit(p1, drop(["perceivedObjects", 0, "position"]))
-def rename(path, new):
-    def fn(o):
-        for k in path[:-1]:
-            o = o[k]
-        o[new] = o.pop(path[-1])
-    return fn
-pv["unknown-member-positon-v1.json"] = edit(p1, rename(["perceivedObjects", 0, "position"], "positon"))
-pv["unknown-member-top-v2.json"] = edit(p2, setp(["bogus"], 1))
-pv["v2-only-member-yawRate-in-v1.json"] = edit(p1, setp(["perceivedObjects", 0, "yawRate"], {"value_degps": 1}))
-pv["huge-1e308-latitude-v1.json"] = edit(p1, setp(["referencePosition", "latitude_deg"], 1e308))
-pv["huge-1e308-position-v2.json"] = edit(p2, setp(["perceivedObjects", 0, "position", "x_m"], 1e308))
-pv["huge-1e308-sigma-v2.json"] = edit(p2, setp(["perceivedObjects", 1, "position", "sigma_m"], [1e308, 1e308]))
-pv["huge-1e308-timestamp-v2.json"] = edit(p2, setp(["timestamp_s"], -1e308))
-pv["overflow-1e999-text-v2.json"] = compact(p2).replace('"latitude_deg":52.52', '"latitude_deg":1e999')
-pv["negative-sigma-altitude-v1.json"] = edit(p1, setp(["referencePosition", "altitude_sigma_m"], -0.8))
-pv["negative-sigma-velocity-v2.json"] = edit(p2, setp(["perceivedObjects", 1, "velocity", "sigma_mps"], [-0.15, 0.15]))
-pv["not-psd-covariance-v2.json"] = edit(p2, setp(["perceivedObjects", 0, "velocity", "covariance_m2ps2"],
-                                                [[0.04, 1.0], [1.0, 0.0225]]))
-pv["wrongtype-stationId-string-v1.json"] = edit(p1, setp(["stationId"], "4711"))
-pv["wrongtype-version-string-v2.json"] = edit(p2, setp(["version"], "2"))
-pv["wrongtype-sensors-object-v2.json"] = edit(p2, setp(["sensors"], {}))
-pv["wrongtype-classification-number-v1.json"] = edit(p1, setp(["perceivedObjects", 0, "classification"], 5))
-pv["version-3.json"] = edit(p2, setp(["version"], 3))
-pv["truncated-half-v2.json"] = compact(p2)[: len(compact(p2)) // 2]
-pv["empty-object.json"] = "{}"
-for n, t in pv.items():
-    out("fuzz_physical", n, t)
+# The target fills cpm::physical's typed model from FuzzedDataProvider: its seeds are bytes, as
+# fuzz_roundtrip's (all-zero bytes pick the first choice everywhere: a v2 model with in-range values).
+rng = random.Random(20261218)
+out("fuzz_physical", "zeros-0256.bin", bytes(256))
+out("fuzz_physical", "ones-0256.bin", b"\xff" * 256)
+for i, size in enumerate((24, 64, 128, 256, 512, 1024, 2048)):
+    out("fuzz_physical", "random-%d-%04d.bin" % (i, size), bytes(rng.getrandbits(8) for _ in range(size)))
 
 # --- fuzz_capture -----------------------------------------------------------------------------
 def records(pcap):
@@ -378,9 +339,6 @@ PY
 # ---------------------------------------------------------------------------------------------
 # Stage 3: checks that the seeds meant to be valid are, and the opaque-container UPER.
 # ---------------------------------------------------------------------------------------------
-for f in "$CORPUS"/physical/doc-example-v*.json "$CORPUS"/physical/minimal-v*.json; do
-  run "$CRAFT" --from physical "$f" --output "$TMP/check.uper"
-done
 run "$CRAFT" --from jer "$CORPUS/jer/opaque-containerId-9-v2.json" \
   --output "$CORPUS/decode_v2/opaque-containerId-9-interop-tshark-checked-v2-vehicle.uper"
 cp "$CORPUS/decode_v2/opaque-containerId-9-interop-tshark-checked-v2-vehicle.uper" "$CORPUS/decode/"
@@ -468,74 +426,9 @@ n_jer = write_dict(os.path.join(dictdir, "jer.dict"),
      ("key", q(order(keys))), ("enum", q(order(enums))),
      ("num", ["4294967295", "65535", "255", "2147483647", "-2147483648", "1e308"])])
 
-# Physical: the member names of docs/physical-input.md (the keys of its two examples and the
-# backticked names of its member tables), then the names its values take (types, classes).
-doc = open(physdoc, encoding="utf-8").read()
-members, values = [], []
-def add(lst, v):
-    if v not in lst:
-        lst.append(v)
-for block in re.findall(r"```json\n(.*?)```", doc, re.S):
-    def pwalk(v):
-        if isinstance(v, dict):
-            for k, x in v.items():
-                add(members, k)
-                pwalk(x)
-        elif isinstance(v, list):
-            for x in v:
-                pwalk(x)
-        elif isinstance(v, str):
-            add(values, v)
-    pwalk(json.loads(block))
-ident = re.compile(r"[A-Za-z_][A-Za-z0-9_]*")
-in_member_table = False
-for line in doc.splitlines():
-    if line.startswith("| member |"):
-        in_member_table = True
-        continue
-    if not line.startswith("|"):
-        in_member_table = False
-        continue
-    if not in_member_table or line.startswith("|---"):
-        continue
-    cols = [c.strip() for c in line.strip("|").split("|")]
-    for span in re.findall(r"`([^`]+)`", cols[0]):
-        if ident.fullmatch(span):
-            add(members, span)
-    for col in cols[1:]:
-        spans = re.findall(r"`([^`]+)`", col)
-        names = [x for x in spans if re.fullmatch(r"[a-z][A-Za-z0-9]*", x)]
-        for span in spans:
-            if ident.fullmatch(span) and re.search(r"_(m|mps|mps2|s|ms|deg|degps|m2|m2ps2|m2ps4)$", span):
-                add(members, span)        # e.g. semiMajor_m in the ellipse95 row
-        if len(names) >= 4:               # a list of names a value takes (stationType, sensor type)
-            for x in names:
-                add(values, x)
-for m in re.findall(r"\{`([a-z_]+)`, `([a-z_]+)`", doc):   # {`x`, `y`, `z`?}, {`angle_deg`, ...}
-    for x in m:
-        add(members, x)
-for x in ("class", "confidence", "groupSize"):
-    add(members, x)
-# class names: vehicle/{unknown, moped, ...}, vru/pedestrian[/{ordinary-pedestrian, ...}]
-section = doc.split("**Object classes**", 1)[-1].split("Class confidences", 1)[0]
-section = section[section.index("- v1:"):]
-for span in re.findall(r"`([^`]+)`", section):
-    head = re.match(r"[a-z][A-Za-z-]*(?:/[a-z][A-Za-z-]*)*", span)
-    if head:
-        add(values, head.group(0))
-    for x in re.findall(r"[{,]\s*([a-z][A-Za-z-]*)", span):
-        add(values, x)
-for x in ("vehicle/", "vru/", "person/", "animal/", "other/"):
-    add(values, x)
-n_phys = write_dict(os.path.join(dictdir, "physical.dict"),
-    ["libFuzzer/AFL dictionary for fuzz_physical (docs/physical-input.md). Written by fuzz/make_corpus.sh:",
-     "JSON tokens, the member names of the document, then names its values take. Do not edit."],
-    [("tok", PUNCT), ("key", q(members)), ("value", q(values)),
-     ("num", ["1e308", "-1e308", "4294967295", "4398046511103", "0.0", "-0.0"])])
-
-for name in ("jer.dict", "physical.dict"):
+for name in ("jer.dict",):
     check_dict(os.path.join(dictdir, name))
-print("dictionaries: jer.dict %d entries, physical.dict %d entries" % (n_jer, n_phys))
+print("dictionaries: jer.dict %d entries" % n_jer)
 PY
 
 # ---------------------------------------------------------------------------------------------

@@ -3,12 +3,13 @@
 # refactoring that must not change behaviour (issue 13): build the commit before it in OLD, the
 # change in NEW, then run this. It runs every tool of both trees on the same inputs (the bundled
 # examples, the interop vectors of ../shared/interop, benchmark captures that OLD's generators
-# write, the CDD 4.x vectors of OLD's Erlang test) and compares standard output, standard error, exit status and written files.
+# write, the CDD 4.x vectors of OLD's Erlang test, the physical examples of docs/physical-input.md
+# with one change each) and compares standard output, standard error, exit status and written files.
 # Usage: scripts/compare-outputs.sh OLD_BUILD NEW_BUILD [WORK_DIR]
 #   exit 0: the same everywhere; 1: a difference (listed); 2: usage or a missing program.
 set -uo pipefail
 if [ $# -lt 2 ] || [ "$1" = -h ] || [ "$1" = --help ]; then
-  sed -n '2,8p' "$0" | sed 's/^# \{0,1\}//'
+  sed -n '2,9p' "$0" | sed 's/^# \{0,1\}//'
   [ $# -ge 1 ] && { [ "$1" = -h ] || [ "$1" = --help ]; } && exit 0
   exit 2
 fi
@@ -38,6 +39,40 @@ for v in 1 2; do
   "$old/conformance/cpm-bench-conform-capture" "$v" 2 20 "$work/inputs/conform-v$v.pcap" >/dev/null 2>&1 &&
     captures+=("$work/inputs/conform-v$v.pcap")
 done
+# Physical documents for cpm-craft --from physical: the two examples of docs/physical-input.md and
+# each with one change (a member removed, a value of another type or range, an unknown member).
+mkdir -p "$work/inputs/physical"
+python3 - "$root/docs/physical-input.md" "$work/inputs/physical" <<'PY' || exit 2
+import copy, json, os, re, sys
+blocks = [json.loads(b) for b in re.findall(r"```json\n(.*?)```", open(sys.argv[1]).read(), re.S)]
+docs = []
+def paths(v, p=()):
+    if p:
+        yield p
+    for k, x in (v.items() if isinstance(v, dict) else enumerate(v) if isinstance(v, list) else []):
+        yield from paths(x, p + (k,))
+def edited(j, p, fn):
+    j = copy.deepcopy(j)
+    o = j
+    for k in p[:-1]:
+        o = o[k]
+    fn(o, p[-1])
+    return j
+def put(v):
+    return lambda o, k: o.__setitem__(k, v)
+for base in blocks:
+    docs.append(base)
+    for p in paths(base):
+        docs.append(edited(base, p, lambda o, k: o.__delitem__(k)))
+        for v in (None, "x", -1, 1.5, 300, 1e308, 18446744073709551615, [], {}):
+            docs.append(edited(base, p, put(v)))
+        if isinstance(p[-1], str):
+            docs.append(edited(base, p, lambda o, k: o.__setitem__(k + "x", 1)))
+for i, d in enumerate(docs):
+    with open(os.path.join(sys.argv[2], "p%05d.json" % i), "w") as f:
+        json.dump(d, f)
+PY
+physical=("$work"/inputs/physical/*.json)
 
 # run SIDE NAME PROGRAM ARGS...: stdout, stderr and the exit status of one command, in SIDE's folder.
 run() {
@@ -66,6 +101,11 @@ for side in old new; do
     run "$side" "conform-$i-json" "$conform" --format json "$f"
     run "$side" "dump-$i-jer" "$dump" "$f"
   done
+  for f in "${physical[@]}"; do
+    i=$((i + 1))
+    run "$side" "physical-$i" "$craft" --from physical "$f" --format hex
+  done
+  run "$side" "physical-pcap" "$craft" --from physical "${physical[0]}" --format pcap --output physical.pcap
   n=$i
 done
 if diff -r "$work/old" "$work/new" >"$work/diff.txt"; then

@@ -30,7 +30,6 @@ for t in "${targets[@]}"; do
   dict=()
   case $t in
     jer) dict=(-dict="$root/fuzz/dict/jer.dict") ;;
-    physical) dict=(-dict="$root/fuzz/dict/physical.dict") ;;
   esac
   [ ${#dict[@]} -gt 0 ] && [ ! -f "${dict[0]#-dict=}" ] && dict=()
   log=$build/fuzz-$t.log

@@ -22,7 +22,7 @@
 #include "cpm/hex.hpp"
 #include "cpm/jer.hpp"
 #include "io.hpp"
-#include "cpm/physical.hpp"
+#include "physical_json.hpp"
 
 namespace {
 
@@ -174,7 +174,7 @@ class Crafter {
       if (!r) throw Failure{kInvalid, where + ": " + r.error->to_string()};
       if (!it.cdd && r.cdd == cpm::CddReading::Cdd4) it.cdd = cpm::Cdd::V2_4_1;
     } else {
-      auto p = cpm::physical::to_message(j);
+      auto p = cpm::craft::physical_to_message(j);
       if (!p) throw Failure{kInvalid, where + ": " + p.error->to_string()};
       r.message = std::move(*p.message);
     }

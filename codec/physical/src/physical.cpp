@@ -1,6 +1,7 @@
-// physical JSON (SI units) -> CPM of either version. The format is
-// docs/physical-input.md; every DE scaling below is the one of the version's
-// own module (v1: TR 103 562 + ITS-Container V1.3.1; v2: ETSI-ITS-CDD V2.1.1).
+// The typed SI model (cpm/physical.hpp) -> CPM of either version. Every DE
+// scaling below is the one of the version's own module (v1: TR 103 562 +
+// ITS-Container V1.3.1; v2: ETSI-ITS-CDD V2.1.1); docs/physical-input.md
+// documents the conventions and the JSON form of the same model.
 //
 // Value DEs: the v2 CDD defines most of them as bins ("n if the value is equal
 // to or less than n x unit and greater than (n-1) x unit"), so v2 values are
@@ -9,15 +10,18 @@
 // (no bins), so v1 values are rounded to the nearest unit and a value outside
 // the DE's range is an error. Confidences always go through
 // cpm/confidence.hpp (rounded up, outOfRange / unavailable codes).
-#include <algorithm>
+//
+// Error paths are those of the JSON form (cpm-craft's front end checks the
+// JSON's shape and types, this file everything about the values), so a member
+// the model and the JSON share is named alike in both.
 #include "cpm/physical.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
 #include <iomanip>
 #include <limits>
-#include <numbers>
 #include <sstream>
 #include <string_view>
 #include <vector>
@@ -32,7 +36,6 @@ std::string Error::to_string() const {
 
 namespace {
 
-using json = nlohmann::json;
 namespace cf = cpm::confidence;
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
@@ -53,118 +56,40 @@ std::string num(double x) {
   return s.str();
 }
 
-const char* type_name(const json& j) {
-  switch (j.type()) {
-    case json::value_t::object: return "an object";
-    case json::value_t::array: return "an array";
-    case json::value_t::string: return "a string";
-    case json::value_t::boolean: return "a boolean";
-    case json::value_t::null: return "null";
-    case json::value_t::number_float: return "a number";
-    case json::value_t::number_integer:
-    case json::value_t::number_unsigned: return "an integer";
-    default: return "an unsupported value";
-  }
-}
+// ------------------------------------------------------ checked values --
 
-// -------------------------------------------------------------- reading --
-
-constexpr int kV1 = 1, kV2 = 2, kBoth = 3;
-
-/// A member an object may have, and the versions that carry it.
-struct Allowed {
-  const char* name;
-  int versions = kBoth;
-};
-
-/// A JSON object whose member names have been checked.
-class Obj {
- public:
-  Obj(const json& j, std::string path, int version, std::initializer_list<Allowed> allowed)
-      : j_(j), path_(std::move(path)) {
-    if (!j.is_object()) fail(path_, std::string("expected an object, got ") + type_name(j));
-    for (auto it = j.begin(); it != j.end(); ++it) {
-      const Allowed* found = nullptr;
-      for (const auto& a : allowed)
-        if (it.key() == a.name) found = &a;
-      if (!found) {
-        std::string names;
-        for (const auto& a : allowed)
-          if (a.versions & version) names += (names.empty() ? "" : ", ") + std::string(a.name);
-        fail(member(path_, it.key()), "unknown member \"" + it.key() + "\" (allowed here: " + names + ")");
-      }
-      if (!(found->versions & version))
-        fail(member(path_, it.key()),
-             "\"" + it.key() + "\" is not carried by a v" + std::to_string(version) + " CPM (" +
-                 (version == 1 ? "TR 103 562" : "TS 103 324") + ")");
-    }
-  }
-  const std::string& path() const { return path_; }
-  std::string at(std::string_view name) const { return member(path_, name); }
-  bool has(const char* name) const { return j_.contains(name); }
-  /// nullptr when absent.
-  const json* opt(const char* name) const {
-    auto it = j_.find(name);
-    return it == j_.end() ? nullptr : &*it;
-  }
-  const json& req(const char* name) const {
-    auto it = j_.find(name);
-    if (it == j_.end()) fail(path_, std::string("missing required member \"") + name + "\"");
-    return *it;
-  }
-
- private:
-  const json& j_;
-  std::string path_;
-};
-
-double number(const json& j, const std::string& path) {
-  if (!j.is_number()) fail(path, std::string("expected a number, got ") + type_name(j));
-  double x = j.get<double>();
+double finite(double x, const std::string& path) {
   if (!std::isfinite(x)) fail(path, "expected a finite number");
   return x;
 }
 
-std::int64_t integer(const json& j, const std::string& path, std::int64_t lo, std::int64_t hi, const char* what) {
-  if (!j.is_number_integer()) fail(path, std::string("expected an integer, got ") + type_name(j));
-  if (j.is_number_unsigned() && j.get<std::uint64_t>() > static_cast<std::uint64_t>(hi))
-    fail(path, std::to_string(j.get<std::uint64_t>()) + " is outside " + what + " (" + std::to_string(lo) + ".." +
-                   std::to_string(hi) + ")");
-  auto v = j.get<std::int64_t>();
+std::int64_t integer(std::int64_t v, const std::string& path, std::int64_t lo, std::int64_t hi, const char* what) {
   if (v < lo || v > hi)
     fail(path, std::to_string(v) + " is outside " + what + " (" + std::to_string(lo) + ".." + std::to_string(hi) + ")");
   return v;
 }
 
-bool boolean(const json& j, const std::string& path) {
-  if (!j.is_boolean()) fail(path, std::string("expected true or false, got ") + type_name(j));
-  return j.get<bool>();
-}
-
-const json& array(const json& j, const std::string& path, std::size_t lo, std::size_t hi) {
-  if (!j.is_array()) fail(path, std::string("expected an array, got ") + type_name(j));
-  if (j.size() < lo || j.size() > hi)
+void count(std::size_t n, const std::string& path, std::size_t lo, std::size_t hi) {
+  if (n < lo || n > hi)
     fail(path, "expected " + (lo == hi ? std::to_string(lo) : std::to_string(lo) + ".." + std::to_string(hi)) +
-                   " elements, got " + std::to_string(j.size()));
-  return j;
+                   " elements, got " + std::to_string(n));
 }
 
 /// A probability 0..1.
-double fraction(const json& j, const std::string& path) {
-  double x = number(j, path);
+double fraction(double x, const std::string& path) {
+  finite(x, path);
   if (x < 0 || x > 1) fail(path, num(x) + " is not a confidence in 0..1");
   return x;
 }
 
-/// A standard deviation: a number >= 0, or null (unknown: the DE's unavailable code).
-double sigma(const json* j, const std::string& path) {
-  if (!j || j->is_null()) return kNaN;
-  double s = number(*j, path);
-  if (s < 0) fail(path, "a standard deviation must be >= 0, got " + num(s));
-  return s;
+/// A standard deviation >= 0; unknown (nullopt, NaN): NaN, the DE's unavailable code.
+double sigma(const Sigma& s, const std::string& path) {
+  if (!s || std::isnan(*s)) return kNaN;
+  if (*s < 0) fail(path, "a standard deviation must be >= 0, got " + num(*s));
+  return *s;
 }
 
-int conf(const cf::Scale& s, const json* j, const std::string& path) { return cf::to_code(s, sigma(j, path)); }
+int conf(const cf::Scale& s, const Sigma& x, const std::string& path) { return cf::to_code(s, sigma(x, path)); }
 
 // ----------------------------------------------------------- value DEs --
 
@@ -256,10 +181,10 @@ const ValueDe kStandardLength12b{"StandardLength12b", "m", 0.1, Round::nearest, 
 
 /// Percent DEs (v1 ClassConfidence / ObjectConfidence / FreeSpaceConfidence,
 /// v2 ConfidenceLevel): 1..100 from a probability (0 -> 1, the smallest);
-/// null -> 101 unavailable.
-std::int64_t percent(const json* j, const std::string& path) {
-  if (!j || j->is_null()) return 101;
-  return std::max<std::int64_t>(1, std::llround(fraction(*j, path) * 100));
+/// unknown -> 101 unavailable.
+std::int64_t percent(std::optional<double> p, const std::string& path) {
+  if (!p || std::isnan(*p)) return 101;
+  return std::max<std::int64_t>(1, std::llround(fraction(*p, path) * 100));
 }
 
 // ------------------------------------------------------------- vectors --
@@ -271,9 +196,7 @@ struct Vec {
   std::array<double, 3> v{};
   std::array<double, 3> sigma{kNaN, kNaN, kNaN};
   std::vector<double> cov;  // n x n when given
-  std::string path;
   std::array<std::string, 3> paths;  // of x, y, z
-  std::string sigma_path;
 };
 
 struct VecNames {
@@ -284,38 +207,33 @@ struct VecNames {
   const char* cov;
 };
 
-Vec vec(const json& j, const std::string& path, int version, const VecNames& nm) {
-  Obj o(j, path, version, {{nm.x}, {nm.y}, {nm.z}, {nm.sigma}, {nm.cov}});
+Vec vec(double x, double y, const std::optional<double>& z, const std::vector<Sigma>& s, const std::vector<double>& c,
+        const std::string& path, const VecNames& nm) {
   Vec out;
-  out.path = path;
-  out.paths = {o.at(nm.x), o.at(nm.y), o.at(nm.z)};
-  out.v[0] = number(o.req(nm.x), o.at(nm.x));
-  out.v[1] = number(o.req(nm.y), o.at(nm.y));
+  out.paths = {member(path, nm.x), member(path, nm.y), member(path, nm.z)};
+  out.v[0] = finite(x, out.paths[0]);
+  out.v[1] = finite(y, out.paths[1]);
   out.n = 2;
-  if (const json* z = o.opt(nm.z)) {
-    out.v[2] = number(*z, o.at(nm.z));
+  if (z) {
+    out.v[2] = finite(*z, out.paths[2]);
     out.n = 3;
   }
-  const json* s = o.opt(nm.sigma);
-  const json* c = o.opt(nm.cov);
-  if (s && c) fail(path, std::string("give either \"") + nm.sigma + "\" or \"" + nm.cov + "\", not both");
+  if (!s.empty() && !c.empty()) fail(path, std::string("give either \"") + nm.sigma + "\" or \"" + nm.cov + "\", not both");
   auto n = static_cast<std::size_t>(out.n);
-  if (s) {
-    out.sigma_path = o.at(nm.sigma);
-    array(*s, out.sigma_path, n, n);
-    for (std::size_t i = 0; i < n; ++i) out.sigma[i] = sigma(&(*s)[i], element(out.sigma_path, i));
-  } else if (c) {
-    out.sigma_path = o.at(nm.cov);
-    array(*c, out.sigma_path, n, n);
-    out.cov.resize(n * n);
-    for (std::size_t i = 0; i < n; ++i) {
-      array((*c)[i], element(out.sigma_path, i), n, n);
-      for (std::size_t k = 0; k < n; ++k)
-        out.cov[i * n + k] = number((*c)[i][k], element(element(out.sigma_path, i), k));
-    }
+  if (!s.empty()) {
+    std::string sp = member(path, nm.sigma);
+    count(s.size(), sp, n, n);
+    for (std::size_t i = 0; i < n; ++i) out.sigma[i] = sigma(s[i], element(sp, i));
+  } else if (!c.empty()) {
+    std::string cp = member(path, nm.cov);
+    if (c.size() != n * n) fail(cp, "expected " + std::to_string(n * n) + " elements (" + std::to_string(n) + "x" +
+                                        std::to_string(n) + ", row-major), got " + std::to_string(c.size()));
+    for (std::size_t i = 0; i < n; ++i)
+      for (std::size_t k = 0; k < n; ++k) finite(c[i * n + k], element(element(cp, i), k));
+    out.cov = c;
     if (!cf::is_covariance(out.cov, n))
-      fail(out.sigma_path, "not a covariance matrix (" + std::to_string(n) + "x" + std::to_string(n) +
-                               ", symmetric, positive semi-definite; rows in the order x, y" + (n == 3 ? ", z)" : ")"));
+      fail(cp, "not a covariance matrix (" + std::to_string(n) + "x" + std::to_string(n) +
+                   ", symmetric, positive semi-definite; rows in the order x, y" + (n == 3 ? ", z)" : ")"));
     for (std::size_t i = 0; i < n; ++i) out.sigma[i] = std::sqrt(out.cov[i * n + i]);
   }
   return out;
@@ -325,117 +243,95 @@ const VecNames kPositionNames{"x_m", "y_m", "z_m", "sigma_m", "covariance_m2"};
 const VecNames kVelocityNames{"x_mps", "y_mps", "z_mps", "sigma_mps", "covariance_m2ps2"};
 const VecNames kAccelerationNames{"x_mps2", "y_mps2", "z_mps2", "sigma_mps2", "covariance_m2ps4"};
 
+Vec vec(const Position& p, const std::string& path) {
+  return vec(p.x_m, p.y_m, p.z_m, p.sigma_m, p.covariance_m2, path, kPositionNames);
+}
+Vec vec(const Velocity& p, const std::string& path) {
+  return vec(p.x_mps, p.y_mps, p.z_mps, p.sigma_mps, p.covariance_m2ps2, path, kVelocityNames);
+}
+Vec vec(const Acceleration& p, const std::string& path) {
+  return vec(p.x_mps2, p.y_mps2, p.z_mps2, p.sigma_mps2, p.covariance_m2ps4, path, kAccelerationNames);
+}
+
 // ------------------------------------------------------- shared pieces --
 
-std::string lower(std::string s) {
+std::string lower(std::string_view v) {
+  std::string s(v);
   for (auto& ch : s) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
   return s;
 }
 
-/// A name of `names` (case-insensitive) or its number.
-std::int64_t named(const json& j, const std::string& path, const std::vector<std::pair<const char*, int>>& names,
-                   std::int64_t lo, std::int64_t hi, const char* de) {
-  if (j.is_number_integer()) return integer(j, path, lo, hi, de);
-  if (!j.is_string()) fail(path, std::string("expected a name or a number, got ") + type_name(j));
-  auto s = lower(j.get<std::string>());
-  std::string all;
-  for (auto& [n, v] : names) {
-    if (lower(n) == s) return v;
-    all += (all.empty() ? "" : ", ") + std::string(n);
-  }
-  fail(path, "unknown " + std::string(de) + " \"" + j.get<std::string>() + "\" (one of: " + all + ", or a number)");
-}
-
-const std::vector<std::pair<const char*, int>> kStationTypes = {
+const std::vector<Named> kStationTypes = {
     {"unknown", 0},    {"pedestrian", 1},  {"cyclist", 2},        {"moped", 3},      {"motorcycle", 4},
     {"passengerCar", 5}, {"bus", 6},       {"lightTruck", 7},     {"heavyTruck", 8}, {"trailer", 9},
     {"specialVehicles", 10}, {"tram", 11}, {"roadSideUnit", 15}};  // ITS-Container V1.3.1 StationType
 
-const std::vector<std::pair<const char*, int>> kSensorTypesV1 = {
+const std::vector<Named> kSensorTypesV1 = {
     {"undefined", 0}, {"radar", 1},        {"lidar", 2},         {"monovideo", 3},
     {"stereovision", 4}, {"nightvision", 5}, {"ultrasonic", 6},  {"pmd", 7},
     {"fusion", 8},    {"inductionloop", 9}, {"sphericalCamera", 10}, {"itssaggregation", 11}};  // TR 103 562 SensorType
-const std::vector<std::pair<const char*, int>> kSensorTypesV2 = {
+const std::vector<Named> kSensorTypesV2 = {
     {"undefined", 0},     {"radar", 1},           {"lidar", 2},           {"monovideo", 3},
     {"stereovision", 4},  {"nightvision", 5},     {"ultrasonic", 6},      {"pmd", 7},
     {"inductionLoop", 8}, {"sphericalCamera", 9}, {"uwb", 10},            {"acoustic", 11},
     {"localAggregation", 12}, {"itsAggregation", 13}};  // CDD SensorType
 
-struct Time {
-  std::int64_t timestamp_ms = 0;     // TimestampIts
-  std::optional<std::int64_t> gdt;  // explicit v1 generationDeltaTime
-};
-
-Time time_of(const Obj& root) {
-  const json* ms = root.opt("timestamp_ms");
-  const json* s = root.opt("timestamp_s");
-  const json* gdt = root.opt("generationDeltaTime_ms");
-  int given = (ms != nullptr) + (s != nullptr) + (gdt != nullptr);
-  if (given != 1)
-    fail(root.path(), given == 0 ? "missing the time: one of \"timestamp_ms\", \"timestamp_s\" (v1 also \"generationDeltaTime_ms\")"
-                                 : "give only one of \"timestamp_ms\", \"timestamp_s\", \"generationDeltaTime_ms\"");
-  constexpr std::int64_t kMax = 4398046511103;  // TimestampIts (0..4398046511103)
-  Time t;
-  if (ms) t.timestamp_ms = integer(*ms, root.at("timestamp_ms"), 0, kMax, "TimestampIts");
-  if (s) {
-    double x = number(*s, root.at("timestamp_s"));
-    if (x < 0 || x * 1000 > static_cast<double>(kMax))
-      fail(root.at("timestamp_s"), num(x) + " s is outside TimestampIts (0 .. 4398046511.103 s)");
-    t.timestamp_ms = std::llround(x * 1000);
-  }
-  if (gdt) t.gdt = integer(*gdt, root.at("generationDeltaTime_ms"), 0, 65535, "GenerationDeltaTime");
-  return t;
+std::optional<std::int64_t> lookup(const std::vector<Named>& names, std::string_view name) {
+  auto s = lower(name);
+  for (auto& n : names)
+    if (lower(n.name) == s) return n.code;
+  return std::nullopt;
 }
+
+constexpr std::int64_t kTimestampMax = 4398046511103;  // TimestampIts (0..4398046511103)
 
 /// ReferencePosition (same type in both versions: ITS-Container V1.3.1 / CDD 2.1.1).
 template <class RP>
-RP reference_position(const json& j, const std::string& path, int version) {
-  Obj o(j, path, version,
-        {{"latitude_deg"}, {"longitude_deg"}, {"altitude_m"}, {"altitude_sigma_m"}, {"covariance_m2"}, {"ellipse95"}});
+RP reference_position(const ReferencePosition& in, int version) {
+  const std::string path = "referencePosition";
+  auto at = [&](std::string_view n) { return member(path, n); };
   const ValueDe& lat = version == 1 ? v1de::kLatitude : v2de::kLatitude;
   const ValueDe& lon = version == 1 ? v1de::kLongitude : v2de::kLongitude;
   RP rp;
-  double la = number(o.req("latitude_deg"), o.at("latitude_deg"));
-  if (la < -90 || la > 90) fail(o.at("latitude_deg"), num(la) + " deg is not a latitude (-90 .. 90)");
-  rp.latitude = quantise(lat, la, o.at("latitude_deg"));
-  double lo = number(o.req("longitude_deg"), o.at("longitude_deg"));
-  if (lo < -180 || lo > 180) fail(o.at("longitude_deg"), num(lo) + " deg is not a longitude (-180 .. 180)");
-  rp.longitude = quantise(lon, lo, o.at("longitude_deg"));
+  double la = finite(in.latitude_deg, at("latitude_deg"));
+  if (la < -90 || la > 90) fail(at("latitude_deg"), num(la) + " deg is not a latitude (-90 .. 90)");
+  rp.latitude = quantise(lat, la, at("latitude_deg"));
+  double lo = finite(in.longitude_deg, at("longitude_deg"));
+  if (lo < -180 || lo > 180) fail(at("longitude_deg"), num(lo) + " deg is not a longitude (-180 .. 180)");
+  rp.longitude = quantise(lon, lo, at("longitude_deg"));
   if (version == 2 && rp.longitude == -1800000000) rp.longitude = 1800000000;  // valueNotUsed: the same meridian
   const cf::Scale& axis = version == 1 ? cf::v1::kSemiAxisLength : cf::v2::kSemiAxisLength;
   cf::EllipseCodes e{axis.unavailable, axis.unavailable, 3601};
-  const json* cov = o.opt("covariance_m2");
-  const json* ell = o.opt("ellipse95");
-  if (cov && ell) fail(path, "give either \"covariance_m2\" or \"ellipse95\", not both");
-  if (cov) {
-    std::string p = o.at("covariance_m2");
-    array(*cov, p, 2, 2);
-    double m[4];
-    for (std::size_t i = 0; i < 2; ++i) {
-      array((*cov)[i], element(p, i), 2, 2);
-      for (std::size_t k = 0; k < 2; ++k) m[i * 2 + k] = number((*cov)[i][k], element(element(p, i), k));
-    }
+  if (in.covariance_m2 && in.ellipse95) fail(path, "give either \"covariance_m2\" or \"ellipse95\", not both");
+  if (in.covariance_m2) {
+    std::string p = at("covariance_m2");
+    const auto& m = *in.covariance_m2;
+    for (std::size_t i = 0; i < 2; ++i)
+      for (std::size_t k = 0; k < 2; ++k) finite(m[i * 2 + k], element(element(p, i), k));
     if (!cf::is_covariance(m, 2))
       fail(p, "not a covariance matrix (2x2 East/North, symmetric, positive semi-definite)");
     e = cf::to_ellipse(axis, {m[0], m[1], m[3]});
-  } else if (ell) {
-    Obj eo(*ell, o.at("ellipse95"), version, {{"semiMajor_m"}, {"semiMinor_m"}, {"orientation_deg"}});
-    double a = number(eo.req("semiMajor_m"), eo.at("semiMajor_m"));
-    double b = number(eo.req("semiMinor_m"), eo.at("semiMinor_m"));
-    if (a < 0) fail(eo.at("semiMajor_m"), "a semi-axis must be >= 0, got " + num(a));
-    if (b < 0) fail(eo.at("semiMinor_m"), "a semi-axis must be >= 0, got " + num(b));
-    if (b > a) fail(eo.at("semiMinor_m"), "the semi-minor axis " + num(b) + " m is longer than the semi-major " + num(a) + " m");
+  } else if (in.ellipse95) {
+    std::string ep = at("ellipse95");
+    double a = finite(in.ellipse95->semi_major_m, member(ep, "semiMajor_m"));
+    double b = finite(in.ellipse95->semi_minor_m, member(ep, "semiMinor_m"));
+    if (a < 0) fail(member(ep, "semiMajor_m"), "a semi-axis must be >= 0, got " + num(a));
+    if (b < 0) fail(member(ep, "semiMinor_m"), "a semi-axis must be >= 0, got " + num(b));
+    if (b > a)
+      fail(member(ep, "semiMinor_m"),
+           "the semi-minor axis " + num(b) + " m is longer than the semi-major " + num(a) + " m");
     double orient = kNaN;  // absent: the orientation is unknown -> a circle of the semi-major axis
-    if (const json* t = eo.opt("orientation_deg")) orient = number(*t, eo.at("orientation_deg"));
+    if (in.ellipse95->semi_major_orientation_deg)
+      orient = finite(*in.ellipse95->semi_major_orientation_deg, member(ep, "orientation_deg"));
     e = cf::to_ellipse_axes(axis, a, b, orient);
   }
   rp.positionConfidenceEllipse = {e.semi_major, e.semi_minor, e.orientation};
   const ValueDe& alt = version == 1 ? v1de::kAltitude : v2de::kAltitude;
   rp.altitude.altitudeValue = 800001;  // unavailable
-  if (const json* a = o.opt("altitude_m")) rp.altitude.altitudeValue = quantise(alt, number(*a, o.at("altitude_m")), o.at("altitude_m"));
+  if (in.altitude_m) rp.altitude.altitudeValue = quantise(alt, finite(*in.altitude_m, at("altitude_m")), at("altitude_m"));
   const cf::Scale& ac = version == 1 ? cf::v1::kAltitudeConfidence : cf::v2::kAltitudeConfidence;
   rp.altitude.altitudeConfidence =
-      static_cast<decltype(rp.altitude.altitudeConfidence)>(conf(ac, o.opt("altitude_sigma_m"), o.at("altitude_sigma_m")));
+      static_cast<decltype(rp.altitude.altitudeConfidence)>(conf(ac, in.altitude_sigma_m, at("altitude_sigma_m")));
   return rp;
 }
 
@@ -444,19 +340,16 @@ struct Heading {
 };
 
 /// Originating vehicle's heading (v1 HeadingValue nearest, v2 Wgs84AngleValue nearest: neither has bins).
-Heading heading(const Obj& o, const cf::Scale& scale) {
+template <class OV>
+Heading heading(const OV& o, const cf::Scale& scale) {
+  const std::string path = "originatingVehicle";
   Heading h;
-  if (const json* v = o.opt("heading_deg")) h.value = angle_code(number(*v, o.at("heading_deg")), Round::nearest);
-  h.confidence = conf(scale, o.opt("heading_sigma_deg"), o.at("heading_sigma_deg"));
+  if (o.heading_deg) h.value = angle_code(finite(*o.heading_deg, member(path, "heading_deg")), Round::nearest);
+  h.confidence = conf(scale, o.heading_sigma_deg, member(path, "heading_sigma_deg"));
   return h;
 }
 
-/// Opening angles [start, end] in deg.
-std::pair<double, double> opening(const json& j, const std::string& path) {
-  array(j, path, 2, 2);
-  return {number(j[0], element(path, 0)), number(j[1], element(path, 1))};
-}
-
+/// A sensor's members checked together (shape, mounting, confidence).
 struct SensorIn {
   std::int64_t id = 0, type = 0;
   std::optional<double> range_m;
@@ -464,43 +357,39 @@ struct SensorIn {
   double mx = 0, my = 0, mz = 0;
   bool has_mounting = false, has_mz = false;
   std::optional<std::int64_t> region_confidence;
-  bool shadowing = true;
   std::string path;
 };
 
-SensorIn sensor(const json& j, const std::string& path, int version) {
-  Obj o(j, path, version,
-        {{"id"}, {"type"}, {"range_m"}, {"horizontalOpeningAngle_deg"}, {"verticalOpeningAngle_deg"}, {"mounting_m"},
-         {"regionConfidence"}, {"shadowingApplies", kV2}});
+SensorIn sensor(const SensorBase& in, const std::string& path, int version) {
+  auto at = [&](std::string_view n) { return member(path, n); };
   SensorIn s;
   s.path = path;
-  s.id = integer(o.req("id"), o.at("id"), 0, 255, "Identifier");
-  s.type = version == 1 ? named(o.req("type"), o.at("type"), kSensorTypesV1, 0, 15, "SensorType")
-                        : named(o.req("type"), o.at("type"), kSensorTypesV2, 0, 31, "SensorType");
-  if (const json* r = o.opt("range_m")) {
-    s.range_m = number(*r, o.at("range_m"));
-    if (*s.range_m < 0) fail(o.at("range_m"), "a range must be >= 0, got " + num(*s.range_m));
+  s.id = integer(in.id, at("id"), 0, 255, "Identifier");
+  s.type = version == 1 ? integer(in.type, at("type"), 0, 15, "SensorType") : integer(in.type, at("type"), 0, 31, "SensorType");
+  if (in.range_m) {
+    s.range_m = finite(*in.range_m, at("range_m"));
+    if (*s.range_m < 0) fail(at("range_m"), "a range must be >= 0, got " + num(*s.range_m));
   }
-  if (const json* h = o.opt("horizontalOpeningAngle_deg")) s.horizontal = opening(*h, o.at("horizontalOpeningAngle_deg"));
-  if (const json* v = o.opt("verticalOpeningAngle_deg")) s.vertical = opening(*v, o.at("verticalOpeningAngle_deg"));
-  if (const json* m = o.opt("mounting_m")) {
-    Obj mo(*m, o.at("mounting_m"), version, {{"x"}, {"y"}, {"z"}});
+  auto opening = [&](const std::array<double, 2>& a, const std::string& p) {
+    return std::pair{finite(a[0], element(p, 0)), finite(a[1], element(p, 1))};
+  };
+  if (in.horizontal_opening_angle_deg)
+    s.horizontal = opening(*in.horizontal_opening_angle_deg, at("horizontalOpeningAngle_deg"));
+  if (in.vertical_opening_angle_deg) s.vertical = opening(*in.vertical_opening_angle_deg, at("verticalOpeningAngle_deg"));
+  if (in.mounting_m) {
+    std::string mp = at("mounting_m");
     s.has_mounting = true;
-    s.mx = number(mo.req("x"), mo.at("x"));
-    s.my = number(mo.req("y"), mo.at("y"));
-    if (const json* z = mo.opt("z")) {
-      s.mz = number(*z, mo.at("z"));
+    s.mx = finite(in.mounting_m->x, member(mp, "x"));
+    s.my = finite(in.mounting_m->y, member(mp, "y"));
+    if (in.mounting_m->z) {
+      s.mz = finite(*in.mounting_m->z, member(mp, "z"));
       s.has_mz = true;
     }
   }
-  if (o.has("regionConfidence")) {
-    const json* c = o.opt("regionConfidence");
-    s.region_confidence = percent(c, o.at("regionConfidence"));
-  }
-  if (const json* sh = o.opt("shadowingApplies")) s.shadowing = boolean(*sh, o.at("shadowingApplies"));
+  if (in.region_confidence) s.region_confidence = percent(*in.region_confidence, at("regionConfidence"));
   if (s.range_m.has_value() != s.horizontal.has_value())
     fail(path, "give both \"range_m\" and \"horizontalOpeningAngle_deg\" (the sensor's radial shape), or neither");
-  if (s.vertical && !s.range_m) fail(o.at("verticalOpeningAngle_deg"), "needs \"range_m\" and \"horizontalOpeningAngle_deg\"");
+  if (s.vertical && !s.range_m) fail(at("verticalOpeningAngle_deg"), "needs \"range_m\" and \"horizontalOpeningAngle_deg\"");
   return s;
 }
 
@@ -595,20 +484,18 @@ struct ClassIn {
   std::int64_t group_size = 0;
 };
 
-std::vector<ClassIn> classification(const json& j, const std::string& path, int version) {
-  array(j, path, 1, 8);  // ObjectClassDescription SIZE(1..8) in both versions
+std::vector<ClassIn> classification(const std::vector<Class>& in, const std::string& path, int version) {
+  count(in.size(), path, 1, 8);  // ObjectClassDescription SIZE(1..8) in both versions
   std::vector<ClassIn> out;
-  for (std::size_t i = 0; i < j.size(); ++i) {
+  for (std::size_t i = 0; i < in.size(); ++i) {
     std::string p = element(path, i);
-    Obj o(j[i], p, version, {{"class"}, {"confidence"}, {"groupSize", kV2}});
-    const json& c = o.req("class");
-    if (!c.is_string()) fail(o.at("class"), std::string("expected a class name, got ") + type_name(c));
     ClassIn ci;
-    ci.cls = resolve_class(c.get<std::string>(), o.at("class"), version);
-    ci.confidence = percent(o.opt("confidence"), o.at("confidence"));
-    if (const json* g = o.opt("groupSize")) {
-      if (ci.cls.name != "group") fail(o.at("groupSize"), "only for the class \"group\"");
-      ci.group_size = integer(*g, o.at("groupSize"), 0, 255, "CardinalNumber1B");
+    ci.cls = resolve_class(in[i].name, member(p, "class"), version);
+    ci.confidence = percent(in[i].confidence, member(p, "confidence"));
+    if (in[i].group_size) {
+      if (version == 1) fail(member(p, "groupSize"), "\"groupSize\" is not carried by a v1 CPM (TR 103 562)");
+      if (ci.cls.name != "group") fail(member(p, "groupSize"), "only for the class \"group\"");
+      ci.group_size = integer(*in[i].group_size, member(p, "groupSize"), 0, 255, "CardinalNumber1B");
     } else if (ci.cls.name == "group") {
       fail(p, "missing required member \"groupSize\" (clusterCardinalitySize of the group)");
     }
@@ -617,33 +504,10 @@ std::vector<ClassIn> classification(const json& j, const std::string& path, int 
   return out;
 }
 
-std::vector<std::int64_t> sensor_ids(const json& j, const std::string& path) {
-  array(j, path, 1, 128);  // SensorIdList / SequenceOfIdentifier1B SIZE(1..128, ...)
+std::vector<std::int64_t> sensor_ids(const std::vector<std::int64_t>& in, const std::string& path) {
+  count(in.size(), path, 1, 128);  // SensorIdList / SequenceOfIdentifier1B SIZE(1..128, ...)
   std::vector<std::int64_t> out;
-  for (std::size_t i = 0; i < j.size(); ++i) out.push_back(integer(j[i], element(path, i), 0, 255, "Identifier"));
-  return out;
-}
-
-/// Members of a perceived object.
-std::initializer_list<Allowed> object_members() {
-  static const std::initializer_list<Allowed> k = {
-      {"id"},           {"measurementTimeOffset_s"}, {"age_s"}, {"position"}, {"velocity"}, {"acceleration"},
-      {"yaw"},          {"yawRate", kV2},            {"dimensions"}, {"classification"}, {"quality"}, {"sensorIds"}};
-  return k;
-}
-
-struct Scalar {
-  std::optional<double> value;
-  double sigma = kNaN;
-};
-
-Scalar scalar(const Obj& parent, const char* name, int version, const char* value_name, const char* sigma_name) {
-  Scalar out;
-  const json* j = parent.opt(name);
-  if (!j) return out;
-  Obj o(*j, parent.at(name), version, {{value_name}, {sigma_name}});
-  out.value = number(o.req(value_name), o.at(value_name));
-  out.sigma = sigma(o.opt(sigma_name), o.at(sigma_name));
+  for (std::size_t i = 0; i < in.size(); ++i) out.push_back(integer(in[i], element(path, i), 0, 255, "Identifier"));
   return out;
 }
 
@@ -653,89 +517,110 @@ struct Dimensions {
   std::array<std::string, 3> paths;
 };
 
-Dimensions dimensions(const json& j, const std::string& path, int version) {
-  Obj o(j, path, version, {{"x_m"}, {"y_m"}, {"z_m"}, {"x_sigma_m"}, {"y_sigma_m"}, {"z_sigma_m"}});
+Dimensions dimensions(const ObjectBase& o, const std::string& path) {
   Dimensions d;
+  const std::optional<double>* v[3] = {&o.size_x_m, &o.size_y_m, &o.size_z_m};
+  const Sigma* s[3] = {&o.size_x_sigma_m, &o.size_y_sigma_m, &o.size_z_sigma_m};
   const char* names[3][2] = {{"x_m", "x_sigma_m"}, {"y_m", "y_sigma_m"}, {"z_m", "z_sigma_m"}};
   for (int i = 0; i < 3; ++i) {
-    d.paths[i] = o.at(names[i][0]);
-    if (const json* v = o.opt(names[i][0])) d.v[i] = number(*v, d.paths[i]);
-    if (o.has(names[i][1]) && !d.v[i]) fail(o.at(names[i][1]), std::string("needs \"") + names[i][0] + "\"");
-    d.sigma[i] = sigma(o.opt(names[i][1]), o.at(names[i][1]));
+    d.paths[i] = member(path, names[i][0]);
+    if (*v[i]) d.v[i] = finite(**v[i], d.paths[i]);
+    if (s[i]->has_value() && !d.v[i]) fail(member(path, names[i][1]), std::string("needs \"") + names[i][0] + "\"");
+    d.sigma[i] = sigma(*s[i], member(path, names[i][1]));
   }
   return d;
 }
 
+/// An angle or angular speed with its sigma (v1 yaw, v2 yaw and yaw rate).
+struct Scalar {
+  std::optional<double> value;
+  double sigma = kNaN;
+};
+
+Scalar scalar(const std::optional<double>& value, const Sigma& s, const std::string& path, const char* value_name,
+              const char* sigma_name) {
+  Scalar out;
+  if (!value) {
+    if (s) fail(member(path, sigma_name), std::string("needs \"") + value_name + "\"");
+    return out;
+  }
+  out.value = finite(*value, member(path, value_name));
+  out.sigma = sigma(s, member(path, sigma_name));
+  return out;
+}
+
 /// measurementTimeOffset_s / age_s in ms.
-double millis(const json& j, const std::string& path) { return number(j, path) * 1000.0; }
+double millis(double s, const std::string& path) { return finite(s, path) * 1000.0; }
 
 /// Repeated sensor / object ids break the standards' uniqueness rule (the
-/// codec warns); they pass only with "allowRepeatedIds": true.
-void unique_id(std::vector<std::int64_t>& seen, std::int64_t id, const Obj& root, const std::string& path,
-               const char* what) {
+/// codec warns); they pass only with allow_repeated_ids.
+void unique_id(std::vector<std::int64_t>& seen, std::int64_t id, bool allowed, const std::string& path, const char* what) {
   auto it = std::find(seen.begin(), seen.end(), id);
-  if (it != seen.end()) {
-    const json* a = root.opt("allowRepeatedIds");
-    if (!(a && boolean(*a, root.at("allowRepeatedIds"))))
-      fail(path, std::string(what) + " " + std::to_string(id) + " repeats that of element " +
-                     std::to_string(it - seen.begin()) +
-                     " (ids must be unique in a CPM; \"allowRepeatedIds\": true sends it anyway)");
-  }
+  if (it != seen.end() && !allowed)
+    fail(path, std::string(what) + " " + std::to_string(id) + " repeats that of element " +
+                   std::to_string(it - seen.begin()) +
+                   " (ids must be unique in a CPM; \"allowRepeatedIds\": true sends it anyway)");
   seen.push_back(id);
 }
 
+/// The header's station id and the v1/v2 station data rule.
+std::int64_t station_id(const CpmBase& c) { return static_cast<std::int64_t>(c.station_id); }
+
+void timestamp(const CpmBase& c) { integer(c.timestamp_ms, "timestamp_ms", 0, kTimestampMax, "TimestampIts"); }
+
 // ------------------------------------------------------------------ v1 --
 
-v1::CPM build_v1(const Obj& root) {
+cpm::v1::CPM build_v1(const physical::v1::Cpm& c) {
   using namespace cpm::v1;
   constexpr int ver = 1;
   CPM m;
-  m.header = {1, 14, integer(root.req("stationId"), root.at("stationId"), 0, 4294967295LL, "StationID")};
-  Time t = time_of(root);
-  m.cpm.generationDeltaTime = t.gdt ? *t.gdt : t.timestamp_ms % 65536;  // GenerationDeltaTime: TimestampIts mod 65536
+  m.header = {1, 14, station_id(c)};
+  timestamp(c);
+  std::int64_t gdt = c.timestamp_ms % 65536;  // GenerationDeltaTime: TimestampIts mod 65536
+  if (c.generation_delta_time_ms)
+    gdt = integer(*c.generation_delta_time_ms, "generationDeltaTime_ms", 0, 65535, "GenerationDeltaTime");
+  m.cpm.generationDeltaTime = gdt;
   auto& p = m.cpm.cpmParameters;
-  p.managementContainer.stationType = named(root.req("stationType"), root.at("stationType"), kStationTypes, 0, 255, "StationType");
-  p.managementContainer.referencePosition =
-      reference_position<ReferencePosition>(root.req("referencePosition"), root.at("referencePosition"), ver);
+  p.managementContainer.stationType = integer(c.station_type, "stationType", 0, 255, "StationType");
+  p.managementContainer.referencePosition = reference_position<cpm::v1::ReferencePosition>(c.reference_position, ver);
 
-  const json* veh = root.opt("originatingVehicle");
-  const json* rsu = root.opt("originatingRsu");
-  if (veh && rsu) fail(root.path(), "give at most one of \"originatingVehicle\" and \"originatingRsu\"");
+  const auto& veh = c.originating_vehicle;
+  const auto& rsu = c.originating_rsu;
+  if (veh && rsu) fail("", "give at most one of \"originatingVehicle\" and \"originatingRsu\"");
   if (veh) {
-    Obj o(*veh, root.at("originatingVehicle"), ver,
-          {{"heading_deg"}, {"heading_sigma_deg"}, {"speed_mps", kV1}, {"speed_sigma_mps", kV1}});
+    const std::string op = "originatingVehicle";
     OriginatingVehicleContainer ov;
-    auto h = heading(o, cf::v1::kHeadingConfidence);
+    auto h = heading(*veh, cf::v1::kHeadingConfidence);
     ov.heading = {h.value, h.confidence};
     ov.speed.speedValue = 16383;  // unavailable
-    if (const json* s = o.opt("speed_mps")) {
-      double v = number(*s, o.at("speed_mps"));
-      if (v < 0) fail(o.at("speed_mps"), "SpeedValue is a magnitude (>= 0), got " + num(v));
-      ov.speed.speedValue = quantise(v1de::kSpeed, v, o.at("speed_mps"));
+    if (veh->speed_mps) {
+      double v = finite(*veh->speed_mps, member(op, "speed_mps"));
+      if (v < 0) fail(member(op, "speed_mps"), "SpeedValue is a magnitude (>= 0), got " + num(v));
+      ov.speed.speedValue = quantise(v1de::kSpeed, v, member(op, "speed_mps"));
     }
-    ov.speed.speedConfidence = conf(cf::v1::kSpeedConfidence, o.opt("speed_sigma_mps"), o.at("speed_sigma_mps"));
+    ov.speed.speedConfidence = conf(cf::v1::kSpeedConfidence, veh->speed_sigma_mps, member(op, "speed_sigma_mps"));
     p.stationDataContainer = ov;
   } else if (rsu) {
-    Obj o(*rsu, root.at("originatingRsu"), ver, {{"intersectionId"}, {"roadSegmentId"}, {"region"}});
-    const json* in = o.opt("intersectionId");
-    const json* rs = o.opt("roadSegmentId");
-    if ((in != nullptr) == (rs != nullptr))
-      fail(o.path(), "a v1 OriginatingRSUContainer needs exactly one of \"intersectionId\" and \"roadSegmentId\"");
+    const std::string op = "originatingRsu";
+    if (rsu->intersection_id.has_value() == rsu->road_segment_id.has_value())
+      fail(op, "a v1 OriginatingRSUContainer needs exactly one of \"intersectionId\" and \"roadSegmentId\"");
     std::optional<std::int64_t> region;
-    if (const json* r = o.opt("region")) region = integer(*r, o.at("region"), 0, 65535, "RoadRegulatorID");
-    if (in)
-      p.stationDataContainer = OriginatingRSUContainer{IntersectionReferenceID{region, integer(*in, o.at("intersectionId"), 0, 65535, "IntersectionID")}};
+    if (rsu->region) region = integer(*rsu->region, member(op, "region"), 0, 65535, "RoadRegulatorID");
+    if (rsu->intersection_id)
+      p.stationDataContainer = OriginatingRSUContainer{IntersectionReferenceID{
+          region, integer(*rsu->intersection_id, member(op, "intersectionId"), 0, 65535, "IntersectionID")}};
     else
-      p.stationDataContainer = OriginatingRSUContainer{RoadSegmentReferenceID{region, integer(*rs, o.at("roadSegmentId"), 0, 65535, "RoadSegmentID")}};
+      p.stationDataContainer = OriginatingRSUContainer{RoadSegmentReferenceID{
+          region, integer(*rsu->road_segment_id, member(op, "roadSegmentId"), 0, 65535, "RoadSegmentID")}};
   }
 
-  if (const json* ss = root.opt("sensors")) {
-    array(*ss, root.at("sensors"), 0, 128);
+  if (!c.sensors.empty()) {
+    count(c.sensors.size(), "sensors", 0, 128);
     SensorInformationContainer list;
     std::vector<std::int64_t> seen_sensors;
-    for (std::size_t i = 0; i < ss->size(); ++i) {
-      auto s = sensor((*ss)[i], element(root.at("sensors"), i), ver);
-      unique_id(seen_sensors, s.id, root, member(s.path, "id"), "sensor id");
+    for (std::size_t i = 0; i < c.sensors.size(); ++i) {
+      auto s = sensor(c.sensors[i], element("sensors", i), ver);
+      unique_id(seen_sensors, s.id, c.allow_repeated_ids, member(s.path, "id"), "sensor id");
       SensorInformation si;
       si.sensorID = s.id;
       si.type = s.type;
@@ -776,28 +661,29 @@ v1::CPM build_v1(const Obj& root) {
       if (s.region_confidence) si.freeSpaceConfidence = *s.region_confidence;
       list.push_back(si);
     }
-    if (!list.empty()) p.sensorInformationContainer = list;
+    p.sensorInformationContainer = list;
   }
 
-  std::size_t count = 0;
-  if (const json* os = root.opt("perceivedObjects")) {
-    std::string op = root.at("perceivedObjects");
-    array(*os, op, 0, 255);
+  std::size_t n = 0;
+  if (!c.objects.empty()) {
+    const std::string op = "perceivedObjects";
+    count(c.objects.size(), op, 0, 255);
     PerceivedObjectContainer list;
     std::vector<std::int64_t> seen_objects;
-    for (std::size_t i = 0; i < os->size(); ++i) {
+    for (std::size_t i = 0; i < c.objects.size(); ++i) {
+      const auto& o = c.objects[i];
       std::string path = element(op, i);
-      Obj o((*os)[i], path, ver, object_members());
+      auto at = [&](std::string_view name) { return member(path, name); };
       PerceivedObject po;
-      po.objectID = integer(o.req("id"), o.at("id"), 0, 255, "Identifier");
-      unique_id(seen_objects, po.objectID, root, o.at("id"), "object id");
+      po.objectID = integer(o.id, at("id"), 0, 255, "Identifier");
+      unique_id(seen_objects, po.objectID, c.allow_repeated_ids, at("id"), "object id");
       // TimeOfMeasurement counts positive before the generation time.
-      if (const json* tm = o.opt("measurementTimeOffset_s"))
-        po.timeOfMeasurement = quantise(v1de::kTimeOfMeasurement, -millis(*tm, o.at("measurementTimeOffset_s")),
-                                        o.at("measurementTimeOffset_s"));
-      if (const json* a = o.opt("age_s")) po.objectAge = quantise(v1de::kObjectAge, millis(*a, o.at("age_s")), o.at("age_s"));
-      if (const json* q = o.opt("quality")) po.objectConfidence = percent(q, o.at("quality"));
-      Vec pos = vec(o.req("position"), o.at("position"), ver, kPositionNames);
+      if (o.measurement_time_offset_s)
+        po.timeOfMeasurement = quantise(v1de::kTimeOfMeasurement, -millis(*o.measurement_time_offset_s, at("measurementTimeOffset_s")),
+                                        at("measurementTimeOffset_s"));
+      if (o.age_s) po.objectAge = quantise(v1de::kObjectAge, millis(*o.age_s, at("age_s")), at("age_s"));
+      if (o.quality) po.objectConfidence = percent(*o.quality, at("quality"));  // NaN: unavailable(101)
+      Vec pos = vec(o.position, at("position"));
       auto dist = [&](int k) {
         return ObjectDistanceWithConfidence{quantise(v1de::kDistance, pos.v[k], pos.paths[k]),
                                             cf::to_code(cf::v1::kDistanceConfidence, pos.sigma[k])};
@@ -806,8 +692,8 @@ v1::CPM build_v1(const Obj& root) {
       po.yDistance = dist(1);
       if (pos.n == 3) po.zDistance = dist(2);
       po.xSpeed = po.ySpeed = {16383, 127};  // mandatory in v1: unavailable when not given
-      if (const json* v = o.opt("velocity")) {
-        Vec vel = vec(*v, o.at("velocity"), ver, kVelocityNames);
+      if (o.velocity) {
+        Vec vel = vec(*o.velocity, at("velocity"));
         auto speed = [&](int k) {
           return SpeedExtended{quantise(v1de::kSpeedExtended, vel.v[k], vel.paths[k]),
                                cf::to_code(cf::v1::kSpeedConfidence, vel.sigma[k])};
@@ -816,32 +702,30 @@ v1::CPM build_v1(const Obj& root) {
         po.ySpeed = speed(1);
         if (vel.n == 3) po.zSpeed = speed(2);
       }
-      if (const json* a = o.opt("acceleration")) {
-        Vec acc = vec(*a, o.at("acceleration"), ver, kAccelerationNames);
+      if (o.acceleration) {
+        Vec acc = vec(*o.acceleration, at("acceleration"));
         auto code = [&](int k) { return quantise(v1de::kAccel, acc.v[k], acc.paths[k]); };
-        auto c = [&](int k) { return static_cast<std::int64_t>(cf::to_code(cf::v1::kAccelerationConfidence, acc.sigma[k])); };
-        po.xAcceleration = LongitudinalAcceleration{code(0), c(0)};
-        po.yAcceleration = LateralAcceleration{code(1), c(1)};
-        if (acc.n == 3) po.zAcceleration = VerticalAcceleration{code(2), c(2)};
+        auto cc = [&](int k) { return static_cast<std::int64_t>(cf::to_code(cf::v1::kAccelerationConfidence, acc.sigma[k])); };
+        po.xAcceleration = LongitudinalAcceleration{code(0), cc(0)};
+        po.yAcceleration = LateralAcceleration{code(1), cc(1)};
+        if (acc.n == 3) po.zAcceleration = VerticalAcceleration{code(2), cc(2)};
       }
-      Scalar yaw = scalar(o, "yaw", ver, "angle_deg", "sigma_deg");
+      Scalar yaw = scalar(o.yaw_deg, o.yaw_sigma_deg, at("yaw"), "angle_deg", "sigma_deg");
       if (yaw.value)
         po.yawAngle = CartesianAngle{angle_code(*yaw.value, Round::nearest), cf::to_code(cf::v1::kAngleConfidence, yaw.sigma)};
-      if (const json* d = o.opt("dimensions")) {
-        Dimensions dim = dimensions(*d, o.at("dimensions"), ver);
-        auto od = [&](int k) -> std::optional<ObjectDimension> {
-          if (!dim.v[k]) return std::nullopt;
-          if (*dim.v[k] < 0) fail(dim.paths[k], "a length must be >= 0, got " + num(*dim.v[k]));
-          return ObjectDimension{quantise(v1de::kDimension, *dim.v[k], dim.paths[k]),
-                                 cf::to_code(cf::v1::kObjectDimensionConfidence, dim.sigma[k])};
-        };
-        po.planarObjectDimension1 = od(0);
-        po.planarObjectDimension2 = od(1);
-        po.verticalObjectDimension = od(2);
-      }
-      if (const json* c = o.opt("classification")) {
+      Dimensions dim = dimensions(o, at("dimensions"));
+      auto od = [&](int k) -> std::optional<ObjectDimension> {
+        if (!dim.v[k]) return std::nullopt;
+        if (*dim.v[k] < 0) fail(dim.paths[k], "a length must be >= 0, got " + num(*dim.v[k]));
+        return ObjectDimension{quantise(v1de::kDimension, *dim.v[k], dim.paths[k]),
+                               cf::to_code(cf::v1::kObjectDimensionConfidence, dim.sigma[k])};
+      };
+      po.planarObjectDimension1 = od(0);
+      po.planarObjectDimension2 = od(1);
+      po.verticalObjectDimension = od(2);
+      if (!o.classes.empty()) {
         ObjectClassDescription desc;
-        for (auto& ci : classification(*c, o.at("classification"), ver)) {
+        for (auto& ci : classification(o.classes, at("classification"), ver)) {
           ObjectClass oc;
           oc.confidence = ci.confidence;
           auto type = ci.cls.code == 0 ? std::optional<std::int64_t>{} : std::optional<std::int64_t>{ci.cls.code};
@@ -855,36 +739,35 @@ v1::CPM build_v1(const Obj& root) {
         }
         po.classification = desc;
       }
-      if (const json* s = o.opt("sensorIds")) po.sensorIDList = sensor_ids(*s, o.at("sensorIds"));
+      if (!o.sensor_ids.empty()) po.sensorIDList = sensor_ids(o.sensor_ids, at("sensorIds"));
       list.push_back(po);
     }
-    count = list.size();
-    if (!list.empty()) p.perceivedObjectContainer = list;
+    n = list.size();
+    p.perceivedObjectContainer = list;
   }
-  p.numberOfPerceivedObjects = static_cast<std::int64_t>(count);
-  if (const json* n = root.opt("numberOfPerceivedObjects"))
-    p.numberOfPerceivedObjects = integer(*n, root.at("numberOfPerceivedObjects"), 0, 255, "NumberOfPerceivedObjects");
+  p.numberOfPerceivedObjects = static_cast<std::int64_t>(n);
+  if (c.number_of_perceived_objects)
+    p.numberOfPerceivedObjects =
+        integer(*c.number_of_perceived_objects, "numberOfPerceivedObjects", 0, 255, "NumberOfPerceivedObjects");
   return m;
 }
-
-// ------------------------------------------------------------------ v2 --
 
 /// MatrixIncludedComponents bit of a group's first component.
 constexpr int kPositionBit = 0, kVelocityBit = 3, kAccelerationBit = 6;
 
-void add_correlation(const Vec& v, int first_bit, std::optional<v2::LowerTriangularPositiveSemidefiniteMatrices>& out) {
+void add_correlation(const Vec& v, int first_bit, std::optional<cpm::v2::LowerTriangularPositiveSemidefiniteMatrices>& out) {
   if (v.cov.empty()) return;
   auto n = static_cast<std::size_t>(v.n);
   bool correlated = false;
   for (std::size_t i = 0; i < n; ++i)
     for (std::size_t k = 0; k < n; ++k) correlated |= i != k && v.cov[i * n + k] != 0;
   if (!correlated) return;  // the diagonal alone is all the confidences say
-  v2::LowerTriangularPositiveSemidefiniteMatrix m;
+  cpm::v2::LowerTriangularPositiveSemidefiniteMatrix m;
   m.componentsIncludedIntheMatrix.bytes.assign(2, 0);  // MatrixIncludedComponents SIZE(13, ...)
   m.componentsIncludedIntheMatrix.size = 13;
   for (std::size_t i = 0; i < n; ++i) m.componentsIncludedIntheMatrix.set(static_cast<std::size_t>(first_bit) + i, true);
   for (auto& col : cf::correlation_columns(v.cov, n)) {
-    v2::CorrelationColumn c;
+    cpm::v2::CorrelationColumn c;
     for (int cell : col) c.push_back(cell);
     m.matrix.push_back(c);
   }
@@ -892,53 +775,52 @@ void add_correlation(const Vec& v, int first_bit, std::optional<v2::LowerTriangu
   out->push_back(m);
 }
 
-v2::CollectivePerceptionMessage build_v2(const Obj& root) {
+cpm::v2::CollectivePerceptionMessage build_v2(const physical::v2::Cpm& c) {
   using namespace cpm::v2;
   constexpr int ver = 2;
   CollectivePerceptionMessage m;
-  m.header = {2, 14, integer(root.req("stationId"), root.at("stationId"), 0, 4294967295LL, "StationId")};
+  m.header = {2, 14, station_id(c)};
   auto& mc = m.payload.managementContainer;
-  mc.referenceTime = time_of(root).timestamp_ms;
-  mc.referencePosition = reference_position<ReferencePosition>(root.req("referencePosition"), root.at("referencePosition"), ver);
+  timestamp(c);
+  mc.referenceTime = c.timestamp_ms;
+  mc.referencePosition = reference_position<cpm::v2::ReferencePosition>(c.reference_position, ver);
   auto& cs = m.payload.cpmContainers;
 
-  const json* veh = root.opt("originatingVehicle");
-  const json* rsu = root.opt("originatingRsu");
-  if (veh && rsu) fail(root.path(), "give at most one of \"originatingVehicle\" and \"originatingRsu\"");
+  const auto& veh = c.originating_vehicle;
+  const auto& rsu = c.originating_rsu;
+  if (veh && rsu) fail("", "give at most one of \"originatingVehicle\" and \"originatingRsu\"");
   if (veh) {
-    Obj o(*veh, root.at("originatingVehicle"), ver,
-          {{"heading_deg"}, {"heading_sigma_deg"}, {"speed_mps", kV1}, {"speed_sigma_mps", kV1}});
     OriginatingVehicleContainer ov;
-    auto h = heading(o, cf::v2::kWgs84AngleConfidence);
+    auto h = heading(*veh, cf::v2::kWgs84AngleConfidence);
     ov.orientationAngle = {h.value, h.confidence};
     cs.push_back({1, ov});
   } else if (rsu) {
-    Obj o(*rsu, root.at("originatingRsu"), ver, {{"intersectionId"}, {"roadSegmentId"}, {"region"}});
-    const json* in = o.opt("intersectionId");
-    const json* rs = o.opt("roadSegmentId");
-    if (in && rs) fail(o.path(), "give at most one of \"intersectionId\" and \"roadSegmentId\"");
+    const std::string op = "originatingRsu";
+    const auto& in = rsu->intersection_id;
+    const auto& rs = rsu->road_segment_id;
+    if (in && rs) fail(op, "give at most one of \"intersectionId\" and \"roadSegmentId\"");
     std::optional<std::int64_t> region;
-    if (const json* r = o.opt("region")) {
-      if (!in && !rs) fail(o.at("region"), "needs \"intersectionId\" or \"roadSegmentId\"");
-      region = integer(*r, o.at("region"), 0, 65535, "Identifier2B");
+    if (rsu->region) {
+      if (!in && !rs) fail(member(op, "region"), "needs \"intersectionId\" or \"roadSegmentId\"");
+      region = integer(*rsu->region, member(op, "region"), 0, 65535, "Identifier2B");
     }
     OriginatingRsuContainer oc;
-    if (in) oc.mapReference = IntersectionReferenceId{region, integer(*in, o.at("intersectionId"), 0, 65535, "Identifier2B")};
-    if (rs) oc.mapReference = RoadSegmentReferenceId{region, integer(*rs, o.at("roadSegmentId"), 0, 65535, "Identifier2B")};
+    if (in) oc.mapReference = IntersectionReferenceId{region, integer(*in, member(op, "intersectionId"), 0, 65535, "Identifier2B")};
+    if (rs) oc.mapReference = RoadSegmentReferenceId{region, integer(*rs, member(op, "roadSegmentId"), 0, 65535, "Identifier2B")};
     cs.push_back({2, oc});
   }
 
-  if (const json* ss = root.opt("sensors")) {
-    array(*ss, root.at("sensors"), 0, 128);
+  if (!c.sensors.empty()) {
+    count(c.sensors.size(), "sensors", 0, 128);
     SensorInformationContainer list;
     std::vector<std::int64_t> seen_sensors;
-    for (std::size_t i = 0; i < ss->size(); ++i) {
-      auto s = sensor((*ss)[i], element(root.at("sensors"), i), ver);
-      unique_id(seen_sensors, s.id, root, member(s.path, "id"), "sensor id");
+    for (std::size_t i = 0; i < c.sensors.size(); ++i) {
+      auto s = sensor(c.sensors[i], element("sensors", i), ver);
+      unique_id(seen_sensors, s.id, c.allow_repeated_ids, member(s.path, "id"), "sensor id");
       SensorInformation si;
       si.sensorId = s.id;
       si.sensorType = s.type;
-      si.shadowingApplies = s.shadowing;
+      si.shadowingApplies = c.sensors[i].shadowing_applies;
       if (s.region_confidence) si.perceptionRegionConfidence = *s.region_confidence;
       if (s.range_m) {
         std::int64_t range = quantise(v2de::kStandardLength12b, *s.range_m, member(s.path, "range_m"));
@@ -961,11 +843,11 @@ v2::CollectivePerceptionMessage build_v2(const Obj& root) {
         } else {  // RadialShape: WGS84 horizontal angles, reference point relative to the reference position
           RadialShape r;
           if (s.has_mounting) {
-            CartesianPosition3d c;
-            c.xCoordinate = quantise(v2de::kCoordinate, s.mx, member(s.path, "mounting_m.x"));
-            c.yCoordinate = quantise(v2de::kCoordinate, s.my, member(s.path, "mounting_m.y"));
-            if (s.has_mz) c.zCoordinate = quantise(v2de::kCoordinate, s.mz, member(s.path, "mounting_m.z"));
-            r.shapeReferencePoint = c;
+            CartesianPosition3d p;
+            p.xCoordinate = quantise(v2de::kCoordinate, s.mx, member(s.path, "mounting_m.x"));
+            p.yCoordinate = quantise(v2de::kCoordinate, s.my, member(s.path, "mounting_m.y"));
+            if (s.has_mz) p.zCoordinate = quantise(v2de::kCoordinate, s.mz, member(s.path, "mounting_m.z"));
+            r.shapeReferencePoint = p;
           }
           r.range = range;
           r.stationaryHorizontalOpeningAngleStart = angle_code(s.horizontal->first, Round::nearest);  // Wgs84AngleValue
@@ -981,26 +863,27 @@ v2::CollectivePerceptionMessage build_v2(const Obj& root) {
       }
       list.push_back(si);
     }
-    if (!list.empty()) cs.push_back({3, list});
+    cs.push_back({3, list});
   }
 
-  if (const json* os = root.opt("perceivedObjects")) {
-    std::string op = root.at("perceivedObjects");
-    array(*os, op, 0, 255);
+  if (!c.objects.empty() || c.perceived_object_container) {
+    const std::string op = "perceivedObjects";
+    count(c.objects.size(), op, 0, 255);
     PerceivedObjectContainer poc;
     std::vector<std::int64_t> seen_objects;
-    for (std::size_t i = 0; i < os->size(); ++i) {
+    for (std::size_t i = 0; i < c.objects.size(); ++i) {
+      const auto& o = c.objects[i];
       std::string path = element(op, i);
-      Obj o((*os)[i], path, ver, object_members());
+      auto at = [&](std::string_view name) { return member(path, name); };
       PerceivedObject po;
-      po.objectId = integer(o.req("id"), o.at("id"), 0, 65535, "Identifier2B");
-      unique_id(seen_objects, *po.objectId, root, o.at("id"), "object id");
-      if (const json* tm = o.opt("measurementTimeOffset_s"))
-        po.measurementDeltaTime =
-            quantise(v2de::kDeltaTime, millis(*tm, o.at("measurementTimeOffset_s")), o.at("measurementTimeOffset_s"));
-      if (const json* a = o.opt("age_s")) po.objectAge = quantise(v2de::kObjectAge, millis(*a, o.at("age_s")), o.at("age_s"));
-      if (const json* q = o.opt("quality")) po.objectPerceptionQuality = std::llround(fraction(*q, o.at("quality")) * 15);
-      Vec pos = vec(o.req("position"), o.at("position"), ver, kPositionNames);
+      po.objectId = integer(o.id, at("id"), 0, 65535, "Identifier2B");
+      unique_id(seen_objects, *po.objectId, c.allow_repeated_ids, at("id"), "object id");
+      if (o.measurement_time_offset_s)
+        po.measurementDeltaTime = quantise(v2de::kDeltaTime, millis(*o.measurement_time_offset_s, at("measurementTimeOffset_s")),
+                                           at("measurementTimeOffset_s"));
+      if (o.age_s) po.objectAge = quantise(v2de::kObjectAge, millis(*o.age_s, at("age_s")), at("age_s"));
+      if (o.quality) po.objectPerceptionQuality = std::llround(fraction(*o.quality, at("quality")) * 15);
+      Vec pos = vec(o.position, at("position"));
       auto coord = [&](int k) {
         return CartesianCoordinateWithConfidence{quantise(v2de::kCoordinateLarge, pos.v[k], pos.paths[k]),
                                                  cf::to_code(cf::v2::kCoordinateConfidence, pos.sigma[k])};
@@ -1009,8 +892,8 @@ v2::CollectivePerceptionMessage build_v2(const Obj& root) {
       po.position.yCoordinate = coord(1);
       if (pos.n == 3) po.position.zCoordinate = coord(2);
       add_correlation(pos, kPositionBit, po.lowerTriangularCorrelationMatrices);
-      if (const json* v = o.opt("velocity")) {
-        Vec vel = vec(*v, o.at("velocity"), ver, kVelocityNames);
+      if (o.velocity) {
+        Vec vel = vec(*o.velocity, at("velocity"));
         auto comp = [&](int k) {
           return VelocityComponent{quantise(v2de::kVelocity, vel.v[k], vel.paths[k]),
                                    cf::to_code(cf::v2::kSpeedConfidence, vel.sigma[k])};
@@ -1020,8 +903,8 @@ v2::CollectivePerceptionMessage build_v2(const Obj& root) {
         po.velocity = vc;
         add_correlation(vel, kVelocityBit, po.lowerTriangularCorrelationMatrices);
       }
-      if (const json* a = o.opt("acceleration")) {
-        Vec acc = vec(*a, o.at("acceleration"), ver, kAccelerationNames);
+      if (o.acceleration) {
+        Vec acc = vec(*o.acceleration, at("acceleration"));
         auto comp = [&](int k) {
           return AccelerationComponent{quantise(v2de::kAccel, acc.v[k], acc.paths[k]),
                                        cf::to_code(cf::v2::kAccelerationConfidence, acc.sigma[k])};
@@ -1031,29 +914,27 @@ v2::CollectivePerceptionMessage build_v2(const Obj& root) {
         po.acceleration = ac;
         add_correlation(acc, kAccelerationBit, po.lowerTriangularCorrelationMatrices);
       }
-      Scalar yaw = scalar(o, "yaw", ver, "angle_deg", "sigma_deg");
+      Scalar yaw = scalar(o.yaw_deg, o.yaw_sigma_deg, at("yaw"), "angle_deg", "sigma_deg");
       if (yaw.value)
         po.angles = EulerAnglesWithConfidence{
             {angle_code(*yaw.value, Round::ceil), cf::to_code(cf::v2::kAngleConfidence, yaw.sigma)}, std::nullopt, std::nullopt};
-      Scalar rate = scalar(o, "yawRate", ver, "value_degps", "sigma_degps");
+      Scalar rate = scalar(o.yaw_rate_deg_per_s, o.yaw_rate_sigma_deg_per_s, at("yawRate"), "value_degps", "sigma_degps");
       if (rate.value)
         po.zAngularVelocity = CartesianAngularVelocityComponent{
-            quantise(v2de::kAngularVelocity, *rate.value, member(o.at("yawRate"), "value_degps")),
+            quantise(v2de::kAngularVelocity, *rate.value, member(at("yawRate"), "value_degps")),
             static_cast<AngularSpeedConfidence>(cf::to_code(cf::v2::kAngularSpeedConfidence, rate.sigma))};
-      if (const json* d = o.opt("dimensions")) {
-        Dimensions dim = dimensions(*d, o.at("dimensions"), ver);
-        auto od = [&](int k) -> std::optional<ObjectDimension> {
-          if (!dim.v[k]) return std::nullopt;
-          return ObjectDimension{quantise_length(v2de::kDimension, *dim.v[k], dim.paths[k]),
-                                 cf::to_code(cf::v2::kObjectDimensionConfidence, dim.sigma[k])};
-        };
-        po.objectDimensionX = od(0);
-        po.objectDimensionY = od(1);
-        po.objectDimensionZ = od(2);
-      }
-      if (const json* c = o.opt("classification")) {
+      Dimensions dim = dimensions(o, at("dimensions"));
+      auto od = [&](int k) -> std::optional<ObjectDimension> {
+        if (!dim.v[k]) return std::nullopt;
+        return ObjectDimension{quantise_length(v2de::kDimension, *dim.v[k], dim.paths[k]),
+                               cf::to_code(cf::v2::kObjectDimensionConfidence, dim.sigma[k])};
+      };
+      po.objectDimensionX = od(0);
+      po.objectDimensionY = od(1);
+      po.objectDimensionZ = od(2);
+      if (!o.classes.empty()) {
         ObjectClassDescription desc;
-        for (auto& ci : classification(*c, o.at("classification"), ver)) {
+        for (auto& ci : classification(o.classes, at("classification"), ver)) {
           ObjectClassWithConfidence oc;
           oc.confidence = ci.confidence;
           switch (ci.cls.choice) {
@@ -1080,37 +961,28 @@ v2::CollectivePerceptionMessage build_v2(const Obj& root) {
         }
         po.classification = desc;
       }
-      if (const json* s = o.opt("sensorIds")) po.sensorIdList = sensor_ids(*s, o.at("sensorIds"));
+      if (!o.sensor_ids.empty()) po.sensorIdList = sensor_ids(o.sensor_ids, at("sensorIds"));
       poc.perceivedObjects.push_back(po);
     }
     poc.numberOfPerceivedObjects = static_cast<std::int64_t>(poc.perceivedObjects.size());
-    if (const json* n = root.opt("numberOfPerceivedObjects"))
-      poc.numberOfPerceivedObjects = integer(*n, root.at("numberOfPerceivedObjects"), 0, 255, "CardinalNumber1B");
+    if (c.number_of_perceived_objects)
+      poc.numberOfPerceivedObjects =
+          integer(*c.number_of_perceived_objects, "numberOfPerceivedObjects", 0, 255, "CardinalNumber1B");
     cs.push_back({5, poc});
-  } else if (root.has("numberOfPerceivedObjects")) {
-    fail(root.at("numberOfPerceivedObjects"), "needs \"perceivedObjects\" (v2 carries the count in the perceived object container)");
+  } else if (c.number_of_perceived_objects) {
+    fail("numberOfPerceivedObjects", "needs \"perceivedObjects\" (v2 carries the count in the perceived object container)");
   }
   if (cs.empty())
-    fail(root.path(), "a v2 CPM needs at least one container: give \"originatingVehicle\", \"originatingRsu\", "
-                      "\"sensors\" or \"perceivedObjects\" (WrappedCpmContainers SIZE(1..8))");
+    fail("", "a v2 CPM needs at least one container: give \"originatingVehicle\", \"originatingRsu\", "
+             "\"sensors\" or \"perceivedObjects\" (WrappedCpmContainers SIZE(1..8))");
   return m;
 }
 
-}  // namespace
-
-Result to_message(const nlohmann::json& j) {
+template <class In, class Build>
+Result convert(const In& in, Build build) {
   Result r;
   try {
-    if (!j.is_object()) fail("", std::string("expected an object, got ") + type_name(j));
-    const json* v = j.contains("version") ? &j["version"] : nullptr;
-    if (!v) fail("", "missing required member \"version\" (1: TR 103 562, 2: TS 103 324)");
-    int version = static_cast<int>(integer(*v, "version", 1, 2, "the CPM versions (1: TR 103 562, 2: TS 103 324)"));
-    Obj root(j, "", version,
-             {{"version"}, {"stationId"}, {"stationType", kV1}, {"timestamp_ms"}, {"timestamp_s"},
-              {"generationDeltaTime_ms", kV1}, {"referencePosition"}, {"originatingVehicle"}, {"originatingRsu"},
-              {"sensors"}, {"perceivedObjects"}, {"numberOfPerceivedObjects"}, {"allowRepeatedIds"}});
-    if (const json* a = j.contains("allowRepeatedIds") ? &j["allowRepeatedIds"] : nullptr) boolean(*a, "allowRepeatedIds");
-    Message m = version == 1 ? Message{build_v1(root)} : Message{build_v2(root)};
+    Message m{build(in)};
     // Safety net: the builders produce only valid values; an error here is a bug.
     for (const auto& d : validate(m))
       if (d.severity == Severity::Error) fail("", "internal error, the message built is invalid: " + d.to_string());
@@ -1122,5 +994,15 @@ Result to_message(const nlohmann::json& j) {
   }
   return r;
 }
+
+}  // namespace
+
+Result to_message(const v1::Cpm& c) { return convert(c, build_v1); }
+Result to_message(const v2::Cpm& c) { return convert(c, build_v2); }
+
+const std::vector<Named>& station_types() { return kStationTypes; }
+const std::vector<Named>& sensor_types(int version) { return version == 1 ? kSensorTypesV1 : kSensorTypesV2; }
+std::optional<std::int64_t> station_type(std::string_view name) { return lookup(kStationTypes, name); }
+std::optional<std::int64_t> sensor_type(std::string_view name, int version) { return lookup(sensor_types(version), name); }
 
 }  // namespace cpm::physical

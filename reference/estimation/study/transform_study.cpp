@@ -60,42 +60,48 @@ double kl2(const Pose& p, const Pose& q) {
 
 // ------------------------------------------------------------------ the sensing side --
 
-/// The CPM the sensing station sends, as the physical input of cpm-craft: its own pose estimate and the
+/// The CPM the sensing station sends, in the SI model of cpm::physical: its own pose estimate and the
 /// objects as its sensors see them (in its body frame, rotated East/North for v2).
-nlohmann::json sensing_document(Case c, int version, const Setting& s, std::int64_t now_ms, const LocalFrame& local) {
-  nlohmann::json j;
-  j["version"] = version;
+template <class C>
+C sensing_cpm(Case c, const Setting& s, std::int64_t now_ms, const LocalFrame& local) {
+  constexpr int version = std::is_same_v<C, physical::v1::Cpm> ? 1 : 2;
+  C m;
   const bool rsu = c == Case::v2i;
-  j["stationId"] = rsu ? 1001 : 2002;
-  if (version == 1) j["stationType"] = rsu ? "roadSideUnit" : "passengerCar";
-  j["timestamp_ms"] = now_ms;
+  m.station_id = rsu ? 1001 : 2002;
+  if constexpr (version == 1) m.station_type = *physical::station_type(rsu ? "roadSideUnit" : "passengerCar");
+  m.timestamp_ms = now_ms;
   const auto g = local.to_wgs84(kSensingX, kSensingY);
   const double sp = rsu ? kIrsuSigmaPos : s.sigma_pos_m;
-  j["referencePosition"] = {{"latitude_deg", g.latitude_deg},
-                            {"longitude_deg", g.longitude_deg},
-                            {"covariance_m2", {{sp * sp, 0.0}, {0.0, sp * sp}}}};
+  m.reference_position.latitude_deg = g.latitude_deg;
+  m.reference_position.longitude_deg = g.longitude_deg;
+  m.reference_position.covariance_m2 = {{sp * sp, 0.0, 0.0, sp * sp}};
   const double heading_deg = 90;  // East
-  if (rsu)
-    j["originatingRsu"] = {{"intersectionId", 1}};
-  else
-    j["originatingVehicle"] = {{"heading_deg", heading_deg}, {"heading_sigma_deg", s.sigma_heading_deg}};
+  if (rsu) {
+    m.originating_rsu = physical::OriginatingRsu{.intersection_id = 1};
+  } else {
+    m.originating_vehicle.emplace();
+    m.originating_vehicle->heading_deg = heading_deg;
+    m.originating_vehicle->heading_sigma_deg = s.sigma_heading_deg;
+  }
   // v2 objects are East/North; v1 vehicle objects stay in the body frame (and a v1 RSU's are East/North).
   const double rot = (version == 2 && !rsu) ? (90 - heading_deg) * kDeg : 0;
-  auto& objects = j["perceivedObjects"] = nlohmann::json::array();
   for (int k = 1; k <= kObjects; ++k) {
     const double bx = kObjectSpacing * k, by = 0;
     const double x = std::cos(rot) * bx - std::sin(rot) * by, y = std::sin(rot) * bx + std::cos(rot) * by;
-    objects.push_back({{"id", k},
-                       {"position", {{"x_m", x}, {"y_m", y}, {"sigma_m", {kObjectSigmaPos, kObjectSigmaPos}}}},
-                       {"yaw", {{"angle_deg", rot / kDeg}, {"sigma_deg", kObjectSigmaYawDeg}}},
-                       {"classification", {{{"class", "vehicle/passengerCar"},  // the same name in both versions
-                                            {"confidence", 0.9}}}}});
+    typename decltype(m.objects)::value_type o;
+    o.id = k;
+    o.position = {.x_m = x, .y_m = y, .sigma_m = {kObjectSigmaPos, kObjectSigmaPos}};
+    o.yaw_deg = rot / kDeg;
+    o.yaw_sigma_deg = kObjectSigmaYawDeg;
+    o.classes = {{.name = "vehicle/passengerCar", .confidence = 0.9}};  // the same name in both versions
+    m.objects.push_back(std::move(o));
   }
-  return j;
+  return m;
 }
 
-Bytes encode_cpm(const nlohmann::json& doc) {
-  auto m = physical::to_message(doc);
+Bytes encode_cpm(Case c, int version, const Setting& s, std::int64_t now_ms, const LocalFrame& local) {
+  auto m = version == 1 ? physical::to_message(sensing_cpm<physical::v1::Cpm>(c, s, now_ms, local))
+                        : physical::to_message(sensing_cpm<physical::v2::Cpm>(c, s, now_ms, local));
   if (!m) throw std::runtime_error("transform study: the sensing CPM cannot be built: " + m.error->to_string());
   auto e = encode(*m.message);
   if (!e.bytes) throw std::runtime_error("transform study: the sensing CPM does not encode: " + e.error->to_string());
@@ -122,7 +128,7 @@ std::vector<Row> simulate(int test, Case c, int cpm_version, double duration_s, 
     const double t = static_cast<double>(step) * kPeriod;
     for (std::size_t si = 0; si < sets.size(); ++si) {
       const auto& s = sets[si];
-      const Bytes bytes = encode_cpm(sensing_document(c, cpm_version, s, kStartMs + step * 100, local));
+      const Bytes bytes = encode_cpm(c, cpm_version, s, kStartMs + step * 100, local);
       if (cpm_bytes) cpm_bytes->push_back(bytes.size());
       // The receiving side: only the bytes cross.
       const auto d = decode(bytes);

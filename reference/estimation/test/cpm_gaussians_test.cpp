@@ -2,50 +2,68 @@
 // confidence DEs, the local metric frame, and the errors that name the field.
 #include <gtest/gtest.h>
 
-#include <nlohmann/json.hpp>
-
 #include "cpm/confidence.hpp"
 #include "cpm/reference/cpm_gaussians.hpp"
 #include "cpm/physical.hpp"
 
 using namespace cpm::reference;
-using nlohmann::json;
 
 namespace {
 
 constexpr double kDeg = std::numbers::pi / 180;
 const LocalFrame kLocal(48.7758, 9.1829);  // any origin
 
-json document(int version, bool vehicle, double east, double north) {
+/// The sending station's CPM in either version's SI model (the unused one stays empty).
+struct Doc {
+  int version = 0;
+  cpm::physical::v1::Cpm v1;
+  cpm::physical::v2::Cpm v2;
+};
+
+Doc document(int version, bool vehicle, double east, double north) {
   const auto g = kLocal.to_wgs84(east, north);
-  json j = {{"version", version},
-            {"stationId", 7},
-            {"timestamp_ms", 700000000000},
-            {"referencePosition",
-             {{"latitude_deg", g.latitude_deg},
-              {"longitude_deg", g.longitude_deg},
-              {"ellipse95", {{"semiMajor_m", 2.0}, {"semiMinor_m", 1.0}, {"orientation_deg", 30.0}}}}},
-            {"perceivedObjects",
-             {{{"id", 3},
-               {"position", {{"x_m", 12.0}, {"y_m", -4.0}, {"sigma_m", {0.3, 0.2}}}},
-               {"yaw", {{"angle_deg", 20.0}, {"sigma_deg", 2.0}}}},
-              {{"id", 4}, {"position", {{"x_m", 1.0}, {"y_m", 2.0}, {"sigma_m", {0.1, 0.1}}}}}}}};
-  if (version == 1) j["stationType"] = vehicle ? "passengerCar" : "roadSideUnit";
-  if (vehicle)
-    j["originatingVehicle"] = {{"heading_deg", 60.0}, {"heading_sigma_deg", 0.5}};
-  else if (version == 2)
-    j["originatingRsu"] = json::object();
-  return j;
+  Doc d;
+  d.version = version;
+  auto fill = [&](auto& c) {
+    using Object = typename decltype(c.objects)::value_type;
+    c.station_id = 7;
+    c.timestamp_ms = 700000000000;
+    c.reference_position.latitude_deg = g.latitude_deg;
+    c.reference_position.longitude_deg = g.longitude_deg;
+    c.reference_position.ellipse95 = cpm::physical::Ellipse95{2.0, 1.0, 30.0};
+    Object a;
+    a.id = 3;
+    a.position = {.x_m = 12.0, .y_m = -4.0, .sigma_m = {0.3, 0.2}};
+    a.yaw_deg = 20.0;
+    a.yaw_sigma_deg = 2.0;
+    Object b;
+    b.id = 4;
+    b.position = {.x_m = 1.0, .y_m = 2.0, .sigma_m = {0.1, 0.1}};
+    c.objects = {a, b};
+    if (vehicle) {
+      c.originating_vehicle.emplace();
+      c.originating_vehicle->heading_deg = 60.0;
+      c.originating_vehicle->heading_sigma_deg = 0.5;
+    }
+  };
+  if (version == 1) {
+    fill(d.v1);
+    d.v1.station_type = *cpm::physical::station_type(vehicle ? "passengerCar" : "roadSideUnit");
+  } else {
+    fill(d.v2);
+    if (!vehicle) d.v2.originating_rsu.emplace();
+  }
+  return d;
 }
 
-cpm::Message message(const json& j) {
-  auto r = cpm::physical::to_message(j);
+cpm::Message message(const Doc& d) {
+  auto r = d.version == 1 ? cpm::physical::to_message(d.v1) : cpm::physical::to_message(d.v2);
   EXPECT_TRUE(r) << (r.error ? r.error->to_string() : "");
   // Through the bytes, as a receiver sees it.
   auto e = cpm::encode(*r.message);
-  auto d = cpm::decode(*e.bytes);
-  EXPECT_TRUE(d.message);
-  return *d.message;
+  auto m = cpm::decode(*e.bytes);
+  EXPECT_TRUE(m.message);
+  return *m.message;
 }
 
 CpmGaussians gaussians(const cpm::Message& m) {
@@ -137,7 +155,7 @@ TEST(CpmGaussians, RsuFrameIsEastNorthWithEpsilon) {
 
 TEST(CpmGaussians, EllipseWithoutOrientationIsTheCircleOfItsMajorAxis) {
   auto j = document(2, false, 0, 0);
-  j["referencePosition"]["ellipse95"].erase("orientation_deg");
+  j.v2.reference_position.ellipse95->semi_major_orientation_deg.reset();
   const auto g = gaussians(message(j));
   EXPECT_NEAR(g.frame.cov(0, 0), g.frame.cov(1, 1), 1e-12);
   EXPECT_NEAR(g.frame.cov(0, 1), 0, 1e-12);
@@ -155,28 +173,28 @@ TEST(CpmGaussians, ErrorsNameTheField) {
   }
   {  // ellipse unavailable
     auto j = document(2, true, 0, 0);
-    j["referencePosition"].erase("ellipse95");
+    j.v2.reference_position.ellipse95.reset();
     auto r = cpm_gaussians(message(j), kLocal);
     ASSERT_FALSE(r);
     EXPECT_EQ(r.error->path, "payload.managementContainer.referencePosition.positionConfidenceEllipse.semiMajorConfidence");
   }
   {  // v1 vehicle without a heading: its frame is unknown
     auto j = document(1, true, 0, 0);
-    j["originatingVehicle"].erase("heading_deg");
+    j.v1.originating_vehicle->heading_deg.reset();
     auto r = cpm_gaussians(message(j), kLocal);
     ASSERT_FALSE(r);
     EXPECT_EQ(r.error->path, "cpm.cpmParameters.stationDataContainer.originatingVehicleContainer.heading.headingValue");
   }
   {  // v2 vehicle whose heading confidence is unavailable
     auto j = document(2, true, 0, 0);
-    j["originatingVehicle"]["heading_sigma_deg"] = nullptr;
+    j.v2.originating_vehicle->heading_sigma_deg.reset();
     auto r = cpm_gaussians(message(j), kLocal);
     ASSERT_FALSE(r);
     EXPECT_EQ(r.error->path, "payload.cpmContainers[0].containerData.orientationAngle.confidence");
   }
   {  // v1 without station data that is not an RSU
     auto j = document(1, false, 0, 0);
-    j["stationType"] = "passengerCar";
+    j.v1.station_type = *cpm::physical::station_type("passengerCar");
     auto r = cpm_gaussians(message(j), kLocal);
     ASSERT_FALSE(r);
     EXPECT_EQ(r.error->path, "cpm.cpmParameters.stationDataContainer");
@@ -185,7 +203,7 @@ TEST(CpmGaussians, ErrorsNameTheField) {
 
 TEST(CpmGaussians, ObjectsWithoutUsableUncertaintyAreSkippedWithAWarning) {
   auto j = document(1, false, 0, 0);
-  j["perceivedObjects"][1]["position"]["sigma_m"] = {0.1, 0.6};  // 1.18 m > 1 m: DistanceConfidence outOfRange
+  j.v1.objects[1].position.sigma_m = {0.1, 0.6};  // 1.18 m > 1 m: DistanceConfidence outOfRange
   auto g = gaussians(message(j));
   ASSERT_EQ(g.objects.size(), 1u);
   EXPECT_EQ(g.objects[0].id, 3);
@@ -195,7 +213,7 @@ TEST(CpmGaussians, ObjectsWithoutUsableUncertaintyAreSkippedWithAWarning) {
   EXPECT_NE(g.skipped[0].message.find("out of range"), std::string::npos);
 
   auto k = document(2, false, 0, 0);
-  k["perceivedObjects"][0]["position"]["sigma_m"] = {nullptr, 0.1};
+  k.v2.objects[0].position.sigma_m = {std::nullopt, 0.1};
   auto h = gaussians(message(k));
   ASSERT_EQ(h.skipped.size(), 1u);
   EXPECT_EQ(h.skipped[0].path, "payload.cpmContainers[1].containerData.perceivedObjects[0].position.xCoordinate");

@@ -47,33 +47,56 @@ bool GenerationService::due(const PerceivedObject& o, const Last* last, std::int
 }
 
 Message GenerationService::build(std::int64_t now_ms, bool with_sensors, std::span<const PerceivedObject* const> objects) const {
-  using nlohmann::json;
-  json doc = {{"version", cfg_.version},
-              {"stationId", cfg_.station_id},
-              {"timestamp_ms", now_ms},
-              {"referencePosition",
-               {{"latitude_deg", cfg_.latitude_deg},
-                {"longitude_deg", cfg_.longitude_deg},
-                {"covariance_m2", {{0.01, 0.0}, {0.0, 0.01}}}}},
-              {"originatingRsu", {{"intersectionId", 1}}}};
-  if (cfg_.version == 1) doc["stationType"] = "roadSideUnit";
-  if (with_sensors) {
-    doc["sensors"] = json::array();
-    for (auto& s : cfg_.sensors)
-      doc["sensors"].push_back({{"id", s.id}, {"type", s.type}, {"range_m", s.range_m}, {"horizontalOpeningAngle_deg", {0, 360}}});
+  // The same content in either version's model: an RSU at the configured position.
+  auto fill = [&](auto& c) {
+    using Sensor = typename decltype(c.sensors)::value_type;
+    using Object = typename decltype(c.objects)::value_type;
+    c.station_id = cfg_.station_id;
+    c.timestamp_ms = now_ms;
+    c.reference_position.latitude_deg = cfg_.latitude_deg;
+    c.reference_position.longitude_deg = cfg_.longitude_deg;
+    c.reference_position.covariance_m2 = {{0.01, 0.0, 0.0, 0.01}};
+    c.originating_rsu = physical::OriginatingRsu{.intersection_id = 1};
+    if (with_sensors)
+      for (std::size_t i = 0; i < cfg_.sensors.size(); ++i) {
+        const auto& s = cfg_.sensors[i];
+        auto type = physical::sensor_type(s.type, cfg_.version);
+        if (!type)
+          throw std::runtime_error("generation: physical input: sensors[" + std::to_string(i) + "].type: unknown SensorType \"" +
+                                   s.type + "\"");
+        Sensor out;
+        out.id = s.id;
+        out.type = *type;
+        out.range_m = s.range_m;
+        out.horizontal_opening_angle_deg = {{0, 360}};
+        c.sensors.push_back(out);
+      }
+    for (auto* o : objects) {
+      Object out;
+      out.id = o->id;
+      out.age_s = std::clamp(o->age_s, 0.0, kMaxAge_s);
+      out.position = {.x_m = o->x_m, .y_m = o->y_m, .sigma_m = {o->sigma_position_m, o->sigma_position_m}};
+      out.velocity = physical::Velocity{.x_mps = o->vx_mps, .y_mps = o->vy_mps,
+                                        .sigma_mps = {o->sigma_velocity_mps, o->sigma_velocity_mps}};
+      out.classes = {{.name = o->class_name, .confidence = o->class_confidence}};
+      out.sensor_ids = {cfg_.sensor_id_of_objects};
+      c.objects.push_back(std::move(out));
+    }
+  };
+  physical::Result r;
+  if (cfg_.version == 1) {
+    physical::v1::Cpm c;
+    c.station_type = 15;  // roadSideUnit
+    fill(c);
+    r = physical::to_message(c);
+  } else if (cfg_.version == 2) {
+    physical::v2::Cpm c;
+    fill(c);
+    r = physical::to_message(c);
+  } else {
+    throw std::runtime_error("generation: physical input: version: " + std::to_string(cfg_.version) +
+                             " is outside the CPM versions (1: TR 103 562, 2: TS 103 324) (1..2)");
   }
-  if (!objects.empty()) {
-    doc["perceivedObjects"] = json::array();
-    for (auto* o : objects)
-      doc["perceivedObjects"].push_back(
-          {{"id", o->id},
-           {"age_s", std::clamp(o->age_s, 0.0, kMaxAge_s)},
-           {"position", {{"x_m", o->x_m}, {"y_m", o->y_m}, {"sigma_m", {o->sigma_position_m, o->sigma_position_m}}}},
-           {"velocity", {{"x_mps", o->vx_mps}, {"y_mps", o->vy_mps}, {"sigma_mps", {o->sigma_velocity_mps, o->sigma_velocity_mps}}}},
-           {"classification", {{{"class", o->class_name}, {"confidence", o->class_confidence}}}},
-           {"sensorIds", {cfg_.sensor_id_of_objects}}});
-  }
-  auto r = physical::to_message(doc);
   if (!r) throw std::runtime_error("generation: " + r.error->to_string());
   return std::move(*r.message);
 }
