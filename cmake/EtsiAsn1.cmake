@@ -203,19 +203,21 @@ function(cpm_asn1c_reuse)
   file(STRINGS "${r}/CMakeCache.txt" home REGEX "^CMAKE_HOME_DIRECTORY:INTERNAL=")
   string(REPLACE "CMAKE_HOME_DIRECTORY:INTERNAL=" "" home "${home}")
   if(NOT home STREQUAL PROJECT_SOURCE_DIR)
-    # Another checkout (a git worktree) may share the products when its asn1/ (modules
-    # manifest, patches, modelgen) is the same committed tree with no local changes.
+    # Another checkout of the same repository (a git worktree) may share the products when
+    # asn1/ (modules manifest, patches, modelgen; its Markdown aside) is the same in both
+    # commits and neither has local changes there.
     set(same_asn1 FALSE)
     find_package(Git QUIET)
     if(GIT_FOUND)
-      execute_process(COMMAND ${GIT_EXECUTABLE} -C "${home}" rev-parse HEAD:asn1 OUTPUT_VARIABLE theirs
+      set(code asn1 ":(exclude)asn1/*.md")
+      execute_process(COMMAND ${GIT_EXECUTABLE} -C "${home}" rev-parse HEAD OUTPUT_VARIABLE theirs
                       OUTPUT_STRIP_TRAILING_WHITESPACE RESULT_VARIABLE rc1 ERROR_QUIET)
-      execute_process(COMMAND ${GIT_EXECUTABLE} -C "${PROJECT_SOURCE_DIR}" rev-parse HEAD:asn1 OUTPUT_VARIABLE ours
-                      OUTPUT_STRIP_TRAILING_WHITESPACE RESULT_VARIABLE rc2 ERROR_QUIET)
-      execute_process(COMMAND ${GIT_EXECUTABLE} -C "${home}" diff --quiet HEAD -- asn1 RESULT_VARIABLE rc3 ERROR_QUIET)
-      execute_process(COMMAND ${GIT_EXECUTABLE} -C "${PROJECT_SOURCE_DIR}" diff --quiet HEAD -- asn1 RESULT_VARIABLE rc4
+      execute_process(COMMAND ${GIT_EXECUTABLE} -C "${PROJECT_SOURCE_DIR}" diff --quiet "${theirs}" HEAD -- ${code}
+                      RESULT_VARIABLE rc2 ERROR_QUIET)
+      execute_process(COMMAND ${GIT_EXECUTABLE} -C "${home}" diff --quiet HEAD -- ${code} RESULT_VARIABLE rc3 ERROR_QUIET)
+      execute_process(COMMAND ${GIT_EXECUTABLE} -C "${PROJECT_SOURCE_DIR}" diff --quiet HEAD -- ${code} RESULT_VARIABLE rc4
                       ERROR_QUIET)
-      if(rc1 EQUAL 0 AND rc2 EQUAL 0 AND rc3 EQUAL 0 AND rc4 EQUAL 0 AND theirs STREQUAL ours)
+      if(rc1 EQUAL 0 AND rc2 EQUAL 0 AND rc3 EQUAL 0 AND rc4 EQUAL 0)
         set(same_asn1 TRUE)
       endif()
     endif()

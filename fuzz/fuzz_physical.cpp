@@ -22,13 +22,14 @@ class Filler {
  public:
   explicit Filler(FuzzedDataProvider& p) : p_(p) {}
 
-  /// Usually in [lo, hi]; sometimes any double, NaN or an infinity.
+  /// Usually in [lo, hi]; sometimes any double, NaN or an infinity. (The rare choices are the
+  /// high codes: an exhausted provider gives 0, so short inputs stay in range.)
   double number(double lo, double hi) {
     switch (p_.ConsumeIntegralInRange(0, 15)) {
-      case 0: return std::numeric_limits<double>::quiet_NaN();
-      case 1: return p_.ConsumeBool() ? std::numeric_limits<double>::infinity() : -std::numeric_limits<double>::infinity();
-      case 2: return p_.ConsumeFloatingPoint<double>();
-      case 3: return p_.ConsumeFloatingPointInRange(2 * lo - hi, 2 * hi - lo);  // beyond the range either side
+      case 15: return std::numeric_limits<double>::quiet_NaN();
+      case 14: return p_.ConsumeBool() ? std::numeric_limits<double>::infinity() : -std::numeric_limits<double>::infinity();
+      case 13: return p_.ConsumeFloatingPoint<double>();
+      case 12: return p_.ConsumeFloatingPointInRange(2 * lo - hi, 2 * hi - lo);  // beyond the range either side
       default: return p_.ConsumeFloatingPointInRange(lo, hi);
     }
   }
@@ -38,8 +39,8 @@ class Filler {
   }
   /// Usually in [lo, hi] or just outside it; sometimes any 64-bit integer.
   std::int64_t integer(std::int64_t lo, std::int64_t hi) {
-    if (p_.ConsumeIntegralInRange(0, 15) == 0) return p_.ConsumeIntegral<std::int64_t>();
-    return p_.ConsumeIntegralInRange<std::int64_t>(lo - 2, hi + 2);
+    if (p_.ConsumeIntegralInRange(0, 15) == 15) return p_.ConsumeIntegral<std::int64_t>();
+    return p_.ConsumeIntegralInRange<std::int64_t>(lo, hi + 2) - (p_.ConsumeIntegralInRange(0, 7) == 7 ? 2 : 0);
   }
   std::optional<std::int64_t> maybe_integer(std::int64_t lo, std::int64_t hi) {
     if (!p_.ConsumeBool()) return std::nullopt;
@@ -63,7 +64,7 @@ class Filler {
     switch (p_.ConsumeIntegralInRange(0, 3)) {
       case 0: break;
       case 1:
-        for (std::size_t i = 0, k = p_.ConsumeIntegralInRange(0, 15) ? n : count(3); i < k; ++i) s.push_back(sigma(sigma_top));
+        for (std::size_t i = 0, k = p_.ConsumeIntegralInRange(0, 15) == 15 ? count(3) : n; i < k; ++i) s.push_back(sigma(sigma_top));
         break;
       case 2: {  // A A^T: positive semi-definite (up to rounding)
         std::vector<double> a(n * n);
@@ -77,7 +78,7 @@ class Filler {
       default:
         for (std::size_t i = 0, k = p_.ConsumeBool() ? n * n : count(9); i < k; ++i) c.push_back(number(-sigma_top, sigma_top));
     }
-    if (p_.ConsumeIntegralInRange(0, 31) == 0) {  // both: an error
+    if (p_.ConsumeIntegralInRange(0, 31) == 31) {  // both: an error
       s.push_back(sigma(sigma_top));
       c.push_back(0);
     }
@@ -94,7 +95,7 @@ class Filler {
     switch (p_.ConsumeIntegralInRange(0, 3)) {
       case 1: {
         double a = number(0, 20), b = number(-5, 5), d = number(0, 20);
-        r.covariance_m2 = {{a, b, p_.ConsumeIntegralInRange(0, 7) ? b : number(-5, 5), d}};
+        r.covariance_m2 = {{a, b, p_.ConsumeIntegralInRange(0, 7) == 7 ? number(-5, 5) : b, d}};
         break;
       }
       case 2: r.ellipse95 = ph::Ellipse95{number(0, 50), number(0, 50), maybe(-360, 720)}; break;
@@ -116,7 +117,7 @@ class Filler {
     S s;
     s.id = integer(0, 255);
     s.type = integer(0, version == 1 ? 15 : 31);
-    if (p_.ConsumeIntegralInRange(0, 7)) {
+    if (p_.ConsumeIntegralInRange(0, 7) != 7) {
       s.range_m = number(0, 1100);
       s.horizontal_opening_angle_deg = {{number(-360, 360), number(-360, 360)}};
     } else if (p_.ConsumeBool()) {
@@ -135,7 +136,7 @@ class Filler {
     static const char* const v2[] = {"vehicle/passengerCar", "vru/pedestrian/road-worker", "vru/animal", "group",
                                      "other/3", "other/300", "vehicle/4", "vehicle/14", "bicyclist",
                                      "unknown", "vru/motorcyclist/moped", "e-scooter"};
-    if (p_.ConsumeIntegralInRange(0, 15) == 0) return p_.ConsumeRandomLengthString(24);
+    if (p_.ConsumeIntegralInRange(0, 15) == 15) return p_.ConsumeRandomLengthString(24);
     return version == 1 ? v1[p_.ConsumeIntegralInRange<std::size_t>(0, std::size(v1) - 1)]
                         : v2[p_.ConsumeIntegralInRange<std::size_t>(0, std::size(v2) - 1)];
   }
@@ -162,7 +163,7 @@ class Filler {
     o.size_y_sigma_m = sigma(3.5);
     o.size_z_sigma_m = sigma(3.5);
     for (std::size_t i = 0, n = count(8); i < n; ++i)
-      o.classes.push_back({class_name(version), maybe(0, 1), p_.ConsumeIntegralInRange(0, 3) ? std::nullopt : maybe_integer(0, 255)});
+      o.classes.push_back({class_name(version), maybe(0, 1), p_.ConsumeIntegralInRange(0, 3) == 3 ? maybe_integer(0, 255) : std::nullopt});
     if (p_.ConsumeBool()) o.quality = number(0, 1);
     for (std::size_t i = 0, n = count(4); i < n; ++i) o.sensor_ids.push_back(integer(0, 255));
     return o;
@@ -196,8 +197,8 @@ class Filler {
       c.sensors.push_back(sensor<typename decltype(c.sensors)::value_type>(version));
     for (std::size_t i = 0, n = count(6); i < n; ++i)
       c.objects.push_back(object<typename decltype(c.objects)::value_type>(version));
-    if (p_.ConsumeIntegralInRange(0, 7) == 0) c.number_of_perceived_objects = integer(0, 255);
-    c.allow_repeated_ids = p_.ConsumeIntegralInRange(0, 3) == 0;
+    if (p_.ConsumeIntegralInRange(0, 7) == 7) c.number_of_perceived_objects = integer(0, 255);
+    c.allow_repeated_ids = p_.ConsumeIntegralInRange(0, 3) == 3;
   }
 
  private:
@@ -242,12 +243,12 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   if (p.ConsumeBool()) {
     ph::v1::Cpm c;
     c.station_type = f.integer(0, 255);
-    if (p.ConsumeIntegralInRange(0, 3) == 0) c.generation_delta_time_ms = f.integer(0, 65535);
+    if (p.ConsumeIntegralInRange(0, 3) == 3) c.generation_delta_time_ms = f.integer(0, 65535);
     f.common(c, 1);
     run(c);
   } else {
     ph::v2::Cpm c;
-    c.perceived_object_container = p.ConsumeBool();
+    c.perceived_object_container = !p.ConsumeBool();  // (0: a valid container of zero objects)
     f.common(c, 2);
     run(c);
   }
