@@ -59,5 +59,10 @@ if(CPM_BUILD_TESTS)
   # The includes keep to the layers (README "Layout"): no library below tools/ includes tools/,
   # no include cycle between components, no test folder or private header of another one.
   find_package(Python3 REQUIRED COMPONENTS Interpreter)
+  # Every C/C++ source follows .clang-format (format a change with scripts/format.sh).
+  find_program(CPM_CLANG_FORMAT NAMES clang-format-14 clang-format)
+  if(CPM_CLANG_FORMAT)
+    add_test(NAME format COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/format.sh --check ${CPM_CLANG_FORMAT})
+  endif()
   add_test(NAME layers COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/check-layers.py ${PROJECT_SOURCE_DIR})
 endif()

@@ -53,8 +53,9 @@ inline void check_dialect(std::span<const std::uint8_t> in, const DecodeResult& 
   DecodeOptions o = base;
   o.cdd = names_of(*d.cdd);
   auto g = decode(in, o);
-  if (!g) finding("auto read the message as CDD " + std::string(to_string(*d.cdd)) + ", which refuses it: " +
-                  g.error->to_string());
+  if (!g)
+    finding("auto read the message as CDD " + std::string(to_string(*d.cdd)) +
+            ", which refuses it: " + g.error->to_string());
   if (!(*g.message == *d.message)) finding("auto's reading differs from the one in the dialect it reported");
 }
 

@@ -20,8 +20,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   if (cpm::to_jer(*again.message, cdd) != out) cpm::fuzz::finding("JER output is not stable: " + out);
   auto e = cpm::encode(*r.message, cpm::EncodeOptions{.cdd = cdd});
   if (!e) cpm::fuzz::finding("JER the reader accepts does not encode: " + e.error->to_string() + " in " + out);
-  auto d = cpm::decode(*e.bytes, cpm::DecodeOptions{.cpm_containers_length = cpm::CpmContainersLength::WithoutExtensionBit,
-                                                    .cdd = cdd});
+  auto d = cpm::decode(
+      *e.bytes, cpm::DecodeOptions{.cpm_containers_length = cpm::CpmContainersLength::WithoutExtensionBit, .cdd = cdd});
   if (!d) cpm::fuzz::finding("its UPER does not decode: " + d.error->to_string());
   if (!(*d.message == *r.message)) cpm::fuzz::finding("its UPER decodes to another value: " + out);
   return 0;

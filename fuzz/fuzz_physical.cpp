@@ -31,7 +31,8 @@ class Filler {
   double number(double lo, double hi) {
     switch (p_.ConsumeIntegralInRange(0, 1023)) {
       case 1023: return std::numeric_limits<double>::quiet_NaN();
-      case 1022: return p_.ConsumeBool() ? std::numeric_limits<double>::infinity() : -std::numeric_limits<double>::infinity();
+      case 1022:
+        return p_.ConsumeBool() ? std::numeric_limits<double>::infinity() : -std::numeric_limits<double>::infinity();
       case 1021: return p_.ConsumeFloatingPoint<double>();
       case 1020:
       case 1019:
@@ -87,7 +88,8 @@ class Filler {
       }
       default:  // anything: mostly not a covariance
         if (!rare(8)) break;
-        for (std::size_t i = 0, k = p_.ConsumeBool() ? n * n : count(9); i < k; ++i) c.push_back(number(-sigma_top, sigma_top));
+        for (std::size_t i = 0, k = p_.ConsumeBool() ? n * n : count(9); i < k; ++i)
+          c.push_back(number(-sigma_top, sigma_top));
     }
     if (rare(64)) {  // both: an error
       s.push_back(sigma(sigma_top));
@@ -157,10 +159,18 @@ class Filler {
 
   /// Mostly a valid name of the version (canonical or a unique last part), sometimes not.
   std::string class_name(int version) {
-    static const char* const v1[] = {"vehicle/passengerCar", "person/pedestrian", "animal/unknown",
-                                     "other/roadSideUnit", "vehicle/200", "pedestrian", "cyclist", "tram"};
-    static const char* const v2[] = {"vehicle/passengerCar", "vru/pedestrian/road-worker", "vru/animal", "group",
-                                     "other/3", "vehicle/14", "bicyclist", "vru/motorcyclist/moped", "e-scooter"};
+    static const char* const v1[] = {
+        "vehicle/passengerCar", "person/pedestrian", "animal/unknown", "other/roadSideUnit",
+        "vehicle/200",          "pedestrian",        "cyclist",        "tram"};
+    static const char* const v2[] = {"vehicle/passengerCar",
+                                     "vru/pedestrian/road-worker",
+                                     "vru/animal",
+                                     "group",
+                                     "other/3",
+                                     "vehicle/14",
+                                     "bicyclist",
+                                     "vru/motorcyclist/moped",
+                                     "e-scooter"};
     static const char* const bad[] = {"unknown", "vehicle/4", "other/300", "vru/pedestrian", "person/pedestrian"};
     if (rare(64)) return p_.ConsumeRandomLengthString(24);
     if (rare(32)) return bad[p_.ConsumeIntegralInRange<std::size_t>(0, std::size(bad) - 1)];

@@ -47,14 +47,16 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     auto e = cpm::encode(m, cpm::EncodeOptions{.cpm_containers_length = form, .cdd = cdd});
     if (!e) cpm::fuzz::finding("a generated valid message does not encode: " + e.error->to_string());
     auto d = cpm::decode(*e.bytes, cpm::DecodeOptions{.cpm_containers_length = form, .cdd = cdd});
-    if (!d) cpm::fuzz::finding("the encoder emitted what the decoder rejects: " + d.error->to_string() + " in " +
-                               cpm::to_hex(*e.bytes));
+    if (!d)
+      cpm::fuzz::finding("the encoder emitted what the decoder rejects: " + d.error->to_string() + " in " +
+                         cpm::to_hex(*e.bytes));
     if (!(*d.message == m)) cpm::fuzz::finding("encode -> decode is not the identity: " + cpm::to_hex(*e.bytes));
     if (version == 1) break;
     // Auto detection never reads the message wrong without saying so.
     auto a = cpm::decode(*e.bytes, cpm::DecodeOptions{.cpm_containers_length = form});
-    if (!a) cpm::fuzz::finding("auto detection refuses what CDD " + std::string(cpm::to_string(cdd)) +
-                               " reads: " + a.error->to_string());
+    if (!a)
+      cpm::fuzz::finding("auto detection refuses what CDD " + std::string(cpm::to_string(cdd)) +
+                         " reads: " + a.error->to_string());
     if (!(*a.message == m) && !a.cdd_ambiguous)
       cpm::fuzz::finding("auto detection read another value without an ambiguity warning: " + cpm::to_hex(*e.bytes));
   }

@@ -33,10 +33,10 @@ namespace {
 
 struct HeapCounter {
   bool on = false;
-  long long live = 0;        // bytes allocated minus bytes freed since reset()
-  long long peak = 0;        // maximum of live
-  std::size_t largest = 0;   // largest single request
-  std::size_t count = 0;     // allocations
+  long long live = 0;       // bytes allocated minus bytes freed since reset()
+  long long peak = 0;       // maximum of live
+  std::size_t largest = 0;  // largest single request
+  std::size_t count = 0;    // allocations
   void reset() { live = peak = 0, largest = count = 0; }
   void add(std::size_t request, std::size_t usable) {
     if (!on) return;

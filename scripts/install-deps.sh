@@ -15,6 +15,7 @@ packages=(
   tshark                           # Wireshark's dissector: agreement tests (CPM v1 in Debian 12's 4.0)
   python3 xz-utils ca-certificates # test scripts; unpacking Debian 13's tshark 4.4 for the v2 agreement test
   clang-14 libclang-rt-14-dev      # libFuzzer and the sanitizer runtimes (fuzz/)
+  clang-format-14                  # the ctest test 'format': the tree follows .clang-format
   libgeographiclib-dev             # WGS84 -> local metric frame of the reference pipeline
   gnuplot-nox                      # the figures of the reference studies
 )

@@ -12,9 +12,9 @@
 #include <cstring>
 #include <fstream>
 #include <functional>
-#include <memory>
 #include <iostream>
 #include <map>
+#include <memory>
 #include <regex>
 #include <set>
 #include <sstream>
@@ -54,7 +54,21 @@ constexpr int APC_EXTENSIBLE = asn_per_constraint_s::APC_EXTENSIBLE;
   std::exit(1);
 }
 
-enum class Kind { Integer, Enumerated, Boolean, Null, BitString, OctetString, Ia5String, Utf8String, NumericString, Sequence, SequenceOf, Choice, OpenType };
+enum class Kind {
+  Integer,
+  Enumerated,
+  Boolean,
+  Null,
+  BitString,
+  OctetString,
+  Ia5String,
+  Utf8String,
+  NumericString,
+  Sequence,
+  SequenceOf,
+  Choice,
+  OpenType
+};
 
 const char* kind_name(Kind k) {
   switch (k) {
@@ -120,13 +134,14 @@ Kind kind_of(asn_TYPE_descriptor_t* td) {
 std::string cpp_ident(std::string s) {
   std::replace(s.begin(), s.end(), '-', '_');
   static const std::set<std::string> reserved = {
-      "alignas", "alignof", "and", "asm", "auto", "bool", "break", "case", "catch", "char", "class", "const",
-      "continue", "default", "delete", "do", "double", "else", "enum", "explicit", "export", "extern", "false",
-      "float", "for", "friend", "goto", "if", "inline", "int", "long", "mutable", "namespace", "new", "not",
-      "operator", "or", "private", "protected", "public", "register", "return", "short", "signed", "sizeof",
-      "static", "struct", "switch", "template", "this", "throw", "true", "try", "typedef", "typeid", "typename",
-      "union", "unsigned", "using", "virtual", "void", "volatile", "while", "xor", "NULL", "errno", "unix",
-      "linux", "major", "minor"};
+      "alignas", "alignof",  "and",       "asm",      "auto",     "bool",      "break", "case",     "catch",
+      "char",    "class",    "const",     "continue", "default",  "delete",    "do",    "double",   "else",
+      "enum",    "explicit", "export",    "extern",   "false",    "float",     "for",   "friend",   "goto",
+      "if",      "inline",   "int",       "long",     "mutable",  "namespace", "new",   "not",      "operator",
+      "or",      "private",  "protected", "public",   "register", "return",    "short", "signed",   "sizeof",
+      "static",  "struct",   "switch",    "template", "this",     "throw",     "true",  "try",      "typedef",
+      "typeid",  "typename", "union",     "unsigned", "using",    "virtual",   "void",  "volatile", "while",
+      "xor",     "NULL",     "errno",     "unix",     "linux",    "major",     "minor"};
   if (reserved.count(s)) s += "_";
   return s;
 }
@@ -161,17 +176,20 @@ std::string range_expr(const Range& r) {
 
 std::string range_text(const Range& r) {
   std::ostringstream o;
-  if (r.constrained) o << "(" << r.lb << ".." << r.ub << (r.extensible ? ", ..." : "") << ")";
-  else if (r.semi) o << "(" << r.lb << "..MAX" << (r.extensible ? ", ..." : "") << ")";
-  else o << "(unconstrained)";
+  if (r.constrained)
+    o << "(" << r.lb << ".." << r.ub << (r.extensible ? ", ..." : "") << ")";
+  else if (r.semi)
+    o << "(" << r.lb << "..MAX" << (r.extensible ? ", ..." : "") << ")";
+  else
+    o << "(unconstrained)";
   return o.str();
 }
 
 struct Node;
 
 struct Member {
-  std::string asn_name;    // ASN.1 identifier
-  std::string cpp_name;    // C++ field name
+  std::string asn_name;  // ASN.1 identifier
+  std::string cpp_name;  // C++ field name
   Node* type = nullptr;
   bool optional = false;
   bool has_default = false;
@@ -184,7 +202,7 @@ struct Alternative {
   std::string asn_name;
   Node* type = nullptr;
   bool extension = false;
-  long open_id = 0;  // open types: the key value
+  long open_id = 0;       // open types: the key value
   std::string cdd4_name;  // its name in the CDD 4.x dialect, where that differs
 };
 
@@ -192,11 +210,11 @@ struct Node {
   asn_TYPE_descriptor_t* td = nullptr;
   const asn_per_constraints_t* pc = nullptr;  // effective PER constraints
   Kind kind{};
-  std::string asn_name;     // ASN.1 type name ("" for builtin)
-  std::string xml_tag;      // tag used in XER for SEQUENCE OF elements
-  std::string cpp_model;    // model type name or expression
-  std::string schema_name;  // schema struct name
-  bool named_model = false; // declares a named C++ type
+  std::string asn_name;      // ASN.1 type name ("" for builtin)
+  std::string xml_tag;       // tag used in XER for SEQUENCE OF elements
+  std::string cpp_model;     // model type name or expression
+  std::string schema_name;   // schema struct name
+  bool named_model = false;  // declares a named C++ type
   bool emitted = false;
   bool visiting = false;
   Range value, size;
@@ -305,8 +323,7 @@ class Generator {
           for (auto& [num, name] : *list)
             if (name == v) return t->cpp_model + "{" + std::to_string(num) + "}";
         break;
-      default:
-        break;
+      default: break;
     }
     die("cannot use DEFAULT " + v + " of " + type + "." + member);
   }
@@ -354,7 +371,8 @@ class Generator {
       p->size = range_of(pc->size);
     }
     switch (p->kind) {
-      case Kind::Integer: p->cpp_model = is_named ? cpp_ident(td->name) : "std::int64_t";
+      case Kind::Integer:
+        p->cpp_model = is_named ? cpp_ident(td->name) : "std::int64_t";
         p->named_model = is_named;
         if (override_pc) p->cpp_model = cpp_ident(td->name);
         break;
@@ -362,8 +380,11 @@ class Generator {
       case Kind::Null: p->cpp_model = "::cpm::Null"; break;
       case Kind::BitString: p->cpp_model = "::cpm::BitString"; break;
       case Kind::OctetString: p->cpp_model = "::cpm::Bytes"; break;
-      case Kind::Ia5String: case Kind::Utf8String: case Kind::NumericString: p->cpp_model = "std::string"; break;
-      case Kind::Enumerated: fill_enum(p, is_named ? std::string(td->name) : context_name);
+      case Kind::Ia5String:
+      case Kind::Utf8String:
+      case Kind::NumericString: p->cpp_model = "std::string"; break;
+      case Kind::Enumerated:
+        fill_enum(p, is_named ? std::string(td->name) : context_name);
         if (override_pc) p->cpp_model = cpp_ident(td->name);
         break;
       case Kind::Sequence: fill_sequence(p, is_named ? std::string(td->name) : context_name); break;
@@ -550,15 +571,16 @@ class Generator {
       case Kind::OpenType: {
         o << "using " << p->cpp_model << " = std::variant<";
         for (size_t i = 0; i < p->alts.size(); ++i) o << (i ? ", " : "") << p->alts[i].type->cpp_model;
-        if (p->extensible) o << (p->alts.empty() ? "" : ", ") << (p->kind == Kind::OpenType ? "::cpm::OpaqueValue" : "::cpm::UnknownAlternative");
+        if (p->extensible)
+          o << (p->alts.empty() ? "" : ", ")
+            << (p->kind == Kind::OpenType ? "::cpm::OpaqueValue" : "::cpm::UnknownAlternative");
         o << ">;\n";
         break;
       }
       case Kind::SequenceOf:
         o << "using " << p->cpp_model << " = std::vector<" << p->element->cpp_model << ">;\n";
         break;
-      default:
-        break;
+      default: break;
     }
     return o.str();
   }
@@ -613,8 +635,7 @@ class Generator {
       std::string model = "::" + ns + "::" + p->cpp_model;
       if (p->cpp_model.rfind("std::", 0) == 0 || p->cpp_model.rfind("::", 0) == 0 || p->cpp_model == "bool")
         model = p->cpp_model;
-      if (p->kind == Kind::SequenceOf && !p->named_model)
-        model = "std::vector<" + qualified(ns, p->element) + ">";
+      if (p->kind == Kind::SequenceOf && !p->named_model) model = "std::vector<" + qualified(ns, p->element) + ">";
       o << "struct " << p->schema_name << " {\n";
       o << "  static constexpr ::cpm::schema::Kind kind = ::cpm::schema::Kind::" << kind_name(p->kind) << ";\n";
       o << "  using value_type = " << model << ";\n";
@@ -633,7 +654,10 @@ class Generator {
             o << "}};\n";
           }
           break;
-        case Kind::BitString: case Kind::OctetString: case Kind::Ia5String: case Kind::Utf8String:
+        case Kind::BitString:
+        case Kind::OctetString:
+        case Kind::Ia5String:
+        case Kind::Utf8String:
         case Kind::NumericString:
           o << "  static constexpr ::cpm::schema::Range size = " << range_expr(p->size) << ";\n";
           if (p->kind == Kind::Ia5String || p->kind == Kind::NumericString)
@@ -662,7 +686,8 @@ class Generator {
             if (m.type->kind == Kind::OpenType) {
               std::string key_cpp = cpp_ident(m.type->open_key);
               o << "    static constexpr const char* key_name = " << str(m.type->open_key) << ";\n";
-              o << "    template <class T> static constexpr std::int64_t key(const T& v) { return static_cast<std::int64_t>(v."
+              o << "    template <class T> static constexpr std::int64_t key(const T& v) { return "
+                   "static_cast<std::int64_t>(v."
                 << key_cpp << "); }\n";
               o << "    template <class T> static constexpr auto& key_ref(T& v) { return v." << key_cpp << "; }\n";
             }
@@ -693,13 +718,13 @@ class Generator {
           o << ">;\n";
           break;
         }
-        default:
-          break;
+        default: break;
       }
       if (p->cdd4) {
         // The same place's type in CDD 4.x, where its bits differ (CDD-EDITIONS.md).
         o << "  struct cdd4 {\n";
-        o << "    static constexpr ::cpm::schema::Kind kind = ::cpm::schema::Kind::" << kind_name(p->cdd4_kind) << ";\n";
+        o << "    static constexpr ::cpm::schema::Kind kind = ::cpm::schema::Kind::" << kind_name(p->cdd4_kind)
+          << ";\n";
         if (p->cdd4_kind == Kind::SequenceOf) {
           o << "    static constexpr ::cpm::schema::Range size = " << range_expr(p->cdd4_size) << ";\n";
         } else {
@@ -714,8 +739,8 @@ class Generator {
       o << "};\n\n";
     }
     o << "/// The types whose bits differ in the CDD 4.x dialect (each has a `cdd4` member).\n";
-    o << "inline constexpr std::array<const char*, " << std::count_if(nodes.begin(), nodes.end(), [](auto& n) { return n->cdd4; })
-      << "> cdd4_wire_differences{{";
+    o << "inline constexpr std::array<const char*, "
+      << std::count_if(nodes.begin(), nodes.end(), [](auto& n) { return n->cdd4; }) << "> cdd4_wire_differences{{";
     bool first_diff = true;
     for (auto& n : nodes)
       if (n->cdd4) {
@@ -886,7 +911,8 @@ class Generator {
   }
   std::string describe_cdd4(Node* p) {
     if (!p->cdd4) return "same";
-    return std::string(kind_name(p->cdd4_kind)) + " value" + range_text(p->cdd4_value) + " size" + range_text(p->cdd4_size);
+    return std::string(kind_name(p->cdd4_kind)) + " value" + range_text(p->cdd4_value) + " size" +
+           range_text(p->cdd4_size);
   }
   // Pairs a type of this schema with the one at the same place in the other.
   void pair_cdd4(Node* p, const std::string& qn, const std::string& where) {
@@ -901,11 +927,12 @@ class Generator {
     for (auto& a : p->alts) names_before.push_back(a.cdd4_name);
     bool first = seen == paired.end();
     paired[p] = qn;
-    auto differ = [&](const std::string& what) { die(where + ": CDD 4.x changes " + what + ", which the codec cannot express"); };
+    auto differ = [&](const std::string& what) {
+      die(where + ": CDD 4.x changes " + what + ", which the codec cannot express");
+    };
     std::string pk = kind_name(p->kind);
     if (pk != q.kind) {
-      if (!(p->kind == Kind::Enumerated && q.kind == "Integer"))
-        differ("the kind from " + pk + " to " + q.kind);
+      if (!(p->kind == Kind::Enumerated && q.kind == "Integer")) differ("the kind from " + pk + " to " + q.kind);
       p->cdd4 = true;
       p->cdd4_kind = Kind::Integer;
       p->cdd4_value = q.value;
@@ -925,7 +952,10 @@ class Generator {
           if (p->root_enum != q.root_enum || p->ext_enum != q.ext_enum || p->extensible != q.extensible)
             differ("the enumerators");
           break;
-        case Kind::BitString: case Kind::OctetString: case Kind::Ia5String: case Kind::Utf8String:
+        case Kind::BitString:
+        case Kind::OctetString:
+        case Kind::Ia5String:
+        case Kind::Utf8String:
         case Kind::NumericString:
           if (!same(p->size, q.size)) differ("the size " + range_text(p->size) + " to " + range_text(q.size));
           break;
@@ -949,7 +979,8 @@ class Generator {
             pair_cdd4(m.type, c.type, where + "." + m.asn_name);
           }
           break;
-        case Kind::Choice: case Kind::OpenType:
+        case Kind::Choice:
+        case Kind::OpenType:
           if (p->alts.size() != q.children.size() || p->extensible != q.extensible) differ("the alternatives");
           for (size_t i = 0; i < p->alts.size(); ++i) {
             auto& a = p->alts[i];
@@ -959,8 +990,7 @@ class Generator {
             pair_cdd4(a.type, c.type, where + "." + a.asn_name);
           }
           break;
-        default:
-          break;
+        default: break;
       }
     }
     if (!first) {
@@ -972,8 +1002,9 @@ class Generator {
       return;
     }
     if (p->cdd4)
-      cdd4_report.push_back(p->schema_name + " (" + p->asn_name + "): " + range_text(p->kind == Kind::SequenceOf ? p->size : p->value) +
-                            " -> " + kind_name(p->cdd4_kind) + " " +
+      cdd4_report.push_back(p->schema_name + " (" + p->asn_name +
+                            "): " + range_text(p->kind == Kind::SequenceOf ? p->size : p->value) + " -> " +
+                            kind_name(p->cdd4_kind) + " " +
                             range_text(p->cdd4_kind == Kind::SequenceOf ? p->cdd4_size : p->cdd4_value));
     for (auto& m : p->members)
       if (!m.cdd4_name.empty()) cdd4_report.push_back(p->schema_name + "." + m.asn_name + ": named " + m.cdd4_name);
@@ -1015,23 +1046,34 @@ int main(int argc, char** argv) {
       if (i + 1 >= argc) die("missing value after " + a);
       return argv[++i];
     };
-    if (a == "--namespace") ns = next();
-    else if (a == "--root") roots.push_back(next());
-    else if (a == "--model") model_out = next();
-    else if (a == "--model-include") model_include = next();
-    else if (a == "--schema") schema_out = next();
-    else if (a == "--check-sizes") size_files.push_back(next());
-    else if (a == "--interop-size") g.interop_size_types.insert(next());
-    else if (a == "--digest") digest_out = next();
-    else if (a == "--cdd4-digest") cdd4_digest = next();
-    else if (a == "--cdd4-text") cdd4_text.push_back(next());
+    if (a == "--namespace")
+      ns = next();
+    else if (a == "--root")
+      roots.push_back(next());
+    else if (a == "--model")
+      model_out = next();
+    else if (a == "--model-include")
+      model_include = next();
+    else if (a == "--schema")
+      schema_out = next();
+    else if (a == "--check-sizes")
+      size_files.push_back(next());
+    else if (a == "--interop-size")
+      g.interop_size_types.insert(next());
+    else if (a == "--digest")
+      digest_out = next();
+    else if (a == "--cdd4-digest")
+      cdd4_digest = next();
+    else if (a == "--cdd4-text")
+      cdd4_text.push_back(next());
     else if (a == "--open-type") {
       // Parent.member=key:1=TypeA,2=TypeB
       std::string v = next();
       auto eq = v.find('=');
       auto dot = v.find('.');
       auto colon = v.find(':');
-      if (eq == std::string::npos || dot == std::string::npos || colon == std::string::npos) die("bad --open-type " + v);
+      if (eq == std::string::npos || dot == std::string::npos || colon == std::string::npos)
+        die("bad --open-type " + v);
       OpenTypeSpec s;
       s.parent = v.substr(0, dot);
       s.member = v.substr(dot + 1, eq - dot - 1);
@@ -1042,7 +1084,8 @@ int main(int argc, char** argv) {
         s.alts.push_back({std::stol(item.substr(0, e)), item.substr(e + 1)});
       }
       g.open_types.push_back(s);
-    } else die("unknown argument " + a);
+    } else
+      die("unknown argument " + a);
   }
   if (!size_files.empty() && g.check_sizes(size_files) != 0) return 1;
   g.read_defaults(size_files);

@@ -2,10 +2,10 @@
 #include <stdlib.h>
 #include <string.h>
 #include "asn_application.h"
+#include "constraints.h"
 #include "per_decoder.h"
 #include "per_encoder.h"
 #include "xer_encoder.h"
-#include "constraints.h"
 
 #define CAT2(a, b) a##b
 #define CAT(a, b) CAT2(a, b)
@@ -20,8 +20,7 @@ VISIBLE const void* P(type)(const char* name) {
   return NULL;
 }
 
-VISIBLE int P(uper_decode)(const void* type, const uint8_t* buf, size_t len, void** value,
-                           size_t* consumed_bytes) {
+VISIBLE int P(uper_decode)(const void* type, const uint8_t* buf, size_t len, void** value, size_t* consumed_bytes) {
   asn_TYPE_descriptor_t* td = (asn_TYPE_descriptor_t*)type;
   void* v = NULL;
   asn_dec_rval_t rv = uper_decode_complete(NULL, td, &v, buf, len);
@@ -52,7 +51,10 @@ VISIBLE int P(check)(const void* type, const void* value, char* errbuf, size_t e
   return asn_check_constraints((asn_TYPE_descriptor_t*)type, value, errbuf, &len) == 0 ? 0 : -1;
 }
 
-struct text { char* p; size_t n, cap; };
+struct text {
+  char* p;
+  size_t n, cap;
+};
 static int append(const void* data, size_t size, void* key) {
   struct text* t = (struct text*)key;
   if (t->n + size + 1 > t->cap) {

@@ -11,18 +11,17 @@
 extern "C" {
 #endif
 
-#define CPM_SHIM_DECLARE(P)                                                                       \
-  /* Descriptor of a top-level type by its ASN.1 name, or NULL. */                               \
-  const void* P##type(const char* name);                                                         \
-  /* UPER-decodes a complete PDU. 0: ok, *value set, *consumed_bytes set; -1: failure. */        \
-  int P##uper_decode(const void* type, const uint8_t* buf, size_t len, void** value,              \
-                     size_t* consumed_bytes);                                                    \
-  /* UPER-encodes; returns the byte count and a malloc'd buffer in *out, or -1. */               \
-  long P##uper_encode(const void* type, const void* value, uint8_t** out);                       \
-  /* asn_check_constraints; 0 ok, else -1 with a message in errbuf. */                           \
-  int P##check(const void* type, const void* value, char* errbuf, size_t errlen);                \
-  /* X.693 basic XER; returns the length and a malloc'd text in *out, or -1. */                  \
-  long P##xer_encode(const void* type, const void* value, char** out);                           \
+#define CPM_SHIM_DECLARE(P)                                                                                   \
+  /* Descriptor of a top-level type by its ASN.1 name, or NULL. */                                            \
+  const void* P##type(const char* name);                                                                      \
+  /* UPER-decodes a complete PDU. 0: ok, *value set, *consumed_bytes set; -1: failure. */                     \
+  int P##uper_decode(const void* type, const uint8_t* buf, size_t len, void** value, size_t* consumed_bytes); \
+  /* UPER-encodes; returns the byte count and a malloc'd buffer in *out, or -1. */                            \
+  long P##uper_encode(const void* type, const void* value, uint8_t** out);                                    \
+  /* asn_check_constraints; 0 ok, else -1 with a message in errbuf. */                                        \
+  int P##check(const void* type, const void* value, char* errbuf, size_t errlen);                             \
+  /* X.693 basic XER; returns the length and a malloc'd text in *out, or -1. */                               \
+  long P##xer_encode(const void* type, const void* value, char** out);                                        \
   void P##free(const void* type, void* value);
 
 CPM_SHIM_DECLARE(cpm_asn1c_v1_)

@@ -77,9 +77,9 @@ struct Attempt {
   std::size_t reach = 0;  // bit where a lenient reading ended (npos: at the end of the input)
   std::optional<Diagnostic> error;
   Diagnostics warnings;
-  Diagnostics findings;        // validate()'s, of the reading in `message`
+  Diagnostics findings;            // validate()'s, of the reading in `message`
   bool breaks_cdd4_rules = false;  // a CDD 3.1 reading breaks a rule that only 4.x has
-  bool cdd_sensitive = false;  // a value was read whose bits the other dialect reads otherwise
+  bool cdd_sensitive = false;      // a value was read whose bits the other dialect reads otherwise
   CddReading cdd = CddReading::Either;
   bool cdd_ambiguous = false;
 };
@@ -116,8 +116,8 @@ Attempt decode_pdu(std::span<const std::uint8_t> bytes, const DecodeOptions& opt
       std::string text = std::to_string(rest / 8) + " octet(s) after the end of the PDU (" +
                          std::to_string((s.pos + 7) / 8) + " octet(s))";
       if (!lenient) s.fail(Code::TrailingData, std::move(text));
-      a.violations.push_back(Diagnostic{Severity::Error, Code::TrailingData, "", std::move(text), s.pos,
-                                        "no octets after the PDU"});
+      a.violations.push_back(
+          Diagnostic{Severity::Error, Code::TrailingData, "", std::move(text), s.pos, "no octets after the PDU"});
     } else if (rest > 0 && s.bits(static_cast<unsigned>(rest)) != 0) {
       s.warn(Code::NonCanonical, "non-zero padding bits after the end of the PDU");
     }
@@ -125,8 +125,10 @@ Attempt decode_pdu(std::span<const std::uint8_t> bytes, const DecodeOptions& opt
   } catch (uper::CodecFailure& f) {
     a.error = std::move(f.diag);
     a.reach = a.error->bit_offset;
-    if (lenient) a.partial = std::move(msg);
-    else a.warnings.clear();
+    if (lenient)
+      a.partial = std::move(msg);
+    else
+      a.warnings.clear();
   }
   if (a.message && lenient) {
     // The WITH COMPONENTS rules broken are violations too; the rest are warnings.
@@ -150,7 +152,8 @@ Attempt decode_pdu(std::span<const std::uint8_t> bytes, const DecodeOptions& opt
       detail::validate_v2(*m2, a.findings, cdd4, &a.breaks_cdd4_rules);
     else
       a.findings = validate(*a.message);
-    auto bad = std::find_if(a.findings.begin(), a.findings.end(), [](auto& d) { return d.severity == Severity::Error; });
+    auto bad =
+        std::find_if(a.findings.begin(), a.findings.end(), [](auto& d) { return d.severity == Severity::Error; });
     if (bad != a.findings.end()) {
       a.error = *bad;
       a.message.reset();
@@ -222,7 +225,8 @@ Attempt decode_v2_dialects(const DecodeOptions& options, Run&& run) {
   a3.warnings.push_back(Diagnostic{
       Severity::Warning, Code::AmbiguousDialect, diff->path,
       "the message decodes completely in both CDD dialects, to different values: CDD 3.1 (TS 102 894-2 V2.1.1) reads " +
-          diff->a + ", CDD 4.x (V2.2.1-V2.4.1) reads " + diff->b + "; read as CDD 3.1, the dialect TS 103 324 "
+          diff->a + ", CDD 4.x (V2.2.1-V2.4.1) reads " + diff->b +
+          "; read as CDD 3.1, the dialect TS 103 324 "
           "imports (give the dialect to choose)",
       Diagnostic::npos});
   return a3;
@@ -279,9 +283,9 @@ DecodeResult decode(std::span<const std::uint8_t> bytes, const DecodeOptions& op
       }
     }
   } else {
-    r.error = message_error(Code::UnsupportedVersion, "header.protocolVersion",
-                            "protocolVersion " + std::to_string(version) +
-                                " is neither 1 (ETSI TR 103 562) nor 2 (ETSI TS 103 324)");
+    r.error = message_error(
+        Code::UnsupportedVersion, "header.protocolVersion",
+        "protocolVersion " + std::to_string(version) + " is neither 1 (ETSI TR 103 562) nor 2 (ETSI TS 103 324)");
     r.error->bit_offset = 0;
     return r;
   }
@@ -334,8 +338,8 @@ LenientResult decode_lenient(std::span<const std::uint8_t> bytes, const DecodeOp
   };
   std::vector<Reading> readings;
   if (bytes[0] == 1) {
-    readings.push_back({decode_pdu<v1::CPM>(bytes, opt, false, false,
-                                            [](auto& s, v1::CPM& m) { detail::decode_v1(s, m); }, true),
+    readings.push_back({decode_pdu<v1::CPM>(
+                            bytes, opt, false, false, [](auto& s, v1::CPM& m) { detail::decode_v1(s, m); }, true),
                         std::nullopt, std::nullopt});
   } else {
     std::vector<CpmContainersLength> forms{CpmContainersLength::WithoutExtensionBit,
@@ -361,8 +365,7 @@ LenientResult decode_lenient(std::span<const std::uint8_t> bytes, const DecodeOp
   // after it), then the one with the fewest violations.
   Reading* best = &readings.front();
   for (auto& x : readings) {
-    if (x.a.reach > best->a.reach ||
-        (x.a.reach == best->a.reach && x.a.violations.size() < best->a.violations.size()))
+    if (x.a.reach > best->a.reach || (x.a.reach == best->a.reach && x.a.violations.size() < best->a.violations.size()))
       best = &x;
   }
   Attempt& a = best->a;

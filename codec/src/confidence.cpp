@@ -48,14 +48,16 @@ bool regular(const Scale& s, int code) { return code >= s.min_code && code <= s.
 
 std::span<const Scale* const> all_scales() {
   static constexpr const Scale* kAll[] = {
-      &v1::kDistanceConfidence,       &v1::kSpeedConfidence,       &v1::kHeadingConfidence,
-      &v1::kAngleConfidence,          &v1::kAccelerationConfidence, &v1::kObjectDimensionConfidence,
-      &v1::kSemiAxisLength,           &v1::kAltitudeConfidence,    &v1::kYawRateConfidence,
-      &v1::kLongitudinalLanePositionConfidence,
-      &v2::kCoordinateConfidence,     &v2::kSpeedConfidence,       &v2::kAngleConfidence,
-      &v2::kWgs84AngleConfidence,     &v2::kAccelerationConfidence, &v2::kObjectDimensionConfidence,
-      &v2::kSemiAxisLength,           &v2::kAltitudeConfidence,    &v2::kAngularSpeedConfidence,
-      &v2::kLongitudinalLanePositionConfidence,
+      &v1::kDistanceConfidence,     &v1::kSpeedConfidence,
+      &v1::kHeadingConfidence,      &v1::kAngleConfidence,
+      &v1::kAccelerationConfidence, &v1::kObjectDimensionConfidence,
+      &v1::kSemiAxisLength,         &v1::kAltitudeConfidence,
+      &v1::kYawRateConfidence,      &v1::kLongitudinalLanePositionConfidence,
+      &v2::kCoordinateConfidence,   &v2::kSpeedConfidence,
+      &v2::kAngleConfidence,        &v2::kWgs84AngleConfidence,
+      &v2::kAccelerationConfidence, &v2::kObjectDimensionConfidence,
+      &v2::kSemiAxisLength,         &v2::kAltitudeConfidence,
+      &v2::kAngularSpeedConfidence, &v2::kLongitudinalLanePositionConfidence,
   };
   return kAll;
 }
@@ -242,8 +244,7 @@ EllipseCodes to_ellipse_axes(const Scale& sa, double semi_major95_m, double semi
   if (semi_minor95_m > semi_major95_m) orientation_deg += 90;  // the given "major" is the shorter one
   if (a > 1e150) {
     // Far beyond any SemiAxisLength (and its square would overflow).
-    return {sa.out_of_range, b > 1e150 ? sa.out_of_range : code_for(sa, b),
-            orientation_code(orientation_deg)};
+    return {sa.out_of_range, b > 1e150 ? sa.out_of_range : code_for(sa, b), orientation_code(orientation_deg)};
   }
   double th = orientation_deg * kDegToRad;
   double sn = std::sin(th), cs = std::cos(th);

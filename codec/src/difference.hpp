@@ -45,7 +45,7 @@ std::string value_text(const typename D::value_type& v, bool cdd4) {
 
 template <class D>
 std::optional<Difference> first_difference(const typename D::value_type& a, const typename D::value_type& b,
-                                            uper::Path& path) {
+                                           uper::Path& path) {
   using schema::Kind;
   std::optional<Difference> d;
   auto here = [&](std::string ta, std::string tb) { d = Difference{path.str(), std::move(ta), std::move(tb)}; };

@@ -27,7 +27,10 @@ std::optional<Bytes> from_hex(std::string_view text, std::string* error) {
   for (unsigned char c : text) {
     ++pos;
     if (std::isspace(c)) continue;
-    int v = c >= '0' && c <= '9' ? c - '0' : c >= 'a' && c <= 'f' ? c - 'a' + 10 : c >= 'A' && c <= 'F' ? c - 'A' + 10 : -1;
+    int v = c >= '0' && c <= '9'   ? c - '0'
+            : c >= 'a' && c <= 'f' ? c - 'a' + 10
+            : c >= 'A' && c <= 'F' ? c - 'A' + 10
+                                   : -1;
     if (v < 0) {
       if (error) *error = "character " + std::to_string(pos) + " is not a hex digit";
       return std::nullopt;

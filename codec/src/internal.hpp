@@ -50,5 +50,4 @@ inline bool apply_findings(R& r, Diagnostics findings, bool strict) {
   return !r.error;
 }
 
-
 }  // namespace cpm::detail

@@ -237,7 +237,8 @@ class Reader {
         if (j.is_number()) {
           long long x = integer(j);
           if (!D::cdd4::value.contains(x))
-            fail(Code::ConstraintViolation, "value " + std::to_string(x) + " outside " + uper::range_text(D::cdd4::value));
+            fail(Code::ConstraintViolation,
+                 "value " + std::to_string(x) + " outside " + uper::range_text(D::cdd4::value));
           seen(cdd4_at);
           return void(v = static_cast<typename D::value_type>(x));
         }
@@ -340,8 +341,10 @@ class Reader {
             [&] {
               if (!found && (name == A::name || name == schema::name_in<A>(true))) {
                 found = true;
-                if (name != schema::name_in<A>(true)) seen(cdd3_at);
-                else if (name != A::name) seen(cdd4_at);
+                if (name != schema::name_in<A>(true))
+                  seen(cdd3_at);
+                else if (name != A::name)
+                  seen(cdd4_at);
                 uper::PathGuard g(path, name.c_str());
                 uper::with_index<sizeof...(A)>(i, [&](auto K) {
                   value<typename uper::At<K(), typename D::alternatives>::type::type>(inner, v.template emplace<K()>());
@@ -380,8 +383,8 @@ class Reader {
   void seen(std::optional<std::string>& at) {
     if (!at) at = path.str();
     if (cdd3_at && cdd4_at)
-      fail(Code::InvalidEncoding, "mixes the CDD dialects: " + *cdd3_at + " has CDD 3.1's form, " + *cdd4_at +
-                                      " CDD 4.x's");
+      fail(Code::InvalidEncoding,
+           "mixes the CDD dialects: " + *cdd3_at + " has CDD 3.1's form, " + *cdd4_at + " CDD 4.x's");
   }
 
   template <class D>
@@ -399,8 +402,8 @@ class Reader {
               auto it4 = j.find(M::cdd4_name);
               if (it != j.end() && it4 != j.end()) {
                 uper::PathGuard g(path, M::cdd4_name);
-                fail(Code::InvalidEncoding, std::string("the same member under its CDD 3.1 name \"") + M::name +
-                                                "\" and its CDD 4.x name");
+                fail(Code::InvalidEncoding,
+                     std::string("the same member under its CDD 3.1 name \"") + M::name + "\" and its CDD 4.x name");
               }
               if (it4 != j.end()) {
                 it = it4;
@@ -445,7 +448,8 @@ class Reader {
         for (std::size_t i = 0; i < p->size(); ++i) {
           uper::PathGuard gp(path, "present");
           uper::PathGuard gi(path, i);
-          auto index = static_cast<std::size_t>(member_integer((*p)[i], "index", 0, static_cast<long long>(u.count) - 1));
+          auto index =
+              static_cast<std::size_t>(member_integer((*p)[i], "index", 0, static_cast<long long>(u.count) - 1));
           if (!u.present.empty() && index <= u.present.back().first)
             fail(Code::InvalidEncoding, "indexes must increase");
           u.present.emplace_back(index, member_hex((*p)[i], "uper"));
@@ -499,8 +503,9 @@ class Reader {
           ...);
     }(typename D::alternatives{});
     if (!found)
-      fail(Code::MismatchedOpenType, std::string(key_name) + " " + std::to_string(key) +
-                                         " is unknown to this schema; give the value as {\"_opaque\": hex of its UPER}");
+      fail(Code::MismatchedOpenType,
+           std::string(key_name) + " " + std::to_string(key) +
+               " is unknown to this schema; give the value as {\"_opaque\": hex of its UPER}");
   }
 
   static std::string kind_of(const json& j) {
@@ -550,7 +555,10 @@ class Reader {
     Bytes out(s.size() / 2);
     for (std::size_t i = 0; i < s.size(); ++i) {
       char c = s[i];
-      int d = c >= '0' && c <= '9' ? c - '0' : c >= 'a' && c <= 'f' ? c - 'a' + 10 : c >= 'A' && c <= 'F' ? c - 'A' + 10 : -1;
+      int d = c >= '0' && c <= '9'   ? c - '0'
+              : c >= 'a' && c <= 'f' ? c - 'a' + 10
+              : c >= 'A' && c <= 'F' ? c - 'A' + 10
+                                     : -1;
       if (d < 0) fail(Code::InvalidEncoding, "'" + std::string(1, c) + "' is not a hex digit");
       out[i / 2] = static_cast<std::uint8_t>(out[i / 2] | (i % 2 ? d : d << 4));
     }
@@ -652,10 +660,10 @@ DecodeResult from_jer_json(const json& j, const DecodeOptions& options) {
       r.message = std::move(m);
       r.cdd = rd.cdd4_at ? CddReading::Cdd4 : rd.cdd3_at ? CddReading::Cdd3 : CddReading::Either;
     } else {
-      r.error = Diagnostic{Severity::Error, Code::UnsupportedVersion, "header.protocolVersion",
-                           "protocolVersion " + std::to_string(version) +
-                               " is neither 1 (ETSI TR 103 562) nor 2 (ETSI TS 103 324)",
-                           Diagnostic::npos};
+      r.error = Diagnostic{
+          Severity::Error, Code::UnsupportedVersion, "header.protocolVersion",
+          "protocolVersion " + std::to_string(version) + " is neither 1 (ETSI TR 103 562) nor 2 (ETSI TS 103 324)",
+          Diagnostic::npos};
       return r;
     }
   } catch (uper::CodecFailure& f) {
@@ -681,8 +689,7 @@ DecodeResult from_jer(std::string_view text, const DecodeOptions& options) {
     std::string what = e.what();
     auto p = what.find("] ");
     r.error = Diagnostic{Severity::Error, Code::InvalidEncoding, "",
-                         "malformed JSON: " + (p == std::string::npos ? what : what.substr(p + 2)),
-                         Diagnostic::npos};
+                         "malformed JSON: " + (p == std::string::npos ? what : what.substr(p + 2)), Diagnostic::npos};
     return r;
   }
   return from_jer_json(j, options);

@@ -24,9 +24,7 @@ struct Sink {
   void warn(const uper::Path& p, const std::string& field, std::string msg) {
     out.push_back({Severity::Warning, Code::SemanticRule, join(p, field), std::move(msg), Diagnostic::npos});
   }
-  static std::string join(const uper::Path& p, const std::string& field) {
-    return path_join(p.str(), field);
-  }
+  static std::string join(const uper::Path& p, const std::string& field) { return path_join(p.str(), field); }
 };
 
 template <class List, class IdOf>
@@ -37,8 +35,9 @@ void unique_ids(Sink& sink, const uper::Path& p, const List& list, const char* f
     if (!id) continue;
     auto [it, fresh] = seen.emplace(*id, i);
     if (!fresh)
-      sink.warn(p, path_member(path_element("", i), field),
-                std::string(field) + " " + std::to_string(*id) + " repeats that of element " + std::to_string(it->second));
+      sink.warn(
+          p, path_member(path_element("", i), field),
+          std::string(field) + " " + std::to_string(*id) + " repeats that of element " + std::to_string(it->second));
   }
 }
 
@@ -105,12 +104,14 @@ struct V2Rules {
         rsu |= id == 2;
         auto [it, fresh] = seen.emplace(id, i);
         if (!fresh)
-          sink.warn(p, path_member(path_element("cpmContainers", i), "containerId"),
-                    "containerId " + std::to_string(id) + " repeats that of " + path_element("cpmContainers", it->second));
+          sink.warn(
+              p, path_member(path_element("cpmContainers", i), "containerId"),
+              "containerId " + std::to_string(id) + " repeats that of " + path_element("cpmContainers", it->second));
       }
       if (vehicle && rsu)
-        sink.warn(p, "cpmContainers",
-                  "both an originating vehicle (1) and an originating RSU (2) container (ConstraintWrappedCpmContainers)");
+        sink.warn(
+            p, "cpmContainers",
+            "both an originating vehicle (1) and an originating RSU (2) container (ConstraintWrappedCpmContainers)");
     } else if constexpr (std::is_same_v<D, s::PerceivedObjectContainer>) {
       auto n = v.perceivedObjects.size();
       if (static_cast<std::size_t>(v.numberOfPerceivedObjects) < n)
@@ -123,9 +124,8 @@ struct V2Rules {
                      "must be PRESENT (WITH COMPONENTS constraint of PerceivedObjects)");
       uper::Path q = p;
       q.push("perceivedObjects");
-      unique_ids(sink, q, v.perceivedObjects, "objectId", [](auto& o) {
-        return o.objectId ? std::optional<std::int64_t>(*o.objectId) : std::nullopt;
-      });
+      unique_ids(sink, q, v.perceivedObjects, "objectId",
+                 [](auto& o) { return o.objectId ? std::optional<std::int64_t>(*o.objectId) : std::nullopt; });
     } else if constexpr (std::is_same_v<D, s::SensorInformationContainer>) {
       unique_ids(sink, p, v, "sensorId", [](auto& o) { return std::optional<std::int64_t>(o.sensorId); });
     } else if constexpr (std::is_same_v<D, s::TrailerDataSet>) {
@@ -134,7 +134,8 @@ struct V2Rules {
         for (auto [present, member] : {std::pair{v[i].frontOverhang.has_value(), "frontOverhang"},
                                        {v[i].rearOverhang.has_value(), "rearOverhang"},
                                        {v[i].trailerWidth.has_value(), "trailerWidth"}})
-          if (present) sink.error(p, path_member(at, member), "must be ABSENT (WITH COMPONENTS constraint of TrailerDataSet)");
+          if (present)
+            sink.error(p, path_member(at, member), "must be ABSENT (WITH COMPONENTS constraint of TrailerDataSet)");
       }
     } else if constexpr (std::is_same_v<T, v2::MapPosition>) {
       if (v.laneId.has_value() == v.connectionId.has_value())
@@ -142,10 +143,12 @@ struct V2Rules {
                    "exactly one of laneId and connectionId must be PRESENT (constraint of MapPosition)");
     } else if constexpr (std::is_same_v<T, v2::VruClusterInformation>) {
       if (v.clusterBoundingBoxShape) {
-        auto i = v.clusterBoundingBoxShape->index();  // Shape: rectangular, circular, polygonal, elliptical, radial, radialShapes
+        auto i = v.clusterBoundingBoxShape
+                     ->index();  // Shape: rectangular, circular, polygonal, elliptical, radial, radialShapes
         if (i == 3 || i == 4 || i == 5)
-          sink.error(p, "clusterBoundingBoxShape",
-                     "only a rectangular, circular or polygonal shape is allowed (constraint of VruClusterInformation)");
+          sink.error(
+              p, "clusterBoundingBoxShape",
+              "only a rectangular, circular or polygonal shape is allowed (constraint of VruClusterInformation)");
       }
     } else if constexpr (std::is_same_v<D, s::ObjectClass>) {
       if (auto* cluster = std::get_if<2>(&v); cluster && cluster->clusterBoundingBoxShape)
@@ -154,7 +157,8 @@ struct V2Rules {
         auto t = std::get<0>(v);  // (unknown|passengerCar..tram|agricultural)
         if (!(t == 0 || (t >= 5 && t <= 11) || t == 14))
           sink.error(p, "vehicleSubClass",
-                     "TrafficParticipantType " + std::to_string(t) + " is not a vehicle (unknown|passengerCar..tram|agricultural)");
+                     "TrafficParticipantType " + std::to_string(t) +
+                         " is not a vehicle (unknown|passengerCar..tram|agricultural)");
       }
     } else if constexpr (std::is_same_v<T, v2::MessageSegmentationInfo>) {
       if (v.thisMsgNo > v.totalMsgNo)
@@ -169,8 +173,8 @@ void validate_v1(const v1::CPM& m, Diagnostics& out) {
   Sink sink{out};
   uper::Path root;
   if (m.header.protocolVersion != 1)
-    sink.error(root, "header.protocolVersion",
-               "must be 1 in a TR 103 562 CPM (decoders pick the version from it)", Code::ConstraintViolation);
+    sink.error(root, "header.protocolVersion", "must be 1 in a TR 103 562 CPM (decoders pick the version from it)",
+               Code::ConstraintViolation);
   if (m.header.messageID != kMessageIdCpm)
     sink.warn(root, "header.messageID", "messageID " + std::to_string(m.header.messageID) + " is not cpm(14)");
   V1Rules rules{sink};

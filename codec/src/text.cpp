@@ -85,7 +85,7 @@ class TextWriter {
  private:
   std::string& out_;
   int version_;
-  bool cdd4_;  // CDD 4.x names and value forms (v2)
+  bool cdd4_;             // CDD 4.x names and value forms (v2)
   detail::Marks* marks_;  // lenient reading: violations inline, nothing after the stop
 
   // Appends the violations of the member at the current path to its line.
@@ -276,17 +276,19 @@ void append_text(std::string& out, const LenientResult& r, int indent) {
     TextWriter w(body, version_of(*r.message), names == Cdd::V2_4_1, &marks);
     if (marks.stopped_at_root()) {
       body.append(static_cast<std::size_t>(indent) * 2, ' ');
-      body += "<message>  <-- reading stopped here: " + r.stopped->message + " [" + detail::rule_and_bit(*r.stopped) + "]";
+      body +=
+          "<message>  <-- reading stopped here: " + r.stopped->message + " [" + detail::rule_and_bit(*r.stopped) + "]";
     } else if (auto* m1 = std::get_if<v1::CPM>(&*r.message)) {
       w.children<v1::schema::CPM>(*m1, indent);
     } else {
       w.children<v2::schema::CollectivePerceptionMessage>(std::get<v2::CollectivePerceptionMessage>(*r.message),
-                                                           indent);
+                                                          indent);
     }
     w.untaken_violations(indent);
   } else if (r.stopped) {
     body.append(static_cast<std::size_t>(indent) * 2, ' ');
-    body += "<message>  <-- reading stopped here: " + r.stopped->message + " [" + detail::rule_and_bit(*r.stopped) + "]";
+    body +=
+        "<message>  <-- reading stopped here: " + r.stopped->message + " [" + detail::rule_and_bit(*r.stopped) + "]";
   }
   out += body;
   out += '\n';

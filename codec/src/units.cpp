@@ -27,8 +27,7 @@ constexpr std::span<const Special> kNone{};
 constexpr Special kV1Unavail161[] = {{161, "unavailable"}};  // *AccelerationValue: unavailable(161)
 constexpr Special kV1Conf101_102[] = {{101, "outOfRange", B::gt_prev}, {102, "unavailable"}};
 constexpr Special kV1Conf126_127[] = {{126, "outOfRange", B::gt_prev}, {127, "unavailable"}};
-constexpr Special kV1ConfEqOrWithin126_127[] = {
-    {1, "", B::le}, {126, "outOfRange", B::gt_prev}, {127, "unavailable"}};
+constexpr Special kV1ConfEqOrWithin126_127[] = {{1, "", B::le}, {126, "outOfRange", B::gt_prev}, {127, "unavailable"}};
 constexpr Special kV1Percent[] = {{0, "unknown"}, {101, "unavailable"}};
 constexpr Special kV1Angle3601[] = {{3601, "unavailable"}};
 constexpr Special kV1Speed[] = {{0, "standstill"}, {16383, "unavailable"}};
@@ -151,24 +150,24 @@ constexpr Entry kV1[] = {
 
 // v1 INTEGER types with no physical meaning: identifiers, counts, code lists.
 constexpr const char* kV1NotPhysical[] = {
-    "AnimalSubclassType",   // {unknown(0)} (0..255): class code
-    "DynamicStatus",        // {dynamic(0), hasBeenDynamic(1), static(2)}: code
-    "Identifier",           // (0..255): id
-    "IntersectionID",       // DSRC (0..65535): id
-    "LaneID",               // DSRC (0..255): id
+    "AnimalSubclassType",        // {unknown(0)} (0..255): class code
+    "DynamicStatus",             // {dynamic(0), hasBeenDynamic(1), static(2)}: code
+    "Identifier",                // (0..255): id
+    "IntersectionID",            // DSRC (0..65535): id
+    "LaneID",                    // DSRC (0..255): id
     "NumberOfPerceivedObjects",  // (0..255): count
-    "ObjectRefPoint",       // {mid(0), bottomLeft(1), ...}: code
-    "OtherSublassType",     // {unknown(0), roadSideUnit(1)}: class code (module's spelling)
-    "PersonSubclassType",   // {unknown(0), pedestrian(1), ...}: class code
-    "RefPointId",           // (0..255): id
-    "RegionId",             // DSRC (0..255): id
-    "RoadRegulatorID",      // DSRC (0..65535): id
-    "RoadSegmentID",        // DSRC (0..65535): id
-    "SegmentCount",         // (1..127): count
-    "SensorType",           // {undefined(0), radar(1), ...} (0..15): code
-    "StationID",            // (0..4294967295): id
-    "StationType",          // {unknown(0), pedestrian(1), ...}: code
-    "VehicleSubclassType",  // {unknown(0), moped(1), ...}: class code
+    "ObjectRefPoint",            // {mid(0), bottomLeft(1), ...}: code
+    "OtherSublassType",          // {unknown(0), roadSideUnit(1)}: class code (module's spelling)
+    "PersonSubclassType",        // {unknown(0), pedestrian(1), ...}: class code
+    "RefPointId",                // (0..255): id
+    "RegionId",                  // DSRC (0..255): id
+    "RoadRegulatorID",           // DSRC (0..65535): id
+    "RoadSegmentID",             // DSRC (0..65535): id
+    "SegmentCount",              // (1..127): count
+    "SensorType",                // {undefined(0), radar(1), ...} (0..15): code
+    "StationID",                 // (0..4294967295): id
+    "StationType",               // {unknown(0), pedestrian(1), ...}: code
+    "VehicleSubclassType",       // {unknown(0), moped(1), ...}: class code
 };
 
 // ---------------------------------------------------------------- v2 specials
@@ -187,8 +186,7 @@ constexpr Special kV2Coordinate[] = {{-32768, "outOfRange", B::le}, {32767, "out
 constexpr Special kV2CoordinateLarge[] = {{-131072, "outOfRange", B::le}, {131071, "outOfRange", B::gt_prev}};
 constexpr Special kV2CoordinateSmall[] = {{-3094, "outOfRange", B::le}, {1001, "outOfRange", B::gt_prev}};
 constexpr Special kV2ConfidenceLevel[] = {{101, "unavailable"}};
-constexpr Special kV2CoordinateConfidence[] = {
-    {1, "", B::le}, {4095, "outOfRange", B::gt_prev}, {4096, "unavailable"}};
+constexpr Special kV2CoordinateConfidence[] = {{1, "", B::le}, {4095, "outOfRange", B::gt_prev}, {4096, "unavailable"}};
 constexpr Special kV2Correlation[] = {{101, "unavailable"}};
 constexpr Special kV2DeltaTime[] = {{-2048, "", B::le}, {2047, "", B::gt_prev}};
 constexpr Special kV2Latitude[] = {{900000001, "unavailable"}};
@@ -406,8 +404,8 @@ std::string its_time(long long ms) {
       break;
     }
   }
-  long long utc = ms - leaps * 1000;  // leap-free ms since the epoch; in a leap second: 00:00:00.xxx
-  if (in_leap) utc -= 1000;           // ... shown as 23:59:59.xxx, relabelled 23:59:60.xxx below
+  long long utc = ms - leaps * 1000;      // leap-free ms since the epoch; in a leap second: 00:00:00.xxx
+  if (in_leap) utc -= 1000;               // ... shown as 23:59:59.xxx, relabelled 23:59:60.xxx below
   const long long day = utc / kMsPerDay;  // utc >= 0: TimestampIts is non-negative
   long long rem = utc % kMsPerDay;
   long long y;
@@ -456,8 +454,7 @@ std::string describe(const Unit& u, long long raw) {
     case Format::its_time:
       if (raw < 0) break;
       return its_time(raw);
-    case Format::delta_time16:
-      return std::to_string(raw) + " ms (TimestampIts mod 65536)";
+    case Format::delta_time16: return std::to_string(raw) + " ms (TimestampIts mod 65536)";
     case Format::linear: break;
   }
   return number(u, static_cast<double>(raw) * u.scale);

@@ -26,8 +26,8 @@ namespace cpm::units {
 /// How the bound of a saturating code is printed after its meaning.
 /// c = the code, s = Unit::scale.
 enum class Bound {
-  none,     // just the meaning: "unavailable"
-  le,       // "≤ c·s"        e.g. -160 AccelerationValue: "≤ -16.0 m/s²"; lowest code of a confidence: "≤ 0.01 m"
+  none,  // just the meaning: "unavailable"
+  le,    // "≤ c·s"        e.g. -160 AccelerationValue: "≤ -16.0 m/s²"; lowest code of a confidence: "≤ 0.01 m"
   gt_prev,  // "> (c−1)·s"    e.g. 4094 SemiAxisLength: "> 40.93 m"
   ge_prev,  // "≥ (c−1)·s"    e.g. 16382 VelocityComponentValue: "≥ 163.81 m/s"
 };

@@ -31,13 +31,16 @@ class Path {
   /// Member names in the CDD 4.x dialect's identifiers (schema::name_in).
   bool cdd4 = false;
   template <class M>
-  const char* name() const { return schema::name_in<M>(cdd4); }
+  const char* name() const {
+    return schema::name_in<M>(cdd4);
+  }
   void push(const char* name) { segs_.push_back({name, -1}); }
   void push(std::size_t index) { segs_.push_back({nullptr, static_cast<long long>(index)}); }
   void pop() { segs_.pop_back(); }
   std::string str() const {
     std::string s;
-    for (auto& seg : segs_) s = seg.name ? path_member(s, seg.name) : path_element(s, static_cast<std::size_t>(seg.index));
+    for (auto& seg : segs_)
+      s = seg.name ? path_member(s, seg.name) : path_element(s, static_cast<std::size_t>(seg.index));
     return s;
   }
 
@@ -52,7 +55,9 @@ class Path {
 struct PathGuard {
   Path& p;
   template <class T>
-  PathGuard(Path& path, T seg) : p(path) { p.push(seg); }
+  PathGuard(Path& path, T seg) : p(path) {
+    p.push(seg);
+  }
   ~PathGuard() { p.pop(); }
 };
 
@@ -69,9 +74,12 @@ constexpr unsigned long long span_of(const Range& r) {
 }
 inline std::string range_text(const Range& r) {
   std::string t = "(";
-  if (r.constrained) t += std::to_string(r.lower) + ".." + std::to_string(r.upper);
-  else if (r.semi) t += std::to_string(r.lower) + "..MAX";
-  else t += "MIN..MAX";
+  if (r.constrained)
+    t += std::to_string(r.lower) + ".." + std::to_string(r.upper);
+  else if (r.semi)
+    t += std::to_string(r.lower) + "..MAX";
+  else
+    t += "MIN..MAX";
   if (r.extensible) t += ", ...";
   return t + ")";
 }
@@ -88,7 +96,8 @@ template <std::size_t N, class F>
 void with_index(std::size_t index, F&& f) {
   [&]<std::size_t... I>(std::index_sequence<I...>) {
     ((I == index ? (f(std::integral_constant<std::size_t, I>{}), 0) : 0), ...);
-  }(std::make_index_sequence<N>{});
+  }
+  (std::make_index_sequence<N>{});
 }
 
 // ------------------------------------------------------------------ decoder
@@ -150,8 +159,8 @@ struct DecodeState {
 
   // Records a violation of `rule` by the value that starts at bit `at` (of `data`).
   void violation(std::string msg, std::string rule, std::size_t at) const {
-    violations->push_back(
-        Diagnostic{Severity::Error, Code::ConstraintViolation, path->str(), std::move(msg), base + at, std::move(rule)});
+    violations->push_back(Diagnostic{Severity::Error, Code::ConstraintViolation, path->str(), std::move(msg), base + at,
+                                     std::move(rule)});
   }
   // CddTrace: recorded by the CDD 3.1 reading of auto mode (counts in every state;
   // trace_opens: this state records its open-type members; trace_elements: this
@@ -195,8 +204,8 @@ struct DecodeState {
       stop();
       return;
     }
-    fail(Code::Truncated, "input ends after " + std::to_string(nbits) + " bits; " + std::to_string(n) +
-                              " more needed here");
+    fail(Code::Truncated,
+         "input ends after " + std::to_string(nbits) + " bits; " + std::to_string(n) + " more needed here");
   }
   [[gnu::always_inline]] std::uint64_t bits(unsigned n) {
     if (!need(n)) return 0;
@@ -317,8 +326,8 @@ inline Length read_size(DecodeState& s, const Range& r, bool extensible) {
   if (extensible && s.bit()) {
     Length len = read_length(s);
     if (!len.more && r.contains(static_cast<long long>(len.n)))
-      s.warn(Code::NonCanonical, "size " + std::to_string(len.n) + " inside the root " + range_text(r) +
-                                     " encoded as an extension");
+      s.warn(Code::NonCanonical,
+             "size " + std::to_string(len.n) + " inside the root " + range_text(r) + " encoded as an extension");
     return len;
   }
   if (r.constrained && r.upper < 65536) {
@@ -437,7 +446,8 @@ inline bool probe_cdd4(const CddTrace& t) {
 template <class E, class V>
 void decode_traced_elements(DecodeState& s, V& v, std::size_t start, std::size_t n) {
   constexpr bool constructed = E::kind == Kind::Sequence || E::kind == Kind::SequenceOf || E::kind == Kind::Choice;
-  std::size_t list = static_cast<std::size_t>(-1);  // index in s.trace->lists while its elements read no sensitive value
+  std::size_t list =
+      static_cast<std::size_t>(-1);  // index in s.trace->lists while its elements read no sensitive value
   auto& t = *s.trace;
   if constexpr (constructed) {
     if (start == 0) {
@@ -535,8 +545,7 @@ void decode_sequence(DecodeState& s, typename D::value_type& v) {
                 field.emplace();
                 decode<T>(s, *field);
                 if constexpr (M::presence == Presence::Default) {
-                  if (*field == M::default_value())
-                    s.warn(Code::NonCanonical, "encodes its DEFAULT value explicitly");
+                  if (*field == M::default_value()) s.warn(Code::NonCanonical, "encodes its DEFAULT value explicitly");
                 }
               }
             }
@@ -629,7 +638,9 @@ template <Range r>
 long long read_integer(DecodeState& s) {
   if (r.extensible && s.bit()) {
     long long v = read_octets_integer(s, true, 0);
-    if (r.contains(v)) s.warn(Code::NonCanonical, "value " + std::to_string(v) + " inside the root " + range_text(r) + " encoded as an extension");
+    if (r.contains(v))
+      s.warn(Code::NonCanonical,
+             "value " + std::to_string(v) + " inside the root " + range_text(r) + " encoded as an extension");
     return v;
   }
   if constexpr (r.constrained) {
@@ -694,8 +705,8 @@ void decode(DecodeState& s, typename D::value_type& v) {
         return;
       }
       // Lenient: the index is kept, to be shown as it is.
-      s.violation("index " + std::to_string(k) + " beyond the " + std::to_string(nroot) + " enumerators of " +
-                      D::name + (D::extensible ? "'s root" : ""),
+      s.violation("index " + std::to_string(k) + " beyond the " + std::to_string(nroot) + " enumerators of " + D::name +
+                      (D::extensible ? "'s root" : ""),
                   "ENUMERATED root " + bounds, at);
       v = static_cast<E>(outside_root_enumerator(k));
     }
@@ -739,8 +750,8 @@ void decode(DecodeState& s, typename D::value_type& v) {
     for (;;) {
       Length len = read_size(s, size, extensible);
       if (v.size() + len.n > s.max_elements) {
-        s.fail(Code::LimitExceeded, std::to_string(v.size() + len.n) + " elements (the cap is " +
-                                        std::to_string(s.max_elements) + ")");
+        s.fail(Code::LimitExceeded,
+               std::to_string(v.size() + len.n) + " elements (the cap is " + std::to_string(s.max_elements) + ")");
         return;
       }
       std::size_t start = v.size();
@@ -927,8 +938,8 @@ void skim(DecodeState& s) {
   } else if constexpr (D::kind == Kind::Boolean) {
     s.bit();
   } else if constexpr (D::kind == Kind::Null) {
-  } else if constexpr (D::kind == Kind::BitString || D::kind == Kind::OctetString ||
-                       D::kind == Kind::Utf8String || D::kind == Kind::Ia5String) {
+  } else if constexpr (D::kind == Kind::BitString || D::kind == Kind::OctetString || D::kind == Kind::Utf8String ||
+                       D::kind == Kind::Ia5String) {
     constexpr std::size_t unit = D::kind == Kind::BitString ? 1 : D::kind == Kind::Ia5String ? 7 : 8;
     for (;;) {
       Length len = read_size(s, D::size, D::size.extensible);
@@ -1085,7 +1096,8 @@ inline void write_size(EncodeState& s, std::size_t n, const Range& r, bool exten
     return;
   }
   if (!in_root) {
-    if (!extensible) s.fail(Code::ConstraintViolation, std::string(what) + " " + std::to_string(n) + " outside " + range_text(r));
+    if (!extensible)
+      s.fail(Code::ConstraintViolation, std::string(what) + " " + std::to_string(n) + " outside " + range_text(r));
     if (n >= 16384) s.fail(Code::LimitExceeded, std::string(what) + " of 16K or more");
     write_length(s, n);
     return;
@@ -1129,8 +1141,8 @@ void encode_open_member(EncodeState& s, const typename D::value_type& v, std::in
     bool known = false;
     [&]<class... A>(schema::List<A...>) { ((known |= A::id == key), ...); }(typename D::alternatives{});
     if (known)
-      s.fail(Code::MismatchedOpenType, std::string(key_name) + " " + std::to_string(key) +
-                                           " names a known type, but the value is opaque bytes");
+      s.fail(Code::MismatchedOpenType,
+             std::string(key_name) + " " + std::to_string(key) + " names a known type, but the value is opaque bytes");
     if (opaque->bytes.empty()) s.fail(Code::InvalidEncoding, "opaque open type of zero octets");
     write_open(s, opaque->bytes);
     return;
@@ -1235,8 +1247,7 @@ void encode_choice(EncodeState& s, const typename D::value_type& v) {
   if constexpr (D::extensible) {
     if (index == total) {
       auto& u = std::get<UnknownAlternative>(v);
-      if (nroot + u.index < total)
-        s.fail(Code::InvalidEncoding, "unknown alternative with the index of a known one");
+      if (nroot + u.index < total) s.fail(Code::InvalidEncoding, "unknown alternative with the index of a known one");
       if (u.bytes.empty()) s.fail(Code::InvalidEncoding, "unknown alternative of zero octets");
       s.put_bit(true);
       write_nsnnwn(s, u.index);

@@ -137,17 +137,19 @@ std::pair<Measured, Measured> polar_to_xy(const Measured& mag, const Measured& d
 
 namespace v1n {
 // SensorType (TR 103 562)
-const char* const kSensorType[] = {"undefined",  "radar",      "lidar",      "monovideo",
-                                   "stereovision", "nightvision", "ultrasonic", "pmd",
-                                   "fusion",     "inductionloop", "sphericalCamera", "itssaggregation"};
-const char* const kVehicle[] = {"unknown",   "moped",      "motorcycle", "passengerCar",    "bus",         "lightTruck",
-                                "heavyTruck", "trailer",   "specialVehicles", "tram", "emergencyVehicle", "agricultural"};
-const char* const kPerson[] = {"unknown",           "pedestrian",     "personInWheelchair", "cyclist",
-                               "personWithStroller", "personOnSkates", "personGroup"};
+const char* const kSensorType[] = {"undefined",    "radar",         "lidar",           "monovideo",
+                                   "stereovision", "nightvision",   "ultrasonic",      "pmd",
+                                   "fusion",       "inductionloop", "sphericalCamera", "itssaggregation"};
+const char* const kVehicle[] = {"unknown",          "moped",       "motorcycle", "passengerCar",    "bus",
+                                "lightTruck",       "heavyTruck",  "trailer",    "specialVehicles", "tram",
+                                "emergencyVehicle", "agricultural"};
+const char* const kPerson[] = {"unknown",        "pedestrian", "personInWheelchair", "cyclist", "personWithStroller",
+                               "personOnSkates", "personGroup"};
 const char* const kAnimal[] = {"unknown"};
 const char* const kOther[] = {"unknown", "roadSideUnit"};
-const char* const kArea[] = {"vehicleSensor",           "stationarySensorRadial",  "stationarySensorPolygon",
-                             "stationarySensorCircular", "stationarySensorEllipse", "stationarySensorRectangle"};
+const char* const kArea[] = {"vehicleSensor",           "stationarySensorRadial",
+                             "stationarySensorPolygon", "stationarySensorCircular",
+                             "stationarySensorEllipse", "stationarySensorRectangle"};
 }  // namespace v1n
 
 /// DistanceValue 0.01 m (no sentinel); DistanceConfidence 0.01 m, 101 outOfRange, 102 unavailable.
@@ -195,13 +197,12 @@ PerceptionView::Object v1_object(const v1::PerceivedObject& o) {
   out.vy_mps = v1_speed(o.ySpeed);
   if (o.zSpeed) out.vz_mps = v1_speed(*o.zSpeed);
   if (o.xAcceleration)
-    out.ax_mps2 = v1_accel(o.xAcceleration->longitudinalAccelerationValue,
-                           o.xAcceleration->longitudinalAccelerationConfidence);
+    out.ax_mps2 =
+        v1_accel(o.xAcceleration->longitudinalAccelerationValue, o.xAcceleration->longitudinalAccelerationConfidence);
   if (o.yAcceleration)
     out.ay_mps2 = v1_accel(o.yAcceleration->lateralAccelerationValue, o.yAcceleration->lateralAccelerationConfidence);
   if (o.zAcceleration)
-    out.az_mps2 =
-        v1_accel(o.zAcceleration->verticalAccelerationValue, o.zAcceleration->verticalAccelerationConfidence);
+    out.az_mps2 = v1_accel(o.zAcceleration->verticalAccelerationValue, o.zAcceleration->verticalAccelerationConfidence);
   if (o.yawAngle) out.yaw_deg = angle(o.yawAngle->value, o.yawAngle->confidence);
   if (o.planarObjectDimension1) out.size_x_m = v1_dimension(*o.planarObjectDimension1);
   if (o.planarObjectDimension2) out.size_y_m = v1_dimension(*o.planarObjectDimension2);
@@ -210,23 +211,22 @@ PerceptionView::Object v1_object(const v1::PerceivedObject& o) {
     for (const auto& c : *o.classification) {
       switch (c.class_.index()) {
         case 0:
-          out.classes.push_back(v1_class("vehicle", v1n::kVehicle, std::size(v1n::kVehicle),
-                                         std::get<0>(c.class_), c.confidence));
+          out.classes.push_back(
+              v1_class("vehicle", v1n::kVehicle, std::size(v1n::kVehicle), std::get<0>(c.class_), c.confidence));
           break;
         case 1:
-          out.classes.push_back(v1_class("person", v1n::kPerson, std::size(v1n::kPerson),
-                                         std::get<1>(c.class_), c.confidence));
+          out.classes.push_back(
+              v1_class("person", v1n::kPerson, std::size(v1n::kPerson), std::get<1>(c.class_), c.confidence));
           break;
         case 2:
-          out.classes.push_back(v1_class("animal", v1n::kAnimal, std::size(v1n::kAnimal),
-                                         std::get<2>(c.class_), c.confidence));
+          out.classes.push_back(
+              v1_class("animal", v1n::kAnimal, std::size(v1n::kAnimal), std::get<2>(c.class_), c.confidence));
           break;
         case 3:
-          out.classes.push_back(v1_class("other", v1n::kOther, std::size(v1n::kOther),
-                                         std::get<3>(c.class_), c.confidence));
+          out.classes.push_back(
+              v1_class("other", v1n::kOther, std::size(v1n::kOther), std::get<3>(c.class_), c.confidence));
           break;
-        default:
-          break;
+        default: break;
       }
     }
   }
@@ -285,14 +285,13 @@ PerceptionView view_v1(const v1::CPM& m) {
 
 namespace v2n {
 // SensorType (ETSI-ITS-CDD): renumbered from 8 on compared with v1.
-const char* const kSensorType[] = {"undefined",     "radar",           "lidar",        "monovideo",
-                                   "stereovision",  "nightvision",     "ultrasonic",   "pmd",
-                                   "inductionLoop", "sphericalCamera", "uwb",          "acoustic",
-                                   "localAggregation", "itsAggregation"};
+const char* const kSensorType[] = {
+    "undefined", "radar",         "lidar",           "monovideo", "stereovision", "nightvision",      "ultrasonic",
+    "pmd",       "inductionLoop", "sphericalCamera", "uwb",       "acoustic",     "localAggregation", "itsAggregation"};
 // TrafficParticipantType
-const char* const kParticipant[] = {"unknown",    "pedestrian", "cyclist", "moped",   "motorcycle",
-                                    "passengerCar", "bus",      "lightTruck", "heavyTruck", "trailer",
-                                    "specialVehicle", "tram",   "lightVruVehicle", "animal", "agricultural",
+const char* const kParticipant[] = {"unknown",        "pedestrian", "cyclist",         "moped",      "motorcycle",
+                                    "passengerCar",   "bus",        "lightTruck",      "heavyTruck", "trailer",
+                                    "specialVehicle", "tram",       "lightVruVehicle", "animal",     "agricultural",
                                     "roadSideUnit"};
 const char* const kOther[] = {"unknown", "singleObject", "multipleObjects", "bulkMaterial"};
 const char* const kShape[] = {"rectangular", "circular", "polygonal", "elliptical", "radial", "radialShapes"};
@@ -301,8 +300,7 @@ const char* const kShape[] = {"rectangular", "circular", "polygonal", "elliptica
 /// CartesianCoordinateLarge 0.01 m, -131072 / 131071 out of range;
 /// CoordinateConfidence 0.01 m, 4095 outOfRange, 4096 unavailable.
 Measured v2_coordinate(const v2::CartesianCoordinateWithConfidence& c) {
-  return measured(c.value, 0.01, linear_conf(c.confidence, 0.01, 4095, 4096),
-                  c.value == -131072 || c.value == 131071);
+  return measured(c.value, 0.01, linear_conf(c.confidence, 0.01, 4095, 4096), c.value == -131072 || c.value == 131071);
 }
 
 /// VelocityComponentValue 0.01 m/s: -16383 / 16382 out of range, 16383 unavailable.

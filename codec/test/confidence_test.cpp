@@ -117,9 +117,9 @@ TEST(ConfidenceTable, LargestRegularBoundsFromTheModules) {
   EXPECT_DOUBLE_EQ(cf::half_width(cf::v2::kObjectDimensionConfidence, 30), 3.0);   // 31: "> 3,0 m"
   EXPECT_DOUBLE_EQ(cf::half_width(cf::v2::kSemiAxisLength, 4093), 40.93);
   EXPECT_DOUBLE_EQ(cf::half_width(cf::v2::kLongitudinalLanePositionConfidence, 1021), 102.1);  // 1022: "> 102,1 m"
-  EXPECT_DOUBLE_EQ(cf::half_width(cf::v2::kAltitudeConfidence, 13), 200.0);        // alt-200-00
-  EXPECT_DOUBLE_EQ(cf::half_width(cf::v1::kYawRateConfidence, 6), 100.0);          // degSec-100-00
-  EXPECT_DOUBLE_EQ(cf::half_width(cf::v2::kAngularSpeedConfidence, 5), 50.0);      // degSec-50
+  EXPECT_DOUBLE_EQ(cf::half_width(cf::v2::kAltitudeConfidence, 13), 200.0);                    // alt-200-00
+  EXPECT_DOUBLE_EQ(cf::half_width(cf::v1::kYawRateConfidence, 6), 100.0);                      // degSec-100-00
+  EXPECT_DOUBLE_EQ(cf::half_width(cf::v2::kAngularSpeedConfidence, 5), 50.0);                  // degSec-50
   EXPECT_TRUE(std::isnan(cf::half_width(cf::v2::kCoordinateConfidence, 4095)));
 }
 
@@ -127,11 +127,11 @@ TEST(ConfidenceTable, LargestRegularBoundsFromTheModules) {
 
 TEST(Confidence1D, CoordinateConfidenceExamples) {
   const auto& s = cf::v2::kCoordinateConfidence;
-  EXPECT_EQ(cf::to_code(s, 0.0), 1);        // zero: the smallest code, "<= 0.01 m"
+  EXPECT_EQ(cf::to_code(s, 0.0), 1);  // zero: the smallest code, "<= 0.01 m"
   EXPECT_EQ(cf::to_code(s, 1e-300), 1);
-  EXPECT_EQ(cf::to_code(s, 0.5), 98);       // 0.98 m
-  EXPECT_EQ(cf::to_code(s, 0.25), 49);      // 0.49 m exactly
-  EXPECT_EQ(cf::to_code(s, 0.2501), 50);    // 0.490196 m -> 0.50 m
+  EXPECT_EQ(cf::to_code(s, 0.5), 98);     // 0.98 m
+  EXPECT_EQ(cf::to_code(s, 0.25), 49);    // 0.49 m exactly
+  EXPECT_EQ(cf::to_code(s, 0.2501), 50);  // 0.490196 m -> 0.50 m
   EXPECT_EQ(cf::to_code_half_width(s, 40.94), 4094);
   EXPECT_EQ(cf::to_code_half_width(s, 40.9401), 4095);  // outOfRange
   EXPECT_EQ(cf::to_code(s, 1e6), 4095);
@@ -157,13 +157,13 @@ TEST(Confidence1D, VersionDifferences) {
 
 TEST(Confidence1D, AltitudeBins) {
   const auto& s = cf::v1::kAltitudeConfidence;
-  EXPECT_EQ(cf::to_code_half_width(s, 0.0), 0);    // alt-000-01
+  EXPECT_EQ(cf::to_code_half_width(s, 0.0), 0);  // alt-000-01
   EXPECT_EQ(cf::to_code_half_width(s, 0.01), 0);
   EXPECT_EQ(cf::to_code_half_width(s, 0.011), 1);  // alt-000-02
   EXPECT_EQ(cf::to_code_half_width(s, 0.3), 5);    // alt-000-50
   EXPECT_EQ(cf::to_code_half_width(s, 0.5), 5);
   EXPECT_EQ(cf::to_code_half_width(s, 0.5000001), 6);
-  EXPECT_EQ(cf::to_code_half_width(s, 200), 13);   // alt-200-00
+  EXPECT_EQ(cf::to_code_half_width(s, 200), 13);  // alt-200-00
   EXPECT_EQ(cf::to_code_half_width(s, 200.001), 14);
   EXPECT_EQ(cf::to_code(s, kNaN), 15);
   EXPECT_EQ(static_cast<cpm::v1::AltitudeConfidence>(cf::to_code(s, 2.0)), cpm::v1::AltitudeConfidence::alt_005_00);
@@ -465,7 +465,7 @@ RandomEllipse gen_ellipse() {
     switch (pick(0, 5)) {
       case 0: return 0.0;
       case 1: return std::pow(10.0, pick(-1200, 400) / 100.0);  // 1e-12 .. 1e4 m^2
-      case 2: {  // near a SemiAxisLength boundary
+      case 2: {                                                 // near a SemiAxisLength boundary
         double a = pick(1, 4100) * 0.01 / cf::k2_95;
         return a * a;
       }
@@ -474,9 +474,9 @@ RandomEllipse gen_ellipse() {
   };
   double a = variance(), b = variance();
   if (a < b) std::swap(a, b);
-  if (pick(0, 8) == 0) b = a;  // a circle
-  double deg = pick(0, 3) == 0 ? pick(-3600, 7200) * 0.1   // on the 0.1 deg grid
-                                            : pick(-720000000, 720000000) * 1e-6;
+  if (pick(0, 8) == 0) b = a;                             // a circle
+  double deg = pick(0, 3) == 0 ? pick(-3600, 7200) * 0.1  // on the 0.1 deg grid
+                               : pick(-720000000, 720000000) * 1e-6;
   return {a, b, deg};
 }
 
@@ -520,7 +520,7 @@ TEST(ConfidenceEllipse, Examples) {
   EXPECT_TRUE(cf::is_covariance(cf::CovarianceEN{1.0, 1.0, 1.0}));
   // From given semi-axes.
   EXPECT_EQ(cf::to_ellipse_axes(s, 4.9, 2.45, 90), (cf::EllipseCodes{490, 245, 900}));
-  EXPECT_EQ(cf::to_ellipse_axes(s, 2.45, 4.9, 0), (cf::EllipseCodes{490, 245, 900}));  // swapped: major along 90
+  EXPECT_EQ(cf::to_ellipse_axes(s, 2.45, 4.9, 0), (cf::EllipseCodes{490, 245, 900}));   // swapped: major along 90
   EXPECT_EQ(cf::to_ellipse_axes(s, 4.9, 2.45, kNaN), (cf::EllipseCodes{490, 490, 0}));  // no orientation: circle
 }
 
@@ -638,7 +638,8 @@ RC_GTEST_PROP(ConfidenceProperties, EllipseTotal, ()) {
 TEST(ConfidenceCorrelation, CellCodes) {
   EXPECT_EQ(cf::correlation_code(0.0), 0);
   EXPECT_EQ(cf::correlation_code(0.5), 50);
-  EXPECT_EQ(cf::correlation_code(-0.255), -26);  // nearest (-25.5 rounds away from zero; -0.255*100 = -25.500000000000004)
+  EXPECT_EQ(cf::correlation_code(-0.255),
+            -26);  // nearest (-25.5 rounds away from zero; -0.255*100 = -25.500000000000004)
   EXPECT_EQ(cf::correlation_code(0.004), 0);
   EXPECT_EQ(cf::correlation_code(1.0), 100);
   EXPECT_EQ(cf::correlation_code(-1.0), -100);

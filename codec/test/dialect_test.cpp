@@ -12,15 +12,15 @@
 
 #include "cpm/codec.hpp"
 #include "cpm/jer.hpp"
-#include "cpm/text.hpp"
-#include "cpm/view.hpp"
-#include "cpm/v2/schema.hpp"
-#include "cpm/xer.hpp"
 #include "cpm/testkit/asn1c_oracle.hpp"
+#include "cpm/testkit/bench_scene.hpp"
 #include "cpm/testkit/files.hpp"
 #include "cpm/testkit/messages.hpp"
 #include "cpm/testkit/random_message.hpp"
-#include "cpm/testkit/bench_scene.hpp"
+#include "cpm/text.hpp"
+#include "cpm/v2/schema.hpp"
+#include "cpm/view.hpp"
+#include "cpm/xer.hpp"
 
 using namespace cpm;
 
@@ -85,8 +85,9 @@ TEST(Dialects, A4xPedestrianIsReadAs4x) {
   ASSERT_FALSE(d3);
   EXPECT_NE(d3.error->path.find("perceivedObjects[0].classification[0]"), std::string::npos) << d3.error->to_string();
   // asn1c compiled against each CDD: the 4.x build re-encodes the same bits, the 3.1 build does not.
-  Bytes ext = encode(m, EncodeOptions{.cpm_containers_length = CpmContainersLength::WithExtensionBit, .cdd = Cdd::V2_4_1})
-                  .bytes.value();
+  Bytes ext =
+      encode(m, EncodeOptions{.cpm_containers_length = CpmContainersLength::WithExtensionBit, .cdd = Cdd::V2_4_1})
+          .bytes.value();
   EXPECT_EQ(testkit::Asn1cOracle::get(2, Cdd::V2_4_1).reencode(ext), ext);
   // (asn1c's decoder does not check value constraints; its constraint check finds the 114.)
   auto as31 = testkit::Asn1cOracle::get(2, Cdd::V2_1_1).constraint_error(ext);
@@ -214,7 +215,8 @@ TEST(Dialects, CorrelationColumnsGainAnExtensionBitIn4x) {
   EXPECT_NE(b3, b4);
   EXPECT_EQ(testkit::Asn1cOracle::get(2, Cdd::V2_1_1).reencode(b3), b3);
   EXPECT_EQ(testkit::Asn1cOracle::get(2, Cdd::V2_4_1).reencode(b4), b4);
-  auto d4 = decode(b4, DecodeOptions{.cpm_containers_length = CpmContainersLength::WithExtensionBit, .cdd = Cdd::V2_4_1});
+  auto d4 =
+      decode(b4, DecodeOptions{.cpm_containers_length = CpmContainersLength::WithExtensionBit, .cdd = Cdd::V2_4_1});
   ASSERT_TRUE(d4);
   EXPECT_EQ(std::get<v2::CollectivePerceptionMessage>(*d4.message), m);
   // One bit more in front of the count: the 3.1 reading of these bytes is complete too (cell -45, not 10).
@@ -222,8 +224,9 @@ TEST(Dialects, CorrelationColumnsGainAnExtensionBitIn4x) {
   ASSERT_TRUE(d);
   EXPECT_TRUE(d.cdd_ambiguous);
   ASSERT_NE(find_code(d.warnings, Code::AmbiguousDialect), nullptr);
-  EXPECT_EQ(find_code(d.warnings, Code::AmbiguousDialect)->path,
-            "payload.cpmContainers[0].containerData.perceivedObjects[0].lowerTriangularCorrelationMatrices[0].matrix[0][0]");
+  EXPECT_EQ(
+      find_code(d.warnings, Code::AmbiguousDialect)->path,
+      "payload.cpmContainers[0].containerData.perceivedObjects[0].lowerTriangularCorrelationMatrices[0].matrix[0][0]");
 }
 
 TEST(Dialects, NamesFollowTheDialect) {
@@ -271,7 +274,8 @@ TEST(Dialects, VerticalAnglesComeInPairsIn4x) {
   EXPECT_EQ(d.cdd, CddReading::Cdd3);
   auto e = encode(m, EncodeOptions{.cdd = Cdd::V2_4_1});
   ASSERT_FALSE(e);
-  EXPECT_EQ(e.error->path, "payload.cpmContainers[0].containerData[0].perceptionRegionShape.radial.verticalOpeningAngleEnd");
+  EXPECT_EQ(e.error->path,
+            "payload.cpmContainers[0].containerData[0].perceptionRegionShape.radial.verticalOpeningAngleEnd");
 }
 
 namespace {
@@ -288,7 +292,8 @@ void identity_in(Cdd cdd) {
   Message m = gen_message(cfg);
   auto e = encode(m, EncodeOptions{.cdd = cdd});
   if (!e) RC_FAIL(e.error->to_string());
-  auto d = decode(*e.bytes, DecodeOptions{.cpm_containers_length = CpmContainersLength::WithoutExtensionBit, .cdd = cdd});
+  auto d =
+      decode(*e.bytes, DecodeOptions{.cpm_containers_length = CpmContainersLength::WithoutExtensionBit, .cdd = cdd});
   if (!d) RC_FAIL(d.error->to_string() + " in " + testkit::hex(*e.bytes));
   RC_ASSERT(*d.message == m);
   RC_ASSERT(d.cdd == (cdd == Cdd::V2_4_1 ? CddReading::Cdd4 : CddReading::Cdd3));
@@ -394,8 +399,12 @@ void auto_agrees_with_given_on(Cdd cdd, bool damage) {
 
 }  // namespace
 
-RC_GTEST_PROP(DialectProperties, AutoAgreesWithTheGivenDialectsOn3_1, ()) { auto_agrees_with_given_on(Cdd::V2_1_1, false); }
-RC_GTEST_PROP(DialectProperties, AutoAgreesWithTheGivenDialectsOn4x, ()) { auto_agrees_with_given_on(Cdd::V2_4_1, false); }
+RC_GTEST_PROP(DialectProperties, AutoAgreesWithTheGivenDialectsOn3_1, ()) {
+  auto_agrees_with_given_on(Cdd::V2_1_1, false);
+}
+RC_GTEST_PROP(DialectProperties, AutoAgreesWithTheGivenDialectsOn4x, ()) {
+  auto_agrees_with_given_on(Cdd::V2_4_1, false);
+}
 RC_GTEST_PROP(DialectProperties, AutoAgreesWithTheGivenDialectsOnDamaged3_1, ()) {
   auto_agrees_with_given_on(Cdd::V2_1_1, true);
 }

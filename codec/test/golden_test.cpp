@@ -3,18 +3,18 @@
 #include <gtest/gtest.h>
 
 #include "cpm/codec.hpp"
-#include "cpm/xer.hpp"
 #include "cpm/testkit/asn1c_oracle.hpp"
 #include "cpm/testkit/files.hpp"
+#include "cpm/xer.hpp"
 
 using namespace cpm;
 using cpm::testkit::interop;
 
 namespace {
 
-const char* kVectors[] = {"vanetza_cpm_v1_plain.uper",     "vanetza_cpm_v1_one_object.uper",
+const char* kVectors[] = {"vanetza_cpm_v1_plain.uper",       "vanetza_cpm_v1_one_object.uper",
                           "erlang-checked-v1-2objects.uper", "erlang-checked-v2-3containers.uper",
-                          "tshark-checked-v1-empty.uper",   "tshark-checked-v2-vehicle.uper"};
+                          "tshark-checked-v1-empty.uper",    "tshark-checked-v2-vehicle.uper"};
 
 const v1::CPM& as_v1(const DecodeResult& r) { return std::get<v1::CPM>(*r.message); }
 const v2::CollectivePerceptionMessage& as_v2(const DecodeResult& r) {
@@ -200,8 +200,8 @@ TEST(Golden, SingleBitFlipsNeverCrashAndStayConsistent) {
       auto again = decode(*e.bytes, DecodeOptions{.cpm_containers_length = r.cpm_containers_length});
       ASSERT_TRUE(again) << name << " bit " << bit << ": " << again.error->to_string();
       EXPECT_EQ(*again.message, *r.message) << name << " bit " << bit;
-      bool canonical = std::none_of(r.warnings.begin(), r.warnings.end(),
-                                    [](auto& w) { return w.code == Code::NonCanonical; });
+      bool canonical =
+          std::none_of(r.warnings.begin(), r.warnings.end(), [](auto& w) { return w.code == Code::NonCanonical; });
       if (canonical) EXPECT_EQ(*e.bytes, b) << name << " bit " << bit;
     }
   }

@@ -9,8 +9,8 @@
 
 #include "cpm/codec.hpp"
 #include "cpm/jer.hpp"
-#include "cpm/testkit/bench_scene.hpp"
 #include "cpm/testkit/asn1c_oracle.hpp"
+#include "cpm/testkit/bench_scene.hpp"
 #include "cpm/testkit/files.hpp"
 #include "cpm/testkit/random_message.hpp"
 
@@ -19,9 +19,9 @@ using nlohmann::json;
 
 namespace {
 
-const char* kVectors[] = {"vanetza_cpm_v1_plain.uper",        "vanetza_cpm_v1_one_object.uper",
-                          "erlang-checked-v1-2objects.uper",  "erlang-checked-v2-3containers.uper",
-                          "tshark-checked-v1-empty.uper",     "tshark-checked-v2-vehicle.uper"};
+const char* kVectors[] = {"vanetza_cpm_v1_plain.uper",       "vanetza_cpm_v1_one_object.uper",
+                          "erlang-checked-v1-2objects.uper", "erlang-checked-v2-3containers.uper",
+                          "tshark-checked-v1-empty.uper",    "tshark-checked-v2-vehicle.uper"};
 
 Message decoded(const char* name) {
   auto d = decode(testkit::interop(name));
@@ -103,15 +103,13 @@ TEST(Jer, MalformedJsonIsAnErrorWithItsPosition) {
 }
 
 TEST(Jer, ErrorsNameTheMember) {
-  auto e = jer_error("erlang-checked-v2-3containers.uper", [](json& j) {
-    j["payload"]["cpmContainers"][0]["containerData"]["foo"] = 1;
-  });
+  auto e = jer_error("erlang-checked-v2-3containers.uper",
+                     [](json& j) { j["payload"]["cpmContainers"][0]["containerData"]["foo"] = 1; });
   EXPECT_EQ(e.path, "payload.cpmContainers[0].containerData");
   EXPECT_NE(e.message.find("unknown member \"foo\""), std::string::npos) << e.message;
 
-  e = jer_error("vanetza_cpm_v1_one_object.uper", [](json& j) {
-    j["cpm"]["cpmParameters"]["perceivedObjectContainer"][0]["objectID"] = 256;
-  });
+  e = jer_error("vanetza_cpm_v1_one_object.uper",
+                [](json& j) { j["cpm"]["cpmParameters"]["perceivedObjectContainer"][0]["objectID"] = 256; });
   EXPECT_EQ(e.path, "cpm.cpmParameters.perceivedObjectContainer[0].objectID");
   EXPECT_EQ(e.code, Code::ConstraintViolation);
   EXPECT_NE(e.message.find("256 outside (0..255)"), std::string::npos) << e.message;
@@ -132,7 +130,8 @@ TEST(Jer, ErrorsNameTheMember) {
   EXPECT_EQ(e.path, "cpm.generationDeltaTime");
   EXPECT_NE(e.message.find("required member missing"), std::string::npos);
 
-  e = jer_error("erlang-checked-v2-3containers.uper", [](json& j) { j["payload"]["cpmContainers"][0]["containerId"] = 9; });
+  e = jer_error("erlang-checked-v2-3containers.uper",
+                [](json& j) { j["payload"]["cpmContainers"][0]["containerId"] = 9; });
   EXPECT_EQ(e.path, "payload.cpmContainers[0].containerData");
   EXPECT_EQ(e.code, Code::MismatchedOpenType);
 

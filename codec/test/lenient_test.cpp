@@ -11,10 +11,10 @@
 
 #include "cpm/codec.hpp"
 #include "cpm/jer.hpp"
-#include "cpm/text.hpp"
 #include "cpm/testkit/messages.hpp"
 #include "cpm/testkit/random_message.hpp"
 #include "cpm/testkit/unchecked.hpp"
+#include "cpm/text.hpp"
 
 using namespace cpm;
 
@@ -82,10 +82,10 @@ TEST(Lenient, EnumeratedIndexBeyondTheRootIsKept) {
   // VruSubProfilePedestrian (CDD 3.1) has 5 enumerators in 3 bits: indexes 5 to 7 are readable.
   auto m = v2_station();
   auto o = v2_object(3);
-  o.classification = v2::ObjectClassDescription{
-      {v2::ObjectClass{v2::VruProfileAndSubprofile{
-           static_cast<v2::VruSubProfilePedestrian>(outside_root_enumerator(7))}},
-       50}};
+  o.classification =
+      v2::ObjectClassDescription{{v2::ObjectClass{v2::VruProfileAndSubprofile{
+                                      static_cast<v2::VruSubProfilePedestrian>(outside_root_enumerator(7))}},
+                                  50}};
   m.payload.cpmContainers.push_back({5, v2::PerceivedObjectContainer{1, {o}, {}}});
   auto bytes = unchecked(m);
   auto l = decode_lenient(bytes, DecodeOptions{.cdd = Cdd::V2_1_1});
@@ -110,8 +110,9 @@ TEST(Lenient, JerStaysValidJsonWithTheViolations) {
   EXPECT_EQ(doc["_violations"][0]["path"], kConfidencePath);
   EXPECT_EQ(doc["_violations"][0]["rule"], "(1..101)");
   EXPECT_EQ(doc["_violations"][0]["bit"], l.violations[0].bit_offset);
-  EXPECT_EQ(doc["payload"]["cpmContainers"][0]["containerData"]["perceivedObjects"][0]["classification"][0]["confidence"],
-            127);
+  EXPECT_EQ(
+      doc["payload"]["cpmContainers"][0]["containerData"]["perceivedObjects"][0]["classification"][0]["confidence"],
+      127);
   // Nothing else but the members of the message.
   EXPECT_FALSE(doc.contains("_stopped"));
 }
@@ -203,8 +204,9 @@ void faulty_sender(int version, Cdd cdd) {
       last_bit = v.bit_offset;
     }
   }
-  if (!strict) RC_ASSERT(l.violations.front().bit_offset == strict.error->bit_offset ||
-                         strict.error->code != Code::ConstraintViolation || l.violations.front().rule == "WITH COMPONENTS");
+  if (!strict)
+    RC_ASSERT(l.violations.front().bit_offset == strict.error->bit_offset ||
+              strict.error->code != Code::ConstraintViolation || l.violations.front().rule == "WITH COMPONENTS");
   std::string j;
   append_jer(j, l);
   auto doc = nlohmann::json::parse(j);

@@ -7,10 +7,10 @@
 #include <random>
 
 #include "cpm/codec.hpp"
-#include "cpm/xer.hpp"
 #include "cpm/testkit/asn1c_oracle.hpp"
 #include "cpm/testkit/files.hpp"
 #include "cpm/testkit/random_message.hpp"
+#include "cpm/xer.hpp"
 
 using namespace cpm;
 
@@ -84,7 +84,8 @@ RC_GTEST_PROP(Properties, CanonicalInputReencodesIdentically, ()) {
   }
   auto d = decode(b);
   if (!d) return;  // rejected: fine, as long as it did not crash
-  bool canonical = std::none_of(d.warnings.begin(), d.warnings.end(), [](auto& w) { return w.code == Code::NonCanonical; });
+  bool canonical =
+      std::none_of(d.warnings.begin(), d.warnings.end(), [](auto& w) { return w.code == Code::NonCanonical; });
   EncodeOptions eo;
   if (d.cpm_containers_length) eo.cpm_containers_length = *d.cpm_containers_length;
   if (d.cdd) eo.cdd = names_of(*d.cdd);

@@ -35,9 +35,8 @@ struct AsTuple<cpm::schema::List<A...>> {
 template <class D, class F>
 void each_alternative(F&& f) {
   using T = typename AsTuple<typename D::alternatives>::type;
-  [&]<std::size_t... I>(std::index_sequence<I...>) {
-    (f.template operator()<I, std::tuple_element_t<I, T>>(), ...);
-  }(std::make_index_sequence<std::tuple_size_v<T>>{});
+  [&]<std::size_t... I>(std::index_sequence<I...>) { (f.template operator()<I, std::tuple_element_t<I, T>>(), ...); }
+  (std::make_index_sequence<std::tuple_size_v<T>>{});
 }
 
 // Every value of an INTEGER or ENUMERATED: its range, or its enumerators and the INTEGER range
@@ -97,12 +96,14 @@ std::vector<Sample> v2_samples() {
         const std::string profile = P::name;
         for (long long c : codes<E>()) {
           typename D::value_type vru{std::in_place_index<J>, static_cast<typename E::value_type>(c)};
-          out.push_back({alt + "." + profile + " " + std::to_string(c), v2_name(ObjectClass{std::in_place_index<I>, vru}),
-                         profile != "motorcyclist", kKind.at(profile)});
+          out.push_back({alt + "." + profile + " " + std::to_string(c),
+                         v2_name(ObjectClass{std::in_place_index<I>, vru}), profile != "motorcyclist",
+                         kKind.at(profile)});
         }
       });
       typename D::value_type newer{cpm::UnknownAlternative{0, {}}};
-      out.push_back({alt + ".(extension)", v2_name(ObjectClass{std::in_place_index<I>, newer}), true, RoadUserKind::other});
+      out.push_back(
+          {alt + ".(extension)", v2_name(ObjectClass{std::in_place_index<I>, newer}), true, RoadUserKind::other});
     } else if constexpr (D::kind == Kind::Sequence) {  // groupSubClass
       out.push_back({alt, v2_name(ObjectClass{std::in_place_index<I>, typename D::value_type{}}),
                      alt == "groupSubClass", RoadUserKind::other});
@@ -177,10 +178,10 @@ TEST(Rules, TypeAAndKindOfEveryV2ClassName) {
   check(samples);
   // Both dialects' names were made: 3.1's `max`, 4.x's `roadbike` and unnamed 4.x codes.
   auto n = names(samples);
-  for (const char* name : {"vehicle/passengerCar", "vehicle/pedestrian", "vru/pedestrian", "vru/pedestrian/road-worker",
-                           "vru/pedestrian/max", "vru/pedestrian/7", "vru/bicyclistAndLightVruVehicle/roadbike",
-                           "vru/motorcyclist/moped", "vru/animal/wild-animal", "vru/unknown", "group", "other/singleObject",
-                           "other/200", "unknown"})
+  for (const char* name :
+       {"vehicle/passengerCar", "vehicle/pedestrian", "vru/pedestrian", "vru/pedestrian/road-worker",
+        "vru/pedestrian/max", "vru/pedestrian/7", "vru/bicyclistAndLightVruVehicle/roadbike", "vru/motorcyclist/moped",
+        "vru/animal/wild-animal", "vru/unknown", "group", "other/singleObject", "other/200", "unknown"})
     EXPECT_TRUE(n.count(name)) << name;
 }
 
@@ -227,7 +228,8 @@ TEST(Rules, TheMostConfidentClassDecides) {
   cpm::PerceptionView::Object o;
   EXPECT_EQ(rules::most_confident_class(o), nullptr);
   EXPECT_FALSE(rules::type_a(o));  // unclassified: Type-B
-  o.classes = {{"vehicle/passengerCar", 0.3}, {"vru/pedestrian", 0.6}, {"vru/motorcyclist", 0.6}, {"group", std::nullopt}};
+  o.classes = {
+      {"vehicle/passengerCar", 0.3}, {"vru/pedestrian", 0.6}, {"vru/motorcyclist", 0.6}, {"group", std::nullopt}};
   ASSERT_NE(rules::most_confident_class(o), nullptr);
   EXPECT_EQ(rules::most_confident_class(o)->name, "vru/pedestrian");  // the first of equals
   EXPECT_TRUE(rules::type_a(o));

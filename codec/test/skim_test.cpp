@@ -7,8 +7,8 @@
 
 #include <random>
 
-#include "internal.hpp"
 #include "cpm/testkit/random_message.hpp"
+#include "internal.hpp"
 
 using namespace cpm;
 

@@ -97,30 +97,62 @@ std::set<std::string> names(const Collector& c) {
 // the DSRC Offset-B* that the generator leaves unnamed (found by xml_tag).
 const std::set<std::string> kV1Names = {
     "AccelerationConfidence", "AltitudeValue", "AngleConfidence", "AnimalSubclassType", "CartesianAngleValue",
-    "ClassConfidence", "DistanceConfidence", "DistanceValue", "DynamicStatus", "FreeSpaceConfidence",
-    "FrontOverhang", "GenerationDeltaTime", "HeadingConfidence", "HeadingValue", "HitchPointOffset", "Identifier",
-    "IntersectionID", "LaneID", "LateralAccelerationValue", "Latitude", "Longitude",
-    "LongitudinalAccelerationValue", "LongitudinalLanePositionConfidence", "LongitudinalLanePositionValue",
-    "NumberOfPerceivedObjects", "ObjectAge", "ObjectConfidence", "ObjectDimensionConfidence",
-    "ObjectDimensionValue", "ObjectRefPoint", "OtherSublassType", "PersonSubclassType", "Radius", "Range",
-    "RearOverhang", "RefPointId", "RegionId", "RoadRegulatorID", "RoadSegmentID", "SegmentCount",
-    "SemiAxisLength", "SemiRangeLength", "SensorHeight", "SensorType", "SpeedConfidence", "SpeedValue",
-    "SpeedValueExtended", "StationID", "StationType", "TimeOfMeasurement", "VehicleHeight", "VehicleLengthValue",
-    "VehicleSubclassType", "VehicleWidth", "VerticalAccelerationValue", "WGS84AngleValue", "XSensorOffset",
-    "YSensorOffset", "YawRateValue", "ZSensorOffset",
+    "ClassConfidence", "DistanceConfidence", "DistanceValue", "DynamicStatus", "FreeSpaceConfidence", "FrontOverhang",
+    "GenerationDeltaTime", "HeadingConfidence", "HeadingValue", "HitchPointOffset", "Identifier", "IntersectionID",
+    "LaneID", "LateralAccelerationValue", "Latitude", "Longitude", "LongitudinalAccelerationValue",
+    "LongitudinalLanePositionConfidence", "LongitudinalLanePositionValue", "NumberOfPerceivedObjects", "ObjectAge",
+    "ObjectConfidence", "ObjectDimensionConfidence", "ObjectDimensionValue", "ObjectRefPoint", "OtherSublassType",
+    "PersonSubclassType", "Radius", "Range", "RearOverhang", "RefPointId", "RegionId", "RoadRegulatorID",
+    "RoadSegmentID", "SegmentCount", "SemiAxisLength", "SemiRangeLength", "SensorHeight", "SensorType",
+    "SpeedConfidence", "SpeedValue", "SpeedValueExtended", "StationID", "StationType", "TimeOfMeasurement",
+    "VehicleHeight", "VehicleLengthValue", "VehicleSubclassType", "VehicleWidth", "VerticalAccelerationValue",
+    "WGS84AngleValue", "XSensorOffset", "YSensorOffset", "YawRateValue", "ZSensorOffset",
     // unnamed in schema.hpp, xml_tag only
     "Offset-B10", "Offset-B11", "Offset-B12", "Offset-B13", "Offset-B14", "Offset-B16"};
-const std::set<std::string> kV2Names = {
-    "AccelerationConfidence", "AccelerationMagnitudeValue", "AccelerationValue", "AltitudeValue",
-    "AngleConfidence", "CardinalNumber1B", "CardinalNumber3b", "CartesianAngleValue",
-    "CartesianAngularVelocityComponentValue", "CartesianCoordinate", "CartesianCoordinateLarge",
-    "CartesianCoordinateSmall", "ConfidenceLevel", "CoordinateConfidence", "CorrelationCellValue",
-    "CpmContainerId", "DeltaTimeMilliSecondSigned", "HeadingValue", "Identifier1B", "Identifier2B", "Latitude",
-    "Longitude", "LongitudinalLanePositionConfidence", "LongitudinalLanePositionValue", "MessageId",
-    "ObjectDimensionConfidence", "ObjectDimensionValue", "ObjectPerceptionQuality", "OrdinalNumber1B",
-    "OrdinalNumber3b", "OtherSubClass", "SemiAxisLength", "SensorType", "SpeedConfidence", "SpeedValue",
-    "StandardLength12b", "StandardLength1B", "StationId", "TimestampIts", "TrafficParticipantType",
-    "VehicleWidth", "VelocityComponentValue", "Wgs84AngleConfidence", "Wgs84AngleValue"};
+const std::set<std::string> kV2Names = {"AccelerationConfidence",
+                                        "AccelerationMagnitudeValue",
+                                        "AccelerationValue",
+                                        "AltitudeValue",
+                                        "AngleConfidence",
+                                        "CardinalNumber1B",
+                                        "CardinalNumber3b",
+                                        "CartesianAngleValue",
+                                        "CartesianAngularVelocityComponentValue",
+                                        "CartesianCoordinate",
+                                        "CartesianCoordinateLarge",
+                                        "CartesianCoordinateSmall",
+                                        "ConfidenceLevel",
+                                        "CoordinateConfidence",
+                                        "CorrelationCellValue",
+                                        "CpmContainerId",
+                                        "DeltaTimeMilliSecondSigned",
+                                        "HeadingValue",
+                                        "Identifier1B",
+                                        "Identifier2B",
+                                        "Latitude",
+                                        "Longitude",
+                                        "LongitudinalLanePositionConfidence",
+                                        "LongitudinalLanePositionValue",
+                                        "MessageId",
+                                        "ObjectDimensionConfidence",
+                                        "ObjectDimensionValue",
+                                        "ObjectPerceptionQuality",
+                                        "OrdinalNumber1B",
+                                        "OrdinalNumber3b",
+                                        "OtherSubClass",
+                                        "SemiAxisLength",
+                                        "SensorType",
+                                        "SpeedConfidence",
+                                        "SpeedValue",
+                                        "StandardLength12b",
+                                        "StandardLength1B",
+                                        "StationId",
+                                        "TimestampIts",
+                                        "TrafficParticipantType",
+                                        "VehicleWidth",
+                                        "VelocityComponentValue",
+                                        "Wgs84AngleConfidence",
+                                        "Wgs84AngleValue"};
 
 class PerVersion : public ::testing::TestWithParam<int> {};
 
@@ -171,9 +203,8 @@ TEST_P(PerVersion, SpecialCodesLieInsideTheTypeRange) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Cpm, PerVersion, ::testing::Values(1, 2), [](const auto& info) {
-  return "v" + std::to_string(info.param);
-});
+INSTANTIATE_TEST_SUITE_P(Cpm, PerVersion, ::testing::Values(1, 2),
+                         [](const auto& info) { return "v" + std::to_string(info.param); });
 
 std::string d(int version, const char* type, long long raw) {
   const cpm::units::Unit* u = cpm::units::find(version, type);

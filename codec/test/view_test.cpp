@@ -51,7 +51,7 @@ cpm::Message read_vector(const std::string& name) {
 
 cpm::v1::ReferencePosition v1_position() {
   cpm::v1::ReferencePosition rp;
-  rp.latitude = 487654321;    // 0.1 microdegree
+  rp.latitude = 487654321;  // 0.1 microdegree
   rp.longitude = -11543210;
   rp.positionConfidenceEllipse = {250, 4094, 450};  // 2.5 m, outOfRange, 45 deg
   rp.altitude = {12345, cpm::v1::AltitudeConfidence::alt_000_50};
@@ -96,11 +96,11 @@ cpm::v1::CPM v1_message() {
   o.timeOfMeasurement = 120;  // 120 ms before generation
   o.objectAge = 1500;
   o.objectConfidence = 85;
-  o.xDistance = {-132768, 101};   // 0.01 m; confidence outOfRange
-  o.yDistance = {12345, 102};     // confidence unavailable
+  o.xDistance = {-132768, 101};  // 0.01 m; confidence outOfRange
+  o.yDistance = {12345, 102};    // confidence unavailable
   o.zDistance = ObjectDistanceWithConfidence{-50, 7};
-  o.xSpeed = {-1234, 5};          // 0.01 m/s
-  o.ySpeed = {16383, 5};          // unavailable
+  o.xSpeed = {-1234, 5};  // 0.01 m/s
+  o.ySpeed = {16383, 5};  // unavailable
   o.zSpeed = SpeedExtended{1, 127};
   o.xAcceleration = LongitudinalAcceleration{-25, 3};  // 0.1 m/s^2
   o.yAcceleration = LateralAcceleration{161, 3};       // unavailable
@@ -466,10 +466,10 @@ TEST(ViewInterop, VanetzaV1OneObject) {
   EXPECT_NEAR(v.reference_time_s, 0.042, kEps);  // generationDeltaTime 42
   EXPECT_NEAR(*v.reference_position.latitude_deg, 48.0, kEps);
   EXPECT_NEAR(*v.reference_position.longitude_deg, 11.0, kEps);
-  EXPECT_NEAR(*v.reference_position.semi_major_m, 5.0, kEps);   // 500
-  EXPECT_NEAR(*v.reference_position.semi_minor_m, 2.5, kEps);   // 250
+  EXPECT_NEAR(*v.reference_position.semi_major_m, 5.0, kEps);                 // 500
+  EXPECT_NEAR(*v.reference_position.semi_minor_m, 2.5, kEps);                 // 250
   EXPECT_NEAR(*v.reference_position.semi_major_orientation_deg, 90.0, kEps);  // 900
-  EXPECT_FALSE(v.reference_position.altitude_m);  // 800001 unavailable
+  EXPECT_FALSE(v.reference_position.altitude_m);                              // 800001 unavailable
   EXPECT_EQ(v.originating_station, cpm::OriginatingStation::unknown);
   ASSERT_EQ(v.objects.size(), 1u);
   const auto& o = v.objects[0];

@@ -51,83 +51,204 @@ constexpr std::string_view kV1Asn = "TR 103 562 Annex A (ASN.1)";
 constexpr std::string_view kV2Asn = "TS 103 324 Annex A (ASN.1)";
 
 // Shared wording of the rules both versions have.
-constexpr std::string_view kFmt002Req = "The message is a valid UPER encoding of the CPM PDU: every size, range and WITH COMPONENTS constraint holds and no octets follow it.";
-constexpr std::string_view kFmt002Obs = "Each BTP payload judged as a CPM is decoded with the project's codec (both cpmContainers length forms for v2).";
-constexpr std::string_view kFmt002Ver = "FAIL: the decoder rejects the message (evidence: the field path and the violated constraint). PASS otherwise.";
-constexpr std::string_view kFmt003Req = "The encoding is the canonical one of X.691 (e.g. no extension bits set without additions, minimal lengths).";
+constexpr std::string_view kFmt002Req =
+    "The message is a valid UPER encoding of the CPM PDU: every size, range and WITH COMPONENTS constraint holds and "
+    "no octets follow it.";
+constexpr std::string_view kFmt002Obs =
+    "Each BTP payload judged as a CPM is decoded with the project's codec (both cpmContainers length forms for v2).";
+constexpr std::string_view kFmt002Ver =
+    "FAIL: the decoder rejects the message (evidence: the field path and the violated constraint). PASS otherwise.";
+constexpr std::string_view kFmt003Req =
+    "The encoding is the canonical one of X.691 (e.g. no extension bits set without additions, minimal lengths).";
 constexpr std::string_view kFmt003Obs = "The codec's non-canonical findings while decoding.";
-constexpr std::string_view kFmt003Ver = "WARN: a non-canonical encoding (other decoders may still read it). PASS otherwise.";
-constexpr std::string_view kFmt006Req = "numberOfPerceivedObjects (the objects perceived at generation time) is not smaller than the number of objects the message lists.";
-constexpr std::string_view kFmt006Ver = "FAIL: numberOfPerceivedObjects < objects listed. PASS otherwise (a larger value is allowed: not every perceived object has to be sent).";
-constexpr std::string_view kFmt007Req = "The object identifiers of one message are unique (they are what receivers track objects by and what perception regions refer to).";
+constexpr std::string_view kFmt003Ver =
+    "WARN: a non-canonical encoding (other decoders may still read it). PASS otherwise.";
+constexpr std::string_view kFmt006Req =
+    "numberOfPerceivedObjects (the objects perceived at generation time) is not smaller than the number of objects the "
+    "message lists.";
+constexpr std::string_view kFmt006Ver =
+    "FAIL: numberOfPerceivedObjects < objects listed. PASS otherwise (a larger value is allowed: not every perceived "
+    "object has to be sent).";
+constexpr std::string_view kFmt007Req =
+    "The object identifiers of one message are unique (they are what receivers track objects by and what perception "
+    "regions refer to).";
 constexpr std::string_view kFmt007Ver = "FAIL: an identifier appears twice in one message. PASS otherwise.";
-constexpr std::string_view kFmt008Ver = "FAIL: two sensors of one sensor information container share an identifier. PASS otherwise; INCONC when no message carries the container.";
-constexpr std::string_view kFmt009Obs = "Every sensor identifier that an object (or a region / free space addendum) lists is looked up in the same message's sensor information container, else in the station's latest one.";
-constexpr std::string_view kFmt009Ver = "WARN: an identifier found in neither (identifiers may change between messages, so this is not proof). INCONC: no sensor information seen yet. PASS otherwise.";
-const std::string kTim001Req = cat("Consecutive CPMs of a station (other than segments of one generation event) are at least T_GenCpmMin = ", rules::kGenCpmMin_ms, " ms apart.");
-const std::string kTim001Obs = cat("Capture-time interval between the first messages of consecutive generation events of one station; tolerance ", limits::kJitter, " ms", " for timestamping and channel access.");
-const std::string kTim001Ver = cat("FAIL: an interval < ", rules::kGenCpmMin_ms - limits::kJitter, " ms. PASS otherwise; INCONC for a station with a single event. A lost frame cannot shorten an interval, so --lossy does not change this verdict.");
-const std::string kTim002Req = cat("A station that sends CPMs sends the next at most T_GenCpmMax = ", rules::kGenCpmMax_ms, " ms after the previous one (its sensor information alone is due every ", rules::kAddSensorInformation_ms, " ms).");
-const std::string kTim002Obs = cat("Capture-time interval between consecutive generation events of one station; tolerance ", limits::kEventGranularity, " ms", " (one T_GenCpmMin: the next generation event may fall just after the deadline).");
-const std::string kTim002Ver = cat("FAIL: an interval > ", rules::kGenCpmMax_ms + limits::kEventGranularity, " ms (--lossy: INCONC, a lost frame could explain it). PASS otherwise; INCONC for a station with a single event.");
-constexpr std::string_view kTim003Ver = "FAIL: the reference time goes back between generation events (a lost frame cannot cause that). WARN: it stays the same without segmentation information (a repeated message, not a new event). PASS otherwise.";
-const std::string kTim004Ver = cat("WARN: an offset beyond ", limits::kTimeOffset, " ms (the GeoNetworking packet lifetime of a CPM), or an offset that drifts by more than ", limits::kTimeOffset, " ms over the capture; the evidence names a -5 s offset as UTC used without leap seconds, and a reference time on the Unix clock (since 1970). Not FAIL: the capturing clock may be wrong. PASS otherwise.");
+constexpr std::string_view kFmt008Ver =
+    "FAIL: two sensors of one sensor information container share an identifier. PASS otherwise; INCONC when no message "
+    "carries the container.";
+constexpr std::string_view kFmt009Obs =
+    "Every sensor identifier that an object (or a region / free space addendum) lists is looked up in the same "
+    "message's sensor information container, else in the station's latest one.";
+constexpr std::string_view kFmt009Ver =
+    "WARN: an identifier found in neither (identifiers may change between messages, so this is not proof). INCONC: no "
+    "sensor information seen yet. PASS otherwise.";
+const std::string kTim001Req =
+    cat("Consecutive CPMs of a station (other than segments of one generation event) are at least T_GenCpmMin = ",
+        rules::kGenCpmMin_ms, " ms apart.");
+const std::string kTim001Obs =
+    cat("Capture-time interval between the first messages of consecutive generation events of one station; tolerance ",
+        limits::kJitter, " ms", " for timestamping and channel access.");
+const std::string kTim001Ver = cat("FAIL: an interval < ", rules::kGenCpmMin_ms - limits::kJitter,
+                                   " ms. PASS otherwise; INCONC for a station with a single event. A lost frame cannot "
+                                   "shorten an interval, so --lossy does not change this verdict.");
+const std::string kTim002Req = cat(
+    "A station that sends CPMs sends the next at most T_GenCpmMax = ", rules::kGenCpmMax_ms,
+    " ms after the previous one (its sensor information alone is due every ", rules::kAddSensorInformation_ms, " ms).");
+const std::string kTim002Obs = cat(
+    "Capture-time interval between consecutive generation events of one station; tolerance ", limits::kEventGranularity,
+    " ms", " (one T_GenCpmMin: the next generation event may fall just after the deadline).");
+const std::string kTim002Ver = cat(
+    "FAIL: an interval > ", rules::kGenCpmMax_ms + limits::kEventGranularity,
+    " ms (--lossy: INCONC, a lost frame could explain it). PASS otherwise; INCONC for a station with a single event.");
+constexpr std::string_view kTim003Ver =
+    "FAIL: the reference time goes back between generation events (a lost frame cannot cause that). WARN: it stays the "
+    "same without segmentation information (a repeated message, not a new event). PASS otherwise.";
+const std::string kTim004Ver =
+    cat("WARN: an offset beyond ", limits::kTimeOffset,
+        " ms (the GeoNetworking packet lifetime of a CPM), or an offset that drifts by more than ", limits::kTimeOffset,
+        " ms over the capture; the evidence names a -5 s offset as UTC used without leap seconds, and a reference time "
+        "on the Unix clock (since 1970). Not FAIL: the capturing clock may be wrong. PASS otherwise.");
 constexpr std::string_view kCad001Req = "The first CPM a station generates includes the sensor information container.";
-constexpr std::string_view kCad001Obs = "The station's first generation event in the capture (a capture is assumed to start before the station does).";
-constexpr std::string_view kCad001Ver = "FAIL: no message of that event carries the container (--lossy: INCONC, the capture may have started late). PASS otherwise.";
-const std::string kCad002Req = cat("A CPM generated when T_AddSensorInformation = ", rules::kAddSensorInformation_ms, " ms or more has passed since the sensor information container was last included includes it again.");
-const std::string kCad002Obs = cat("At each generation event, the capture time since the station's last event with the container; tolerance ", limits::kJitter, " ms", ". An unchanged container repeated before ", rules::kAddSensorInformation_ms, " ms is redundancy.");
-const std::string kCad002Ver = cat("FAIL: an event ", rules::kAddSensorInformation_ms + limits::kJitter, " ms or more after the last inclusion without the container (--lossy: INCONC). WARN: an unchanged container repeated less than ", rules::kAddSensorInformation_ms - limits::kJitter, " ms after the last. PASS otherwise.");
-const std::string kObj001Obs = cat("Per object identifier: its absolute position (reference position plus the object's offset, rotated by the heading for a v1 vehicle), ground speed and velocity direction at its last inclusion, compared at each re-inclusion within ", rules::kGenCpmMax_ms, " ms", "; tolerance ", limits::kJitter, " ms", ".");
-const std::string kObj001Ver = cat("WARN: re-included within ", rules::kGenCpmMax_ms - limits::kJitter, " ms with none of the triggers (redundant; the sender may predict or use its own rules, so never FAIL). PASS otherwise; INCONC when no object is re-included.");
-const std::string kObj002Obs = cat("Per object identifier seen again: whether the station had a generation event ", rules::kGenCpmMax_ms + limits::kJitter, " ms or more after its last inclusion without it.");
-constexpr std::string_view kObj002Ver = "WARN: such an event (the object was probably still perceived; an objectAge younger than the gap shows a new detection and exempts it); --lossy: INCONC. PASS otherwise; INCONC when no object is seen twice.";
-const std::string kObj003Obs = cat("Type-A objects (v2: VRU pedestrian, bicyclist, animal, group, other; v1: person, animal) by their most confident class: late when the station had an event ", rules::kTypeAPeriod_ms + limits::kJitter, " ms or more after the object's last inclusion without it; redundant when re-included before ", rules::kTypeAPeriod_ms - limits::kJitter, " ms although no Type-A object of that event was due.");
-constexpr std::string_view kObj003Ver = "WARN: late or redundant (a \"should\" rule). PASS otherwise; INCONC when no Type-A object is seen twice.";
-constexpr std::string_view kObj004Req = "An object first detected after the last generation event is included in the next CPM.";
-const std::string kObj004Obs = cat("For an identifier not seen before, its objectAge at first inclusion against the time since the station's previous event; tolerance ", limits::kJitter, " ms", ".");
-constexpr std::string_view kObj004Ver = "WARN: the object was already older than the previous event (it was detected before it but not sent). INCONC: no objectAge, the station's first event, or an age at its cap. PASS otherwise.";
-constexpr std::string_view kSeg003Req = "A CPM does not exceed MTU_CPM, the size left for it by the access layer; larger content is segmented.";
-const std::string kSeg003Obs = cat("The UPER size of each message against --max-size (default ", limits::kDefaultMaxSize, " octets, the segmentation threshold TR 103 562 simulates).");
-constexpr std::string_view kSeg003Ver = "FAIL: larger than a --max-size the user gave (the user states MTU_CPM); WARN: larger than the default. PASS otherwise.";
+constexpr std::string_view kCad001Obs =
+    "The station's first generation event in the capture (a capture is assumed to start before the station does).";
+constexpr std::string_view kCad001Ver =
+    "FAIL: no message of that event carries the container (--lossy: INCONC, the capture may have started late). PASS "
+    "otherwise.";
+const std::string kCad002Req =
+    cat("A CPM generated when T_AddSensorInformation = ", rules::kAddSensorInformation_ms,
+        " ms or more has passed since the sensor information container was last included includes it again.");
+const std::string kCad002Obs =
+    cat("At each generation event, the capture time since the station's last event with the container; tolerance ",
+        limits::kJitter, " ms", ". An unchanged container repeated before ", rules::kAddSensorInformation_ms,
+        " ms is redundancy.");
+const std::string kCad002Ver =
+    cat("FAIL: an event ", rules::kAddSensorInformation_ms + limits::kJitter,
+        " ms or more after the last inclusion without the container (--lossy: INCONC). WARN: an unchanged container "
+        "repeated less than ",
+        rules::kAddSensorInformation_ms - limits::kJitter, " ms after the last. PASS otherwise.");
+const std::string kObj001Obs =
+    cat("Per object identifier: its absolute position (reference position plus the object's offset, rotated by the "
+        "heading for a v1 vehicle), ground speed and velocity direction at its last inclusion, compared at each "
+        "re-inclusion within ",
+        rules::kGenCpmMax_ms, " ms", "; tolerance ", limits::kJitter, " ms", ".");
+const std::string kObj001Ver = cat("WARN: re-included within ", rules::kGenCpmMax_ms - limits::kJitter,
+                                   " ms with none of the triggers (redundant; the sender may predict or use its own "
+                                   "rules, so never FAIL). PASS otherwise; INCONC when no object is re-included.");
+const std::string kObj002Obs =
+    cat("Per object identifier seen again: whether the station had a generation event ",
+        rules::kGenCpmMax_ms + limits::kJitter, " ms or more after its last inclusion without it.");
+constexpr std::string_view kObj002Ver =
+    "WARN: such an event (the object was probably still perceived; an objectAge younger than the gap shows a new "
+    "detection and exempts it); --lossy: INCONC. PASS otherwise; INCONC when no object is seen twice.";
+const std::string kObj003Obs =
+    cat("Type-A objects (v2: VRU pedestrian, bicyclist, animal, group, other; v1: person, animal) by their most "
+        "confident class: late when the station had an event ",
+        rules::kTypeAPeriod_ms + limits::kJitter,
+        " ms or more after the object's last inclusion without it; redundant when re-included before ",
+        rules::kTypeAPeriod_ms - limits::kJitter, " ms although no Type-A object of that event was due.");
+constexpr std::string_view kObj003Ver =
+    "WARN: late or redundant (a \"should\" rule). PASS otherwise; INCONC when no Type-A object is seen twice.";
+constexpr std::string_view kObj004Req =
+    "An object first detected after the last generation event is included in the next CPM.";
+const std::string kObj004Obs =
+    cat("For an identifier not seen before, its objectAge at first inclusion against the time since the station's "
+        "previous event; tolerance ",
+        limits::kJitter, " ms", ".");
+constexpr std::string_view kObj004Ver =
+    "WARN: the object was already older than the previous event (it was detected before it but not sent). INCONC: no "
+    "objectAge, the station's first event, or an age at its cap. PASS otherwise.";
+constexpr std::string_view kSeg003Req =
+    "A CPM does not exceed MTU_CPM, the size left for it by the access layer; larger content is segmented.";
+const std::string kSeg003Obs =
+    cat("The UPER size of each message against --max-size (default ", limits::kDefaultMaxSize,
+        " octets, the segmentation threshold TR 103 562 simulates).");
+constexpr std::string_view kSeg003Ver =
+    "FAIL: larger than a --max-size the user gave (the user states MTU_CPM); WARN: larger than the default. PASS "
+    "otherwise.";
 constexpr std::string_view kSeg004Req = "The segments of one generation event carry disjoint sets of objects.";
-constexpr std::string_view kSeg004Ver = "WARN: an object identifier in two segments of one event (redundant). PASS otherwise; INCONC when no event is segmented.";
+constexpr std::string_view kSeg004Ver =
+    "WARN: an object identifier in two segments of one event (redundant). PASS otherwise; INCONC when no event is "
+    "segmented.";
 constexpr std::string_view kTrn001Req = "CPMs are sent over BTP-B to destination port 2009.";
-constexpr std::string_view kTrn001Obs = "The BTP header of every frame whose payload is a CPM (port 2009, or an ITS PDU header with messageId 14 on any port).";
-constexpr std::string_view kTrn001Ver = "FAIL: BTP-A, or another destination port. INCONC: bare ITS PDUs (LINKTYPE_USER0) show no transport. PASS otherwise.";
+constexpr std::string_view kTrn001Obs =
+    "The BTP header of every frame whose payload is a CPM (port 2009, or an ITS PDU header with messageId 14 on any "
+    "port).";
+constexpr std::string_view kTrn001Ver =
+    "FAIL: BTP-A, or another destination port. INCONC: bare ITS PDUs (LINKTYPE_USER0) show no transport. PASS "
+    "otherwise.";
 constexpr std::string_view kTrn002Req = "CPMs are sent as GeoNetworking single-hop broadcast (SHB).";
 constexpr std::string_view kTrn002Obs = "The GeoNetworking common header type of every CPM frame.";
-constexpr std::string_view kTrn002Ver = "FAIL: any other packet type (TSB, GBC, ...). INCONC: no GeoNetworking header in the capture. PASS otherwise.";
+constexpr std::string_view kTrn002Ver =
+    "FAIL: any other packet type (TSB, GBC, ...). INCONC: no GeoNetworking header in the capture. PASS otherwise.";
 
 // Texts of single entries that name a limit.
-const std::string kFmt011V1Ver = cat("WARN: a free space addendum without sensor information in the same message or the last ", rules::kAddSensorInformation_ms, " ms (the receiver has no detection area to amend). INCONC when no message carries one. PASS otherwise.");
-const std::string kTim005V1Obs = cat("timeOfMeasurement of every object (objectAge at ", rules::kObjectAgeMax_ms, " only says the object is old, which is no finding).");
-const std::string kTim005V2Req = cat("measurementDeltaTime of objects and regions and objectAge stay within what they can express: not at -2048 (2.048 s or more before) or 2047 (more than 2.046 s after), ", "objectAge at most ", rules::kObjectAgeMax_ms, " ms", ".");
-const std::string kTim005V2Ver = cat("WARN: a saturated measurementDeltaTime or an objectAge above ", rules::kObjectAgeMax_ms, ". PASS otherwise.");
-const std::string kObj001V1Req = cat("An object not of class person or animal is re-included within T_GenCpmMax only when it moved more than ", rules::kPositionChange_m, " m", ", its speed changed by more than ", rules::kSpeedChange_mps, " m/s", " or its velocity direction by more than ", rules::kDirectionChange_deg, " degrees", " since its last inclusion.");
-const std::string kObj002V1Req = cat("An object not of class person or animal is re-included once more than T_GenCpmMax = ", rules::kGenCpmMax_ms, " ms has passed since its last inclusion.");
-const std::string kObj003V1Req = cat("When a person or animal object has not been included for ", rules::kTypeAPeriod_ms, " ms, all person and animal objects should be included; otherwise they are not re-included.");
-const std::string kObj001V2Req = cat("A Type-B object (vehicle, motorcyclist, or unclassified) is re-included within T_GenCpmMax only when it moved more than ", rules::kPositionChange_m, " m", ", its ground speed changed by more than ", rules::kSpeedChange_mps, " m/s", " or its velocity direction by more than ", rules::kDirectionChange_deg, " degrees", " since its last inclusion.");
-const std::string kObj002V2Req = cat("A Type-B object is re-included once T_GenCpmMax = ", rules::kGenCpmMax_ms, " ms or more has passed since its last inclusion.");
-const std::string kObj003V2Req = cat("When a Type-A object has not been included for T_GenCpmMax / 2 = ", rules::kTypeAPeriod_ms, " ms or more, all Type-A objects should be included; otherwise they are not re-included.");
-const std::string kFmt012V2Obs = cat("Each decodable message in both dialects: 3.1 or 4.x when it decodes completely in only one, either when it has no value whose bits the dialects read differently, ambiguous when it decodes in both to different values. The station's dialect is that of its first message of one dialect, and its ambiguous messages are judged in it (the codec's ambiguity warning is then no finding). An ambiguous message that comes before anything decided the dialect is held, with the station's messages after it (order kept), until a message decides it, ", "for at most ", kMaxHeldPerStation, " messages", " or to the end of the capture; the station summary names the dialect: 3.1, 4.x, either, mixed or undetermined (only ambiguous and either messages). With --cdd every message is read in the given dialect.");
-const std::string kFmt012V2Ver = cat("FAIL: messages that decode only in CDD 3.1 and messages that decode only in CDD 4.x from one station (evidence: the first of each; the station's ambiguous messages are read in the dialect it used first). INCONC: an ambiguous message whose dialect nothing decided ", "within ", kMaxHeldPerStation, " messages", " or by the end of the capture (it is judged in the CDD 3.1 reading, which TS 103 324 imports; evidence: the message and the first field the readings differ in), or --cdd given. PASS otherwise (every message 3.1, or every message 4.x, or either).");
+const std::string kFmt011V1Ver =
+    cat("WARN: a free space addendum without sensor information in the same message or the last ",
+        rules::kAddSensorInformation_ms,
+        " ms (the receiver has no detection area to amend). INCONC when no message carries one. PASS otherwise.");
+const std::string kTim005V1Obs = cat("timeOfMeasurement of every object (objectAge at ", rules::kObjectAgeMax_ms,
+                                     " only says the object is old, which is no finding).");
+const std::string kTim005V2Req =
+    cat("measurementDeltaTime of objects and regions and objectAge stay within what they can express: not at -2048 "
+        "(2.048 s or more before) or 2047 (more than 2.046 s after), ",
+        "objectAge at most ", rules::kObjectAgeMax_ms, " ms", ".");
+const std::string kTim005V2Ver =
+    cat("WARN: a saturated measurementDeltaTime or an objectAge above ", rules::kObjectAgeMax_ms, ". PASS otherwise.");
+const std::string kObj001V1Req = cat(
+    "An object not of class person or animal is re-included within T_GenCpmMax only when it moved more than ",
+    rules::kPositionChange_m, " m", ", its speed changed by more than ", rules::kSpeedChange_mps, " m/s",
+    " or its velocity direction by more than ", rules::kDirectionChange_deg, " degrees", " since its last inclusion.");
+const std::string kObj002V1Req =
+    cat("An object not of class person or animal is re-included once more than T_GenCpmMax = ", rules::kGenCpmMax_ms,
+        " ms has passed since its last inclusion.");
+const std::string kObj003V1Req =
+    cat("When a person or animal object has not been included for ", rules::kTypeAPeriod_ms,
+        " ms, all person and animal objects should be included; otherwise they are not re-included.");
+const std::string kObj001V2Req = cat(
+    "A Type-B object (vehicle, motorcyclist, or unclassified) is re-included within T_GenCpmMax only when it moved "
+    "more than ",
+    rules::kPositionChange_m, " m", ", its ground speed changed by more than ", rules::kSpeedChange_mps, " m/s",
+    " or its velocity direction by more than ", rules::kDirectionChange_deg, " degrees", " since its last inclusion.");
+const std::string kObj002V2Req = cat("A Type-B object is re-included once T_GenCpmMax = ", rules::kGenCpmMax_ms,
+                                     " ms or more has passed since its last inclusion.");
+const std::string kObj003V2Req =
+    cat("When a Type-A object has not been included for T_GenCpmMax / 2 = ", rules::kTypeAPeriod_ms,
+        " ms or more, all Type-A objects should be included; otherwise they are not re-included.");
+const std::string kFmt012V2Obs =
+    cat("Each decodable message in both dialects: 3.1 or 4.x when it decodes completely in only one, either when it "
+        "has no value whose bits the dialects read differently, ambiguous when it decodes in both to different values. "
+        "The station's dialect is that of its first message of one dialect, and its ambiguous messages are judged in "
+        "it (the codec's ambiguity warning is then no finding). An ambiguous message that comes before anything "
+        "decided the dialect is held, with the station's messages after it (order kept), until a message decides it, ",
+        "for at most ", kMaxHeldPerStation, " messages",
+        " or to the end of the capture; the station summary names the dialect: 3.1, 4.x, either, mixed or undetermined "
+        "(only ambiguous and either messages). With --cdd every message is read in the given dialect.");
+const std::string kFmt012V2Ver =
+    cat("FAIL: messages that decode only in CDD 3.1 and messages that decode only in CDD 4.x from one station "
+        "(evidence: the first of each; the station's ambiguous messages are read in the dialect it used first). "
+        "INCONC: an ambiguous message whose dialect nothing decided ",
+        "within ", kMaxHeldPerStation, " messages",
+        " or by the end of the capture (it is judged in the CDD 3.1 reading, which TS 103 324 imports; evidence: the "
+        "message and the first field the readings differ in), or --cdd given. PASS otherwise (every message 3.1, or "
+        "every message 4.x, or either).");
 
 const std::array kCatalogue = {
     // ------------------------------------------------------------------ v1: TR 103 562
     TestPurpose{"CPM1-FMT-001", 1, "format", "TR 103 562 Annex A; ETSI TS 102 894-2 (ItsPduHeader)",
                 "The ITS PDU header says protocolVersion 1 and messageID cpm (14).",
-                "The header of every message; in --version auto the decoder picks the version from protocolVersion, and a message that only decodes as the other version is judged here.",
-                "FAIL: protocolVersion is not 1 for a message that is a TR 103 562 CPM. WARN: messageID is not 14 (the TR's imported ITS-Container defines no cpm value; deployed encoders wrote e.g. 255). PASS otherwise.",
+                "The header of every message; in --version auto the decoder picks the version from protocolVersion, "
+                "and a message that only decodes as the other version is judged here.",
+                "FAIL: protocolVersion is not 1 for a message that is a TR 103 562 CPM. WARN: messageID is not 14 (the "
+                "TR's imported ITS-Container defines no cpm value; deployed encoders wrote e.g. 255). PASS otherwise.",
                 "no decodable message"},
-    TestPurpose{"CPM1-FMT-002", 1, "format", kV1Asn, kFmt002Req, kFmt002Obs, kFmt002Ver,
-                "no message"},
-    TestPurpose{"CPM1-FMT-003", 1, "format", "ITU-T X.691", kFmt003Req, kFmt003Obs, kFmt003Ver,
-                "no decodable message"},
+    TestPurpose{"CPM1-FMT-002", 1, "format", kV1Asn, kFmt002Req, kFmt002Obs, kFmt002Ver, "no message"},
+    TestPurpose{"CPM1-FMT-003", 1, "format", "ITU-T X.691", kFmt003Req, kFmt003Obs, kFmt003Ver, "no decodable message"},
     TestPurpose{"CPM1-FMT-004", 1, "format", "TR 103 562 clause 4.3 (station data container)",
-                "The station data container matches the station type: an originating vehicle container for a vehicle, an originating RSU container for a roadside unit (stationType 15).",
+                "The station data container matches the station type: an originating vehicle container for a vehicle, "
+                "an originating RSU container for a roadside unit (stationType 15).",
                 "managementContainer.stationType against the alternative of stationDataContainer.",
-                "FAIL: a vehicle container from stationType 15 or an RSU container from a vehicle station type (1..10). WARN: a vehicle station type without a station data container. PASS otherwise.",
+                "FAIL: a vehicle container from stationType 15 or an RSU container from a vehicle station type "
+                "(1..10). WARN: a vehicle station type without a station data container. PASS otherwise.",
                 "no decodable message"},
     TestPurpose{"CPM1-FMT-006", 1, "format", "TR 103 562 Annex A (numberOfPerceivedObjects)", kFmt006Req,
                 "cpmParameters.numberOfPerceivedObjects against the entries of perceivedObjectContainer.", kFmt006Ver,
@@ -141,90 +262,88 @@ const std::array kCatalogue = {
                 "no sensor information container"},
     TestPurpose{"CPM1-FMT-009", 1, "format", "TR 103 562 Annex A (sensorIDList)",
                 "The sensors that objects and free space addenda name exist in the station's sensor information.",
-                kFmt009Obs, kFmt009Ver,
-                "no object, region or free space addendum names a sensor"},
+                kFmt009Obs, kFmt009Ver, "no object, region or free space addendum names a sensor"},
     TestPurpose{"CPM1-FMT-011", 1, "format", "TR 103 562 clause 4.3.4 (free space addendum container)",
-                "A free space addendum describes free space the receiver could not derive from the sensor information: it comes with sensor information sent within the last second.",
-                "Messages with a freeSpaceAddendumContainer against the time since the station's last sensor information container.",
-                kFmt011V1Ver,
-                "no free space addendum container"},
-    TestPurpose{"CPM1-TIM-001", 1, "timing", "TR 103 562 clause 4.3.4.1 (T_GenCpmMin)", kTim001Req, kTim001Obs, kTim001Ver,
-                "a single generation event"},
-    TestPurpose{"CPM1-TIM-002", 1, "timing", "TR 103 562 clause 4.3.4.1 (T_GenCpmMax)", kTim002Req, kTim002Obs, kTim002Ver,
-                "a single generation event"},
+                "A free space addendum describes free space the receiver could not derive from the sensor information: "
+                "it comes with sensor information sent within the last second.",
+                "Messages with a freeSpaceAddendumContainer against the time since the station's last sensor "
+                "information container.",
+                kFmt011V1Ver, "no free space addendum container"},
+    TestPurpose{"CPM1-TIM-001", 1, "timing", "TR 103 562 clause 4.3.4.1 (T_GenCpmMin)", kTim001Req, kTim001Obs,
+                kTim001Ver, "a single generation event"},
+    TestPurpose{"CPM1-TIM-002", 1, "timing", "TR 103 562 clause 4.3.4.1 (T_GenCpmMax)", kTim002Req, kTim002Obs,
+                kTim002Ver, "a single generation event"},
     TestPurpose{"CPM1-TIM-003", 1, "timing", "TR 103 562 Annex A (generationDeltaTime)",
                 "generationDeltaTime (TimestampIts mod 65 536) advances from one generation event to the next.",
-                "generationDeltaTime of consecutive events of one station, the difference taken mod 65 536 and checked against the capture-time interval (so the wrap at 65 536 ms is not taken for a step back).",
-                kTim003Ver,
-                "a single generation event"},
+                "generationDeltaTime of consecutive events of one station, the difference taken mod 65 536 and checked "
+                "against the capture-time interval (so the wrap at 65 536 ms is not taken for a step back).",
+                kTim003Ver, "a single generation event"},
     TestPurpose{"CPM1-TIM-004", 1, "timing", "TR 103 562 Annex A (generationDeltaTime); EN 302 636-4-1 (lifetime)",
-                "generationDeltaTime is the generation time: TimestampIts (TAI milliseconds since 2004, leap seconds counted) mod 65 536, shortly before the message is on air.",
-                "Offset of generationDeltaTime from the capture time converted to TimestampIts mod 65 536 (leap seconds inserted), taken into -32 768..32 767 ms.",
-                kTim004Ver,
-                "no decodable message"},
-    TestPurpose{"CPM1-TIM-005", 1, "timing", "TR 103 562 Annex A (timeOfMeasurement)",
-                "timeOfMeasurement stays within what it can express: a measurement less than 1.5 s from the generation time.",
-                kTim005V1Obs,
-                "WARN: a value at the limit of its range (the true value may lie beyond: stale data). PASS otherwise.",
-                "no object or perception region"},
-    TestPurpose{"CPM1-CAD-001", 1, "cadence", "TR 103 562 Annex D.3 (sensor information container inclusion)", kCad001Req, kCad001Obs, kCad001Ver,
-                "no decodable message"},
-    TestPurpose{"CPM1-CAD-002", 1, "cadence", "TR 103 562 Annex D.3 (T_AddSensorInformation)", kCad002Req, kCad002Obs, kCad002Ver,
-                "a single generation event"},
-    TestPurpose{"CPM1-OBJ-001", 1, "inclusion", "TR 103 562 clause 4.3.4.2 (perceived object inclusion)",
-                kObj001V1Req,
-                kObj001Obs, kObj001Ver,
-                "no Type-B object re-included"},
-    TestPurpose{"CPM1-OBJ-002", 1, "inclusion", "TR 103 562 clause 4.3.4.2 (T_GenCpmMax)",
-                kObj002V1Req,
-                kObj002Obs, kObj002Ver,
-                "no Type-B object seen twice"},
-    TestPurpose{"CPM1-OBJ-003", 1, "inclusion", "TR 103 562 clause 4.3.4.2 (person and animal objects)",
-                kObj003V1Req,
-                kObj003Obs, kObj003Ver,
-                "no Type-A object seen twice"},
-    TestPurpose{"CPM1-OBJ-004", 1, "inclusion", "TR 103 562 clause 4.3.4.2 (newly detected objects)", kObj004Req, kObj004Obs, kObj004Ver,
-                "no new object with an objectAge after the first event"},
-    TestPurpose{"CPM1-SEG-001", 1, "segmentation", "TR 103 562 clause 4.3.4 (segmentation); Annex A (perceivedObjectContainerSegmentInfo)",
-                "The segments of one generation event agree: thisSegmentNum <= totalMsgSegments, the same totalMsgSegments, each number once.",
+                "generationDeltaTime is the generation time: TimestampIts (TAI milliseconds since 2004, leap seconds "
+                "counted) mod 65 536, shortly before the message is on air.",
+                "Offset of generationDeltaTime from the capture time converted to TimestampIts mod 65 536 (leap "
+                "seconds inserted), taken into -32 768..32 767 ms.",
+                kTim004Ver, "no decodable message"},
+    TestPurpose{
+        "CPM1-TIM-005", 1, "timing", "TR 103 562 Annex A (timeOfMeasurement)",
+        "timeOfMeasurement stays within what it can express: a measurement less than 1.5 s from the generation time.",
+        kTim005V1Obs,
+        "WARN: a value at the limit of its range (the true value may lie beyond: stale data). PASS otherwise.",
+        "no object or perception region"},
+    TestPurpose{"CPM1-CAD-001", 1, "cadence", "TR 103 562 Annex D.3 (sensor information container inclusion)",
+                kCad001Req, kCad001Obs, kCad001Ver, "no decodable message"},
+    TestPurpose{"CPM1-CAD-002", 1, "cadence", "TR 103 562 Annex D.3 (T_AddSensorInformation)", kCad002Req, kCad002Obs,
+                kCad002Ver, "a single generation event"},
+    TestPurpose{"CPM1-OBJ-001", 1, "inclusion", "TR 103 562 clause 4.3.4.2 (perceived object inclusion)", kObj001V1Req,
+                kObj001Obs, kObj001Ver, "no Type-B object re-included"},
+    TestPurpose{"CPM1-OBJ-002", 1, "inclusion", "TR 103 562 clause 4.3.4.2 (T_GenCpmMax)", kObj002V1Req, kObj002Obs,
+                kObj002Ver, "no Type-B object seen twice"},
+    TestPurpose{"CPM1-OBJ-003", 1, "inclusion", "TR 103 562 clause 4.3.4.2 (person and animal objects)", kObj003V1Req,
+                kObj003Obs, kObj003Ver, "no Type-A object seen twice"},
+    TestPurpose{"CPM1-OBJ-004", 1, "inclusion", "TR 103 562 clause 4.3.4.2 (newly detected objects)", kObj004Req,
+                kObj004Obs, kObj004Ver, "no new object with an objectAge after the first event"},
+    TestPurpose{"CPM1-SEG-001", 1, "segmentation",
+                "TR 103 562 clause 4.3.4 (segmentation); Annex A (perceivedObjectContainerSegmentInfo)",
+                "The segments of one generation event agree: thisSegmentNum <= totalMsgSegments, the same "
+                "totalMsgSegments, each number once.",
                 "Messages of one station with the same generationDeltaTime and segment information form one event.",
-                "FAIL: a number beyond the total, totals that differ, or a number twice. PASS otherwise; INCONC when no message is segmented.",
+                "FAIL: a number beyond the total, totals that differ, or a number twice. PASS otherwise; INCONC when "
+                "no message is segmented.",
                 "no segmented message"},
     TestPurpose{"CPM1-SEG-002", 1, "segmentation", "TR 103 562 clause 4.3.4 (segmentation)",
                 "Every segment of a generation event is sent, all with the event's generationDeltaTime.",
                 "At the end of each segmented event: which of 1..totalMsgSegments were seen.",
                 "FAIL: a segment missing (--lossy: INCONC). PASS otherwise; INCONC when no message is segmented.",
                 "no segmented event"},
-    TestPurpose{"CPM1-SEG-003", 1, "segmentation", "TR 103 562 clause 4.3.4 (segmentation, MTU_CPM)", kSeg003Req, kSeg003Obs, kSeg003Ver,
-                "no decodable message"},
+    TestPurpose{"CPM1-SEG-003", 1, "segmentation", "TR 103 562 clause 4.3.4 (segmentation, MTU_CPM)", kSeg003Req,
+                kSeg003Obs, kSeg003Ver, "no decodable message"},
     TestPurpose{"CPM1-SEG-004", 1, "segmentation", "TR 103 562 clause 4.3.4 (segmentation)", kSeg004Req,
-                "Object identifiers of the segments of one event.", kSeg004Ver,
-                "no segmented event"},
-    TestPurpose{"CPM1-TRN-001", 1, "transport", "TR 103 562 clause 4.3; ETSI TS 103 248 (port 2009)", kTrn001Req, kTrn001Obs, kTrn001Ver,
-                "no CPM frame"},
-    TestPurpose{"CPM1-TRN-002", 1, "transport", "TR 103 562 clause 4.3 (as TS 103 324 clause 5.3.3)", kTrn002Req, kTrn002Obs, kTrn002Ver,
-                "no CPM frame"},
+                "Object identifiers of the segments of one event.", kSeg004Ver, "no segmented event"},
+    TestPurpose{"CPM1-TRN-001", 1, "transport", "TR 103 562 clause 4.3; ETSI TS 103 248 (port 2009)", kTrn001Req,
+                kTrn001Obs, kTrn001Ver, "no CPM frame"},
+    TestPurpose{"CPM1-TRN-002", 1, "transport", "TR 103 562 clause 4.3 (as TS 103 324 clause 5.3.3)", kTrn002Req,
+                kTrn002Obs, kTrn002Ver, "no CPM frame"},
 
     // ------------------------------------------------------------------ v2: TS 103 324
     TestPurpose{"CPM2-FMT-001", 2, "format", kV2Asn,
-                "The ITS PDU header says protocolVersion 2 and messageId cpm (14): the WITH COMPONENTS constraint of CollectivePerceptionMessage.",
-                "The header of every message; in --version auto the decoder picks the version from protocolVersion, and a message that only decodes as the other version is judged here.",
-                "FAIL: messageId is not 14, or protocolVersion is not 2 for a message that is a TS 103 324 CPM. PASS otherwise.",
+                "The ITS PDU header says protocolVersion 2 and messageId cpm (14): the WITH COMPONENTS constraint of "
+                "CollectivePerceptionMessage.",
+                "The header of every message; in --version auto the decoder picks the version from protocolVersion, "
+                "and a message that only decodes as the other version is judged here.",
+                "FAIL: messageId is not 14, or protocolVersion is not 2 for a message that is a TS 103 324 CPM. PASS "
+                "otherwise.",
                 "no decodable message"},
-    TestPurpose{"CPM2-FMT-002", 2, "format", kV2Asn, kFmt002Req, kFmt002Obs, kFmt002Ver,
-                "no message"},
-    TestPurpose{"CPM2-FMT-003", 2, "format", "ITU-T X.691", kFmt003Req, kFmt003Obs, kFmt003Ver,
-                "no decodable message"},
+    TestPurpose{"CPM2-FMT-002", 2, "format", kV2Asn, kFmt002Req, kFmt002Obs, kFmt002Ver, "no message"},
+    TestPurpose{"CPM2-FMT-003", 2, "format", "ITU-T X.691", kFmt003Req, kFmt003Obs, kFmt003Ver, "no decodable message"},
     TestPurpose{"CPM2-FMT-004", 2, "format", "TS 103 324 Annex A (ConstraintWrappedCpmContainers)",
                 "A CPM includes at most one of the originating vehicle container and the originating RSU container.",
-                "containerId 1 and 2 among cpmContainers.",
-                "FAIL: both are present. PASS otherwise.",
+                "containerId 1 and 2 among cpmContainers.", "FAIL: both are present. PASS otherwise.",
                 "no decodable message"},
-    TestPurpose{"CPM2-FMT-005", 2, "format", "TS 103 324 Annex A (WrappedCpmContainers)",
-                "Each container type appears once per CPM, and containerData holds the container its containerId names.",
-                "containerId of every entry of cpmContainers (a mismatch with its content is a decoding error, CPM2-FMT-002).",
-                "WARN: a containerId twice (receivers may take either). PASS otherwise.",
-                "no decodable message"},
+    TestPurpose{
+        "CPM2-FMT-005", 2, "format", "TS 103 324 Annex A (WrappedCpmContainers)",
+        "Each container type appears once per CPM, and containerData holds the container its containerId names.",
+        "containerId of every entry of cpmContainers (a mismatch with its content is a decoding error, CPM2-FMT-002).",
+        "WARN: a containerId twice (receivers may take either). PASS otherwise.", "no decodable message"},
     TestPurpose{"CPM2-FMT-006", 2, "format", "TS 103 324 Annex A (PerceivedObjectContainer)", kFmt006Req,
                 "numberOfPerceivedObjects of each perceived object container against its perceivedObjects.", kFmt006Ver,
                 "no perceived object container"},
@@ -237,75 +356,77 @@ const std::array kCatalogue = {
                 "no sensor information container"},
     TestPurpose{"CPM2-FMT-009", 2, "format", "TS 103 324 Annex A (sensorIdList)",
                 "The sensors that objects and perception regions name exist in the station's sensor information.",
-                kFmt009Obs, kFmt009Ver,
-                "no object, region or free space addendum names a sensor"},
-    TestPurpose{"CPM2-FMT-010", 2, "format", "TS 103 324 Annex A (PerceptionRegion); clause 6.1.2.4",
-                "A perception region lists only objects of its message, no more than its numberOfPerceivedObjects, and a CPM carries at most MaxPerceptionRegions = 8 regions.",
-                "perceivedObjectIds and numberOfPerceivedObjects of each region of the perception region container, against the message's objects.",
-                "FAIL: a region names an object the message does not carry (the message is unsegmented). WARN: the same in a segmented event (the object may be in another segment), ids beyond numberOfPerceivedObjects, or more than 8 regions. INCONC when no message carries regions. PASS otherwise.",
-                "no perception region container"},
-    TestPurpose{"CPM2-FMT-012", 2, "format", "TS 103 324 Annex A (IMPORTS of ETSI-ITS-CDD); ETSI TS 102 894-2 V2.1.1 and V2.2.1 to V2.4.1",
-                "All CPMs of a station are encoded against one edition of the Common Data Dictionary: CDD 3.1 (TS 102 894-2 V2.1.1, which TS 103 324 V2.1.1 imports) or CDD 4.x (V2.2.1 to V2.4.1, which vanetza, Artery and Wireshark >= 4.4 use), whose encodings of the VRU sub-profiles and of the correlation matrix columns differ.",
-                kFmt012V2Obs,
-                kFmt012V2Ver,
-                "no decodable message"},
-    TestPurpose{"CPM2-TIM-001", 2, "timing", "TS 103 324 clause 6.1.2.1 (T_GenCpmMin)", kTim001Req, kTim001Obs, kTim001Ver,
-                "a single generation event"},
-    TestPurpose{"CPM2-TIM-002", 2, "timing", "TS 103 324 clause 6.1.2.1 (T_GenCpmMax)", kTim002Req, kTim002Obs, kTim002Ver,
-                "a single generation event"},
+                kFmt009Obs, kFmt009Ver, "no object, region or free space addendum names a sensor"},
+    TestPurpose{
+        "CPM2-FMT-010", 2, "format", "TS 103 324 Annex A (PerceptionRegion); clause 6.1.2.4",
+        "A perception region lists only objects of its message, no more than its numberOfPerceivedObjects, and a CPM "
+        "carries at most MaxPerceptionRegions = 8 regions.",
+        "perceivedObjectIds and numberOfPerceivedObjects of each region of the perception region container, against "
+        "the message's objects.",
+        "FAIL: a region names an object the message does not carry (the message is unsegmented). WARN: the same in a "
+        "segmented event (the object may be in another segment), ids beyond numberOfPerceivedObjects, or more than 8 "
+        "regions. INCONC when no message carries regions. PASS otherwise.",
+        "no perception region container"},
+    TestPurpose{
+        "CPM2-FMT-012", 2, "format",
+        "TS 103 324 Annex A (IMPORTS of ETSI-ITS-CDD); ETSI TS 102 894-2 V2.1.1 and V2.2.1 to V2.4.1",
+        "All CPMs of a station are encoded against one edition of the Common Data Dictionary: CDD 3.1 (TS 102 894-2 "
+        "V2.1.1, which TS 103 324 V2.1.1 imports) or CDD 4.x (V2.2.1 to V2.4.1, which vanetza, Artery and Wireshark >= "
+        "4.4 use), whose encodings of the VRU sub-profiles and of the correlation matrix columns differ.",
+        kFmt012V2Obs, kFmt012V2Ver, "no decodable message"},
+    TestPurpose{"CPM2-TIM-001", 2, "timing", "TS 103 324 clause 6.1.2.1 (T_GenCpmMin)", kTim001Req, kTim001Obs,
+                kTim001Ver, "a single generation event"},
+    TestPurpose{"CPM2-TIM-002", 2, "timing", "TS 103 324 clause 6.1.2.1 (T_GenCpmMax)", kTim002Req, kTim002Obs,
+                kTim002Ver, "a single generation event"},
     TestPurpose{"CPM2-TIM-003", 2, "timing", "TS 103 324 Annex A (referenceTime)",
                 "referenceTime advances from one generation event to the next; the segments of one event share it.",
-                "referenceTime of consecutive events of one station.", kTim003Ver,
-                "a single generation event"},
-    TestPurpose{"CPM2-TIM-004", 2, "timing", "TS 103 324 Annex A (referenceTime, TimestampIts); clause 5.3.3 (lifetime)",
-                "referenceTime is TimestampIts: TAI milliseconds since 2004-01-01T00:00:00 UTC, leap seconds counted, shortly before the message is on air.",
-                "Offset of referenceTime from the capture time converted to TimestampIts (leap seconds inserted).", kTim004Ver,
-                "no decodable message"},
-    TestPurpose{"CPM2-TIM-005", 2, "timing", "TS 103 324 Annex A (measurementDeltaTime, objectAge)",
-                kTim005V2Req,
-                "measurementDeltaTime of every object and perception region, objectAge of every object.",
-                kTim005V2Ver,
+                "referenceTime of consecutive events of one station.", kTim003Ver, "a single generation event"},
+    TestPurpose{"CPM2-TIM-004", 2, "timing",
+                "TS 103 324 Annex A (referenceTime, TimestampIts); clause 5.3.3 (lifetime)",
+                "referenceTime is TimestampIts: TAI milliseconds since 2004-01-01T00:00:00 UTC, leap seconds counted, "
+                "shortly before the message is on air.",
+                "Offset of referenceTime from the capture time converted to TimestampIts (leap seconds inserted).",
+                kTim004Ver, "no decodable message"},
+    TestPurpose{"CPM2-TIM-005", 2, "timing", "TS 103 324 Annex A (measurementDeltaTime, objectAge)", kTim005V2Req,
+                "measurementDeltaTime of every object and perception region, objectAge of every object.", kTim005V2Ver,
                 "no object or perception region"},
     TestPurpose{"CPM2-CAD-001", 2, "cadence", "TS 103 324 clause 6.1.2.2", kCad001Req, kCad001Obs, kCad001Ver,
                 "no decodable message"},
-    TestPurpose{"CPM2-CAD-002", 2, "cadence", "TS 103 324 clause 6.1.2.2 (T_AddSensorInformation)", kCad002Req, kCad002Obs, kCad002Ver,
-                "a single generation event"},
-    TestPurpose{"CPM2-CAD-003", 2, "cadence", "TS 103 324 clause 6.1.3.1",
-                "Sensor information and perception regions to be sent in a segmented event go into its first CPM.",
-                "Which segment (thisMsgNo) of an event carries the sensor information and perception region containers.",
-                "WARN: carried only by a later segment (a receiver missing that segment loses them). PASS otherwise; INCONC when no segmented event carries them.",
-                "no segmented event carries sensor information or perception regions"},
-    TestPurpose{"CPM2-OBJ-001", 2, "inclusion", "TS 103 324 clause 6.1.2.3 (Type-B objects)",
-                kObj001V2Req,
-                kObj001Obs, kObj001Ver,
-                "no Type-B object re-included"},
-    TestPurpose{"CPM2-OBJ-002", 2, "inclusion", "TS 103 324 clause 6.1.2.3 (Type-B objects, T_GenCpmMax)",
-                kObj002V2Req,
-                kObj002Obs, kObj002Ver,
-                "no Type-B object seen twice"},
-    TestPurpose{"CPM2-OBJ-003", 2, "inclusion", "TS 103 324 clause 6.1.2.3 (Type-A objects)",
-                kObj003V2Req,
-                kObj003Obs, kObj003Ver,
-                "no Type-A object seen twice"},
-    TestPurpose{"CPM2-OBJ-004", 2, "inclusion", "TS 103 324 clause 6.1.2.3 (newly detected objects)", kObj004Req, kObj004Obs, kObj004Ver,
-                "no new object with an objectAge after the first event"},
-    TestPurpose{"CPM2-SEG-001", 2, "segmentation", "TS 103 324 clause 6.1.3.1; Annex A (MessageSegmentationInfo)",
-                "The segments of one generation event agree: thisMsgNo <= totalMsgNo, the same totalMsgNo, each number once.",
-                "Messages of one station with the same referenceTime and segmentationInfo form one event.",
-                "FAIL: a number beyond the total, totals that differ, or a number twice. PASS otherwise; INCONC when no message is segmented.",
-                "no segmented message"},
+    TestPurpose{"CPM2-CAD-002", 2, "cadence", "TS 103 324 clause 6.1.2.2 (T_AddSensorInformation)", kCad002Req,
+                kCad002Obs, kCad002Ver, "a single generation event"},
+    TestPurpose{
+        "CPM2-CAD-003", 2, "cadence", "TS 103 324 clause 6.1.3.1",
+        "Sensor information and perception regions to be sent in a segmented event go into its first CPM.",
+        "Which segment (thisMsgNo) of an event carries the sensor information and perception region containers.",
+        "WARN: carried only by a later segment (a receiver missing that segment loses them). PASS otherwise; INCONC "
+        "when no segmented event carries them.",
+        "no segmented event carries sensor information or perception regions"},
+    TestPurpose{"CPM2-OBJ-001", 2, "inclusion", "TS 103 324 clause 6.1.2.3 (Type-B objects)", kObj001V2Req, kObj001Obs,
+                kObj001Ver, "no Type-B object re-included"},
+    TestPurpose{"CPM2-OBJ-002", 2, "inclusion", "TS 103 324 clause 6.1.2.3 (Type-B objects, T_GenCpmMax)", kObj002V2Req,
+                kObj002Obs, kObj002Ver, "no Type-B object seen twice"},
+    TestPurpose{"CPM2-OBJ-003", 2, "inclusion", "TS 103 324 clause 6.1.2.3 (Type-A objects)", kObj003V2Req, kObj003Obs,
+                kObj003Ver, "no Type-A object seen twice"},
+    TestPurpose{"CPM2-OBJ-004", 2, "inclusion", "TS 103 324 clause 6.1.2.3 (newly detected objects)", kObj004Req,
+                kObj004Obs, kObj004Ver, "no new object with an objectAge after the first event"},
+    TestPurpose{
+        "CPM2-SEG-001", 2, "segmentation", "TS 103 324 clause 6.1.3.1; Annex A (MessageSegmentationInfo)",
+        "The segments of one generation event agree: thisMsgNo <= totalMsgNo, the same totalMsgNo, each number once.",
+        "Messages of one station with the same referenceTime and segmentationInfo form one event.",
+        "FAIL: a number beyond the total, totals that differ, or a number twice. PASS otherwise; INCONC when no "
+        "message is segmented.",
+        "no segmented message"},
     TestPurpose{"CPM2-SEG-002", 2, "segmentation", "TS 103 324 clause 6.1.3.1",
                 "Every segment of a generation event is sent, all with the event's referenceTime.",
                 "At the end of each segmented event: which of 1..totalMsgNo were seen.",
                 "FAIL: a segment missing (--lossy: INCONC). PASS otherwise; INCONC when no message is segmented.",
                 "no segmented event"},
-    TestPurpose{"CPM2-SEG-003", 2, "segmentation", "TS 103 324 clause 6.1.3.1 (MTU_CPM)", kSeg003Req, kSeg003Obs, kSeg003Ver,
-                "no decodable message"},
+    TestPurpose{"CPM2-SEG-003", 2, "segmentation", "TS 103 324 clause 6.1.3.1 (MTU_CPM)", kSeg003Req, kSeg003Obs,
+                kSeg003Ver, "no decodable message"},
     TestPurpose{"CPM2-SEG-004", 2, "segmentation", "TS 103 324 clause 6.1.3.1", kSeg004Req,
-                "Object identifiers of the segments of one event.", kSeg004Ver,
-                "no segmented event"},
-    TestPurpose{"CPM2-TRN-001", 2, "transport", "TS 103 324 clause 5.3.3; ETSI TS 103 248 (port 2009)", kTrn001Req, kTrn001Obs, kTrn001Ver,
-                "no CPM frame"},
+                "Object identifiers of the segments of one event.", kSeg004Ver, "no segmented event"},
+    TestPurpose{"CPM2-TRN-001", 2, "transport", "TS 103 324 clause 5.3.3; ETSI TS 103 248 (port 2009)", kTrn001Req,
+                kTrn001Obs, kTrn001Ver, "no CPM frame"},
     TestPurpose{"CPM2-TRN-002", 2, "transport", "TS 103 324 clause 5.3.3", kTrn002Req, kTrn002Obs, kTrn002Ver,
                 "no CPM frame"},
 };
@@ -336,7 +457,8 @@ std::string catalogue_markdown() {
       "are those of TS 103 324 Annex F, which the TR's rules share.\n\n"
       "## Running it\n\n"
       "```\n"
-      "cpm-conform [--format text|json] [--version auto|1|2] [--cdd auto|2.1.1|2.4.1] [--lossy] [--only PATTERN]... [--max-size N] CAPTURE...\n"
+      "cpm-conform [--format text|json] [--version auto|1|2] [--cdd auto|2.1.1|2.4.1] [--lossy] [--only PATTERN]... "
+      "[--max-size N] CAPTURE...\n"
       "cpm-conform --list [--format text|json|markdown]\n"
       "```\n\n"
       "Exit status 0: no FAIL; 1: at least one FAIL; 2: usage or I/O error (nothing judged). Stations are\n"
@@ -351,14 +473,18 @@ std::string catalogue_markdown() {
       "decode completely in both, to different values) in it, and names it in the station summary (3.1,\n"
       "4.x, either, mixed, undetermined); CPM2-FMT-012 says how. An ambiguous message that comes before\n"
       "the station's dialect is known waits, with the station's later messages, until one decides it (at\n"
-      "most " + std::to_string(kMaxHeldPerStation) + " messages per station); what nothing decides is judged in the CDD 3.1 reading and\n"
+      "most " +
+      std::to_string(kMaxHeldPerStation) +
+      " messages per station); what nothing decides is judged in the CDD 3.1 reading and\n"
       "CPM2-FMT-012 is INCONC. `--cdd 2.1.1|2.4.1` reads every v2 message in the given dialect instead.\n\n"
       "## Tolerances\n\n"
-      "| what | value | why |\n|---|---|---|\n"
-      + cat("| capture-time jitter | ", limits::kJitter, " ms | timestamping and channel access delay the frame, not the generation |\n") +
+      "| what | value | why |\n|---|---|---|\n" +
+      cat("| capture-time jitter | ", limits::kJitter,
+          " ms | timestamping and channel access delay the frame, not the generation |\n") +
       cat("| T_GenCpmMax deadline | ", rules::kGenCpmMax_ms, " + ", limits::kEventGranularity,
           " ms | the next generation event can come one T_GenCpmMin after a deadline |\n") +
-      cat("| reference time vs capture time | ", limits::kTimeOffset, " ms | a CPM's GeoNetworking lifetime is at most 1 s |\n") +
+      cat("| reference time vs capture time | ", limits::kTimeOffset,
+          " ms | a CPM's GeoNetworking lifetime is at most 1 s |\n") +
       cat("| UTC-instead-of-TAI hint | -5000 +- ", limits::kLeapSecondSlack,
           " ms | TimestampIts counts the 5 leap seconds inserted since 2004 |\n") +
       cat("| object change thresholds | ", rules::kPositionChange_m, " m - ", limits::kPositionSlack_m * 100, " cm, ",

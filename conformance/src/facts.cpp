@@ -76,12 +76,14 @@ MessageFacts facts_v1(const v1::CPM& m) {
     f.has_sensor_information = true;
     for (auto& s : *p.sensorInformationContainer) f.sensor_ids.push_back(s.sensorID);
   }
-  if (p.perceivedObjectContainer) f.object_counts.emplace_back(p.numberOfPerceivedObjects, p.perceivedObjectContainer->size());
+  if (p.perceivedObjectContainer)
+    f.object_counts.emplace_back(p.numberOfPerceivedObjects, p.perceivedObjectContainer->size());
   if (p.freeSpaceAddendumContainer) {
     f.has_free_space = true;
     for (auto& a : *p.freeSpaceAddendumContainer)
-      f.free_space_sensor_ids.push_back(a.sensorIDList ? std::vector<std::int64_t>(a.sensorIDList->begin(), a.sensorIDList->end())
-                                                       : std::vector<std::int64_t>{});
+      f.free_space_sensor_ids.push_back(a.sensorIDList
+                                            ? std::vector<std::int64_t>(a.sensorIDList->begin(), a.sensorIDList->end())
+                                            : std::vector<std::int64_t>{});
   }
   auto v = view(m);
   add_view(f, v, f.station_data == 1);

@@ -18,8 +18,8 @@ struct ObjectFacts {
   std::optional<double> speed_mps, direction_deg;  ///< ground speed, velocity direction (East = 0, CCW)
   bool type_a = false;                             ///< VRU-like (TS 103 324 Type-A; v1 person / animal)
   std::optional<double> age_ms;
-  bool age_at_cap = false;                         ///< objectAge at its "or more" value
-  std::int64_t measurement_raw = 0;                ///< v2 measurementDeltaTime / v1 timeOfMeasurement
+  bool age_at_cap = false;           ///< objectAge at its "or more" value
+  std::int64_t measurement_raw = 0;  ///< v2 measurementDeltaTime / v1 timeOfMeasurement
   std::optional<std::int64_t> age_raw;
   std::vector<std::int64_t> sensor_ids;
 };

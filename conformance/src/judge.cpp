@@ -52,7 +52,8 @@ void Judge::Impl::add(const capture::Frame& frame) {
   }
   if (r.status == capture::ItsPacketResult::Status::Error) {
     ++capture.damaged_frames;
-    if (capture.notes.size() < 20) capture.notes.push_back(fmt("frame %llu: %s", (unsigned long long)frame.number, r.message.c_str()));
+    if (capture.notes.size() < 20)
+      capture.notes.push_back(fmt("frame %llu: %s", (unsigned long long)frame.number, r.message.c_str()));
     return;
   }
   auto& pkt = *r.packet;
@@ -68,7 +69,8 @@ void Judge::Impl::add(const capture::Frame& frame) {
   if (p.size() < 6) {
     ++capture.unattributed;
     if (capture.notes.size() < 20)
-      capture.notes.push_back(fmt("frame %llu: a %zu-octet payload is too short for an ITS PDU header", (unsigned long long)frame.number, p.size()));
+      capture.notes.push_back(fmt("frame %llu: a %zu-octet payload is too short for an ITS PDU header",
+                                  (unsigned long long)frame.number, p.size()));
     return;
   }
   const std::uint32_t id = static_cast<std::uint32_t>(p[2]) << 24 | static_cast<std::uint32_t>(p[3]) << 16 |
@@ -165,7 +167,8 @@ void Judge::Impl::judge(Station& s, const MessageFacts& f, const DecodeResult& d
     ++sum.undecodable;
     return;
   }
-  if (d.cpm_containers_length) (*d.cpm_containers_length == CpmContainersLength::WithExtensionBit ? s.form_with : s.form_without) = true;
+  if (d.cpm_containers_length)
+    (*d.cpm_containers_length == CpmContainersLength::WithExtensionBit ? s.form_with : s.form_without) = true;
   if (s.version == 2) dialect(s, d, frame, d.cdd_ambiguous && d.cdd == CddReading::Cdd3 && !s.dialect);
 
   message_size(s, frame, size);
@@ -228,11 +231,13 @@ void Judge::Impl::close_event(Station& s) {
   event_cadence(s);
   event_segments(s);
   s.event_times.push_back(ev.t_ms);
-  while (!s.event_times.empty() && s.event_times.front() < ev.t_ms - static_cast<double>(kObjectMemory + rules::kGenCpmMax_ms))
+  while (!s.event_times.empty() &&
+         s.event_times.front() < ev.t_ms - static_cast<double>(kObjectMemory + rules::kGenCpmMax_ms))
     s.event_times.pop_front();
   if (++s.events_since_prune >= 64) {
     s.events_since_prune = 0;
-    std::erase_if(s.objects, [&](auto& kv) { return kv.second.last_ms < ev.t_ms - static_cast<double>(kObjectMemory); });
+    std::erase_if(s.objects,
+                  [&](auto& kv) { return kv.second.last_ms < ev.t_ms - static_cast<double>(kObjectMemory); });
   }
   s.prev = std::move(s.cur);
   s.prev->object_ids.clear();
@@ -255,10 +260,14 @@ Report Judge::finish() {
                                   : s.form_without              ? "without-extension-bit"
                                                                 : "";
     if (s.version == 2 && s.any_v2) {
-      if (I.opt.cdd) sum.cdd = *I.opt.cdd == Cdd::V2_4_1 ? "4.x" : "3.1";
-      else if (s.first_cdd3 && s.first_cdd4) sum.cdd = "mixed";
-      else if (s.first_cdd3 || s.first_cdd4) sum.cdd = s.first_cdd4 ? "4.x" : "3.1";
-      else sum.cdd = sum.cdd_undetermined ? "undetermined" : "either";
+      if (I.opt.cdd)
+        sum.cdd = *I.opt.cdd == Cdd::V2_4_1 ? "4.x" : "3.1";
+      else if (s.first_cdd3 && s.first_cdd4)
+        sum.cdd = "mixed";
+      else if (s.first_cdd3 || s.first_cdd4)
+        sum.cdd = s.first_cdd4 ? "4.x" : "3.1";
+      else
+        sum.cdd = sum.cdd_undetermined ? "undetermined" : "either";
     }
     r.stations.push_back(sum);
     for (const TestPurpose& entry : catalogue()) {
@@ -290,8 +299,10 @@ Report Judge::finish() {
         line.count = ta.n[worst];
         line.first_frame = ta.first[worst];
         line.evidence = ta.evidence[worst];
-        if (line.verdict != Verdict::Pass && line.count > 1) line.evidence += fmt(" (%llu such observations)", (unsigned long long)line.count);
-        if (line.verdict == Verdict::Pass) line.evidence = fmt("%llu observation%s", (unsigned long long)line.count, line.count == 1 ? "" : "s");
+        if (line.verdict != Verdict::Pass && line.count > 1)
+          line.evidence += fmt(" (%llu such observations)", (unsigned long long)line.count);
+        if (line.verdict == Verdict::Pass)
+          line.evidence = fmt("%llu observation%s", (unsigned long long)line.count, line.count == 1 ? "" : "s");
       }
       r.verdicts.push_back(std::move(line));
     }

@@ -15,8 +15,11 @@ void Judge::Impl::event_cadence(Station& s) {
   };
   // CAD-001: sensor information in the first CPM
   if (!s.prev) {
-    if (ev.sensor_information) at(CAD001, Verdict::Pass, "");
-    else at(CAD001, opt.lossy ? Verdict::Inconc : Verdict::Fail, "the station's first CPM has no sensor information container");
+    if (ev.sensor_information)
+      at(CAD001, Verdict::Pass, "");
+    else
+      at(CAD001, opt.lossy ? Verdict::Inconc : Verdict::Fail,
+         "the station's first CPM has no sensor information container");
   }
   // CAD-002: sensor information every T_AddSensorInformation
   {
@@ -25,7 +28,9 @@ void Judge::Impl::event_cadence(Station& s) {
     if (ev.sensor_information) {
       if (s.last_sensor_ms && since < static_cast<double>(rules::kAddSensorInformation_ms - kJitter) &&
           ev.sensor_fingerprint == s.last_sensor_fingerprint)
-        at(CAD002, Verdict::Warn, fmt("unchanged sensor information again %.1f ms after frame %llu", since, (unsigned long long)s.last_sensor_frame));
+        at(CAD002, Verdict::Warn,
+           fmt("unchanged sensor information again %.1f ms after frame %llu", since,
+               (unsigned long long)s.last_sensor_frame));
       else if (s.prev)
         at(CAD002, Verdict::Pass, "");
       s.last_sensor_ms = ev.t_ms;
@@ -33,7 +38,8 @@ void Judge::Impl::event_cadence(Station& s) {
       s.last_sensor_fingerprint = ev.sensor_fingerprint;
     } else if (since >= static_cast<double>(rules::kAddSensorInformation_ms + kJitter)) {
       at(CAD002, opt.lossy ? Verdict::Inconc : Verdict::Fail,
-         s.last_sensor_ms ? fmt("no sensor information container %.1f ms after the last one (frame %llu)", since, (unsigned long long)s.last_sensor_frame)
+         s.last_sensor_ms ? fmt("no sensor information container %.1f ms after the last one (frame %llu)", since,
+                                (unsigned long long)s.last_sensor_frame)
                           : fmt("no sensor information container %.1f ms after the station's first CPM", since));
     } else if (s.prev) {
       at(CAD002, Verdict::Pass, "");

@@ -11,7 +11,8 @@ namespace cpm::conform {
 using namespace judging;
 using namespace limits;
 
-void Judge::Impl::format(Station& s, const MessageFacts& f, const DecodeResult& d, std::uint64_t frame, bool mislabelled) {
+void Judge::Impl::format(Station& s, const MessageFacts& f, const DecodeResult& d, std::uint64_t frame,
+                         bool mislabelled) {
   auto pass = [&](Tp tp) { s.tally[tp].see(Verdict::Pass, frame, [] { return std::string(); }); };
   auto at = [&](Tp tp, Verdict v, const std::string& what) {
     s.tally[tp].see(v, frame, [&] { return fmt("frame %llu: %s", (unsigned long long)frame, what.c_str()); });
@@ -23,38 +24,51 @@ void Judge::Impl::format(Station& s, const MessageFacts& f, const DecodeResult& 
   pass(FMT002);
   // FMT-001: header
   if (mislabelled)
-    at(FMT001, Verdict::Fail, fmt("protocolVersion %lld, but the message is a %s CPM", (long long)f.protocol_version,
-                                  s.version == 1 ? "TR 103 562 (v1)" : "TS 103 324 (v2)"));
+    at(FMT001, Verdict::Fail,
+       fmt("protocolVersion %lld, but the message is a %s CPM", (long long)f.protocol_version,
+           s.version == 1 ? "TR 103 562 (v1)" : "TS 103 324 (v2)"));
   else if (f.message_id != 14)
-    at(FMT001, s.version == 2 ? Verdict::Fail : Verdict::Warn, fmt("%s %lld is not cpm(14)", s.version == 2 ? "messageId" : "messageID", (long long)f.message_id));
+    at(FMT001, s.version == 2 ? Verdict::Fail : Verdict::Warn,
+       fmt("%s %lld is not cpm(14)", s.version == 2 ? "messageId" : "messageID", (long long)f.message_id));
   else
     pass(FMT001);
   // FMT-003: canonical encoding
   {
-    auto nc = std::find_if(d.warnings.begin(), d.warnings.end(), [](const Diagnostic& w) { return w.code == Code::NonCanonical; });
-    if (nc != d.warnings.end()) at(FMT003, Verdict::Warn, nc->to_string());
-    else pass(FMT003);
+    auto nc = std::find_if(d.warnings.begin(), d.warnings.end(),
+                           [](const Diagnostic& w) { return w.code == Code::NonCanonical; });
+    if (nc != d.warnings.end())
+      at(FMT003, Verdict::Warn, nc->to_string());
+    else
+      pass(FMT003);
   }
   // FMT-004: originating station containers
   if (s.version == 2) {
     bool veh = std::count(f.container_ids.begin(), f.container_ids.end(), 1) > 0;
     bool rsu = std::count(f.container_ids.begin(), f.container_ids.end(), 2) > 0;
-    if (veh && rsu) at(FMT004, Verdict::Fail, "both an originating vehicle (1) and an originating RSU (2) container");
-    else pass(FMT004);
+    if (veh && rsu)
+      at(FMT004, Verdict::Fail, "both an originating vehicle (1) and an originating RSU (2) container");
+    else
+      pass(FMT004);
     // FMT-005: container ids once each
     std::set<std::int64_t> seen;
     std::optional<std::int64_t> twice;
     for (auto id : f.container_ids)
       if (!seen.insert(id).second && !twice) twice = id;
-    if (twice) at(FMT005, Verdict::Warn, fmt("containerId %lld appears twice", (long long)*twice));
-    else pass(FMT005);
+    if (twice)
+      at(FMT005, Verdict::Warn, fmt("containerId %lld appears twice", (long long)*twice));
+    else
+      pass(FMT005);
   } else {
     auto type = f.station_type.value_or(0);
     bool vehicle_type = type >= 1 && type <= 10;
-    if (f.station_data == 1 && type == 15) at(FMT004, Verdict::Fail, "an originating vehicle container from stationType 15 (roadSideUnit)");
-    else if (f.station_data == 2 && vehicle_type) at(FMT004, Verdict::Fail, fmt("an originating RSU container from stationType %lld (a vehicle)", (long long)type));
-    else if (f.station_data == 0 && vehicle_type) at(FMT004, Verdict::Warn, fmt("stationType %lld (a vehicle) without a station data container", (long long)type));
-    else pass(FMT004);
+    if (f.station_data == 1 && type == 15)
+      at(FMT004, Verdict::Fail, "an originating vehicle container from stationType 15 (roadSideUnit)");
+    else if (f.station_data == 2 && vehicle_type)
+      at(FMT004, Verdict::Fail, fmt("an originating RSU container from stationType %lld (a vehicle)", (long long)type));
+    else if (f.station_data == 0 && vehicle_type)
+      at(FMT004, Verdict::Warn, fmt("stationType %lld (a vehicle) without a station data container", (long long)type));
+    else
+      pass(FMT004);
   }
   // FMT-006: numberOfPerceivedObjects
   for (auto [n, listed] : f.object_counts) {
@@ -72,7 +86,8 @@ void Judge::Impl::format(Station& s, const MessageFacts& f, const DecodeResult& 
       auto [it, fresh] = seen.emplace(*f.objects[i].id, i);
       if (!fresh) {
         dup = true;
-        at(FMT007, Verdict::Fail, fmt("objects %zu and %zu share the identifier %lld", it->second, i, (long long)*f.objects[i].id));
+        at(FMT007, Verdict::Fail,
+           fmt("objects %zu and %zu share the identifier %lld", it->second, i, (long long)*f.objects[i].id));
       }
     }
     if (!dup) pass(FMT007);
@@ -83,16 +98,20 @@ void Judge::Impl::format(Station& s, const MessageFacts& f, const DecodeResult& 
     std::optional<std::int64_t> twice;
     for (auto id : f.sensor_ids)
       if (!seen.insert(id).second && !twice) twice = id;
-    if (twice) at(FMT008, Verdict::Fail, fmt("sensor identifier %lld appears twice in the sensor information container", (long long)*twice));
-    else pass(FMT008);
+    if (twice)
+      at(FMT008, Verdict::Fail,
+         fmt("sensor identifier %lld appears twice in the sensor information container", (long long)*twice));
+    else
+      pass(FMT008);
   }
 }
-
 
 void Judge::Impl::dialect(Station& s, const DecodeResult& d, std::uint64_t frame, bool undetermined) {
   auto& sum = s.summary;
   s.any_v2 = true;
-  auto at = [&](Verdict v, auto&& what) { s.tally[FMT012].see(v, frame, [&] { return fmt("frame %llu: ", (unsigned long long)frame) + what(); }); };
+  auto at = [&](Verdict v, auto&& what) {
+    s.tally[FMT012].see(v, frame, [&] { return fmt("frame %llu: ", (unsigned long long)frame) + what(); });
+  };
   if (opt.cdd) {
     at(Verdict::Inconc, [&] { return fmt("the dialect was given (--cdd %s), not observed", to_string(*opt.cdd)); });
     return;
@@ -102,8 +121,10 @@ void Judge::Impl::dialect(Station& s, const DecodeResult& d, std::uint64_t frame
     if (undetermined) {
       ++sum.cdd_undetermined;
       at(Verdict::Inconc, [&] {
-        auto w = std::find_if(d.warnings.begin(), d.warnings.end(), [](const Diagnostic& x) { return x.code == Code::AmbiguousDialect; });
-        return fmt("decodes completely in both CDD 3.1 and CDD 4.x to different values, and no message of the station decided its "
+        auto w = std::find_if(d.warnings.begin(), d.warnings.end(),
+                              [](const Diagnostic& x) { return x.code == Code::AmbiguousDialect; });
+        return fmt("decodes completely in both CDD 3.1 and CDD 4.x to different values, and no message of the station "
+                   "decided its "
                    "dialect within %zu messages: judged in the CDD 3.1 reading",
                    kMaxHeldPerStation) +
                (w != d.warnings.end() ? " (" + w->path + ": " + w->message + ")" : std::string());
@@ -120,8 +141,8 @@ void Judge::Impl::dialect(Station& s, const DecodeResult& d, std::uint64_t frame
     if (!mine) mine = frame;
     if (other)
       at(Verdict::Fail, [&] {
-        return fmt("decodes only in CDD %s, but frame %llu decodes only in CDD %s: the station mixes dialects", four ? "4.x" : "3.1",
-                   (unsigned long long)other, four ? "3.1" : "4.x");
+        return fmt("decodes only in CDD %s, but frame %llu decodes only in CDD %s: the station mixes dialects",
+                   four ? "4.x" : "3.1", (unsigned long long)other, four ? "3.1" : "4.x");
       });
     else
       at(Verdict::Pass, [] { return std::string(); });
@@ -142,11 +163,15 @@ void Judge::Impl::sensor_references(Station& s, const MessageFacts& f, std::uint
     auto check = [&](const std::vector<std::int64_t>& ids, const char* who, std::size_t i) {
       for (auto id : ids) {
         if (!have_sensors)
-          s.tally[FMT009].see(Verdict::Inconc, frame, [&] { return fmt("frame %llu: %s %zu names sensor %lld before any sensor information", (unsigned long long)frame, who, i, (long long)id); });
+          s.tally[FMT009].see(Verdict::Inconc, frame, [&] {
+            return fmt("frame %llu: %s %zu names sensor %lld before any sensor information", (unsigned long long)frame,
+                       who, i, (long long)id);
+          });
         else if (!known(id))
           s.tally[FMT009].see(Verdict::Warn, frame, [&] {
-            return fmt("frame %llu: %s %zu names sensor %lld, not in the %s sensor information", (unsigned long long)frame, who, i,
-                       (long long)id, f.has_sensor_information ? "message's" : "station's latest");
+            return fmt("frame %llu: %s %zu names sensor %lld, not in the %s sensor information",
+                       (unsigned long long)frame, who, i, (long long)id,
+                       f.has_sensor_information ? "message's" : "station's latest");
           });
         else
           s.tally[FMT009].see(Verdict::Pass, frame, [] { return std::string(); });
@@ -154,16 +179,18 @@ void Judge::Impl::sensor_references(Station& s, const MessageFacts& f, std::uint
     };
     for (std::size_t i = 0; i < f.objects.size(); ++i) check(f.objects[i].sensor_ids, "object", i);
     for (std::size_t i = 0; i < f.regions.size(); ++i) check(f.regions[i].sensor_ids, "perception region", i);
-    for (std::size_t i = 0; i < f.free_space_sensor_ids.size(); ++i) check(f.free_space_sensor_ids[i], "free space addendum", i);
+    for (std::size_t i = 0; i < f.free_space_sensor_ids.size(); ++i)
+      check(f.free_space_sensor_ids[i], "free space addendum", i);
     if (f.has_free_space) {
       bool recent = f.has_sensor_information || ev.sensor_information ||
-                    (s.last_sensor_ms && t_ms - *s.last_sensor_ms <= static_cast<double>(rules::kAddSensorInformation_ms + kJitter));
+                    (s.last_sensor_ms &&
+                     t_ms - *s.last_sensor_ms <= static_cast<double>(rules::kAddSensorInformation_ms + kJitter));
       if (recent)
         s.tally[FMT011].see(Verdict::Pass, frame, [] { return std::string(); });
       else
         s.tally[FMT011].see(Verdict::Warn, frame, [&] {
-          return fmt("frame %llu: a free space addendum without sensor information in the last %lld ms", (unsigned long long)frame,
-                     (long long)rules::kAddSensorInformation_ms);
+          return fmt("frame %llu: a free space addendum without sensor information in the last %lld ms",
+                     (unsigned long long)frame, (long long)rules::kAddSensorInformation_ms);
         });
     }
   }
@@ -183,23 +210,24 @@ void Judge::Impl::perception_regions(Station& s, const MessageFacts& f, std::uin
         if (!ids.count(id)) {
           clean = false;
           s.tally[FMT010].see(segmented ? Verdict::Warn : Verdict::Fail, frame, [&] {
-            return fmt("frame %llu: perception region %zu lists object %lld, which the message does not carry%s", (unsigned long long)frame,
-                       i, (long long)id, segmented ? " (it may be in another segment)" : "");
+            return fmt("frame %llu: perception region %zu lists object %lld, which the message does not carry%s",
+                       (unsigned long long)frame, i, (long long)id, segmented ? " (it may be in another segment)" : "");
           });
           break;
         }
       if (r.number_of_objects && static_cast<std::int64_t>(r.object_ids.size()) > *r.number_of_objects) {
         clean = false;
         s.tally[FMT010].see(Verdict::Warn, frame, [&] {
-          return fmt("frame %llu: perception region %zu lists %zu objects, numberOfPerceivedObjects says %lld", (unsigned long long)frame, i,
-                     r.object_ids.size(), (long long)*r.number_of_objects);
+          return fmt("frame %llu: perception region %zu lists %zu objects, numberOfPerceivedObjects says %lld",
+                     (unsigned long long)frame, i, r.object_ids.size(), (long long)*r.number_of_objects);
         });
       }
     }
     if (f.regions.size() > static_cast<std::size_t>(rules::kMaxPerceptionRegions)) {
       clean = false;
       s.tally[FMT010].see(Verdict::Warn, frame, [&] {
-        return fmt("frame %llu: %zu perception regions (MaxPerceptionRegions is %d)", (unsigned long long)frame, f.regions.size(), rules::kMaxPerceptionRegions);
+        return fmt("frame %llu: %zu perception regions (MaxPerceptionRegions is %d)", (unsigned long long)frame,
+                   f.regions.size(), rules::kMaxPerceptionRegions);
       });
     }
     if (clean) s.tally[FMT010].see(Verdict::Pass, frame, [] { return std::string(); });

@@ -27,19 +27,43 @@ using namespace limits;
 
 // The test purposes by their version-independent part; the catalogue says which versions have each.
 enum Tp {
-  FMT001, FMT002, FMT003, FMT004, FMT005, FMT006, FMT007, FMT008, FMT009, FMT010, FMT011, FMT012,
-  TIM001, TIM002, TIM003, TIM004, TIM005,
-  CAD001, CAD002, CAD003,
-  OBJ001, OBJ002, OBJ003, OBJ004,
-  SEG001, SEG002, SEG003, SEG004,
-  TRN001, TRN002,
+  FMT001,
+  FMT002,
+  FMT003,
+  FMT004,
+  FMT005,
+  FMT006,
+  FMT007,
+  FMT008,
+  FMT009,
+  FMT010,
+  FMT011,
+  FMT012,
+  TIM001,
+  TIM002,
+  TIM003,
+  TIM004,
+  TIM005,
+  CAD001,
+  CAD002,
+  CAD003,
+  OBJ001,
+  OBJ002,
+  OBJ003,
+  OBJ004,
+  SEG001,
+  SEG002,
+  SEG003,
+  SEG004,
+  TRN001,
+  TRN002,
   kTpCount
 };
 // The judge's tallies by catalogue key (TestPurpose::key).
 inline constexpr std::array<std::string_view, kTpCount> kTpName = {
     "FMT-001", "FMT-002", "FMT-003", "FMT-004", "FMT-005", "FMT-006", "FMT-007", "FMT-008", "FMT-009", "FMT-010",
-    "FMT-011", "FMT-012", "TIM-001", "TIM-002", "TIM-003", "TIM-004", "TIM-005", "CAD-001", "CAD-002", "CAD-003", "OBJ-001",
-    "OBJ-002", "OBJ-003", "OBJ-004", "SEG-001", "SEG-002", "SEG-003", "SEG-004", "TRN-001", "TRN-002"};
+    "FMT-011", "FMT-012", "TIM-001", "TIM-002", "TIM-003", "TIM-004", "TIM-005", "CAD-001", "CAD-002", "CAD-003",
+    "OBJ-001", "OBJ-002", "OBJ-003", "OBJ-004", "SEG-001", "SEG-002", "SEG-003", "SEG-004", "TRN-001", "TRN-002"};
 
 std::string fmt(const char* f, auto... a) {
   char buf[512];
@@ -102,13 +126,13 @@ struct Station {
 
   bool open = false;
   Event cur;
-  std::optional<Event> prev;                 // the last closed event
-  std::deque<double> event_times;            // recent events' capture times (ms), ascending
+  std::optional<Event> prev;       // the last closed event
+  std::deque<double> event_times;  // recent events' capture times (ms), ascending
   std::optional<double> first_event_ms;
-  std::optional<double> last_sensor_ms;      // event with sensor information
+  std::optional<double> last_sensor_ms;  // event with sensor information
   std::uint64_t last_sensor_frame = 0;
   std::uint64_t last_sensor_fingerprint = 0;
-  std::vector<std::int64_t> sensor_ids;      // latest sensor information
+  std::vector<std::int64_t> sensor_ids;  // latest sensor information
   bool sensor_seen = false;
   std::unordered_map<std::int64_t, ObjectState> objects;
   std::uint64_t events_since_prune = 0;
@@ -122,7 +146,7 @@ struct Station {
   bool form_without = false, form_with = false;
 
   // CDD dialect (v2)
-  std::optional<CddReading> dialect;         // Cdd3 / Cdd4: the first unambiguous message's
+  std::optional<CddReading> dialect;             // Cdd3 / Cdd4: the first unambiguous message's
   std::uint64_t first_cdd3 = 0, first_cdd4 = 0;  // first message that reads only in 3.1 / 4.x
   bool any_v2 = false;
   std::deque<Held> held;
@@ -166,8 +190,8 @@ struct Judge::Impl {
   void add(const capture::Frame& frame);
   void release(Station& s);
   void dialect(Station& s, const DecodeResult& d, std::uint64_t frame, bool undetermined);
-  void judge(Station& s, const MessageFacts& f, const DecodeResult& d, const capture::ItsPacket& pkt, std::uint64_t frame,
-             double t_ms, std::size_t size, bool mislabelled);
+  void judge(Station& s, const MessageFacts& f, const DecodeResult& d, const capture::ItsPacket& pkt,
+             std::uint64_t frame, double t_ms, std::size_t size, bool mislabelled);
   void begin_event(Station& s, const MessageFacts& f, std::uint64_t frame, double t_ms);
   void close_event(Station& s);
   bool event_between(const Station& s, double from_ms, double before_ms) const;
@@ -175,16 +199,16 @@ struct Judge::Impl {
   // The checks, by catalogue group (judge_<group>.cpp), in the order judge() calls them.
   void transport(Station& s, const capture::ItsPacket& pkt, std::uint64_t frame);
   void format(Station& s, const MessageFacts& f, const DecodeResult& d, std::uint64_t frame, bool mislabelled);
-  void sensor_references(Station& s, const MessageFacts& f, std::uint64_t frame, double t_ms);  // FMT-009, FMT-011
-  void perception_regions(Station& s, const MessageFacts& f, std::uint64_t frame);              // FMT-010
-  void message_size(Station& s, std::uint64_t frame, std::size_t size);                          // SEG-003
+  void sensor_references(Station& s, const MessageFacts& f, std::uint64_t frame, double t_ms);      // FMT-009, FMT-011
+  void perception_regions(Station& s, const MessageFacts& f, std::uint64_t frame);                  // FMT-010
+  void message_size(Station& s, std::uint64_t frame, std::size_t size);                             // SEG-003
   void segment_numbering(Station& s, const MessageFacts& f, std::uint64_t frame, bool same_event);  // SEG-001
-  void event_segments(Station& s);                                                               // SEG-002
-  void event_timing(Station& s, const MessageFacts& f, std::uint64_t frame, double t_ms);       // TIM-001..003
-  void reference_time(Station& s, const MessageFacts& f, std::uint64_t frame, double t_ms);     // TIM-004
-  void measurement_times(Station& s, const MessageFacts& f, std::uint64_t frame);               // TIM-005
-  void event_cadence(Station& s);                                                                // CAD-*
-  void objects(Station& s, const MessageFacts& f, std::uint64_t frame);                         // OBJ-*, SEG-004
+  void event_segments(Station& s);                                                                  // SEG-002
+  void event_timing(Station& s, const MessageFacts& f, std::uint64_t frame, double t_ms);           // TIM-001..003
+  void reference_time(Station& s, const MessageFacts& f, std::uint64_t frame, double t_ms);         // TIM-004
+  void measurement_times(Station& s, const MessageFacts& f, std::uint64_t frame);                   // TIM-005
+  void event_cadence(Station& s);                                                                   // CAD-*
+  void objects(Station& s, const MessageFacts& f, std::uint64_t frame);                             // OBJ-*, SEG-004
 };
 
 }  // namespace cpm::conform

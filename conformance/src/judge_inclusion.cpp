@@ -28,15 +28,21 @@ void Judge::Impl::objects(Station& s, const MessageFacts& f, std::uint64_t frame
   for (auto& o : f.objects) {
     if (!o.type_a || !o.id) continue;
     auto it = s.objects.find(*o.id);
-    if (it != s.objects.end() && t - it->second.last_ms >= static_cast<double>(rules::kTypeAPeriod_ms - kJitter)) ev.type_a_due = true;
+    if (it != s.objects.end() && t - it->second.last_ms >= static_cast<double>(rules::kTypeAPeriod_ms - kJitter))
+      ev.type_a_due = true;
   }
-  auto at = [&](Tp tp, Verdict v, auto&& what) { s.tally[tp].see(v, frame, [&] { return fmt("frame %llu: ", (unsigned long long)frame) + what(); }); };
+  auto at = [&](Tp tp, Verdict v, auto&& what) {
+    s.tally[tp].see(v, frame, [&] { return fmt("frame %llu: ", (unsigned long long)frame) + what(); });
+  };
   for (auto& o : f.objects) {
     if (!o.id) continue;
     const std::int64_t id = *o.id;
     if (ev.segmented) {
       if (!ev.object_ids.insert(id).second) {
-        at(SEG004, Verdict::Warn, [&] { return fmt("object %lld in two segments of the event of frame %llu", (long long)id, (unsigned long long)ev.frame); });
+        at(SEG004, Verdict::Warn, [&] {
+          return fmt("object %lld in two segments of the event of frame %llu", (long long)id,
+                     (unsigned long long)ev.frame);
+        });
         continue;
       }
       at(SEG004, Verdict::Pass, [] { return std::string(); });
@@ -49,13 +55,16 @@ void Judge::Impl::objects(Station& s, const MessageFacts& f, std::uint64_t frame
       if (!s.prev) {
         // the station's first event: everything is new, nothing to judge
       } else if (!o.age_ms || o.age_at_cap) {
-        at(OBJ004, Verdict::Inconc, [&] { return fmt("new object %lld: %s", (long long)id, !o.age_ms ? "no objectAge" : "objectAge at its cap"); });
+        at(OBJ004, Verdict::Inconc, [&] {
+          return fmt("new object %lld: %s", (long long)id, !o.age_ms ? "no objectAge" : "objectAge at its cap");
+        });
       } else {
         double detected = t - *o.age_ms;
         if (detected < s.prev->t_ms - static_cast<double>(kJitter))
           at(OBJ004, Verdict::Warn, [&] {
-            return fmt("new object %lld is %.0f ms old: detected before the previous event (frame %llu) but not sent in it", (long long)id,
-                       *o.age_ms, (unsigned long long)s.prev->frame);
+            return fmt(
+                "new object %lld is %.0f ms old: detected before the previous event (frame %llu) but not sent in it",
+                (long long)id, *o.age_ms, (unsigned long long)s.prev->frame);
           });
         else
           at(OBJ004, Verdict::Pass, [] { return std::string(); });
@@ -70,14 +79,16 @@ void Judge::Impl::objects(Station& s, const MessageFacts& f, std::uint64_t frame
       Tp late_tp = o.type_a ? OBJ003 : OBJ002;
       if (late)
         at(late_tp, opt.lossy ? Verdict::Inconc : Verdict::Warn, [&] {
-          return fmt("object %lld re-included %.0f ms after frame %llu: an event in between came more than %.0f ms after its last inclusion",
-                     (long long)id, gap, (unsigned long long)st.last_frame, period);
+          return fmt(
+              "object %lld re-included %.0f ms after frame %llu: an event in between came more than %.0f ms after its "
+              "last inclusion",
+              (long long)id, gap, (unsigned long long)st.last_frame, period);
         });
       if (o.type_a) {
         if (!late && gap < static_cast<double>(rules::kTypeAPeriod_ms - kJitter) && !ev.type_a_due)
           at(OBJ003, Verdict::Warn, [&] {
-            return fmt("Type-A object %lld re-included %.0f ms after frame %llu though no Type-A object was due", (long long)id, gap,
-                       (unsigned long long)st.last_frame);
+            return fmt("Type-A object %lld re-included %.0f ms after frame %llu though no Type-A object was due",
+                       (long long)id, gap, (unsigned long long)st.last_frame);
           });
         else if (!late)
           at(OBJ003, Verdict::Pass, [] { return std::string(); });
@@ -99,8 +110,10 @@ void Judge::Impl::objects(Station& s, const MessageFacts& f, std::uint64_t frame
               at(OBJ001, Verdict::Pass, [] { return std::string(); });
             else
               at(OBJ001, Verdict::Warn, [&] {
-                return fmt("object %lld re-included %.0f ms after frame %llu having moved %.2f m, speed changed %.2f m/s, direction %.1f deg",
-                           (long long)id, gap, (unsigned long long)st.last_frame, moved, dv, dd);
+                return fmt(
+                    "object %lld re-included %.0f ms after frame %llu having moved %.2f m, speed changed %.2f m/s, "
+                    "direction %.1f deg",
+                    (long long)id, gap, (unsigned long long)st.last_frame, moved, dv, dd);
               });
           }
         } else {
@@ -115,6 +128,5 @@ void Judge::Impl::objects(Station& s, const MessageFacts& f, std::uint64_t frame
     st.speed = o.speed_mps, st.direction = o.direction_deg;
   }
 }
-
 
 }  // namespace cpm::conform

@@ -35,8 +35,8 @@ void Judge::Impl::segment_numbering(Station& s, const MessageFacts& f, std::uint
       });
     else if (same_event && total != ev.total)
       s.tally[SEG001].see(Verdict::Fail, frame, [&] {
-        return fmt("frame %llu: total %lld, but %lld in the event's earlier segments (frame %llu)", (unsigned long long)frame,
-                   (long long)total, (long long)ev.total, (unsigned long long)ev.frame);
+        return fmt("frame %llu: total %lld, but %lld in the event's earlier segments (frame %llu)",
+                   (unsigned long long)frame, (long long)total, (long long)ev.total, (unsigned long long)ev.frame);
       });
     else if (this_no >= 1 && this_no <= 64 && (ev.seen >> (this_no - 1) & 1))
       s.tally[SEG001].see(Verdict::Fail, frame, [&] {
@@ -62,7 +62,8 @@ void Judge::Impl::event_segments(Station& s) {
       if (!(ev.seen >> (i - 1) & 1)) missing += (missing.empty() ? "" : ", ") + std::to_string(i);
     if (!missing.empty())
       at(SEG002, opt.lossy ? Verdict::Inconc : Verdict::Fail,
-         fmt("segment(s) %s of %lld missing (reference time %lld)", missing.c_str(), (long long)ev.total, (long long)ev.reference));
+         fmt("segment(s) %s of %lld missing (reference time %lld)", missing.c_str(), (long long)ev.total,
+             (long long)ev.reference));
     else
       at(SEG002, Verdict::Pass, "");
   }

@@ -8,20 +8,30 @@ using namespace limits;
 
 void Judge::Impl::transport(Station& s, const capture::ItsPacket& pkt, std::uint64_t frame) {
   if (!pkt.btp)
-    s.tally[TRN001].see(Verdict::Inconc, frame, [&] { return fmt("frame %llu: a bare ITS PDU: the capture shows no BTP header", (unsigned long long)frame); });
+    s.tally[TRN001].see(Verdict::Inconc, frame, [&] {
+      return fmt("frame %llu: a bare ITS PDU: the capture shows no BTP header", (unsigned long long)frame);
+    });
   else if (pkt.btp->type != capture::BtpType::B)
-    s.tally[TRN001].see(Verdict::Fail, frame, [&] { return fmt("frame %llu: BTP-A, destination port %u", (unsigned long long)frame, pkt.btp->destination_port); });
+    s.tally[TRN001].see(Verdict::Fail, frame, [&] {
+      return fmt("frame %llu: BTP-A, destination port %u", (unsigned long long)frame, pkt.btp->destination_port);
+    });
   else if (pkt.btp->destination_port != 2009)
-    s.tally[TRN001].see(Verdict::Fail, frame, [&] { return fmt("frame %llu: BTP-B destination port %u, not 2009", (unsigned long long)frame, pkt.btp->destination_port); });
+    s.tally[TRN001].see(Verdict::Fail, frame, [&] {
+      return fmt("frame %llu: BTP-B destination port %u, not 2009", (unsigned long long)frame,
+                 pkt.btp->destination_port);
+    });
   else
     s.tally[TRN001].see(Verdict::Pass, frame, [] { return std::string(); });
   if (!pkt.gn)
-    s.tally[TRN002].see(Verdict::Inconc, frame, [&] { return fmt("frame %llu: no GeoNetworking header in the capture", (unsigned long long)frame); });
+    s.tally[TRN002].see(Verdict::Inconc, frame, [&] {
+      return fmt("frame %llu: no GeoNetworking header in the capture", (unsigned long long)frame);
+    });
   else if (pkt.gn->header_name() != "SHB")
-    s.tally[TRN002].see(Verdict::Fail, frame, [&] { return fmt("frame %llu: GeoNetworking %s, not SHB", (unsigned long long)frame, pkt.gn->header_name().c_str()); });
+    s.tally[TRN002].see(Verdict::Fail, frame, [&] {
+      return fmt("frame %llu: GeoNetworking %s, not SHB", (unsigned long long)frame, pkt.gn->header_name().c_str());
+    });
   else
     s.tally[TRN002].see(Verdict::Pass, frame, [] { return std::string(); });
 }
-
 
 }  // namespace cpm::conform

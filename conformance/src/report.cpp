@@ -26,20 +26,26 @@ std::string to_text(const Report& r) {
   for (auto& n : c.notes) s += "  note: " + n + "\n";
   std::array<std::uint64_t, 4> total{};
   for (auto& st : r.stations) {
-    s += fmt("\nstation %u (CPM v%d): %llu messages (%llu not decodable), %llu generation events (%llu segmented), frames %llu..%llu, %.1f s\n",
-             st.station, st.version, (unsigned long long)st.messages, (unsigned long long)st.undecodable,
-             (unsigned long long)st.events, (unsigned long long)st.segmented_events, (unsigned long long)st.first_frame,
-             (unsigned long long)st.last_frame, st.duration_s);
-    s += fmt("  interval between events (ms): min %s, mean %s, max %s; %llu objects listed; largest message %llu octets",
-             opt_ms(st.interval_min_ms).c_str(), opt_ms(st.interval_mean_ms).c_str(), opt_ms(st.interval_max_ms).c_str(),
-             (unsigned long long)st.objects, (unsigned long long)st.max_size);
+    s +=
+        fmt("\nstation %u (CPM v%d): %llu messages (%llu not decodable), %llu generation events (%llu segmented), "
+            "frames %llu..%llu, %.1f s\n",
+            st.station, st.version, (unsigned long long)st.messages, (unsigned long long)st.undecodable,
+            (unsigned long long)st.events, (unsigned long long)st.segmented_events, (unsigned long long)st.first_frame,
+            (unsigned long long)st.last_frame, st.duration_s);
+    s +=
+        fmt("  interval between events (ms): min %s, mean %s, max %s; %llu objects listed; largest message %llu octets",
+            opt_ms(st.interval_min_ms).c_str(), opt_ms(st.interval_mean_ms).c_str(), opt_ms(st.interval_max_ms).c_str(),
+            (unsigned long long)st.objects, (unsigned long long)st.max_size);
     if (!st.cpm_containers_length.empty()) s += "; cpmContainers length " + st.cpm_containers_length;
     if (!st.cdd.empty()) {
       s += "; CDD " + st.cdd;
       if (st.cdd_ambiguous)
-        s += fmt(" (%llu message%s decoding in both dialects%s)", (unsigned long long)st.cdd_ambiguous, st.cdd_ambiguous == 1 ? "" : "s",
-                 st.cdd_undetermined ? fmt(", %llu of them undetermined: read in CDD 3.1", (unsigned long long)st.cdd_undetermined).c_str()
-                                     : ", read in the station's dialect");
+        s += fmt(
+            " (%llu message%s decoding in both dialects%s)", (unsigned long long)st.cdd_ambiguous,
+            st.cdd_ambiguous == 1 ? "" : "s",
+            st.cdd_undetermined
+                ? fmt(", %llu of them undetermined: read in CDD 3.1", (unsigned long long)st.cdd_undetermined).c_str()
+                : ", read in the station's dialect");
     }
     s += "\n";
     for (auto& v : r.verdicts) {
@@ -48,8 +54,9 @@ std::string to_text(const Report& r) {
       s += fmt("  %-13s %-6s %s\n", v.id.c_str(), to_string(v.verdict), v.evidence.c_str());
     }
   }
-  s += fmt("\n%zu station(s), %zu verdicts: %llu PASS, %llu FAIL, %llu WARN, %llu INCONC\n", r.stations.size(), r.verdicts.size(),
-           (unsigned long long)total[0], (unsigned long long)total[3], (unsigned long long)total[2], (unsigned long long)total[1]);
+  s += fmt("\n%zu station(s), %zu verdicts: %llu PASS, %llu FAIL, %llu WARN, %llu INCONC\n", r.stations.size(),
+           r.verdicts.size(), (unsigned long long)total[0], (unsigned long long)total[3], (unsigned long long)total[2],
+           (unsigned long long)total[1]);
   return s;
 }
 

@@ -43,7 +43,8 @@ TEST(Catalogue, EveryEntryIsJudged) {
   for (int version : {1, 2}) {
     cc::Judge judge;
     std::vector<cpm::Bytes> frames;
-    for (int i = 0; i < 3; ++i) frames.push_back(cpm::testkit::bench::encode_checked(cpm::testkit::bench::make_message(version, 2)));
+    for (int i = 0; i < 3; ++i)
+      frames.push_back(cpm::testkit::bench::encode_checked(cpm::testkit::bench::make_message(version, 2)));
     for (std::size_t i = 0; i < frames.size(); ++i) {
       cpm::capture::Frame f;
       f.number = i + 1;
@@ -77,7 +78,8 @@ TEST(Catalogue, DocsConformanceMdIsTheGeneratedTable) {
   ASSERT_TRUE(in) << "docs/conformance.md missing";
   std::stringstream ss;
   ss << in.rdbuf();
-  EXPECT_EQ(ss.str(), cc::catalogue_markdown()) << "regenerate: cpm-conform --list --format markdown > docs/conformance.md";
+  EXPECT_EQ(ss.str(), cc::catalogue_markdown())
+      << "regenerate: cpm-conform --list --format markdown > docs/conformance.md";
 }
 
 TEST(Catalogue, Patterns) {

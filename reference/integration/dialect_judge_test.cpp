@@ -6,12 +6,12 @@
 
 #include <optional>
 
-#include "scene.hpp"
 #include "capture_builder.hpp"
 #include "cpm/codec.hpp"
 #include "cpm/reference/generation.hpp"
 #include "cpm/rules.hpp"
 #include "cpm/view.hpp"
+#include "scene.hpp"
 
 namespace ct = cpm::conform::test;
 using cpm::Cdd;
@@ -91,9 +91,10 @@ bool make(ct::Tx& tx, Kind kind) {
   auto* p = pedestrian(m);
   if (!p) return kind != Kind::Ambiguous;
   if (kind != Kind::Ambiguous) {
-    p->classification = kind == Kind::Ped4x   ? v2::ObjectClassDescription{vru(v2::VruSubProfilePedestrian::ordinary_pedestrian, 100)}
-                        : kind == Kind::Ped3 ? v2::ObjectClassDescription{vru(v2::VruSubProfilePedestrian::road_worker, 60)}
-                                             : v2::ObjectClassDescription{other(80)};
+    p->classification =
+        kind == Kind::Ped4x  ? v2::ObjectClassDescription{vru(v2::VruSubProfilePedestrian::ordinary_pedestrian, 100)}
+        : kind == Kind::Ped3 ? v2::ObjectClassDescription{vru(v2::VruSubProfilePedestrian::road_worker, 60)}
+                             : v2::ObjectClassDescription{other(80)};
     auto b = encoded(m, kind == Kind::Ped4x ? Cdd::V2_4_1 : Cdd::V2_1_1);
     EXPECT_TRUE(b);
     tx.payload = b.value_or(cpm::Bytes{});
@@ -104,28 +105,28 @@ bool make(ct::Tx& tx, Kind kind) {
   // reading ends one bit early; written in 3.1 (motorcyclist more confident there), the 4.x
   // reading takes one padding bit, so whichever the container's last bits allow.
   for (Cdd enc : {Cdd::V2_4_1, Cdd::V2_1_1})
-  for (std::int64_t code : {3, 5, 7, 1, 2, 4})
-    for (std::int64_t cm = 40; cm <= 70; cm += 2)
-      for (std::int64_t co = cm + 2; co <= 100; co += 3) {
-        if (enc == Cdd::V2_1_1 && code > 4) continue;  // 3.1's motorcyclist codes are 0..4 (and 15)
-        auto first = enc == Cdd::V2_4_1 ? other(co) : other(cm);
-        auto second = vru(static_cast<v2::VruSubProfileMotorcyclist>(code), enc == Cdd::V2_4_1 ? cm : co);
-        p->classification = v2::ObjectClassDescription{first, second};
-        auto b = encoded(m, enc);
-        if (!b) continue;
-        auto d = cpm::decode(*b);
-        if (!d || !d.cdd_ambiguous) continue;
-        auto d4 = cpm::decode(*b, cpm::DecodeOptions{.cdd = Cdd::V2_4_1});
-        if (!d4 || !type_a_of(d4) || type_a_of(d)) continue;
-        tx.payload = *b;
-        return true;
-      }
+    for (std::int64_t code : {3, 5, 7, 1, 2, 4})
+      for (std::int64_t cm = 40; cm <= 70; cm += 2)
+        for (std::int64_t co = cm + 2; co <= 100; co += 3) {
+          if (enc == Cdd::V2_1_1 && code > 4) continue;  // 3.1's motorcyclist codes are 0..4 (and 15)
+          auto first = enc == Cdd::V2_4_1 ? other(co) : other(cm);
+          auto second = vru(static_cast<v2::VruSubProfileMotorcyclist>(code), enc == Cdd::V2_4_1 ? cm : co);
+          p->classification = v2::ObjectClassDescription{first, second};
+          auto b = encoded(m, enc);
+          if (!b) continue;
+          auto d = cpm::decode(*b);
+          if (!d || !d.cdd_ambiguous) continue;
+          auto d4 = cpm::decode(*b, cpm::DecodeOptions{.cdd = Cdd::V2_4_1});
+          if (!d4 || !type_a_of(d4) || type_a_of(d)) continue;
+          tx.payload = *b;
+          return true;
+        }
   return false;
 }
 
 struct Capture {
   std::vector<ct::Tx> txs;
-  std::size_t ambiguous = 0;      // messages made ambiguous
+  std::size_t ambiguous = 0;          // messages made ambiguous
   std::uint64_t first_ambiguous = 0;  // its frame number (1-based)
 };
 
@@ -162,7 +163,8 @@ const cpm::conform::VerdictLine& line(const Report& r, const std::string& id) {
 std::string findings(const Report& r) {
   std::string s;
   for (auto& v : r.verdicts)
-    if (v.verdict == Verdict::Warn || v.verdict == Verdict::Fail) s += v.id + " " + to_string(v.verdict) + ": " + v.evidence + "\n";
+    if (v.verdict == Verdict::Warn || v.verdict == Verdict::Fail)
+      s += v.id + " " + to_string(v.verdict) + ": " + v.evidence + "\n";
   return s;
 }
 std::size_t count(const std::vector<ct::Tx>& txs, CddReading reading) {
@@ -278,8 +280,10 @@ TEST(JudgeDialect, AStationThatMixesDialectsFails) {
   auto& l = line(r, "CPM2-FMT-012");
   EXPECT_EQ(l.verdict, Verdict::Fail);
   EXPECT_EQ(l.first_frame, first4);
-  EXPECT_NE(l.evidence.find("frame " + std::to_string(first4) + ": decodes only in CDD 4.x"), std::string::npos) << l.evidence;
-  EXPECT_NE(l.evidence.find("frame " + std::to_string(first3) + " decodes only in CDD 3.1"), std::string::npos) << l.evidence;
+  EXPECT_NE(l.evidence.find("frame " + std::to_string(first4) + ": decodes only in CDD 4.x"), std::string::npos)
+      << l.evidence;
+  EXPECT_NE(l.evidence.find("frame " + std::to_string(first3) + " decodes only in CDD 3.1"), std::string::npos)
+      << l.evidence;
   // the rest of the capture is judged as usual: the mix is the only finding
   auto f = findings(r);
   EXPECT_EQ(f.find("CPM2-FMT-012"), 0u) << f;

@@ -35,7 +35,8 @@ std::vector<ct::Tx> run(int version, double seconds, std::size_t max_size = 1100
 
 void expect_no_fail_no_warn(const cpm::conform::Report& r) {
   for (auto& v : r.verdicts)
-    EXPECT_TRUE(v.verdict == Verdict::Pass || v.verdict == Verdict::Inconc) << v.id << " " << to_string(v.verdict) << ": " << v.evidence;
+    EXPECT_TRUE(v.verdict == Verdict::Pass || v.verdict == Verdict::Inconc)
+        << v.id << " " << to_string(v.verdict) << ": " << v.evidence;
 }
 
 }  // namespace
@@ -96,10 +97,16 @@ TEST_P(Generation, ShortClassNamesFollowTheRuleOfTheirClass) {
     const char* name;
     bool type_a;
   };
-  const std::vector<Case> cases =
-      GetParam() == 1
-          ? std::vector<Case>{{"pedestrian", true}, {"cyclist", true}, {"personGroup", true}, {"passengerCar", false}, {"moped", false}}
-          : std::vector<Case>{{"pedestrian", true}, {"bicyclist", true}, {"road-worker", true}, {"passengerCar", false}, {"moped", false}};
+  const std::vector<Case> cases = GetParam() == 1 ? std::vector<Case>{{"pedestrian", true},
+                                                                      {"cyclist", true},
+                                                                      {"personGroup", true},
+                                                                      {"passengerCar", false},
+                                                                      {"moped", false}}
+                                                  : std::vector<Case>{{"pedestrian", true},
+                                                                      {"bicyclist", true},
+                                                                      {"road-worker", true},
+                                                                      {"passengerCar", false},
+                                                                      {"moped", false}};
   cpm::reference::StationConfig c;
   c.version = GetParam();
   GenerationService g(c);
@@ -117,7 +124,9 @@ TEST_P(Generation, ShortClassNamesFollowTheRuleOfTheirClass) {
       ASSERT_TRUE(d);
       for (auto& o : cpm::view(*d.message).objects) ++n[*o.id];
     }
-  for (std::size_t i = 0; i < cases.size(); ++i) EXPECT_EQ(n[static_cast<int>(i + 1)], cases[i].type_a ? 6 : 3) << cases[i].name;
+  for (std::size_t i = 0; i < cases.size(); ++i)
+    EXPECT_EQ(n[static_cast<int>(i + 1)], cases[i].type_a ? 6 : 3) << cases[i].name;
 }
 
-INSTANTIATE_TEST_SUITE_P(Versions, Generation, ::testing::Values(1, 2), [](auto& i) { return "v" + std::to_string(i.param); });
+INSTANTIATE_TEST_SUITE_P(Versions, Generation, ::testing::Values(1, 2),
+                         [](auto& i) { return "v" + std::to_string(i.param); });

@@ -5,10 +5,10 @@
 #include <functional>
 #include <nlohmann/json.hpp>
 
-#include "scene.hpp"
 #include "capture_builder.hpp"
 #include "cpm/codec.hpp"
 #include "cpm/reference/generation.hpp"
+#include "scene.hpp"
 
 namespace ct = cpm::conform::test;
 using cpm::Message;
@@ -67,7 +67,8 @@ std::size_t n_objects(Message& m) {
   return poc ? poc->perceivedObjects.size() : 0;
 }
 bool has_sensors(Message& m) {
-  return m.index() == 0 ? p1(m).sensorInformationContainer.has_value() : container<cpm::v2::SensorInformationContainer>(m) != nullptr;
+  return m.index() == 0 ? p1(m).sensorInformationContainer.has_value()
+                        : container<cpm::v2::SensorInformationContainer>(m) != nullptr;
 }
 void drop_sensors(Message& m) {
   if (m.index() == 0) return p1(m).sensorInformationContainer.reset();
@@ -137,8 +138,10 @@ class Judge : public ::testing::TestWithParam<int> {
 TEST_P(Judge, Fmt001HeaderMessageId) {
   auto txs = base();
   mutate(txs[3], [&](Message& m) {
-    if (m.index() == 0) std::get<0>(m).header.messageID = 255;
-    else m2(m).header.messageId = 13;
+    if (m.index() == 0)
+      std::get<0>(m).header.messageID = 255;
+    else
+      m2(m).header.messageId = 13;
   });
   expect("FMT-001", txs, v() == 1 ? Verdict::Warn : Verdict::Fail);
 }
@@ -167,7 +170,8 @@ TEST_P(Judge, Fmt003NonCanonicalPadding) {
     auto b = tx.payload;
     b.back() |= 1;  // a padding bit after the PDU, where the message has some
     auto d = cpm::decode(b);
-    if (d && std::any_of(d.warnings.begin(), d.warnings.end(), [](auto& w) { return w.code == cpm::Code::NonCanonical; })) {
+    if (d &&
+        std::any_of(d.warnings.begin(), d.warnings.end(), [](auto& w) { return w.code == cpm::Code::NonCanonical; })) {
       tx.payload = b;
       made = true;
       break;
@@ -210,8 +214,10 @@ TEST_P(Judge, Fmt006NumberOfPerceivedObjects) {
   auto txs = base();
   mutate(txs[0], [&](Message& m) {
     ASSERT_GE(n_objects(m), 2u);
-    if (m.index() == 0) p1(m).numberOfPerceivedObjects = 1;
-    else container<cpm::v2::PerceivedObjectContainer>(m)->numberOfPerceivedObjects = 1;
+    if (m.index() == 0)
+      p1(m).numberOfPerceivedObjects = 1;
+    else
+      container<cpm::v2::PerceivedObjectContainer>(m)->numberOfPerceivedObjects = 1;
   });
   expect("FMT-006", txs, Verdict::Fail);
 }
@@ -219,7 +225,8 @@ TEST_P(Judge, Fmt006NumberOfPerceivedObjects) {
 TEST_P(Judge, Fmt007RepeatedObjectId) {
   auto txs = base();
   mutate(txs[0], [&](Message& m) {
-    if (m.index() == 0) (*p1(m).perceivedObjectContainer)[1].objectID = (*p1(m).perceivedObjectContainer)[0].objectID;
+    if (m.index() == 0)
+      (*p1(m).perceivedObjectContainer)[1].objectID = (*p1(m).perceivedObjectContainer)[0].objectID;
     else {
       auto& l = container<cpm::v2::PerceivedObjectContainer>(m)->perceivedObjects;
       l[1].objectId = l[0].objectId;
@@ -245,8 +252,10 @@ TEST_P(Judge, Fmt008RepeatedSensorId) {
 TEST_P(Judge, Fmt009UnknownSensorReference) {
   auto txs = base();
   mutate(txs[5], [&](Message& m) {
-    if (m.index() == 0) (*p1(m).perceivedObjectContainer)[0].sensorIDList = std::vector<std::int64_t>{9};
-    else container<cpm::v2::PerceivedObjectContainer>(m)->perceivedObjects[0].sensorIdList = std::vector<std::int64_t>{9};
+    if (m.index() == 0)
+      (*p1(m).perceivedObjectContainer)[0].sensorIDList = std::vector<std::int64_t>{9};
+    else
+      container<cpm::v2::PerceivedObjectContainer>(m)->perceivedObjects[0].sensorIdList = std::vector<std::int64_t>{9};
   });
   expect("FMT-009", txs, Verdict::Warn);
 }
@@ -257,7 +266,8 @@ TEST_P(Judge, Fmt010PerceptionRegions) {
     mutate(tx, [&](Message& m) {
       cpm::v2::PerceptionRegion r;
       r.perceptionRegionConfidence = 90;
-      r.perceptionRegionShape = cpm::v2::CircularShape{.shapeReferencePoint = std::nullopt, .radius = 500, .height = std::nullopt};
+      r.perceptionRegionShape =
+          cpm::v2::CircularShape{.shapeReferencePoint = std::nullopt, .radius = 500, .height = std::nullopt};
       r.perceivedObjectIds = std::vector<std::int64_t>{object};
       cpm::v2::WrappedCpmContainer c;
       c.containerId = 4;
@@ -298,8 +308,10 @@ TEST_P(Judge, Tim001TwoCpmsFortyMillisecondsApart) {
   auto extra = txs[10];
   extra.time_s += 0.040;
   mutate(extra, [](Message& m) {
-    if (m.index() == 0) std::get<0>(m).cpm.generationDeltaTime = (std::get<0>(m).cpm.generationDeltaTime + 40) % 65536;
-    else m2(m).payload.managementContainer.referenceTime += 40;
+    if (m.index() == 0)
+      std::get<0>(m).cpm.generationDeltaTime = (std::get<0>(m).cpm.generationDeltaTime + 40) % 65536;
+    else
+      m2(m).payload.managementContainer.referenceTime += 40;
   });
   txs.insert(txs.begin() + 11, extra);
   expect("TIM-001", txs, Verdict::Fail);
@@ -317,14 +329,18 @@ TEST_P(Judge, Tim002SilenceOfTwoAndAHalfSeconds) {
 TEST_P(Judge, Tim003ReferenceTimeBackwardsOrRepeated) {
   auto back = base(), same = base();
   mutate(back[6], [](Message& m) {
-    if (m.index() == 0) std::get<0>(m).cpm.generationDeltaTime = (std::get<0>(m).cpm.generationDeltaTime + 65536 - 2000) % 65536;
-    else m2(m).payload.managementContainer.referenceTime -= 2000;
+    if (m.index() == 0)
+      std::get<0>(m).cpm.generationDeltaTime = (std::get<0>(m).cpm.generationDeltaTime + 65536 - 2000) % 65536;
+    else
+      m2(m).payload.managementContainer.referenceTime -= 2000;
   });
   expect("TIM-003", back, Verdict::Fail);
   auto prev = msg(same[5]);
   mutate(same[6], [&](Message& m) {
-    if (m.index() == 0) std::get<0>(m).cpm.generationDeltaTime = std::get<0>(prev).cpm.generationDeltaTime;
-    else m2(m).payload.managementContainer.referenceTime = m2(prev).payload.managementContainer.referenceTime;
+    if (m.index() == 0)
+      std::get<0>(m).cpm.generationDeltaTime = std::get<0>(prev).cpm.generationDeltaTime;
+    else
+      m2(m).payload.managementContainer.referenceTime = m2(prev).payload.managementContainer.referenceTime;
   });
   expect("TIM-003", same, Verdict::Warn);
 }
@@ -339,8 +355,10 @@ TEST_P(Judge, Tim004UtcWithoutLeapSeconds) {
   for (auto& tx : unix_clock)
     mutate(tx, [&](Message& m) {
       auto unix_ms = static_cast<std::int64_t>(std::llround(tx.time_s * 1000));
-      if (m.index() == 0) std::get<0>(m).cpm.generationDeltaTime = unix_ms % 65536;
-      else m2(m).payload.managementContainer.referenceTime = unix_ms;
+      if (m.index() == 0)
+        std::get<0>(m).cpm.generationDeltaTime = unix_ms % 65536;
+      else
+        m2(m).payload.managementContainer.referenceTime = unix_ms;
     });
   auto r = ct::judge(unix_clock);
   EXPECT_EQ(verdict(r, v(), "TIM-004"), Verdict::Warn);
@@ -350,8 +368,10 @@ TEST_P(Judge, Tim004UtcWithoutLeapSeconds) {
 TEST_P(Judge, Tim005SaturatedMeasurementTime) {
   auto txs = base();
   mutate(txs[2], [](Message& m) {
-    if (m.index() == 0) (*p1(m).perceivedObjectContainer)[0].timeOfMeasurement = 1500;
-    else container<cpm::v2::PerceivedObjectContainer>(m)->perceivedObjects[0].measurementDeltaTime = -2048;
+    if (m.index() == 0)
+      (*p1(m).perceivedObjectContainer)[0].timeOfMeasurement = 1500;
+    else
+      container<cpm::v2::PerceivedObjectContainer>(m)->perceivedObjects[0].measurementDeltaTime = -2048;
   });
   expect("TIM-005", txs, Verdict::Warn);
 }
@@ -375,8 +395,12 @@ TEST_P(Judge, Cad002SensorInformationLateOrRedundant) {
   for (auto& tx : redundant)
     mutate(tx, [&](Message& m) {
       if (has_sensors(m)) return;
-      if (m.index() == 0) p1(m).sensorInformationContainer = p1(first).sensorInformationContainer;
-      else m2(m).payload.cpmContainers.push_back(*std::find_if(m2(first).payload.cpmContainers.begin(), m2(first).payload.cpmContainers.end(), [](auto& c) { return c.containerId == 3; }));
+      if (m.index() == 0)
+        p1(m).sensorInformationContainer = p1(first).sensorInformationContainer;
+      else
+        m2(m).payload.cpmContainers.push_back(*std::find_if(m2(first).payload.cpmContainers.begin(),
+                                                            m2(first).payload.cpmContainers.end(),
+                                                            [](auto& c) { return c.containerId == 3; }));
     });
   expect("CAD-002", redundant, Verdict::Warn);
 }
@@ -507,7 +531,8 @@ TEST_P(Judge, Seg001And002And004Segments) {
     mutate(txs[1], [&](Message& m) {
       if (m.index() == 0) {
         auto& src = *p1(first).perceivedObjectContainer;
-        p1(m).perceivedObjectContainer->push_back(*std::find_if(src.begin(), src.end(), [&](auto& o) { return o.objectID == id; }));
+        p1(m).perceivedObjectContainer->push_back(
+            *std::find_if(src.begin(), src.end(), [&](auto& o) { return o.objectID == id; }));
       } else {
         auto& src = container<cpm::v2::PerceivedObjectContainer>(first)->perceivedObjects;
         container<cpm::v2::PerceivedObjectContainer>(m)->perceivedObjects.push_back(
@@ -577,4 +602,5 @@ TEST_P(Judge, OnlyAndReportFormats) {
   EXPECT_NE(cpm::conform::to_text(r).find("station 77"), std::string::npos);
 }
 
-INSTANTIATE_TEST_SUITE_P(Versions, Judge, ::testing::Values(1, 2), [](auto& i) { return "v" + std::to_string(i.param); });
+INSTANTIATE_TEST_SUITE_P(Versions, Judge, ::testing::Values(1, 2),
+                         [](auto& i) { return "v" + std::to_string(i.param); });

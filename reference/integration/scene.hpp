@@ -11,7 +11,8 @@ namespace cpm::reference::test {
 
 inline std::vector<PerceivedObject> scene(double t, int version, int extra_static = 0) {
   std::vector<PerceivedObject> v;
-  auto add = [&](std::int64_t id, double x, double y, double vx, double vy, const char* cls1, const char* cls2, double first_seen) {
+  auto add = [&](std::int64_t id, double x, double y, double vx, double vy, const char* cls1, const char* cls2,
+                 double first_seen) {
     PerceivedObject o;
     o.id = id, o.x_m = x, o.y_m = y, o.vx_mps = vx, o.vy_mps = vy;
     o.class_name = version == 1 ? cls1 : cls2;
@@ -27,7 +28,8 @@ inline std::vector<PerceivedObject> scene(double t, int version, int extra_stati
   }
   add(4, 5, -20 + 1.4 * t, 0, 1.4, "person/pedestrian", "vru/pedestrian", 0);
   if (t >= 5 && t < 15) add(5, -30 + 5 * (t - 5), 6, 5, 0, "person/cyclist", "vru/bicyclistAndLightVruVehicle", 5);
-  for (int i = 0; i < extra_static; ++i) add(100 + i, -40 + 2.0 * i, 30, 0, 0, "vehicle/passengerCar", "vehicle/passengerCar", 0);
+  for (int i = 0; i < extra_static; ++i)
+    add(100 + i, -40 + 2.0 * i, 30, 0, 0, "vehicle/passengerCar", "vehicle/passengerCar", 0);
   return v;
 }
 

@@ -32,9 +32,11 @@ int main(int argc, char** argv) {
   cpm::Message m = cpm::testkit::bench::make_message(version, objects);
   const cpm::capture::Timestamp start{1'717'200'000, 0};  // 2024-06-01, as the scene's reference time
   for (long i = 0; i < frames; ++i) {
-    if (auto* m1 = std::get_if<cpm::v1::CPM>(&m)) m1->cpm.generationDeltaTime = (i * 100) % 65536;
-    else std::get<cpm::v2::CollectivePerceptionMessage>(m).payload.managementContainer.referenceTime =
-        cpm::testkit::bench::kReferenceTime + i * 100;
+    if (auto* m1 = std::get_if<cpm::v1::CPM>(&m))
+      m1->cpm.generationDeltaTime = (i * 100) % 65536;
+    else
+      std::get<cpm::v2::CollectivePerceptionMessage>(m).payload.managementContainer.referenceTime =
+          cpm::testkit::bench::kReferenceTime + i * 100;
     cpm::Bytes bytes = cpm::testkit::bench::encode_checked(m);
     cpm::capture::Timestamp t{start.seconds + i / 10, static_cast<std::uint32_t>((i % 10) * 100'000'000)};
     cpm::capture::FrameSpec spec;

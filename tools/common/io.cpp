@@ -227,7 +227,8 @@ AtomicFile::~AtomicFile() {
 
 bool AtomicFile::open(const std::string& path, std::string& error) {
   path_ = path;
-  struct stat st {}, target {};
+  struct stat st {
+  }, target{};
   if (::lstat(path.c_str(), &st) == 0 && !S_ISREG(st.st_mode)) {
     // Not a plain file: a symlink (a rename would replace the link, not what it points to),
     // a device (/dev/null, /dev/full; a rename would put a file in its place), a FIFO. It is
@@ -285,8 +286,10 @@ bool AtomicFile::commit(std::string& error) {
   // The first failure's errno: fclose() after a failed fflush() may succeed and change it.
   // Written in place (no temporary file): nothing to fsync (a device or FIFO cannot).
   int err = 0;
-  if (std::fflush(file_) != 0) err = errno;
-  else if (!temp_.empty() && ::fsync(::fileno(file_)) != 0) err = errno;
+  if (std::fflush(file_) != 0)
+    err = errno;
+  else if (!temp_.empty() && ::fsync(::fileno(file_)) != 0)
+    err = errno;
   if (std::fclose(file_) != 0 && err == 0) err = errno;
   file_ = nullptr;
   if (err != 0) {

@@ -19,15 +19,21 @@ using namespace cpm::tools;
 std::string catalogue_text() {
   std::string s;
   for (auto& t : cpm::conform::catalogue())
-    s += std::string(t.id) + "  " + std::string(t.group) + "  " + std::string(t.clause) + "\n    " + std::string(t.requirement) + "\n";
+    s += std::string(t.id) + "  " + std::string(t.group) + "  " + std::string(t.clause) + "\n    " +
+         std::string(t.requirement) + "\n";
   return s;
 }
 
 std::string catalogue_json() {
   auto j = nlohmann::json::array();
   for (auto& t : cpm::conform::catalogue())
-    j.push_back({{"id", t.id}, {"version", t.version}, {"group", t.group}, {"clause", t.clause},
-                 {"requirement", t.requirement}, {"observation", t.observation}, {"verdicts", t.verdicts}});
+    j.push_back({{"id", t.id},
+                 {"version", t.version},
+                 {"group", t.group},
+                 {"clause", t.clause},
+                 {"requirement", t.requirement},
+                 {"observation", t.observation},
+                 {"verdicts", t.verdicts}});
   return j.dump(1) + "\n";
 }
 
@@ -58,26 +64,32 @@ int main(int argc, char** argv) {
   bool lossy = false, list = false;
   std::vector<std::string> only, files;
   std::size_t max_size = 0;
-  app.add_option("--format", format, "text: a summary per station and one line per test purpose; json: {\"capture\", \"stations\",\n"
-                                     "\"verdicts\": [{\"id\", \"clause\", \"station\", \"verdict\", \"count\", \"first_frame\", \"evidence\"}]};\n"
-                                     "markdown (--list only): the catalogue table")
+  app.add_option(
+         "--format", format,
+         "text: a summary per station and one line per test purpose; json: {\"capture\", \"stations\",\n"
+         "\"verdicts\": [{\"id\", \"clause\", \"station\", \"verdict\", \"count\", \"first_frame\", \"evidence\"}]};\n"
+         "markdown (--list only): the catalogue table")
       ->check(CLI::IsMember({"text", "json", "markdown"}))
       ->capture_default_str();
-  app.add_option("--version", version, "auto: each CPM's header.protocolVersion decides; 1 or 2: judge every CPM as that version")
+  app.add_option("--version", version,
+                 "auto: each CPM's header.protocolVersion decides; 1 or 2: judge every CPM as that version")
       ->check(CLI::IsMember({"auto", "1", "2"}))
       ->capture_default_str();
   std::string cdd = "auto";
-  app.add_option("--cdd", cdd, "CPM v2's CDD dialect: auto: each station's, from its messages that decode in only one\n"
-                               "(reported in the station summary; mixing them FAILs CPM2-FMT-012); 2.1.1 (CDD 3.1, what\n"
-                               "TS 103 324 imports) or 2.4.1 (CDD 4.x, V2.2.1 to V2.4.1): read every v2 CPM in that one")
+  app.add_option("--cdd", cdd,
+                 "CPM v2's CDD dialect: auto: each station's, from its messages that decode in only one\n"
+                 "(reported in the station summary; mixing them FAILs CPM2-FMT-012); 2.1.1 (CDD 3.1, what\n"
+                 "TS 103 324 imports) or 2.4.1 (CDD 4.x, V2.2.1 to V2.4.1): read every v2 CPM in that one")
       ->check(CLI::IsMember({"auto", "2.1.1", "2.4.1"}))
       ->capture_default_str();
   app.add_flag("--lossy", lossy, "The capture may miss frames: verdicts a lost frame could explain become INCONC");
-  app.add_option("--only", only, "Only the test purposes whose id matches PATTERN (* and ?), e.g. 'CPM2-TIM-*'; repeatable")
+  app.add_option("--only", only,
+                 "Only the test purposes whose id matches PATTERN (* and ?), e.g. 'CPM2-TIM-*'; repeatable")
       ->type_name("PATTERN")
       ->allow_extra_args(false)
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
-  auto* max_opt = app.add_option("--max-size", max_size, "MTU_CPM in octets: a larger CPM FAILs CPMn-SEG-003 (without it: WARN above 1100)")
+  auto* max_opt = app.add_option("--max-size", max_size,
+                                 "MTU_CPM in octets: a larger CPM FAILs CPMn-SEG-003 (without it: WARN above 1100)")
                       ->check(CLI::Range(1, 65535));
   app.add_flag("--list", list, "Print the catalogue of test purposes (text, json or markdown) and exit");
   app.add_option("CAPTURE", files, "pcap or pcapng files; - for standard input");
@@ -88,7 +100,9 @@ int main(int argc, char** argv) {
     return rc == 0 ? kOk : kUsage;
   }
   if (list) {
-    const std::string s = format == "json" ? catalogue_json() : format == "markdown" ? cpm::conform::catalogue_markdown() : catalogue_text();
+    const std::string s = format == "json"       ? catalogue_json()
+                          : format == "markdown" ? cpm::conform::catalogue_markdown()
+                                                 : catalogue_text();
     return write_all(s) ? kOk : kUsage;
   }
   if (format == "markdown") {

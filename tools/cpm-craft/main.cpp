@@ -57,7 +57,8 @@ struct Item {
 };
 
 std::optional<cpm::capture::Timestamp> parse_time(const json& t, const std::string& where) {
-  if (!t.is_number() && !t.is_string()) throw Failure{kInvalid, where + ": time: expected seconds since 1970 (a number)"};
+  if (!t.is_number() && !t.is_string())
+    throw Failure{kInvalid, where + ": time: expected seconds since 1970 (a number)"};
   // Text keeps every nanosecond of "1700000000.123456789"; a double would not.
   std::string s = t.is_string() ? t.get<std::string>() : t.dump();
   long long sec = 0;
@@ -68,7 +69,8 @@ std::optional<cpm::capture::Timestamp> parse_time(const json& t, const std::stri
   if (i < s.size() && s[i] == '-') neg = true, ++i;
   std::size_t start = i;
   while (i < s.size() && std::isdigit(static_cast<unsigned char>(s[i]))) sec = sec * 10 + (s[i++] - '0');
-  if (i == start || neg || sec > 4294967295LL) throw Failure{kInvalid, where + ": time: \"" + s + "\" is not a time from 1970 to 2106 in seconds"};
+  if (i == start || neg || sec > 4294967295LL)
+    throw Failure{kInvalid, where + ": time: \"" + s + "\" is not a time from 1970 to 2106 in seconds"};
   if (i < s.size() && s[i] == '.') {
     ++i;
     while (i < s.size() && std::isdigit(static_cast<unsigned char>(s[i]))) {
@@ -151,22 +153,28 @@ class Crafter {
       if (j.contains("cpm") && !j.contains("header")) {
         // A line as cpm-dump --format jer prints it for a capture.
         for (auto m = j.begin(); m != j.end(); ++m) {
-          static const char* known[] = {"cpm",    "frame",  "gnSource", "gnHeader", "btpPort",
-                                        "signed", "cpmContainersLength", "cdd"};
+          static const char* known[] = {
+              "cpm", "frame", "gnSource", "gnHeader", "btpPort", "signed", "cpmContainersLength", "cdd"};
           if (std::find_if(std::begin(known), std::end(known), [&](const char* k) { return m.key() == k; }) ==
               std::end(known))
             throw Failure{kInvalid, where + ": unknown member \"" + m.key() + "\" beside \"cpm\""};
         }
         if (auto g = j.find("gnSource"); g != j.end()) it.source = parse_gn_address(*g, where);
         if (auto f = j.find("cpmContainersLength"); f != j.end()) {
-          if (*f == "with-extension-bit") it.form = cpm::CpmContainersLength::WithExtensionBit;
-          else if (*f == "without-extension-bit") it.form = cpm::CpmContainersLength::WithoutExtensionBit;
-          else throw Failure{kInvalid, where + ": cpmContainersLength: " + f->dump()};
+          if (*f == "with-extension-bit")
+            it.form = cpm::CpmContainersLength::WithExtensionBit;
+          else if (*f == "without-extension-bit")
+            it.form = cpm::CpmContainersLength::WithoutExtensionBit;
+          else
+            throw Failure{kInvalid, where + ": cpmContainersLength: " + f->dump()};
         }
         if (auto c = j.find("cdd"); c != j.end()) {
-          if (*c == "4.x") it.cdd = cpm::Cdd::V2_4_1;
-          else if (*c == "3.1" || *c == "either") it.cdd = cpm::Cdd::V2_1_1;
-          else throw Failure{kInvalid, where + ": cdd: " + c->dump() + " (expected \"3.1\", \"4.x\" or \"either\")"};
+          if (*c == "4.x")
+            it.cdd = cpm::Cdd::V2_4_1;
+          else if (*c == "3.1" || *c == "either")
+            it.cdd = cpm::Cdd::V2_1_1;
+          else
+            throw Failure{kInvalid, where + ": cdd: " + c->dump() + " (expected \"3.1\", \"4.x\" or \"either\")"};
         }
         cpm_value = &j["cpm"];
       }
@@ -181,14 +189,16 @@ class Crafter {
     it.message = std::move(*r.message);
     cpm::EncodeOptions eo;
     eo.strict = opt_.strict;
-    eo.cpm_containers_length = opt_.form ? (*opt_.form == "with-extension-bit" ? cpm::CpmContainersLength::WithExtensionBit
-                                                                              : cpm::CpmContainersLength::WithoutExtensionBit)
-                                         : it.form.value_or(cpm::CpmContainersLength::WithoutExtensionBit);
-    eo.cdd = opt_.cdd == "2.4.1" ? cpm::Cdd::V2_4_1
+    eo.cpm_containers_length =
+        opt_.form ? (*opt_.form == "with-extension-bit" ? cpm::CpmContainersLength::WithExtensionBit
+                                                        : cpm::CpmContainersLength::WithoutExtensionBit)
+                  : it.form.value_or(cpm::CpmContainersLength::WithoutExtensionBit);
+    eo.cdd = opt_.cdd == "2.4.1"   ? cpm::Cdd::V2_4_1
              : opt_.cdd == "2.1.1" ? cpm::Cdd::V2_1_1
                                    : it.cdd.value_or(cpm::Cdd::V2_1_1);
     auto e = cpm::encode(it.message, eo);
-    for (auto& w : e.warnings) std::fprintf(stderr, "cpm-craft: %s: %s (encoded anyway)\n", where.c_str(), w.to_string().c_str());
+    for (auto& w : e.warnings)
+      std::fprintf(stderr, "cpm-craft: %s: %s (encoded anyway)\n", where.c_str(), w.to_string().c_str());
     if (!e) throw Failure{kInvalid, where + ": " + e.error->to_string() + (opt_.strict ? " (--strict)" : "")};
     it.bytes = std::move(*e.bytes);
     return it;
@@ -221,8 +231,12 @@ cpm::capture::FrameSpec frame_spec(const Item& it) {
   } else {
     s.source.manual = false;
     s.source.station_type = static_cast<std::uint8_t>(station_type & 31);
-    s.source.mid = {0x02, 0x00, static_cast<std::uint8_t>(id >> 24), static_cast<std::uint8_t>(id >> 16),
-                    static_cast<std::uint8_t>(id >> 8), static_cast<std::uint8_t>(id)};
+    s.source.mid = {0x02,
+                    0x00,
+                    static_cast<std::uint8_t>(id >> 24),
+                    static_cast<std::uint8_t>(id >> 16),
+                    static_cast<std::uint8_t>(id >> 8),
+                    static_cast<std::uint8_t>(id)};
   }
   // "unavailable" codes (900000001, 1800000001) do not fit a GN position; send 0.
   s.latitude = std::abs(lat) <= 900000000 ? static_cast<std::int32_t>(lat) : 0;
@@ -249,7 +263,8 @@ void write_output(const Options& o, std::vector<Item>& items) {
     bool first = true;
     for (auto& it : items) {
       // Frames without a time follow the previous one at the CPM's 10 Hz.
-      if (it.time) t = *it.time;
+      if (it.time)
+        t = *it.time;
       else if (!first) {
         t.nanoseconds += 100'000'000;
         if (t.nanoseconds >= 1'000'000'000) t.nanoseconds -= 1'000'000'000, ++t.seconds;
@@ -297,7 +312,9 @@ int main(int argc, char** argv) {
       "Exit status: 0 written; 1 an input is not a valid CPM (nothing written); 2 usage or I/O error.",
       "cpm-craft"};
   Options o;
-  app.add_option("--from", o.from, "Input kind: jer or physical")->required()->check(CLI::IsMember({"jer", "physical"}));
+  app.add_option("--from", o.from, "Input kind: jer or physical")
+      ->required()
+      ->check(CLI::IsMember({"jer", "physical"}));
   app.add_option("FILE", o.input, "Input file; - for standard input")->required();
   app.add_option("--format", o.format,
                  "uper: one bare UPER message; hex: one line of hex per CPM; pcap: Ethernet + GeoNetworking\n"

@@ -77,9 +77,8 @@ class Obj {
         fail(member(path_, it.key()), "unknown member \"" + it.key() + "\" (allowed here: " + names + ")");
       }
       if (!(found->versions & version))
-        fail(member(path_, it.key()),
-             "\"" + it.key() + "\" is not carried by a v" + std::to_string(version) + " CPM (" +
-                 (version == 1 ? "TR 103 562" : "TS 103 324") + ")");
+        fail(member(path_, it.key()), "\"" + it.key() + "\" is not carried by a v" + std::to_string(version) +
+                                          " CPM (" + (version == 1 ? "TR 103 562" : "TS 103 324") + ")");
     }
   }
   const std::string& path() const { return path_; }
@@ -175,7 +174,8 @@ struct Reader {
     if (s) {
       std::string sp = o.at(nm[3]);
       array(*s, sp, n, n);
-      for (std::size_t i = 0; i < n; ++i) sig.push_back((*s)[i].is_null() ? Sigma{kNaN} : number((*s)[i], element(sp, i)));
+      for (std::size_t i = 0; i < n; ++i)
+        sig.push_back((*s)[i].is_null() ? Sigma{kNaN} : number((*s)[i], element(sp, i)));
     } else if (c) {
       std::string cp = o.at(nm[4]);
       array(*c, cp, n, n);
@@ -188,8 +188,9 @@ struct Reader {
   }
 
   physical::ReferencePosition reference_position(const json& j, const std::string& path) {
-    Obj o(j, path, version,
-          {{"latitude_deg"}, {"longitude_deg"}, {"altitude_m"}, {"altitude_sigma_m"}, {"covariance_m2"}, {"ellipse95"}});
+    Obj o(
+        j, path, version,
+        {{"latitude_deg"}, {"longitude_deg"}, {"altitude_m"}, {"altitude_sigma_m"}, {"covariance_m2"}, {"ellipse95"}});
     physical::ReferencePosition rp;
     rp.latitude_deg = number(o.req("latitude_deg"), o.at("latitude_deg"));
     rp.longitude_deg = number(o.req("longitude_deg"), o.at("longitude_deg"));
@@ -248,14 +249,22 @@ struct Reader {
   template <class S>
   S sensor(const json& j, const std::string& path) {
     Obj o(j, path, version,
-          {{"id"}, {"type"}, {"range_m"}, {"horizontalOpeningAngle_deg"}, {"verticalOpeningAngle_deg"}, {"mounting_m"},
-           {"regionConfidence"}, {"shadowingApplies", kV2}});
+          {{"id"},
+           {"type"},
+           {"range_m"},
+           {"horizontalOpeningAngle_deg"},
+           {"verticalOpeningAngle_deg"},
+           {"mounting_m"},
+           {"regionConfidence"},
+           {"shadowingApplies", kV2}});
     S s;
     s.id = integer(o.req("id"), o.at("id"));
     s.type = named(o.req("type"), o.at("type"), physical::sensor_types(version), physical::sensor_type, "SensorType");
     s.range_m = number(o.opt("range_m"), o.at("range_m"));
-    if (const json* h = o.opt("horizontalOpeningAngle_deg")) s.horizontal_opening_angle_deg = opening(*h, o.at("horizontalOpeningAngle_deg"));
-    if (const json* v = o.opt("verticalOpeningAngle_deg")) s.vertical_opening_angle_deg = opening(*v, o.at("verticalOpeningAngle_deg"));
+    if (const json* h = o.opt("horizontalOpeningAngle_deg"))
+      s.horizontal_opening_angle_deg = opening(*h, o.at("horizontalOpeningAngle_deg"));
+    if (const json* v = o.opt("verticalOpeningAngle_deg"))
+      s.vertical_opening_angle_deg = opening(*v, o.at("verticalOpeningAngle_deg"));
     if (const json* m = o.opt("mounting_m")) {
       Obj mo(*m, o.at("mounting_m"), version, {{"x"}, {"y"}, {"z"}});
       physical::Mounting mt;
@@ -264,7 +273,8 @@ struct Reader {
       mt.z = number(mo.opt("z"), mo.at("z"));
       s.mounting_m = mt;
     }
-    if (const json* c = o.opt("regionConfidence")) s.region_confidence = c->is_null() ? kNaN : number(*c, o.at("regionConfidence"));
+    if (const json* c = o.opt("regionConfidence"))
+      s.region_confidence = c->is_null() ? kNaN : number(*c, o.at("regionConfidence"));
     if constexpr (requires { s.shadowing_applies; })
       if (const json* sh = o.opt("shadowingApplies")) s.shadowing_applies = boolean(*sh, o.at("shadowingApplies"));
     return s;
@@ -289,18 +299,29 @@ struct Reader {
   template <class O>
   O object(const json& j, const std::string& path) {
     Obj o(j, path, version,
-          {{"id"}, {"measurementTimeOffset_s"}, {"age_s"}, {"position"}, {"velocity"}, {"acceleration"}, {"yaw"},
-           {"yawRate", kV2}, {"dimensions"}, {"classification"}, {"quality"}, {"sensorIds"}});
+          {{"id"},
+           {"measurementTimeOffset_s"},
+           {"age_s"},
+           {"position"},
+           {"velocity"},
+           {"acceleration"},
+           {"yaw"},
+           {"yawRate", kV2},
+           {"dimensions"},
+           {"classification"},
+           {"quality"},
+           {"sensorIds"}});
     O ob;
     ob.id = integer(o.req("id"), o.at("id"));
     ob.measurement_time_offset_s = number(o.opt("measurementTimeOffset_s"), o.at("measurementTimeOffset_s"));
     ob.age_s = number(o.opt("age_s"), o.at("age_s"));
     if (const json* q = o.opt("quality"))  // v1 sends a null quality as unavailable(101); v2 has no such code
       ob.quality = version == 1 && q->is_null() ? kNaN : number(*q, o.at("quality"));
-    ob.position = vec<physical::Position>(o.req("position"), o.at("position"),
-                                          {"x_m", "y_m", "z_m", "sigma_m", "covariance_m2"});
+    ob.position =
+        vec<physical::Position>(o.req("position"), o.at("position"), {"x_m", "y_m", "z_m", "sigma_m", "covariance_m2"});
     if (const json* v = o.opt("velocity"))
-      ob.velocity = vec<physical::Velocity>(*v, o.at("velocity"), {"x_mps", "y_mps", "z_mps", "sigma_mps", "covariance_m2ps2"});
+      ob.velocity =
+          vec<physical::Velocity>(*v, o.at("velocity"), {"x_mps", "y_mps", "z_mps", "sigma_mps", "covariance_m2ps2"});
     if (const json* a = o.opt("acceleration"))
       ob.acceleration = vec<physical::Acceleration>(*a, o.at("acceleration"),
                                                     {"x_mps2", "y_mps2", "z_mps2", "sigma_mps2", "covariance_m2ps4"});
@@ -316,7 +337,8 @@ struct Reader {
         ob.yaw_rate_sigma_deg_per_s = sigma(ro.opt("sigma_degps"), ro.at("sigma_degps"));
       }
     if (const json* d = o.opt("dimensions")) {
-      Obj dob(*d, o.at("dimensions"), version, {{"x_m"}, {"y_m"}, {"z_m"}, {"x_sigma_m"}, {"y_sigma_m"}, {"z_sigma_m"}});
+      Obj dob(*d, o.at("dimensions"), version,
+              {{"x_m"}, {"y_m"}, {"z_m"}, {"x_sigma_m"}, {"y_sigma_m"}, {"z_sigma_m"}});
       ob.size_x_m = number(dob.opt("x_m"), dob.at("x_m"));
       ob.size_y_m = number(dob.opt("y_m"), dob.at("y_m"));
       ob.size_z_m = number(dob.opt("z_m"), dob.at("z_m"));
@@ -327,7 +349,8 @@ struct Reader {
     if (const json* c = o.opt("classification")) ob.classes = classification(*c, o.at("classification"));
     if (const json* s = o.opt("sensorIds")) {
       array(*s, o.at("sensorIds"), 1, 128);  // SensorIdList SIZE(1..128, ...)
-      for (std::size_t i = 0; i < s->size(); ++i) ob.sensor_ids.push_back(integer((*s)[i], element(o.at("sensorIds"), i)));
+      for (std::size_t i = 0; i < s->size(); ++i)
+        ob.sensor_ids.push_back(integer((*s)[i], element(o.at("sensorIds"), i)));
     }
     return ob;
   }
@@ -349,8 +372,10 @@ struct Reader {
     const json* gdt = root.opt("generationDeltaTime_ms");
     int given = (ms != nullptr) + (s != nullptr) + (gdt != nullptr);
     if (given != 1)
-      fail(root.path(), given == 0 ? "missing the time: one of \"timestamp_ms\", \"timestamp_s\" (v1 also \"generationDeltaTime_ms\")"
-                                   : "give only one of \"timestamp_ms\", \"timestamp_s\", \"generationDeltaTime_ms\"");
+      fail(root.path(),
+           given == 0
+               ? "missing the time: one of \"timestamp_ms\", \"timestamp_s\" (v1 also \"generationDeltaTime_ms\")"
+               : "give only one of \"timestamp_ms\", \"timestamp_s\", \"generationDeltaTime_ms\"");
     if (ms) c.timestamp_ms = integer(*ms, root.at("timestamp_ms"));
     if (s) {  // the seconds are JSON's convenience: rounded to the model's ms here
       double x = number(*s, root.at("timestamp_s"));
@@ -360,15 +385,17 @@ struct Reader {
     }
     if constexpr (std::is_same_v<C, physical::v1::Cpm>) {
       if (gdt) c.generation_delta_time_ms = integer(*gdt, root.at("generationDeltaTime_ms"));
-      c.station_type = named(root.req("stationType"), root.at("stationType"), physical::station_types(),
-                             [](std::string_view n, int) { return physical::station_type(n); }, "StationType");
+      c.station_type = named(
+          root.req("stationType"), root.at("stationType"), physical::station_types(),
+          [](std::string_view n, int) { return physical::station_type(n); }, "StationType");
     }
     c.reference_position = reference_position(root.req("referencePosition"), root.at("referencePosition"));
     // Before reading either, as the model would (its own check stays for programs).
     if (root.has("originatingVehicle") && root.has("originatingRsu"))
       fail(root.path(), "give at most one of \"originatingVehicle\" and \"originatingRsu\"");
     if (const json* v = root.opt("originatingVehicle"))
-      c.originating_vehicle = originating_vehicle<typename decltype(c.originating_vehicle)::value_type>(*v, root.at("originatingVehicle"));
+      c.originating_vehicle =
+          originating_vehicle<typename decltype(c.originating_vehicle)::value_type>(*v, root.at("originatingVehicle"));
     if (const json* r = root.opt("originatingRsu")) c.originating_rsu = originating_rsu(*r, root.at("originatingRsu"));
     if (const json* ss = root.opt("sensors")) {
       array(*ss, root.at("sensors"), 0, 128);
@@ -378,7 +405,8 @@ struct Reader {
     if (const json* os = root.opt("perceivedObjects")) {
       array(*os, root.at("perceivedObjects"), 0, 255);
       for (std::size_t i = 0; i < os->size(); ++i)
-        c.objects.push_back(object<typename decltype(c.objects)::value_type>((*os)[i], element(root.at("perceivedObjects"), i)));
+        c.objects.push_back(
+            object<typename decltype(c.objects)::value_type>((*os)[i], element(root.at("perceivedObjects"), i)));
       if constexpr (std::is_same_v<C, physical::v2::Cpm>) c.perceived_object_container = true;
     }
     c.number_of_perceived_objects = integer(root.opt("numberOfPerceivedObjects"), root.at("numberOfPerceivedObjects"));
@@ -399,9 +427,19 @@ PhysicalDocument read(const nlohmann::json& j, std::map<std::string, std::string
                           " is outside the CPM versions (1: TR 103 562, 2: TS 103 324) (1..2)");
     rd.version = static_cast<int>(version);
     Obj root(j, "", rd.version,
-             {{"version"}, {"stationId"}, {"stationType", kV1}, {"timestamp_ms"}, {"timestamp_s"},
-              {"generationDeltaTime_ms", kV1}, {"referencePosition"}, {"originatingVehicle"}, {"originatingRsu"},
-              {"sensors"}, {"perceivedObjects"}, {"numberOfPerceivedObjects"}, {"allowRepeatedIds"}});
+             {{"version"},
+              {"stationId"},
+              {"stationType", kV1},
+              {"timestamp_ms"},
+              {"timestamp_s"},
+              {"generationDeltaTime_ms", kV1},
+              {"referencePosition"},
+              {"originatingVehicle"},
+              {"originatingRsu"},
+              {"sensors"},
+              {"perceivedObjects"},
+              {"numberOfPerceivedObjects"},
+              {"allowRepeatedIds"}});
     if (rd.version == 1)
       out.model = rd.document<physical::v1::Cpm>(root);
     else

@@ -8,8 +8,8 @@
 #include <CLI/CLI.hpp>
 #include <cerrno>
 #include <chrono>
-#include <cstring>
 #include <cstdio>
+#include <cstring>
 #include <optional>
 #include <string>
 #include <vector>
@@ -64,8 +64,10 @@ class Dumper {
     if (o.cdd != "auto") dopt_.cdd = o.cdd == "2.4.1" ? cpm::Cdd::V2_4_1 : cpm::Cdd::V2_1_1;
     eopt_.cpm_containers_length = o.form == "with-extension-bit" ? cpm::CpmContainersLength::WithExtensionBit
                                                                  : cpm::CpmContainersLength::WithoutExtensionBit;
-    if (o.btp_port == "any") filter_.btp_port.reset();
-    else filter_.btp_port = static_cast<std::uint16_t>(std::stoul(o.btp_port));
+    if (o.btp_port == "any")
+      filter_.btp_port.reset();
+    else
+      filter_.btp_port = static_cast<std::uint16_t>(std::stoul(o.btp_port));
     progress_ = o.progress == "always" || (o.progress == "auto" && ::isatty(2));
   }
 
@@ -91,7 +93,8 @@ class Dumper {
       got += static_cast<std::size_t>(n);
     }
     head.resize(got);
-    if (err.empty() && cpm::capture::is_capture_magic({reinterpret_cast<const unsigned char*>(head.data()), head.size()})) {
+    if (err.empty() &&
+        cpm::capture::is_capture_magic({reinterpret_cast<const unsigned char*>(head.data()), head.size()})) {
       capture(name, label, head, fd);
       return;
     }
@@ -115,11 +118,13 @@ class Dumper {
 
   void problem(int code, const std::string& text) {
     if (out_.failed) return;  // stopped: standard output is gone
-    out_.flush();  // keep stdout and stderr in order on a terminal
+    out_.flush();             // keep stdout and stderr in order on a terminal
     std::fflush(stdout);
     std::fprintf(stderr, "cpm-dump: %s\n", text.c_str());
-    if (code == kUsage) status = kUsage;
-    else if (status == kOk) status = kInvalid;
+    if (code == kUsage)
+      status = kUsage;
+    else if (status == kOk)
+      status = kInvalid;
   }
 
   // One bare message: UPER bytes, or the same as hex text.
@@ -177,8 +182,10 @@ class Dumper {
     // Names, value forms and re-encoding follow the dialect the message was read in.
     const cpm::Cdd names = cpm::names_of(cdd.value_or(cpm::CddReading::Either));
     auto jer = [&] {
-      if (r) cpm::append_jer(o, *r->message, names);
-      else cpm::append_jer(o, *l);
+      if (r)
+        cpm::append_jer(o, *r->message, names);
+      else
+        cpm::append_jer(o, *l);
     };
     if (opt_.format == "jer") {
       if (f) {
@@ -235,15 +242,17 @@ class Dumper {
         o += cpm::to_xer(*r->message, names);
       } else {
         o += "# " + about + "\n";
-        if (r) cpm::append_text(o, *r->message, 0, names);
-        else cpm::append_text(o, *l, 0);
+        if (r)
+          cpm::append_text(o, *r->message, 0, names);
+        else
+          cpm::append_text(o, *l, 0);
       }
     } else {
       if (l)
         return problem(kInvalid, label + ": not re-encoded (--format " + opt_.format + "): " +
                                      (l->stopped ? "reading stopped before its end"
-                                                 : "it breaks its constraints (" + std::to_string(l->violations.size()) +
-                                                       " violations)"));
+                                                 : "it breaks its constraints (" +
+                                                       std::to_string(l->violations.size()) + " violations)"));
       const cpm::Message& m = *r->message;
       cpm::EncodeOptions eopt = eopt_;
       eopt.cdd = names;
@@ -276,7 +285,8 @@ class Dumper {
   void capture(const std::string& name, const std::string& label, const std::string& head, int fd) {
     if (opt_.format == "uper") {
       if (name != "-") ::close(fd);
-      return problem(kUsage, label + ": --format uper writes one bare message; for a capture use hex, jer, xer or text");
+      return problem(kUsage,
+                     label + ": --format uper writes one bare message; for a capture use hex, jer, xer or text");
     }
     auto opened = name == "-" ? cpm::capture::CaptureReader::open(stdin_with_prefix(head), "<stdin>")
                               : cpm::capture::CaptureReader::open(input_file(fd, head), name);
@@ -318,8 +328,9 @@ class Dumper {
       std::fprintf(stderr, "cpm-dump: %s: %llu frames, %llu CPMs\n", label.c_str(),
                    static_cast<unsigned long long>(reader.frames_read()), static_cast<unsigned long long>(cpms));
     }
-    if (reader.error()) problem(kInvalid, label + ": capture damaged after frame " +
-                                              std::to_string(reader.frames_read()) + ": " + *reader.error());
+    if (reader.error())
+      problem(kInvalid,
+              label + ": capture damaged after frame " + std::to_string(reader.frames_read()) + ": " + *reader.error());
   }
 };
 
@@ -338,12 +349,13 @@ int main(int argc, char** argv) {
       "printed); 2 usage or I/O error.",
       "cpm-dump"};
   Options o;
-  app.add_option("--format", o.format,
-                 "jer: ITU-T X.697 JSON, one line per CPM (for a capture: {\"frame\", \"time\" (\"s.nnnnnnnnn\" since 1970),\n"
-                 "\"gnSource\", \"gnHeader\", \"btpPort\", \"signed\", v2: \"cpmContainersLength\", \"cdd\"; \"cpm\": JER});\n"
-                 "xer: X.693 XER;\n"
-                 "text: readable tree with each value's physical meaning; uper: the re-encoded message\n"
-                 "(binary, bare inputs only); hex: the re-encoded message as hex, one line per CPM.")
+  app.add_option(
+         "--format", o.format,
+         "jer: ITU-T X.697 JSON, one line per CPM (for a capture: {\"frame\", \"time\" (\"s.nnnnnnnnn\" since 1970),\n"
+         "\"gnSource\", \"gnHeader\", \"btpPort\", \"signed\", v2: \"cpmContainersLength\", \"cdd\"; \"cpm\": JER});\n"
+         "xer: X.693 XER;\n"
+         "text: readable tree with each value's physical meaning; uper: the re-encoded message\n"
+         "(binary, bare inputs only); hex: the re-encoded message as hex, one line per CPM.")
       ->check(CLI::IsMember({"jer", "xer", "text", "uper", "hex"}))
       ->capture_default_str();
   app.add_flag("--strict", o.strict, "Treat warnings (non-canonical encodings, semantic findings) as errors");
@@ -363,19 +375,22 @@ int main(int argc, char** argv) {
                  "with-extension-bit: X.691 as the schema is written (Erlang/OTP, rasn).")
       ->check(CLI::IsMember({"with-extension-bit", "without-extension-bit"}))
       ->capture_default_str();
-  app.add_option("--cdd", o.cdd,
-                 "v2 only: the CDD dialect (the edition of ETSI TS 102 894-2 the sender compiled TS 103 324 against).\n"
-                 "2.1.1: CDD 3.1, what TS 103 324 V2.1.1 imports; 2.4.1: CDD 4.x (V2.2.1 to V2.4.1: vanetza,\n"
-                 "Artery, Wireshark >= 4.4); auto: the dialect in which the message decodes completely; a message\n"
-                 "that decodes in both to different values is read as 2.1.1 with a warning naming the field\n"
-                 "(an error with --strict). The dialect read is reported (JER lines: \"cdd\": \"3.1\"|\"4.x\"|\"either\"),\n"
-                 "names and value forms follow it, and uper/hex re-encode in it.")
+  app.add_option(
+         "--cdd", o.cdd,
+         "v2 only: the CDD dialect (the edition of ETSI TS 102 894-2 the sender compiled TS 103 324 against).\n"
+         "2.1.1: CDD 3.1, what TS 103 324 V2.1.1 imports; 2.4.1: CDD 4.x (V2.2.1 to V2.4.1: vanetza,\n"
+         "Artery, Wireshark >= 4.4); auto: the dialect in which the message decodes completely; a message\n"
+         "that decodes in both to different values is read as 2.1.1 with a warning naming the field\n"
+         "(an error with --strict). The dialect read is reported (JER lines: \"cdd\": \"3.1\"|\"4.x\"|\"either\"),\n"
+         "names and value forms follow it, and uper/hex re-encode in it.")
       ->check(CLI::IsMember({"auto", "2.1.1", "2.4.1"}))
       ->capture_default_str();
-  app.add_option("--btp-port", o.btp_port, "Captures: the BTP destination port of CPMs (2009, ETSI TS 103 248), or \"any\"")
+  app.add_option("--btp-port", o.btp_port,
+                 "Captures: the BTP destination port of CPMs (2009, ETSI TS 103 248), or \"any\"")
       ->check(CLI::IsMember({"any"}) | CLI::Range(0, 65535))
       ->capture_default_str();
-  app.add_option("--progress", o.progress, "Progress of captures on stderr: auto (when stderr is a terminal), always, never")
+  app.add_option("--progress", o.progress,
+                 "Progress of captures on stderr: auto (when stderr is a terminal), always, never")
       ->check(CLI::IsMember({"auto", "always", "never"}))
       ->capture_default_str();
   app.add_option("FILE", o.files, "Input files; - for standard input")->required();

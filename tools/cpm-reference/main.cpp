@@ -36,12 +36,14 @@ int main(int argc, char** argv) {
       "fig-testN-ellipses.png (also -by-position) and fig-banana.png with their gnuplot sources.");
   study::Options o;
   std::string study_case, output;
-  ts->add_option("--test", o.test, "1: the CAV's sigma_heading 0.05, 0.5, 1, 1.5, 2 deg (sigma_pos 0.25 m); "
-                                   "2: its sigma_pos 0.005, 0.25, 0.5, 0.75, 1 m (sigma_heading 0.5 deg)")
+  ts->add_option("--test", o.test,
+                 "1: the CAV's sigma_heading 0.05, 0.5, 1, 1.5, 2 deg (sigma_pos 0.25 m); "
+                 "2: its sigma_pos 0.005, 0.25, 0.5, 0.75, 1 m (sigma_heading 0.5 deg)")
       ->required()
       ->check(CLI::IsMember({1, 2}));
-  ts->add_option("--case", study_case, "v2i: the sensing station is an IRSU (sigma 0.005 m, epsilon heading); "
-                                       "v2v: a CAV with the receiving CAV's uncertainty")
+  ts->add_option("--case", study_case,
+                 "v2i: the sensing station is an IRSU (sigma 0.005 m, epsilon heading); "
+                 "v2v: a CAV with the receiving CAV's uncertainty")
       ->required()
       ->check(CLI::IsMember({"v2i", "v2v"}));
   ts->add_option("--cpm-version", o.cpm_version, "1: TR 103 562 CPMs, 2: TS 103 324 CPMs")
@@ -73,7 +75,9 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember(cpm::reference::track_study_scenarios()))
       ->capture_default_str();
   tr->add_option("--seed", to.seed, "Seed of the simulation (truth noise, detections, clutter)")->capture_default_str();
-  tr->add_option("--output", track_output, "Directory for the outputs (created if missing)")->required()->type_name("DIR");
+  tr->add_option("--output", track_output, "Directory for the outputs (created if missing)")
+      ->required()
+      ->type_name("DIR");
 
   try {
     app.parse(argc, argv);
@@ -86,8 +90,8 @@ int main(int argc, char** argv) {
       o.study_case = study_case == "v2v" ? study::Case::v2v : study::Case::v2i;
       o.figures = !no_figures;
       const auto out = study::run(o, output);
-      std::fprintf(stderr, "cpm-reference transform-study: test %d, %s, CPM v%d: %zu rows\n", o.test, study_case.c_str(),
-                   o.cpm_version, out.rows);
+      std::fprintf(stderr, "cpm-reference transform-study: test %d, %s, CPM v%d: %zu rows\n", o.test,
+                   study_case.c_str(), o.cpm_version, out.rows);
       for (const auto& f : out.files) std::printf("%s\n", f.string().c_str());
     } else if (*tr) {
       to.output = track_output;
@@ -95,8 +99,8 @@ int main(int argc, char** argv) {
       std::fprintf(stderr,
                    "cpm-reference track-study: %s, seed %llu: %zu steps, mean OSPA %.3f m (c = %g m, p = %g), "
                    "mean |cardinality error| %.3f, %zu labels\n",
-                   to.scenario.c_str(), static_cast<unsigned long long>(to.seed), s.steps, s.mean_ospa, s.ospa_c, s.ospa_p,
-                   s.mean_abs_cardinality_error, s.labels);
+                   to.scenario.c_str(), static_cast<unsigned long long>(to.seed), s.steps, s.mean_ospa, s.ospa_c,
+                   s.ospa_p, s.mean_abs_cardinality_error, s.labels);
       for (const char* f : {"truth.csv", "estimates.csv", "ospa.csv"})
         std::printf("%s\n", (std::filesystem::path(track_output) / f).string().c_str());
     }

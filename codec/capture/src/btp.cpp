@@ -6,8 +6,7 @@ namespace cpm::capture::detail {
 // BTP-A: destination port 2 | source port 2.
 // BTP-B: destination port 2 | destination port info 2.
 Step<BtpParsed> parse_btp(BtpType type, Slice packet) {
-  if (packet.size() < 4)
-    return truncated(type == BtpType::A ? "BTP-A header" : "BTP-B header", packet, 4);
+  if (packet.size() < 4) return truncated(type == BtpType::A ? "BTP-A header" : "BTP-B header", packet, 4);
   BtpParsed p;
   p.btp.type = type;
   p.btp.destination_port = packet.be16(0);

@@ -12,10 +12,12 @@ namespace cpm::capture {
 
 bool is_capture_magic(std::span<const unsigned char> h) {
   if (h.size() < 4) return false;
-  auto m = [&](unsigned a, unsigned b, unsigned c, unsigned d) { return h[0] == a && h[1] == b && h[2] == c && h[3] == d; };
+  auto m = [&](unsigned a, unsigned b, unsigned c, unsigned d) {
+    return h[0] == a && h[1] == b && h[2] == c && h[3] == d;
+  };
   return m(0xd4, 0xc3, 0xb2, 0xa1) || m(0xa1, 0xb2, 0xc3, 0xd4) ||  // pcap, microseconds
          m(0x4d, 0x3c, 0xb2, 0xa1) || m(0xa1, 0xb2, 0x3c, 0x4d) ||  // pcap, nanoseconds
-         m(0x0a, 0x0d, 0x0d, 0x0a);                                  // pcapng section header block
+         m(0x0a, 0x0d, 0x0d, 0x0a);                                 // pcapng section header block
 }
 
 namespace {
@@ -64,8 +66,7 @@ CaptureOpenResult CaptureReader::open_stream(std::FILE* file, const std::string&
   CaptureOpenResult result;
   auto impl = std::make_unique<Impl>();
   struct stat st {};
-  if (fstat(fileno(file), &st) == 0 && S_ISREG(st.st_mode))
-    impl->size = static_cast<std::uint64_t>(st.st_size);
+  if (fstat(fileno(file), &st) == 0 && S_ISREG(st.st_mode)) impl->size = static_cast<std::uint64_t>(st.st_size);
   char errbuf[PCAP_ERRBUF_SIZE] = {};
   // Nanosecond precision: libpcap scales pcap (us or ns) and pcapng
   // (if_tsresol) timestamps to it.
@@ -101,16 +102,13 @@ std::optional<Frame> CaptureReader::next() {
   m.done = true;
   if (rc != PCAP_ERROR_BREAK)  // -2: end of file; -1 (or anything else): damaged
     m.error = "frame " + std::to_string(m.frames + 1) + ": " +
-              (rc == PCAP_ERROR ? std::string(pcap_geterr(m.pcap.get()))
-                                : "libpcap returned " + std::to_string(rc));
+              (rc == PCAP_ERROR ? std::string(pcap_geterr(m.pcap.get())) : "libpcap returned " + std::to_string(rc));
   return std::nullopt;
 }
 
 const std::optional<std::string>& CaptureReader::error() const { return impl_->error; }
 int CaptureReader::linktype() const { return pcap_datalink(impl_->pcap.get()); }
-std::uint32_t CaptureReader::snaplen() const {
-  return static_cast<std::uint32_t>(pcap_snapshot(impl_->pcap.get()));
-}
+std::uint32_t CaptureReader::snaplen() const { return static_cast<std::uint32_t>(pcap_snapshot(impl_->pcap.get())); }
 std::uint64_t CaptureReader::frames_read() const { return impl_->frames; }
 
 std::uint64_t CaptureReader::bytes_read() const {

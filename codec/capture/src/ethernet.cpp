@@ -17,17 +17,15 @@ Step<Slice> parse_ethernet(Slice frame) {
 Step<Slice> after_ethertype(std::uint16_t ethertype, std::size_t at, Slice rest, int tags_seen) {
   if (ethertype == ethertype_geonetworking) return rest;
   if (is_vlan_tpid(ethertype)) {
-    if (tags_seen == 2)
-      return not_decodable("more than two VLAN tags (third at byte " + std::to_string(at) + ")");
+    if (tags_seen == 2) return not_decodable("more than two VLAN tags (third at byte " + std::to_string(at) + ")");
     // Tag control information 2 (PCP 3, DEI 1, VID 12) | inner EtherType 2.
     if (rest.size() < 4) return truncated("802.1Q tag", rest, 4);
     return after_ethertype(rest.be16(2), rest.offset + 2, rest.sub(4), tags_seen + 1);
   }
   if (ethertype <= 1500)
-    return not_cpm("802.3 length field " + std::to_string(ethertype) + " at byte " +
-                   std::to_string(at) + " (no EtherType): not GeoNetworking");
-  return not_cpm("EtherType " + hex16(ethertype) + " at byte " + std::to_string(at) +
-                 " is not GeoNetworking");
+    return not_cpm("802.3 length field " + std::to_string(ethertype) + " at byte " + std::to_string(at) +
+                   " (no EtherType): not GeoNetworking");
+  return not_cpm("EtherType " + hex16(ethertype) + " at byte " + std::to_string(at) + " is not GeoNetworking");
 }
 
 void append_ethernet(Bytes& out, const std::array<std::uint8_t, 6>& destination,

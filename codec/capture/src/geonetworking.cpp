@@ -7,8 +7,7 @@ namespace cpm::capture {
 
 std::array<std::uint8_t, 8> GnAddress::to_bytes() const {
   std::array<std::uint8_t, 8> b{};
-  b[0] = static_cast<std::uint8_t>((manual ? 0x80 : 0) | (station_type & 0x1f) << 2 |
-                                   (reserved >> 8 & 0x03));
+  b[0] = static_cast<std::uint8_t>((manual ? 0x80 : 0) | (station_type & 0x1f) << 2 | (reserved >> 8 & 0x03));
   b[1] = static_cast<std::uint8_t>(reserved);
   for (std::size_t i = 0; i < 6; ++i) b[2 + i] = mid[i];
   return b;
@@ -25,9 +24,8 @@ GnAddress GnAddress::from_bytes(std::span<const std::uint8_t, 8> b) {
 
 std::string GnAddress::to_string() const {
   char buf[40];
-  std::snprintf(buf, sizeof buf, "%d.%u.%u.%02x:%02x:%02x:%02x:%02x:%02x", manual ? 1 : 0,
-                unsigned{station_type}, unsigned{reserved}, mid[0], mid[1], mid[2], mid[3], mid[4],
-                mid[5]);
+  std::snprintf(buf, sizeof buf, "%d.%u.%u.%02x:%02x:%02x:%02x:%02x:%02x", manual ? 1 : 0, unsigned{station_type},
+                unsigned{reserved}, mid[0], mid[1], mid[2], mid[3], mid[4], mid[5]);
   return buf;
 }
 
@@ -91,8 +89,7 @@ struct ExtendedLayout {
 // Basic header (9.6): version 4 bits | NH 4 bits (0 any, 1 common header,
 // 2 secured packet) | reserved 8 | LT 8 | RHL 8.
 Step<GnParsed> parse_geonetworking(Slice packet) {
-  if (packet.size() < basic_header_length)
-    return truncated("GeoNetworking basic header", packet, basic_header_length);
+  if (packet.size() < basic_header_length) return truncated("GeoNetworking basic header", packet, basic_header_length);
   GnParsed p;
   p.gn.version = packet.u8(0) >> 4;
   const unsigned nh = packet.u8(0) & 0x0f;
@@ -100,8 +97,8 @@ Step<GnParsed> parse_geonetworking(Slice packet) {
   p.gn.remaining_hop_limit = packet.u8(3);
   const std::string at = " at byte " + std::to_string(packet.offset);
   if (p.gn.version > 1)
-    return not_decodable("GeoNetworking basic header: version " + std::to_string(p.gn.version) +
-                         at + " not supported (0 and 1 are)");
+    return not_decodable("GeoNetworking basic header: version " + std::to_string(p.gn.version) + at +
+                         " not supported (0 and 1 are)");
   Slice rest = packet.sub(basic_header_length);
   switch (nh) {
     case 0: return not_decodable("GeoNetworking basic header: next header Any" + at);
@@ -122,8 +119,7 @@ Step<GnParsed> parse_geonetworking(Slice packet) {
 // 4 | HT 4 | HST 4 | TC 8 | flags 8 | PL 16 | MHL 8 | reserved 8; then the
 // extended header of the type (9.8) and PL bytes of payload.
 Step<GnParsed> parse_gn_common(Slice c, GnParsed p) {
-  if (c.size() < common_header_length)
-    return truncated("GeoNetworking common header", c, common_header_length);
+  if (c.size() < common_header_length) return truncated("GeoNetworking common header", c, common_header_length);
   p.next_header = c.u8(0) >> 4;
   p.common_header_offset = c.offset;
   const unsigned ht = c.u8(1) >> 4, hst = c.u8(1) & 0x0f;
@@ -139,8 +135,7 @@ Step<GnParsed> parse_gn_common(Slice c, GnParsed p) {
   unsigned max_hst = 0;
   switch (p.gn.header_type) {
     case HeaderType::Any:
-      return not_decodable("GeoNetworking common header: header type Any" + ht_at +
-                           " has no defined extended header");
+      return not_decodable("GeoNetworking common header: header type Any" + ht_at + " has no defined extended header");
     case HeaderType::Beacon: x = {long_pv_length, false}; break;                  // 9.8.6
     case HeaderType::GeoUnicast: x = {2 + 2 + long_pv_length + 20, true}; break;  // 9.8.2
     case HeaderType::GeoAnycast:    // 9.8.5: SN, reserved, SO PV, lat 4, long 4,
@@ -162,13 +157,11 @@ Step<GnParsed> parse_gn_common(Slice c, GnParsed p) {
       else
         x = {2 + 2 + long_pv_length + 20, true};  // reply 9.8.8: + DE short PV
       break;
-    default:
-      return not_decodable("GeoNetworking common header: undefined header type " +
-                           std::to_string(ht) + ht_at);
+    default: return not_decodable("GeoNetworking common header: undefined header type " + std::to_string(ht) + ht_at);
   }
   if (hst > max_hst)
-    return error("GeoNetworking common header: header subtype " + std::to_string(hst) +
-                 " undefined for header type " + std::to_string(ht) + ht_at);
+    return error("GeoNetworking common header: header subtype " + std::to_string(hst) + " undefined for header type " +
+                 std::to_string(ht) + ht_at);
 
   const std::string name = "GeoNetworking " + p.gn.header_name() + " extended header";
   Slice ext = c.sub(common_header_length);
@@ -182,10 +175,9 @@ Step<GnParsed> parse_gn_common(Slice c, GnParsed p) {
 
   Slice after = ext.sub(x.length);
   if (p.gn.payload_length > after.size())
-    return error("GeoNetworking common header: payload length " +
-                 std::to_string(p.gn.payload_length) + " at byte " + std::to_string(c.offset + 4) +
-                 " runs past the end of the " + (p.secured ? "unsecured data" : "frame") +
-                 " (payload at byte " + std::to_string(after.offset) + ", " +
+    return error("GeoNetworking common header: payload length " + std::to_string(p.gn.payload_length) + " at byte " +
+                 std::to_string(c.offset + 4) + " runs past the end of the " +
+                 (p.secured ? "unsecured data" : "frame") + " (payload at byte " + std::to_string(after.offset) + ", " +
                  std::to_string(after.size()) + " bytes left)");
   p.payload = after.sub(0, p.gn.payload_length);
   return p;

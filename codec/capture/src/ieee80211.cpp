@@ -30,8 +30,7 @@ Step<Slice> parse_ieee80211(Slice frame, bool data_pad) {
   }
   if (frame.size() < len) return truncated("802.11 header", frame, len);
   if (qos && (frame.u8(qos_at) & 0x80))  // QoS control b7: A-MSDU present
-    return not_decodable("802.11 A-MSDU (at byte " + std::to_string(frame.offset + qos_at) +
-                         ") not supported");
+    return not_decodable("802.11 A-MSDU (at byte " + std::to_string(frame.offset + qos_at) + ") not supported");
   if (data_pad) len = (len + 3) & ~std::size_t{3};
 
   // LLC (DSAP 0xaa, SSAP 0xaa, control 0x03 UI) + SNAP (OUI 3, EtherType 2).
@@ -42,8 +41,7 @@ Step<Slice> parse_ieee80211(Slice frame, bool data_pad) {
   const bool rfc1042 = llc.u8(3) == 0 && llc.u8(4) == 0 && llc.u8(5) == 0;
   const bool bridge_tunnel = llc.u8(3) == 0 && llc.u8(4) == 0 && llc.u8(5) == 0xf8;
   if (!rfc1042 && !bridge_tunnel)
-    return not_cpm("SNAP OUI at byte " + std::to_string(llc.offset + 3) +
-                   " is not an EtherType OUI");
+    return not_cpm("SNAP OUI at byte " + std::to_string(llc.offset + 3) + " is not an EtherType OUI");
   return after_ethertype(llc.be16(6), llc.offset + 6, llc.sub(8));
 }
 
@@ -59,8 +57,8 @@ Step<Slice> parse_radiotap(Slice frame) {
                          std::to_string(frame.offset) + " not supported");
   const std::size_t len = frame.le16(2);
   if (len < 8)
-    return error("radiotap header: length " + std::to_string(len) + " at byte " +
-                 std::to_string(frame.offset + 2) + " is shorter than the header itself (8)");
+    return error("radiotap header: length " + std::to_string(len) + " at byte " + std::to_string(frame.offset + 2) +
+                 " is shorter than the header itself (8)");
   if (len > frame.size()) return truncated("radiotap header", frame, len);
 
   const std::uint32_t present = frame.le32(4);
@@ -75,8 +73,8 @@ Step<Slice> parse_radiotap(Slice frame) {
   if (present & 0x1) at = ((at + 7) & ~std::size_t{7}) + 8;  // TSFT
   if (present & 0x2) {
     if (at + 1 > len)
-      return error("radiotap header: flags field at byte " + std::to_string(frame.offset + at) +
-                   " past its length " + std::to_string(len));
+      return error("radiotap header: flags field at byte " + std::to_string(frame.offset + at) + " past its length " +
+                   std::to_string(len));
     flags = frame.u8(at);
   }
   if (flags & 0x40) return not_decodable("802.11 frame failed its FCS check (radiotap flags)");

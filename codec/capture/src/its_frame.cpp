@@ -13,8 +13,7 @@ constexpr std::array<std::uint32_t, 4> lifetime_base_ms{50, 1'000, 10'000, 100'0
 
 std::uint8_t encode_lifetime(std::uint32_t ms) {
   for (std::uint8_t base = 0; base < lifetime_base_ms.size(); ++base) {
-    const std::uint64_t multiplier =
-        (std::uint64_t{ms} + lifetime_base_ms[base] - 1) / lifetime_base_ms[base];
+    const std::uint64_t multiplier = (std::uint64_t{ms} + lifetime_base_ms[base] - 1) / lifetime_base_ms[base];
     if (multiplier <= 63) return static_cast<std::uint8_t>(multiplier << 2 | base);
   }
   return 63 << 2 | 3;
@@ -26,8 +25,7 @@ std::uint32_t decode_lifetime(std::uint8_t lt) {
 
 std::int64_t its_time_ms(Timestamp utc) {
   // Unix times at which a leap second had just been inserted (the next day's 00:00 UTC).
-  constexpr std::array<std::int64_t, 5> after_leap{1136073600, 1230768000, 1341100800, 1435708800,
-                                                   1483228800};
+  constexpr std::array<std::int64_t, 5> after_leap{1136073600, 1230768000, 1341100800, 1435708800, 1483228800};
   constexpr std::int64_t its_epoch = 1072915200;  // 2004-01-01T00:00:00Z
   std::int64_t leap = 0;
   for (std::int64_t t : after_leap) leap += utc.seconds >= t ? 1 : 0;

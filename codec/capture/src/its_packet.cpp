@@ -25,8 +25,7 @@ ItsPacketResult stopped(detail::Stop stop, std::optional<ItsPacket> packet = std
 
 }  // namespace
 
-ItsPacketResult parse_its_packet(int linktype, std::span<const std::uint8_t> bytes,
-                                 const Filter& filter) {
+ItsPacketResult parse_its_packet(int linktype, std::span<const std::uint8_t> bytes, const Filter& filter) {
   using namespace detail;
   ItsPacketResult result;
   if (linktype == linktype::user0) {  // a bare ITS PDU
@@ -62,9 +61,8 @@ ItsPacketResult parse_its_packet(int linktype, std::span<const std::uint8_t> byt
     case 0: return stopped(not_cpm("GeoNetworking next header Any (not BTP)"), packet);
     case 3: return stopped(not_cpm("IPv6 over GeoNetworking"), packet);
     default:
-      return stopped(error("GeoNetworking common header: undefined next header " +
-                           std::to_string(gn->next_header) + " at byte " +
-                           std::to_string(gn->common_header_offset)),
+      return stopped(error("GeoNetworking common header: undefined next header " + std::to_string(gn->next_header) +
+                           " at byte " + std::to_string(gn->common_header_offset)),
                      packet);
   }
   Step<BtpParsed> btp = parse_btp(type, gn->payload);
@@ -73,9 +71,8 @@ ItsPacketResult parse_its_packet(int linktype, std::span<const std::uint8_t> byt
   packet.payload = btp->payload.bytes;
   packet.payload_offset = btp->payload.offset;
   if (filter.btp_port && btp->btp.destination_port != *filter.btp_port)
-    return stopped(not_cpm(std::string(type == BtpType::A ? "BTP-A" : "BTP-B") +
-                           " destination port " + std::to_string(btp->btp.destination_port) +
-                           ", not " + std::to_string(*filter.btp_port)),
+    return stopped(not_cpm(std::string(type == BtpType::A ? "BTP-A" : "BTP-B") + " destination port " +
+                           std::to_string(btp->btp.destination_port) + ", not " + std::to_string(*filter.btp_port)),
                    packet);
   result.status = Status::Packet;
   result.packet = packet;

@@ -33,16 +33,12 @@ struct Slice {
     return {bytes.subspan(from, n), offset + from};
   }
   std::uint8_t u8(std::size_t i) const { return bytes[i]; }
-  std::uint16_t be16(std::size_t i) const {
-    return static_cast<std::uint16_t>(bytes[i] << 8 | bytes[i + 1]);
-  }
+  std::uint16_t be16(std::size_t i) const { return static_cast<std::uint16_t>(bytes[i] << 8 | bytes[i + 1]); }
   std::uint32_t be32(std::size_t i) const {
-    return std::uint32_t{bytes[i]} << 24 | std::uint32_t{bytes[i + 1]} << 16 |
-           std::uint32_t{bytes[i + 2]} << 8 | bytes[i + 3];
+    return std::uint32_t{bytes[i]} << 24 | std::uint32_t{bytes[i + 1]} << 16 | std::uint32_t{bytes[i + 2]} << 8 |
+           bytes[i + 3];
   }
-  std::uint16_t le16(std::size_t i) const {
-    return static_cast<std::uint16_t>(bytes[i] | bytes[i + 1] << 8);
-  }
+  std::uint16_t le16(std::size_t i) const { return static_cast<std::uint16_t>(bytes[i] | bytes[i + 1] << 8); }
   std::uint32_t le32(std::size_t i) const {
     return bytes[i] | std::uint32_t{bytes[i + 1]} << 8 | std::uint32_t{bytes[i + 2]} << 16 |
            std::uint32_t{bytes[i + 3]} << 24;
@@ -73,9 +69,7 @@ class Step {
 
 inline Stop error(std::string message) { return {Status::Error, std::move(message)}; }
 inline Stop not_cpm(std::string message) { return {Status::NotCpm, std::move(message)}; }
-inline Stop not_decodable(std::string message) {
-  return {Status::NotDecodable, std::move(message)};
-}
+inline Stop not_decodable(std::string message) { return {Status::NotDecodable, std::move(message)}; }
 /// "<layer>: truncated at byte <s.offset> (needs <needed> bytes, <s.size()> left)"
 Stop truncated(std::string_view layer, const Slice& s, std::size_t needed);
 std::string hex16(std::uint16_t v);  ///< "0x8947"

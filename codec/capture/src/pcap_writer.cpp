@@ -44,8 +44,7 @@ WriteStatus PcapWriter::put(std::span<const std::uint8_t> data) {
     if (!data.empty() && std::fwrite(data.data(), 1, data.size(), file_) != data.size())
       failed_ = std::string("pcap writer: write failed: ") + std::strerror(errno);
   } else if (stream_) {
-    stream_->write(reinterpret_cast<const char*>(data.data()),
-                   static_cast<std::streamsize>(data.size()));
+    stream_->write(reinterpret_cast<const char*>(data.data()), static_cast<std::streamsize>(data.size()));
     if (!*stream_) failed_ = "pcap writer: write to stream failed";
   }
   if (!failed_.empty()) return {failed_};
@@ -64,8 +63,8 @@ WriteStatus PcapWriter::write(Timestamp time, std::span<const std::uint8_t> fram
                               std::optional<std::uint32_t> original_length) {
   if (!failed_.empty()) return {failed_};
   if (time.seconds < 0 || time.seconds > 0xffffffffLL || time.nanoseconds >= 1'000'000'000u)
-    return {"pcap writer: frame " + std::to_string(frames_ + 1) + ": time " +
-            std::to_string(time.seconds) + "." + std::to_string(time.nanoseconds) +
+    return {"pcap writer: frame " + std::to_string(frames_ + 1) + ": time " + std::to_string(time.seconds) + "." +
+            std::to_string(time.nanoseconds) +
             " does not fit a pcap record (unsigned 32-bit seconds, nanoseconds < 1e9)"};
   if (frame.size() > 0xffffffffu)
     return {"pcap writer: frame " + std::to_string(frames_ + 1) + " is longer than 2^32-1 bytes"};
@@ -76,8 +75,7 @@ WriteStatus PcapWriter::write(Timestamp time, std::span<const std::uint8_t> fram
   Bytes record;
   record.reserve(16);
   le32(record, static_cast<std::uint32_t>(time.seconds));
-  le32(record,
-       options_.precision == Precision::Nanoseconds ? time.nanoseconds : time.nanoseconds / 1000);
+  le32(record, options_.precision == Precision::Nanoseconds ? time.nanoseconds : time.nanoseconds / 1000);
   le32(record, captured);
   le32(record, std::max(original_length.value_or(size), captured));
   if (WriteStatus s = put(record); !s) return s;
@@ -88,8 +86,7 @@ WriteStatus PcapWriter::write(Timestamp time, std::span<const std::uint8_t> fram
 
 WriteStatus PcapWriter::flush() {
   if (!failed_.empty()) return {failed_};
-  if (file_ && std::fflush(file_) != 0)
-    failed_ = std::string("pcap writer: flush failed: ") + std::strerror(errno);
+  if (file_ && std::fflush(file_) != 0) failed_ = std::string("pcap writer: flush failed: ") + std::strerror(errno);
   if (stream_ && !stream_->flush()) failed_ = "pcap writer: flush of stream failed";
   return {failed_};
 }

@@ -28,9 +28,7 @@ namespace {
 
 constexpr int max_nesting = 4;
 
-std::string at(const Slice& s, std::size_t i = 0) {
-  return " at byte " + std::to_string(s.offset + i);
-}
+std::string at(const Slice& s, std::size_t i = 0) { return " at byte " + std::to_string(s.offset + i); }
 
 // Opaque / OCTET STRING with an OER length determinant.
 Step<Slice> read_opaque(Slice s, const std::string& what) {
@@ -48,9 +46,8 @@ Step<Slice> read_opaque(Slice s, const std::string& what) {
     header = 1 + k;
   }
   if (s.size() - header < length)
-    return error(layer + ": length " + std::to_string(length) + at(s) +
-                 " runs past the end of the frame (" + std::to_string(s.size() - header) +
-                 " bytes left)");
+    return error(layer + ": length " + std::to_string(length) + at(s) + " runs past the end of the frame (" +
+                 std::to_string(s.size() - header) + " bytes left)");
   return s.sub(header, length);
 }
 
@@ -62,33 +59,28 @@ Step<Unsecured> parse_signed_data(Slice s, int depth) {
   if (s.size() < 1) return truncated("security envelope: SignedData.hashId", s, 1);
   std::size_t hash_length = 1;
   if (s.u8(0) & 0x80) hash_length += s.u8(0) & 0x7f;
-  if (s.size() < hash_length)
-    return truncated("security envelope: SignedData.hashId", s, hash_length);
+  if (s.size() < hash_length) return truncated("security envelope: SignedData.hashId", s, hash_length);
   Slice payload = s.sub(hash_length);
-  if (payload.size() < 1)
-    return truncated("security envelope: SignedDataPayload preamble", payload, 1);
+  if (payload.size() < 1) return truncated("security envelope: SignedDataPayload preamble", payload, 1);
   const std::uint8_t preamble = payload.u8(0);
   if (preamble & 0x1f)
     return error("security envelope: SignedDataPayload preamble " + hex8(preamble) + at(payload) +
                  " has nonzero padding bits");
   if (!(preamble & 0x40))
-    return not_decodable(
-        "signed data without embedded payload (external data hash or omitted payload)" +
-        at(payload));
+    return not_decodable("signed data without embedded payload (external data hash or omitted payload)" + at(payload));
   // The root components come before any extension additions: data is next.
   return parse_data(payload.sub(1), depth + 1, true);
 }
 
 Step<Unsecured> parse_data(Slice d, int depth, bool is_signed) {
   if (depth > max_nesting)
-    return not_decodable("security envelope nested more than " + std::to_string(max_nesting) +
-                         " levels deep" + at(d));
+    return not_decodable("security envelope nested more than " + std::to_string(max_nesting) + " levels deep" + at(d));
   if (d.size() < 2) return truncated("security envelope: Ieee1609Dot2Data", d, 2);
   const unsigned version = d.u8(0);
   if (version != 3)
-    return not_decodable("security envelope: protocolVersion " + std::to_string(version) + at(d) +
-                         (version == 2 ? " (TS 103 097 V1.2.1 security header) not supported"
-                                       : " not supported (3 expected)"));
+    return not_decodable(
+        "security envelope: protocolVersion " + std::to_string(version) + at(d) +
+        (version == 2 ? " (TS 103 097 V1.2.1 security header) not supported" : " not supported (3 expected)"));
   const std::uint8_t tag = d.u8(1);
   Slice content = d.sub(2);
   switch (tag) {
@@ -104,10 +96,9 @@ Step<Unsecured> parse_data(Slice d, int depth, bool is_signed) {
     default: break;
   }
   if ((tag & 0xc0) != 0x80)
-    return error("security envelope: Ieee1609Dot2Content tag " + hex8(tag) + at(d, 1) +
-                 " is not context-specific");
-  return not_decodable("security envelope: unknown Ieee1609Dot2Content alternative [" +
-                       std::to_string(tag & 0x3f) + "]" + at(d, 1));
+    return error("security envelope: Ieee1609Dot2Content tag " + hex8(tag) + at(d, 1) + " is not context-specific");
+  return not_decodable("security envelope: unknown Ieee1609Dot2Content alternative [" + std::to_string(tag & 0x3f) +
+                       "]" + at(d, 1));
 }
 
 }  // namespace

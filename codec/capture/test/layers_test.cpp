@@ -38,8 +38,7 @@ void expect_reference_shb(const ItsPacketResult& r, std::size_t payload_offset) 
   EXPECT_TRUE(gn.source.address.manual);
   EXPECT_EQ(gn.source.address.station_type, 5);
   EXPECT_EQ(gn.source.address.reserved, 0);
-  EXPECT_EQ(gn.source.address.mid,
-            (std::array<std::uint8_t, 6>{0x02, 0x11, 0x22, 0x33, 0x44, 0x55}));
+  EXPECT_EQ(gn.source.address.mid, (std::array<std::uint8_t, 6>{0x02, 0x11, 0x22, 0x33, 0x44, 0x55}));
   EXPECT_EQ(gn.source.address.to_string(), "1.5.0.02:11:22:33:44:55");
   EXPECT_EQ(gn.source.timestamp, 0x12345678u);
   EXPECT_EQ(gn.source.latitude, 481234567);
@@ -106,8 +105,7 @@ TEST(Ethernet, OneVlanTag) {
       {0x89, 0x47},                          // [16] EtherType GeoNetworking
       test::kShbPacket,                      // [18]
   });
-  expect_reference_shb(parse_its_packet(linktype::ethernet, frame),
-                       test::kShbFramePayloadOffset + 4);
+  expect_reference_shb(parse_its_packet(linktype::ethernet, frame), test::kShbFramePayloadOffset + 4);
 }
 
 TEST(Ethernet, TwoVlanTags) {
@@ -119,8 +117,7 @@ TEST(Ethernet, TwoVlanTags) {
       {0x89, 0x47},                          // [20] EtherType GeoNetworking
       test::kShbPacket,                      // [22]
   });
-  expect_reference_shb(parse_its_packet(linktype::ethernet, frame),
-                       test::kShbFramePayloadOffset + 8);
+  expect_reference_shb(parse_its_packet(linktype::ethernet, frame), test::kShbFramePayloadOffset + 8);
 }
 
 TEST(Ethernet, ThreeVlanTagsAreNotDecodable) {
@@ -176,8 +173,7 @@ TEST(GeoNetworking, TruncatedExtendedHeader) {
                            Bytes(test::kSourcePv.begin(), test::kSourcePv.begin() + 10)});
   const ItsPacketResult r = parse_its_packet(linktype::ethernet, frame);
   EXPECT_EQ(r.status, Status::Error);
-  EXPECT_EQ(r.message,
-            "GeoNetworking SHB extended header: truncated at byte 26 (needs 28 bytes, 10 left)");
+  EXPECT_EQ(r.message, "GeoNetworking SHB extended header: truncated at byte 26 (needs 28 bytes, 10 left)");
 }
 
 TEST(GeoNetworking, PayloadLengthPastTheFrameIsAnError) {
@@ -220,8 +216,7 @@ TEST(GeoNetworking, Version2IsNotDecodable) {
   frame[14] = 0x21;  // version 2, NH 1
   const ItsPacketResult r = parse_its_packet(linktype::ethernet, frame);
   EXPECT_EQ(r.status, Status::NotDecodable);
-  EXPECT_EQ(r.message,
-            "GeoNetworking basic header: version 2 at byte 14 not supported (0 and 1 are)");
+  EXPECT_EQ(r.message, "GeoNetworking basic header: version 2 at byte 14 not supported (0 and 1 are)");
 }
 
 TEST(GeoNetworking, BasicNextHeaderAnyIsNotDecodable) {
@@ -253,9 +248,7 @@ TEST(GeoNetworking, HeaderTypeAnyIsNotDecodable) {
   frame[19] = 0x00;  // HT 0 any
   const ItsPacketResult r = parse_its_packet(linktype::ethernet, frame);
   EXPECT_EQ(r.status, Status::NotDecodable);
-  EXPECT_EQ(
-      r.message,
-      "GeoNetworking common header: header type Any at byte 19 has no defined extended header");
+  EXPECT_EQ(r.message, "GeoNetworking common header: header type Any at byte 19 has no defined extended header");
 }
 
 TEST(GeoNetworking, UndefinedHeaderTypeIsNotDecodable) {
@@ -271,16 +264,14 @@ TEST(GeoNetworking, UndefinedSubtypeIsAnError) {
   frame[19] = 0x52;  // HT 5, HST 2: TSB has only 0 (single hop) and 1 (multi hop)
   const ItsPacketResult r = parse_its_packet(linktype::ethernet, frame);
   EXPECT_EQ(r.status, Status::Error);
-  EXPECT_EQ(r.message,
-            "GeoNetworking common header: header subtype 2 undefined for header type 5 at byte 19");
+  EXPECT_EQ(r.message, "GeoNetworking common header: header subtype 2 undefined for header type 5 at byte 19");
 }
 
 // ---- extended header types ------------------------------------------------------
 
 // Ethernet + basic header + `common` + `extended` + BTP-B 2009 + 5-byte payload.
 Bytes gn_frame(const Bytes& common, const Bytes& extended) {
-  return cat(
-      {test::kEthernet, test::kBasicHeader, common, extended, test::kBtpB2009, test::kPayload});
+  return cat({test::kEthernet, test::kBasicHeader, common, extended, test::kBtpB2009, test::kPayload});
 }
 
 void expect_payload_and_source(const ItsPacketResult& r, std::size_t extended_length) {
@@ -404,8 +395,7 @@ TEST(GeoNetworkingHeaderTypes, LocationServiceReplyNeeds48Bytes) {
       test::kSourcePv,
       Bytes(20, 0x00),  // destination short position vector
   });
-  EXPECT_EQ(parse_its_packet(linktype::ethernet, frame).message,
-            "GeoNetworking location service reply (no payload)");
+  EXPECT_EQ(parse_its_packet(linktype::ethernet, frame).message, "GeoNetworking location service reply (no payload)");
   const Bytes cut(frame.begin(), frame.end() - 1);
   EXPECT_EQ(parse_its_packet(linktype::ethernet, cut).status, Status::Error);
 }
@@ -435,11 +425,9 @@ TEST(Btp, OtherPortIsNotCpmButParsed) {
   EXPECT_EQ(r.packet->btp->destination_port, 2001);
   EXPECT_EQ(payload_of(r), test::kPayload);
 
-  EXPECT_EQ(parse_its_packet(linktype::ethernet, frame, Filter{std::nullopt}).status,
-            Status::Packet);
+  EXPECT_EQ(parse_its_packet(linktype::ethernet, frame, Filter{std::nullopt}).status, Status::Packet);
   EXPECT_EQ(parse_its_packet(linktype::ethernet, frame, Filter{2001}).status, Status::Packet);
-  EXPECT_EQ(parse_its_packet(linktype::ethernet, test::kShbFrame, Filter{2001}).status,
-            Status::NotCpm);
+  EXPECT_EQ(parse_its_packet(linktype::ethernet, test::kShbFrame, Filter{2001}).status, Status::NotCpm);
 }
 
 // ---- other link layers ---------------------------------------------------------
@@ -464,8 +452,8 @@ TEST(LinkLayers, Ieee80211QosData) {
 
 TEST(LinkLayers, Ieee80211FourAddressDataWithoutQos) {
   const Bytes frame = cat({
-      {0x08, 0x03},  // type 2 data, subtype 0 (plain data); flags ToDS | FromDS
-      {0x00, 0x00},  // duration
+      {0x08, 0x03},                          // type 2 data, subtype 0 (plain data); flags ToDS | FromDS
+      {0x00, 0x00},                          // duration
       {0xff, 0xff, 0xff, 0xff, 0xff, 0xff},  // address 1
       {0x02, 0x11, 0x22, 0x33, 0x44, 0x55},  // address 2
       {0xff, 0xff, 0xff, 0xff, 0xff, 0xff},  // address 3
@@ -487,12 +475,10 @@ TEST(LinkLayers, Ieee80211QosDataWithHtControl) {
 TEST(LinkLayers, Ieee80211FramesThatCarryNoCpm) {
   Bytes header = test::kQosDataHeader;
   header[0] = 0x80;  // type 0 management, subtype 8 (beacon)
-  EXPECT_EQ(parse_its_packet(linktype::ieee802_11, cat({header, test::kLlcSnap, test::kShbPacket}))
-                .message,
+  EXPECT_EQ(parse_its_packet(linktype::ieee802_11, cat({header, test::kLlcSnap, test::kShbPacket})).message,
             "802.11 management frame");
   header[0] = 0xc8;  // type 2 data, subtype 12: QoS null (no payload)
-  EXPECT_EQ(parse_its_packet(linktype::ieee802_11, cat({header, test::kLlcSnap})).status,
-            Status::NotCpm);
+  EXPECT_EQ(parse_its_packet(linktype::ieee802_11, cat({header, test::kLlcSnap})).status, Status::NotCpm);
   header[0] = 0x88;
   Bytes llc = test::kLlcSnap;
   llc[0] = llc[1] = 0x42;  // LLC DSAP/SSAP 0x42 (spanning tree), not SNAP
@@ -503,20 +489,17 @@ TEST(LinkLayers, Ieee80211FramesThatCarryNoCpm) {
 TEST(LinkLayers, Ieee80211ProtectedAndAmsduAreNotDecodable) {
   Bytes header = test::kQosDataHeader;
   header[1] = 0x40;  // Protected frame
-  EXPECT_EQ(parse_its_packet(linktype::ieee802_11, cat({header, test::kLlcSnap, test::kShbPacket}))
-                .status,
+  EXPECT_EQ(parse_its_packet(linktype::ieee802_11, cat({header, test::kLlcSnap, test::kShbPacket})).status,
             Status::NotDecodable);
   header = test::kQosDataHeader;
   header[24] = 0x83;  // QoS control b7: A-MSDU present
-  const ItsPacketResult r =
-      parse_its_packet(linktype::ieee802_11, cat({header, test::kLlcSnap, test::kShbPacket}));
+  const ItsPacketResult r = parse_its_packet(linktype::ieee802_11, cat({header, test::kLlcSnap, test::kShbPacket}));
   EXPECT_EQ(r.status, Status::NotDecodable);
   EXPECT_EQ(r.message, "802.11 A-MSDU (at byte 24) not supported");
 }
 
 TEST(LinkLayers, RadiotapWithoutFcs) {
-  const Bytes frame = cat(
-      {test::radiotap_tsft_flags(0x00), test::kQosDataHeader, test::kLlcSnap, test::kShbPacket});
+  const Bytes frame = cat({test::radiotap_tsft_flags(0x00), test::kQosDataHeader, test::kLlcSnap, test::kShbPacket});
   expect_reference_shb(parse_its_packet(linktype::ieee802_11_radiotap, frame), 17 + 26 + 8 + 44);
 }
 
@@ -527,23 +510,21 @@ TEST(LinkLayers, RadiotapFcsFlagDropsTheLastFourBytes) {
   Bytes packet = test::kShbPacket;
   packet[4 + 5] = 13;  // common header PL low byte (PL at packet bytes 8..9)
   const Bytes fcs = {0x9a, 0xbc, 0xde, 0xf0};
-  const Bytes with_fcs =
-      cat({test::radiotap_tsft_flags(0x10), test::kQosDataHeader, test::kLlcSnap, packet, fcs});
+  const Bytes with_fcs = cat({test::radiotap_tsft_flags(0x10), test::kQosDataHeader, test::kLlcSnap, packet, fcs});
   const ItsPacketResult r = parse_its_packet(linktype::ieee802_11_radiotap, with_fcs);
   EXPECT_EQ(r.status, Status::Error);
   EXPECT_EQ(r.message,
             "GeoNetworking common header: payload length 13 at byte 59 runs past the end of the "
             "frame (payload at byte 91, 9 bytes left)");
 
-  const Bytes no_fcs =
-      cat({test::radiotap_tsft_flags(0x00), test::kQosDataHeader, test::kLlcSnap, packet, fcs});
+  const Bytes no_fcs = cat({test::radiotap_tsft_flags(0x00), test::kQosDataHeader, test::kLlcSnap, packet, fcs});
   const ItsPacketResult r2 = parse_its_packet(linktype::ieee802_11_radiotap, no_fcs);
   ASSERT_EQ(r2.status, Status::Packet) << r2.message;
   EXPECT_EQ(payload_of(r2), cat({test::kPayload, fcs}));
 
   // The untouched packet plus FCS: the FCS is dropped and the payload is right.
-  const Bytes good = cat({test::radiotap_tsft_flags(0x10), test::kQosDataHeader, test::kLlcSnap,
-                          test::kShbPacket, fcs});
+  const Bytes good =
+      cat({test::radiotap_tsft_flags(0x10), test::kQosDataHeader, test::kLlcSnap, test::kShbPacket, fcs});
   expect_reference_shb(parse_its_packet(linktype::ieee802_11_radiotap, good), 17 + 26 + 8 + 44);
 }
 
@@ -556,14 +537,12 @@ TEST(LinkLayers, RadiotapExtendedPresentWordsAndDataPad) {
       0x20,                    // [12] flags: data pad (802.11 header padded to 4 bytes)
   };
   // The 26-byte QoS header is followed by 2 pad bytes (to 28).
-  const Bytes frame =
-      cat({radiotap, test::kQosDataHeader, {0x00, 0x00}, test::kLlcSnap, test::kShbPacket});
+  const Bytes frame = cat({radiotap, test::kQosDataHeader, {0x00, 0x00}, test::kLlcSnap, test::kShbPacket});
   expect_reference_shb(parse_its_packet(linktype::ieee802_11_radiotap, frame), 13 + 28 + 8 + 44);
 }
 
 TEST(LinkLayers, RadiotapErrors) {
-  const Bytes bad_fcs = cat(
-      {test::radiotap_tsft_flags(0x40), test::kQosDataHeader, test::kLlcSnap, test::kShbPacket});
+  const Bytes bad_fcs = cat({test::radiotap_tsft_flags(0x40), test::kQosDataHeader, test::kLlcSnap, test::kShbPacket});
   EXPECT_EQ(parse_its_packet(linktype::ieee802_11_radiotap, bad_fcs).status, Status::NotDecodable);
   Bytes too_long = test::radiotap_tsft_flags(0x00);
   too_long[2] = 0x40;  // length 64 > the 17 bytes there are

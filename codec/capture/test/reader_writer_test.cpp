@@ -225,9 +225,8 @@ void expect_two_frames_then(const Bytes& capture, const std::string& error) {
 
 TEST(DamagedCapture, CutInTheMiddleOfFrame3) {
   const Bytes full = three_frames();
-  expect_two_frames_then(
-      Bytes(full.begin(), full.begin() + 198 + 20),
-      "frame 3: truncated dump file; tried to read 63 captured bytes, only got 20");
+  expect_two_frames_then(Bytes(full.begin(), full.begin() + 198 + 20),
+                         "frame 3: truncated dump file; tried to read 63 captured bytes, only got 20");
 }
 
 TEST(DamagedCapture, CutInFrame3RecordHeader) {
@@ -332,9 +331,8 @@ Bytes pcapng_epb(std::uint64_t timestamp, const Bytes& data) {
 
 TEST(Pcapng, NanosecondInterface) {
   // 1715949045.123456789 s and 1715949046.000000001 s as nanosecond counts.
-  const Bytes capture =
-      cat({pcapng_shb(), pcapng_idb(true), pcapng_epb(1715949045'123456789ULL, test::kShbFrame),
-           pcapng_epb(1715949046'000000001ULL, test::kPayload)});
+  const Bytes capture = cat({pcapng_shb(), pcapng_idb(true), pcapng_epb(1715949045'123456789ULL, test::kShbFrame),
+                             pcapng_epb(1715949046'000000001ULL, test::kPayload)});
   TempFile file(".pcapng");
   file.write(capture);
   CaptureOpenResult opened = CaptureReader::open(file.path());
@@ -361,8 +359,8 @@ TEST(Pcapng, NanosecondInterface) {
 }
 
 TEST(Pcapng, DefaultMicrosecondInterface) {
-  const Bytes capture = cat({pcapng_shb(), pcapng_idb(false),
-                             pcapng_epb(1715949045'123456ULL, test::kShbFrame)});  // microseconds
+  const Bytes capture =
+      cat({pcapng_shb(), pcapng_idb(false), pcapng_epb(1715949045'123456ULL, test::kShbFrame)});  // microseconds
   TempFile file(".pcapng");
   file.write(capture);
   CaptureOpenResult opened = CaptureReader::open(file.path());
@@ -373,8 +371,8 @@ TEST(Pcapng, DefaultMicrosecondInterface) {
 }
 
 TEST(Pcapng, TruncatedBlock) {
-  const Bytes full = cat({pcapng_shb(), pcapng_idb(true), pcapng_epb(1, test::kShbFrame),
-                          pcapng_epb(2, test::kShbFrame)});
+  const Bytes full =
+      cat({pcapng_shb(), pcapng_idb(true), pcapng_epb(1, test::kShbFrame), pcapng_epb(2, test::kShbFrame)});
   TempFile file(".pcapng");
   file.write(Bytes(full.begin(), full.end() - 10));
   CaptureOpenResult opened = CaptureReader::open(file.path());

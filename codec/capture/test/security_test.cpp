@@ -128,9 +128,7 @@ TEST(Security, ExternalDataHashIsNotDecodable) {
   });
   const ItsPacketResult r = parse_its_packet(linktype::ethernet, frame);
   EXPECT_EQ(r.status, Status::NotDecodable);
-  EXPECT_EQ(
-      r.message,
-      "signed data without embedded payload (external data hash or omitted payload) at byte 21");
+  EXPECT_EQ(r.message, "signed data without embedded payload (external data hash or omitted payload) at byte 21");
 }
 
 TEST(Security, UnsecuredDataPastTheFrameIsAnError) {
@@ -167,9 +165,8 @@ TEST(Security, OldSecurityHeaderVersionIsNotDecodable) {
 TEST(Security, MalformedEnvelopes) {
   Bytes padding = test::kSignedShbFrame;
   padding[21] = 0x41;  // preamble padding bit b0 set
-  EXPECT_EQ(
-      parse_its_packet(linktype::ethernet, padding).message,
-      "security envelope: SignedDataPayload preamble 0x41 at byte 21 has nonzero padding bits");
+  EXPECT_EQ(parse_its_packet(linktype::ethernet, padding).message,
+            "security envelope: SignedDataPayload preamble 0x41 at byte 21 has nonzero padding bits");
 
   const Bytes bad_length = cat({test::kEthernet, kSecuredBasicHeader, {0x03, 0x80, 0x80}, kInner});
   EXPECT_EQ(parse_its_packet(linktype::ethernet, bad_length).message,

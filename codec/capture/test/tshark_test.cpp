@@ -41,8 +41,8 @@ const char* const kFields[] = {
 
 // One line of fields per frame, split at '|'.
 std::vector<std::vector<std::string>> run_tshark(const std::string& pcap) {
-  std::string cmd = "'" + tshark_path() + "' -n -r '" + pcap +
-                    "' --disable-protocol its -T fields -E separator='|' -E occurrence=a";
+  std::string cmd =
+      "'" + tshark_path() + "' -n -r '" + pcap + "' --disable-protocol its -T fields -E separator='|' -E occurrence=a";
   for (const char* f : kFields) cmd += std::string(" -e ") + f;
   cmd += " 2>/dev/null";
   std::FILE* p = ::popen(cmd.c_str(), "r");

@@ -60,16 +60,16 @@ enum class ZeroCode {
 /// code min_code + i means half-width <= bins[i]. In every DE of both versions
 /// the smallest regular code means "<= its bound" including zero.
 struct Scale {
-  const char* de;      ///< ASN.1 type name
-  const char* module;  ///< where it is defined
-  int version;         ///< 1 (TR 103 562 stack) or 2 (TS 103 324 / CDD 2.1.1)
-  const char* si_unit; ///< unit of sigma and of the half-widths: "m", "m/s", "m/s^2", "deg", "deg/s"
-  double unit;         ///< linear DEs: SI size of one code step; 0 for binned DEs
-  const double* bins;  ///< binned DEs: upper bound of each regular code, ascending; nullptr for linear
+  const char* de;          ///< ASN.1 type name
+  const char* module;      ///< where it is defined
+  int version;             ///< 1 (TR 103 562 stack) or 2 (TS 103 324 / CDD 2.1.1)
+  const char* si_unit;     ///< unit of sigma and of the half-widths: "m", "m/s", "m/s^2", "deg", "deg/s"
+  double unit;             ///< linear DEs: SI size of one code step; 0 for binned DEs
+  const double* bins;      ///< binned DEs: upper bound of each regular code, ascending; nullptr for linear
   int min_code, max_code;  ///< regular codes
   int out_of_range;        ///< code for "greater than the largest bound"
   int unavailable;
-  int lowest, highest;     ///< the DE's ASN.1 value range
+  int lowest, highest;  ///< the DE's ASN.1 value range
   ZeroCode zero;
 };
 
@@ -87,33 +87,43 @@ inline constexpr const char* kTr = "TR 103 562 V2.1.1";
 inline constexpr const char* kIts = "ITS-Container V1.3.1";
 /// DistanceConfidence ::= INTEGER {zeroPointZeroOneMeter(1), oneMeter(100), outOfRange(101), unavailable(102)} (0..102)
 /// (ObjectDistanceWithConfidence: x/y/zDistance). Note the small range: > 1 m is outOfRange.
-inline constexpr Scale kDistanceConfidence{"DistanceConfidence", kTr, 1, "m", 0.01, nullptr, 1, 100, 101, 102, 0, 102, ZeroCode::unnamed};
+inline constexpr Scale kDistanceConfidence{"DistanceConfidence", kTr, 1, "m", 0.01, nullptr, 1, 100, 101, 102, 0, 102,
+                                           ZeroCode::unnamed};
 /// SpeedConfidence ::= INTEGER {equalOrWithinOneCentimeterPerSec(1), equalOrWithinOneMeterPerSec(100), outOfRange(126), unavailable(127)} (1..127)
 /// (SpeedExtended x/y/zSpeed, originating vehicle speed).
-inline constexpr Scale kSpeedConfidence{"SpeedConfidence", kIts, 1, "m/s", 0.01, nullptr, 1, 125, 126, 127, 1, 127, ZeroCode::outside_range};
+inline constexpr Scale kSpeedConfidence{"SpeedConfidence",      kIts, 1, "m/s", 0.01, nullptr, 1, 125, 126, 127, 1, 127,
+                                        ZeroCode::outside_range};
 /// HeadingConfidence ::= INTEGER {equalOrWithinZeroPointOneDegree(1), equalOrWithinOneDegree(10), outOfRange(126), unavailable(127)} (1..127)
 /// (originating vehicle heading).
-inline constexpr Scale kHeadingConfidence{"HeadingConfidence", kIts, 1, "deg", 0.1, nullptr, 1, 125, 126, 127, 1, 127, ZeroCode::outside_range};
+inline constexpr Scale kHeadingConfidence{
+    "HeadingConfidence", kIts, 1, "deg", 0.1, nullptr, 1, 125, 126, 127, 1, 127, ZeroCode::outside_range};
 /// AngleConfidence ::= INTEGER {zeroPointOneDegree(1), oneDegree(10), outOfRange(126), unavailable(127)} (1..127)
 /// (CartesianAngle yawAngle/pitch/roll/hitch, WGS84Angle vehicleOrientationAngle).
-inline constexpr Scale kAngleConfidence{"AngleConfidence", kTr, 1, "deg", 0.1, nullptr, 1, 125, 126, 127, 1, 127, ZeroCode::outside_range};
+inline constexpr Scale kAngleConfidence{"AngleConfidence",      kTr, 1, "deg", 0.1, nullptr, 1, 125, 126, 127, 1, 127,
+                                        ZeroCode::outside_range};
 /// AccelerationConfidence ::= INTEGER {pointOneMeterPerSecSquared(1), outOfRange(101), unavailable(102)} (0..102)
 /// (Longitudinal/Lateral/VerticalAcceleration).
-inline constexpr Scale kAccelerationConfidence{"AccelerationConfidence", kIts, 1, "m/s^2", 0.1, nullptr, 1, 100, 101, 102, 0, 102, ZeroCode::unnamed};
+inline constexpr Scale kAccelerationConfidence{
+    "AccelerationConfidence", kIts, 1, "m/s^2", 0.1, nullptr, 1, 100, 101, 102, 0, 102, ZeroCode::unnamed};
 /// ObjectDimensionConfidence ::= INTEGER {zeroPointZeroOneMeter(1), oneMeter(100), outOfRange(101), unavailable(102)} (0..102)
 /// (planar/verticalObjectDimension). 0.01 m, unlike v2's 0.1 m.
-inline constexpr Scale kObjectDimensionConfidence{"ObjectDimensionConfidence", kTr, 1, "m", 0.01, nullptr, 1, 100, 101, 102, 0, 102, ZeroCode::unnamed};
+inline constexpr Scale kObjectDimensionConfidence{
+    "ObjectDimensionConfidence", kTr, 1, "m", 0.01, nullptr, 1, 100, 101, 102, 0, 102, ZeroCode::unnamed};
 /// SemiAxisLength ::= INTEGER {oneCentimeter(1), outOfRange(4094), unavailable(4095)} (0..4095)
 /// (PosConfidenceEllipse semiMajor/semiMinorConfidence).
-inline constexpr Scale kSemiAxisLength{"SemiAxisLength", kIts, 1, "m", 0.01, nullptr, 1, 4093, 4094, 4095, 0, 4095, ZeroCode::unnamed};
+inline constexpr Scale kSemiAxisLength{"SemiAxisLength", kIts, 1, "m", 0.01, nullptr, 1, 4093, 4094, 4095, 0, 4095,
+                                       ZeroCode::unnamed};
 /// AltitudeConfidence ::= ENUMERATED {alt-000-01(0) .. alt-200-00(13), outOfRange(14), unavailable(15)}.
-inline constexpr Scale kAltitudeConfidence{"AltitudeConfidence", kIts, 1, "m", 0, kAltitudeBins, 0, 13, 14, 15, 0, 15, ZeroCode::first_bin};
+inline constexpr Scale kAltitudeConfidence{"AltitudeConfidence", kIts, 1, "m", 0, kAltitudeBins, 0, 13, 14, 15, 0, 15,
+                                           ZeroCode::first_bin};
 /// YawRateConfidence ::= ENUMERATED {degSec-000-01(0) .. degSec-100-00(6), outOfRange(7), unavailable(8)}
 /// (originating vehicle yawRate).
-inline constexpr Scale kYawRateConfidence{"YawRateConfidence", kIts, 1, "deg/s", 0, kYawRateBins, 0, 6, 7, 8, 0, 8, ZeroCode::first_bin};
+inline constexpr Scale kYawRateConfidence{"YawRateConfidence", kIts, 1, "deg/s", 0, kYawRateBins, 0, 6, 7, 8, 0, 8,
+                                          ZeroCode::first_bin};
 /// LongitudinalLanePositionConfidence ::= INTEGER {zeroPointZeroOneMeter(1), oneMeter(100), outOfRange(101), unavailable(102)} (0..102)
 /// (MatchedPosition).
-inline constexpr Scale kLongitudinalLanePositionConfidence{"LongitudinalLanePositionConfidence", kTr, 1, "m", 0.01, nullptr, 1, 100, 101, 102, 0, 102, ZeroCode::unnamed};
+inline constexpr Scale kLongitudinalLanePositionConfidence{
+    "LongitudinalLanePositionConfidence", kTr, 1, "m", 0.01, nullptr, 1, 100, 101, 102, 0, 102, ZeroCode::unnamed};
 }  // namespace v1
 
 namespace v2 {
@@ -121,34 +131,44 @@ namespace v2 {
 inline constexpr const char* kCdd = "ETSI-ITS-CDD V2.1.1";
 /// CoordinateConfidence ::= INTEGER {outOfRange(4095), unavailable(4096)} (1..4096): n <= n x 0,01 m; 4095 "> 40,94 m"
 /// (CartesianCoordinateWithConfidence: object x/y/zCoordinate).
-inline constexpr Scale kCoordinateConfidence{"CoordinateConfidence", kCdd, 2, "m", 0.01, nullptr, 1, 4094, 4095, 4096, 1, 4096, ZeroCode::outside_range};
+inline constexpr Scale kCoordinateConfidence{
+    "CoordinateConfidence", kCdd, 2, "m", 0.01, nullptr, 1, 4094, 4095, 4096, 1, 4096, ZeroCode::outside_range};
 /// SpeedConfidence ::= INTEGER {outOfRange(126), unavailable(127)} (1..127): n <= n x 0,01 m/s; 126 "> 1,25 m/s"
 /// (VelocityComponent, Speed of VelocityPolarWithZ).
-inline constexpr Scale kSpeedConfidence{"SpeedConfidence", kCdd, 2, "m/s", 0.01, nullptr, 1, 125, 126, 127, 1, 127, ZeroCode::outside_range};
+inline constexpr Scale kSpeedConfidence{"SpeedConfidence",      kCdd, 2, "m/s", 0.01, nullptr, 1, 125, 126, 127, 1, 127,
+                                        ZeroCode::outside_range};
 /// AngleConfidence ::= INTEGER {outOfRange(126), unavailable(127)} (1..127): n <= n x 0,1 deg; 126 "> 12,5 deg"
 /// (CartesianAngle: zAngle/yAngle/xAngle, velocity/accelerationDirection, pitch/roll/hitch).
-inline constexpr Scale kAngleConfidence{"AngleConfidence", kCdd, 2, "deg", 0.1, nullptr, 1, 125, 126, 127, 1, 127, ZeroCode::outside_range};
+inline constexpr Scale kAngleConfidence{"AngleConfidence",      kCdd, 2, "deg", 0.1, nullptr, 1, 125, 126, 127, 1, 127,
+                                        ZeroCode::outside_range};
 /// Wgs84AngleConfidence ::= INTEGER {outOfRange(126), unavailable(127)} (1..127): as AngleConfidence
 /// (Wgs84Angle: originating vehicle orientationAngle).
-inline constexpr Scale kWgs84AngleConfidence{"Wgs84AngleConfidence", kCdd, 2, "deg", 0.1, nullptr, 1, 125, 126, 127, 1, 127, ZeroCode::outside_range};
+inline constexpr Scale kWgs84AngleConfidence{
+    "Wgs84AngleConfidence", kCdd, 2, "deg", 0.1, nullptr, 1, 125, 126, 127, 1, 127, ZeroCode::outside_range};
 /// AccelerationConfidence ::= INTEGER {outOfRange(101), unavailable(102)} (0..102): n <= n x 0,1 m/s^2; 101 "> 10 m/s^2";
 /// "The value 0 shall not be used" (AccelerationComponent, AccelerationMagnitude).
-inline constexpr Scale kAccelerationConfidence{"AccelerationConfidence", kCdd, 2, "m/s^2", 0.1, nullptr, 1, 100, 101, 102, 0, 102, ZeroCode::shall_not_be_used};
+inline constexpr Scale kAccelerationConfidence{
+    "AccelerationConfidence", kCdd, 2, "m/s^2", 0.1, nullptr, 1, 100, 101, 102, 0, 102, ZeroCode::shall_not_be_used};
 /// ObjectDimensionConfidence ::= INTEGER {outOfRange(31), unavailable(32)} (1..32): n <= n x 0,1 m; 31 "> 3,0 m"
 /// (ObjectDimension: objectDimensionX/Y/Z). 0.1 m, unlike v1's 0.01 m.
-inline constexpr Scale kObjectDimensionConfidence{"ObjectDimensionConfidence", kCdd, 2, "m", 0.1, nullptr, 1, 30, 31, 32, 1, 32, ZeroCode::outside_range};
+inline constexpr Scale kObjectDimensionConfidence{
+    "ObjectDimensionConfidence", kCdd, 2, "m", 0.1, nullptr, 1, 30, 31, 32, 1, 32, ZeroCode::outside_range};
 /// SemiAxisLength ::= INTEGER {doNotUse(0), outOfRange(4094), unavailable(4095)} (0..4095): n <= n x 0,01 m
 /// (PosConfidenceEllipse of the ReferencePosition TS 103 324 uses; also PositionConfidenceEllipse).
 /// The module's text says 4094 is "greater than 4,093 m"; by its own unit the largest regular code 4093 is 40,93 m.
-inline constexpr Scale kSemiAxisLength{"SemiAxisLength", kCdd, 2, "m", 0.01, nullptr, 1, 4093, 4094, 4095, 0, 4095, ZeroCode::do_not_use};
+inline constexpr Scale kSemiAxisLength{"SemiAxisLength",    kCdd, 2, "m", 0.01, nullptr, 1, 4093, 4094, 4095, 0, 4095,
+                                       ZeroCode::do_not_use};
 /// AltitudeConfidence ::= ENUMERATED {alt-000-01(0) .. alt-200-00(13), outOfRange(14), unavailable(15)}: same bins as v1.
-inline constexpr Scale kAltitudeConfidence{"AltitudeConfidence", kCdd, 2, "m", 0, kAltitudeBins, 0, 13, 14, 15, 0, 15, ZeroCode::first_bin};
+inline constexpr Scale kAltitudeConfidence{"AltitudeConfidence", kCdd, 2, "m", 0, kAltitudeBins, 0, 13, 14, 15, 0, 15,
+                                           ZeroCode::first_bin};
 /// AngularSpeedConfidence ::= ENUMERATED {degSec-01(0) .. degSec-50(5), outOfRange(6), unavailable(7)}
 /// (CartesianAngularVelocityComponent: zAngularVelocity).
-inline constexpr Scale kAngularSpeedConfidence{"AngularSpeedConfidence", kCdd, 2, "deg/s", 0, kAngularSpeedBins, 0, 5, 6, 7, 0, 7, ZeroCode::first_bin};
+inline constexpr Scale kAngularSpeedConfidence{
+    "AngularSpeedConfidence", kCdd, 2, "deg/s", 0, kAngularSpeedBins, 0, 5, 6, 7, 0, 7, ZeroCode::first_bin};
 /// LongitudinalLanePositionConfidence ::= INTEGER {outOfRange(1022), unavailable(1023)} (0..1023): n <= n x 0,1 m; 1022 "> 102,1 m"
 /// (MapPosition). Code 0 is in the range but not described (n > 0).
-inline constexpr Scale kLongitudinalLanePositionConfidence{"LongitudinalLanePositionConfidence", kCdd, 2, "m", 0.1, nullptr, 1, 1021, 1022, 1023, 0, 1023, ZeroCode::unnamed};
+inline constexpr Scale kLongitudinalLanePositionConfidence{
+    "LongitudinalLanePositionConfidence", kCdd, 2, "m", 0.1, nullptr, 1, 1021, 1022, 1023, 0, 1023, ZeroCode::unnamed};
 }  // namespace v2
 
 /// Every Scale above (for tests and documentation).
@@ -170,8 +190,8 @@ int to_code(const Scale& s, double sigma);
 enum class Kind {
   value,         ///< a regular code: the half-width is bounded
   out_of_range,  ///< larger than the DE can express; the modules: the value "is not valid and cannot be trusted"
-  unavailable,   ///< the sender gives no accuracy; the modules: the value "may be valid and used", its error is unbounded
-  invalid,       ///< not a code with a meaning in this DE (outside its range, or a code 0 the module reserves)
+  unavailable,  ///< the sender gives no accuracy; the modules: the value "may be valid and used", its error is unbounded
+  invalid,      ///< not a code with a meaning in this DE (outside its range, or a code 0 the module reserves)
 };
 const char* to_string(Kind k);
 

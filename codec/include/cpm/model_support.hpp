@@ -55,16 +55,12 @@ struct OpaqueValue {
 
 /// An ENUMERATED extension value this schema does not know is kept as this
 /// value (k = its extension index), so it re-encodes unchanged.
-constexpr std::int64_t unknown_enumerator(std::size_t k) {
-  return INT64_MIN / 2 + static_cast<std::int64_t>(k);
-}
+constexpr std::int64_t unknown_enumerator(std::size_t k) { return INT64_MIN / 2 + static_cast<std::int64_t>(k); }
 
 /// An ENUMERATED index beyond the root of its type, which no valid encoding
 /// has: only decode_lenient() reads one, as this value (k = the index), so the
 /// writers can show it. encode() refuses it.
-constexpr std::int64_t outside_root_enumerator(std::size_t k) {
-  return INT64_MIN / 4 + static_cast<std::int64_t>(k);
-}
+constexpr std::int64_t outside_root_enumerator(std::size_t k) { return INT64_MIN / 4 + static_cast<std::int64_t>(k); }
 constexpr bool is_outside_root_enumerator(std::int64_t v) {
   return v >= INT64_MIN / 4 && v < INT64_MIN / 4 + (std::int64_t{1} << 20);
 }

@@ -14,9 +14,9 @@ namespace cpm::rules {
 // ------------------------------------------------- timings and thresholds --
 
 // Times in ms (as TimestampIts counts), distances m, speeds m/s, angles deg.
-inline constexpr std::int64_t kGenCpmMin_ms = 100;              // TS 103 324 Annex F: T_GenCpmMin
-inline constexpr std::int64_t kGenCpmMax_ms = 1000;             // TS 103 324 Annex F: T_GenCpmMax
-inline constexpr std::int64_t kAddSensorInformation_ms = 1000;  // TS 103 324 Annex F: T_AddSensorInformation
+inline constexpr std::int64_t kGenCpmMin_ms = 100;                  // TS 103 324 Annex F: T_GenCpmMin
+inline constexpr std::int64_t kGenCpmMax_ms = 1000;                 // TS 103 324 Annex F: T_GenCpmMax
+inline constexpr std::int64_t kAddSensorInformation_ms = 1000;      // TS 103 324 Annex F: T_AddSensorInformation
 inline constexpr std::int64_t kTypeAPeriod_ms = kGenCpmMax_ms / 2;  // TS 103 324 clause 6.1.2.3: Type-A objects
 // A Type-B object is due again when it moved, changed speed or turned by more than these since
 // its last inclusion (TS 103 324 clause 6.1.2.3).

@@ -11,8 +11,21 @@
 
 namespace cpm::schema {
 
-enum class Kind { Integer, Enumerated, Boolean, Null, BitString, OctetString, Ia5String, Utf8String, NumericString,
-                  Sequence, SequenceOf, Choice, OpenType };
+enum class Kind {
+  Integer,
+  Enumerated,
+  Boolean,
+  Null,
+  BitString,
+  OctetString,
+  Ia5String,
+  Utf8String,
+  NumericString,
+  Sequence,
+  SequenceOf,
+  Choice,
+  OpenType
+};
 
 /// A PER-visible value or size constraint.
 struct Range {
@@ -44,7 +57,9 @@ struct List {
 /// `cdd4` (its kind there, and its range or size); cpm-modelgen derives them
 /// from the 4.x modules (CDD-EDITIONS.md).
 template <class D>
-concept HasCdd4 = requires { typename D::cdd4; };
+concept HasCdd4 = requires {
+  typename D::cdd4;
+};
 
 /// A member's or alternative's identifier in one dialect (4.x renamed a few).
 template <class M>

@@ -148,8 +148,9 @@ const ValueDe kLatitude{"Latitude", "deg", 1e-7, Round::nearest, -900000000, 900
 const ValueDe kLongitude{"Longitude", "deg", 1e-7, Round::nearest, -1800000000, 1800000000, {}, {}};
 const ValueDe kAltitude{"AltitudeValue", "m", 0.01, Round::nearest, -100000, 800000, {}, {}};
 const ValueDe kDistance{"DistanceValue", "m", 0.01, Round::nearest, -132768, 132767, {}, {}};
-const ValueDe kSpeedExtended{"SpeedValueExtended", "m/s", 0.01, Round::nearest, -16383, 16382, {}, {}};  // 16383 unavailable
-const ValueDe kSpeed{"SpeedValue", "m/s", 0.01, Round::nearest, 0, 16382, {}, {}};                    // 16383 unavailable
+const ValueDe kSpeedExtended{
+    "SpeedValueExtended", "m/s", 0.01, Round::nearest, -16383, 16382, {}, {}};      // 16383 unavailable
+const ValueDe kSpeed{"SpeedValue", "m/s", 0.01, Round::nearest, 0, 16382, {}, {}};  // 16383 unavailable
 const ValueDe kAccel{"Longitudinal/Lateral/VerticalAccelerationValue", "m/s^2", 0.1, Round::nearest, -160, 160, {}, {}};
 const ValueDe kDimension{"ObjectDimensionValue", "m", 0.1, Round::nearest, 0, 1023, {}, {}};
 const ValueDe kTimeOfMeasurement{"TimeOfMeasurement", "ms", 1, Round::nearest, -1500, 1500, {}, {}};
@@ -195,7 +196,7 @@ struct Vec {
   int n = 0;
   std::array<double, 3> v{};
   std::array<double, 3> sigma{kNaN, kNaN, kNaN};
-  std::vector<double> cov;  // n x n when given
+  std::vector<double> cov;           // n x n when given
   std::array<std::string, 3> paths;  // of x, y, z
 };
 
@@ -218,7 +219,8 @@ Vec vec(double x, double y, const std::optional<double>& z, const std::vector<Si
     out.v[2] = finite(*z, out.paths[2]);
     out.n = 3;
   }
-  if (!s.empty() && !c.empty()) fail(path, std::string("give either \"") + nm.sigma + "\" or \"" + nm.cov + "\", not both");
+  if (!s.empty() && !c.empty())
+    fail(path, std::string("give either \"") + nm.sigma + "\" or \"" + nm.cov + "\", not both");
   auto n = static_cast<std::size_t>(out.n);
   if (!s.empty()) {
     std::string sp = member(path, nm.sigma);
@@ -226,8 +228,9 @@ Vec vec(double x, double y, const std::optional<double>& z, const std::vector<Si
     for (std::size_t i = 0; i < n; ++i) out.sigma[i] = sigma(s[i], element(sp, i));
   } else if (!c.empty()) {
     std::string cp = member(path, nm.cov);
-    if (c.size() != n * n) fail(cp, "expected " + std::to_string(n * n) + " elements (" + std::to_string(n) + "x" +
-                                        std::to_string(n) + ", row-major), got " + std::to_string(c.size()));
+    if (c.size() != n * n)
+      fail(cp, "expected " + std::to_string(n * n) + " elements (" + std::to_string(n) + "x" + std::to_string(n) +
+                   ", row-major), got " + std::to_string(c.size()));
     for (std::size_t i = 0; i < n; ++i)
       for (std::size_t k = 0; k < n; ++k) finite(c[i * n + k], element(element(cp, i), k));
     out.cov = c;
@@ -262,18 +265,18 @@ std::string lower(std::string_view v) {
 }
 
 const std::vector<Named> kStationTypes = {
-    {"unknown", 0},    {"pedestrian", 1},  {"cyclist", 2},        {"moped", 3},      {"motorcycle", 4},
-    {"passengerCar", 5}, {"bus", 6},       {"lightTruck", 7},     {"heavyTruck", 8}, {"trailer", 9},
-    {"specialVehicles", 10}, {"tram", 11}, {"roadSideUnit", 15}};  // ITS-Container V1.3.1 StationType
+    {"unknown", 0},          {"pedestrian", 1}, {"cyclist", 2},      {"moped", 3},      {"motorcycle", 4},
+    {"passengerCar", 5},     {"bus", 6},        {"lightTruck", 7},   {"heavyTruck", 8}, {"trailer", 9},
+    {"specialVehicles", 10}, {"tram", 11},      {"roadSideUnit", 15}};  // ITS-Container V1.3.1 StationType
 
 const std::vector<Named> kSensorTypesV1 = {
-    {"undefined", 0}, {"radar", 1},        {"lidar", 2},         {"monovideo", 3},
-    {"stereovision", 4}, {"nightvision", 5}, {"ultrasonic", 6},  {"pmd", 7},
-    {"fusion", 8},    {"inductionloop", 9}, {"sphericalCamera", 10}, {"itssaggregation", 11}};  // TR 103 562 SensorType
+    {"undefined", 0},        {"radar", 1},           {"lidar", 2}, {"monovideo", 3}, {"stereovision", 4},
+    {"nightvision", 5},      {"ultrasonic", 6},      {"pmd", 7},   {"fusion", 8},    {"inductionloop", 9},
+    {"sphericalCamera", 10}, {"itssaggregation", 11}};  // TR 103 562 SensorType
 const std::vector<Named> kSensorTypesV2 = {
-    {"undefined", 0},     {"radar", 1},           {"lidar", 2},           {"monovideo", 3},
-    {"stereovision", 4},  {"nightvision", 5},     {"ultrasonic", 6},      {"pmd", 7},
-    {"inductionLoop", 8}, {"sphericalCamera", 9}, {"uwb", 10},            {"acoustic", 11},
+    {"undefined", 0},         {"radar", 1},           {"lidar", 2},      {"monovideo", 3},
+    {"stereovision", 4},      {"nightvision", 5},     {"ultrasonic", 6}, {"pmd", 7},
+    {"inductionLoop", 8},     {"sphericalCamera", 9}, {"uwb", 10},       {"acoustic", 11},
     {"localAggregation", 12}, {"itsAggregation", 13}};  // CDD SensorType
 
 std::optional<std::int64_t> lookup(const std::vector<Named>& names, std::string_view name) {
@@ -328,7 +331,8 @@ RP reference_position(const ReferencePosition& in, int version) {
   rp.positionConfidenceEllipse = {e.semi_major, e.semi_minor, e.orientation};
   const ValueDe& alt = version == 1 ? v1de::kAltitude : v2de::kAltitude;
   rp.altitude.altitudeValue = 800001;  // unavailable
-  if (in.altitude_m) rp.altitude.altitudeValue = quantise(alt, finite(*in.altitude_m, at("altitude_m")), at("altitude_m"));
+  if (in.altitude_m)
+    rp.altitude.altitudeValue = quantise(alt, finite(*in.altitude_m, at("altitude_m")), at("altitude_m"));
   const cf::Scale& ac = version == 1 ? cf::v1::kAltitudeConfidence : cf::v2::kAltitudeConfidence;
   rp.altitude.altitudeConfidence =
       static_cast<decltype(rp.altitude.altitudeConfidence)>(conf(ac, in.altitude_sigma_m, at("altitude_sigma_m")));
@@ -365,7 +369,8 @@ SensorIn sensor(const SensorBase& in, const std::string& path, int version) {
   SensorIn s;
   s.path = path;
   s.id = integer(in.id, at("id"), 0, 255, "Identifier");
-  s.type = version == 1 ? integer(in.type, at("type"), 0, 15, "SensorType") : integer(in.type, at("type"), 0, 31, "SensorType");
+  s.type = version == 1 ? integer(in.type, at("type"), 0, 15, "SensorType")
+                        : integer(in.type, at("type"), 0, 31, "SensorType");
   if (in.range_m) {
     s.range_m = finite(*in.range_m, at("range_m"));
     if (*s.range_m < 0) fail(at("range_m"), "a range must be >= 0, got " + num(*s.range_m));
@@ -375,7 +380,8 @@ SensorIn sensor(const SensorBase& in, const std::string& path, int version) {
   };
   if (in.horizontal_opening_angle_deg)
     s.horizontal = opening(*in.horizontal_opening_angle_deg, at("horizontalOpeningAngle_deg"));
-  if (in.vertical_opening_angle_deg) s.vertical = opening(*in.vertical_opening_angle_deg, at("verticalOpeningAngle_deg"));
+  if (in.vertical_opening_angle_deg)
+    s.vertical = opening(*in.vertical_opening_angle_deg, at("verticalOpeningAngle_deg"));
   if (in.mounting_m) {
     std::string mp = at("mounting_m");
     s.has_mounting = true;
@@ -389,7 +395,8 @@ SensorIn sensor(const SensorBase& in, const std::string& path, int version) {
   if (in.region_confidence) s.region_confidence = percent(*in.region_confidence, at("regionConfidence"));
   if (s.range_m.has_value() != s.horizontal.has_value())
     fail(path, "give both \"range_m\" and \"horizontalOpeningAngle_deg\" (the sensor's radial shape), or neither");
-  if (s.vertical && !s.range_m) fail(at("verticalOpeningAngle_deg"), "needs \"range_m\" and \"horizontalOpeningAngle_deg\"");
+  if (s.vertical && !s.range_m)
+    fail(at("verticalOpeningAngle_deg"), "needs \"range_m\" and \"horizontalOpeningAngle_deg\"");
   return s;
 }
 
@@ -408,26 +415,53 @@ std::vector<ClassName> class_names(int version) {
   };
   if (version == 1) {  // TR 103 562: VehicleSubclassType, PersonSubclassType, AnimalSubclassType, OtherSublassType
     add("vehicle", 0,
-        {{"unknown", 0}, {"moped", 1}, {"motorcycle", 2}, {"passengerCar", 3}, {"bus", 4}, {"lightTruck", 5},
-         {"heavyTruck", 6}, {"trailer", 7}, {"specialVehicles", 8}, {"tram", 9}, {"emergencyVehicle", 10},
+        {{"unknown", 0},
+         {"moped", 1},
+         {"motorcycle", 2},
+         {"passengerCar", 3},
+         {"bus", 4},
+         {"lightTruck", 5},
+         {"heavyTruck", 6},
+         {"trailer", 7},
+         {"specialVehicles", 8},
+         {"tram", 9},
+         {"emergencyVehicle", 10},
          {"agricultural", 11}});
     add("person", 1,
-        {{"unknown", 0}, {"pedestrian", 1}, {"personInWheelchair", 2}, {"cyclist", 3}, {"personWithStroller", 4},
-         {"personOnSkates", 5}, {"personGroup", 6}});
+        {{"unknown", 0},
+         {"pedestrian", 1},
+         {"personInWheelchair", 2},
+         {"cyclist", 3},
+         {"personWithStroller", 4},
+         {"personOnSkates", 5},
+         {"personGroup", 6}});
     add("animal", 2, {{"unknown", 0}});
     add("other", 3, {{"unknown", 0}, {"roadSideUnit", 1}});
   } else {  // CDD 2.1.1 ObjectClass: vehicleSubClass (unknown|passengerCar..tram|agricultural), vruSubClass, group, other
     add("vehicle", 0,
-        {{"unknown", 0}, {"passengerCar", 5}, {"bus", 6}, {"lightTruck", 7}, {"heavyTruck", 8}, {"trailer", 9},
-         {"specialVehicle", 10}, {"tram", 11}, {"agricultural", 14}});
+        {{"unknown", 0},
+         {"passengerCar", 5},
+         {"bus", 6},
+         {"lightTruck", 7},
+         {"heavyTruck", 8},
+         {"trailer", 9},
+         {"specialVehicle", 10},
+         {"tram", 11},
+         {"agricultural", 14}});
     auto vru = [&](const char* profile, int p, std::initializer_list<std::pair<const char*, int>> subs) {
       out.push_back({std::string("vru/") + profile, 1, p * 16});  // subprofile unavailable(0)
       for (auto& [n, c] : subs) out.push_back({std::string("vru/") + profile + "/" + n, 1, p * 16 + c});
     };
     vru("pedestrian", 0, {{"ordinary-pedestrian", 1}, {"road-worker", 2}, {"first-responder", 3}});
     vru("bicyclistAndLightVruVehicle", 1,
-        {{"bicyclist", 1}, {"wheelchair-user", 2}, {"horse-and-rider", 3}, {"rollerskater", 4}, {"e-scooter", 5},
-         {"personal-transporter", 6}, {"pedelec", 7}, {"speed-pedelec", 8}});
+        {{"bicyclist", 1},
+         {"wheelchair-user", 2},
+         {"horse-and-rider", 3},
+         {"rollerskater", 4},
+         {"e-scooter", 5},
+         {"personal-transporter", 6},
+         {"pedelec", 7},
+         {"speed-pedelec", 8}});
     vru("motorcyclist", 2,
         {{"moped", 1}, {"motorcycle", 2}, {"motorcycle-and-sidecar-right", 3}, {"motorcycle-and-sidecar-left", 4}});
     vru("animal", 3, {{"wild-animal", 1}, {"farm-animal", 2}, {"service-animal", 3}});
@@ -554,7 +588,8 @@ double millis(double s, const std::string& path) { return finite(s, path) * 1000
 
 /// Repeated sensor / object ids break the standards' uniqueness rule (the
 /// codec warns); they pass only with allow_repeated_ids.
-void unique_id(std::vector<std::int64_t>& seen, std::int64_t id, bool allowed, const std::string& path, const char* what) {
+void unique_id(std::vector<std::int64_t>& seen, std::int64_t id, bool allowed, const std::string& path,
+               const char* what) {
   auto it = std::find(seen.begin(), seen.end(), id);
   if (it != seen.end() && !allowed)
     fail(path, std::string(what) + " " + std::to_string(id) + " repeats that of element " +
@@ -624,7 +659,8 @@ cpm::v1::CPM build_v1(const physical::v1::Cpm& c) {
       SensorInformation si;
       si.sensorID = s.id;
       si.type = s.type;
-      if (!s.range_m) fail(s.path, "a v1 sensor needs its detection area: \"range_m\" and \"horizontalOpeningAngle_deg\"");
+      if (!s.range_m)
+        fail(s.path, "a v1 sensor needs its detection area: \"range_m\" and \"horizontalOpeningAngle_deg\"");
       std::int64_t range = quantise(v1de::kRange, *s.range_m, member(s.path, "range_m"));
       if (veh) {  // VehicleSensor: offsets from the vehicle reference point, angles in the vehicle frame
         VehicleSensor vs;
@@ -679,8 +715,9 @@ cpm::v1::CPM build_v1(const physical::v1::Cpm& c) {
       unique_id(seen_objects, po.objectID, c.allow_repeated_ids, at("id"), "object id");
       // TimeOfMeasurement counts positive before the generation time.
       if (o.measurement_time_offset_s)
-        po.timeOfMeasurement = quantise(v1de::kTimeOfMeasurement, -millis(*o.measurement_time_offset_s, at("measurementTimeOffset_s")),
-                                        at("measurementTimeOffset_s"));
+        po.timeOfMeasurement =
+            quantise(v1de::kTimeOfMeasurement, -millis(*o.measurement_time_offset_s, at("measurementTimeOffset_s")),
+                     at("measurementTimeOffset_s"));
       if (o.age_s) po.objectAge = quantise(v1de::kObjectAge, millis(*o.age_s, at("age_s")), at("age_s"));
       if (o.quality) po.objectConfidence = percent(*o.quality, at("quality"));  // NaN: unavailable(101)
       Vec pos = vec(o.position, at("position"));
@@ -705,14 +742,17 @@ cpm::v1::CPM build_v1(const physical::v1::Cpm& c) {
       if (o.acceleration) {
         Vec acc = vec(*o.acceleration, at("acceleration"));
         auto code = [&](int k) { return quantise(v1de::kAccel, acc.v[k], acc.paths[k]); };
-        auto cc = [&](int k) { return static_cast<std::int64_t>(cf::to_code(cf::v1::kAccelerationConfidence, acc.sigma[k])); };
+        auto cc = [&](int k) {
+          return static_cast<std::int64_t>(cf::to_code(cf::v1::kAccelerationConfidence, acc.sigma[k]));
+        };
         po.xAcceleration = LongitudinalAcceleration{code(0), cc(0)};
         po.yAcceleration = LateralAcceleration{code(1), cc(1)};
         if (acc.n == 3) po.zAcceleration = VerticalAcceleration{code(2), cc(2)};
       }
       Scalar yaw = scalar(o.yaw_deg, o.yaw_sigma_deg, at("yaw"), "angle_deg", "sigma_deg");
       if (yaw.value)
-        po.yawAngle = CartesianAngle{angle_code(*yaw.value, Round::nearest), cf::to_code(cf::v1::kAngleConfidence, yaw.sigma)};
+        po.yawAngle =
+            CartesianAngle{angle_code(*yaw.value, Round::nearest), cf::to_code(cf::v1::kAngleConfidence, yaw.sigma)};
       Dimensions dim = dimensions(o, at("dimensions"));
       auto od = [&](int k) -> std::optional<ObjectDimension> {
         if (!dim.v[k]) return std::nullopt;
@@ -755,7 +795,8 @@ cpm::v1::CPM build_v1(const physical::v1::Cpm& c) {
 /// MatrixIncludedComponents bit of a group's first component.
 constexpr int kPositionBit = 0, kVelocityBit = 3, kAccelerationBit = 6;
 
-void add_correlation(const Vec& v, int first_bit, std::optional<cpm::v2::LowerTriangularPositiveSemidefiniteMatrices>& out) {
+void add_correlation(const Vec& v, int first_bit,
+                     std::optional<cpm::v2::LowerTriangularPositiveSemidefiniteMatrices>& out) {
   if (v.cov.empty()) return;
   auto n = static_cast<std::size_t>(v.n);
   bool correlated = false;
@@ -765,7 +806,8 @@ void add_correlation(const Vec& v, int first_bit, std::optional<cpm::v2::LowerTr
   cpm::v2::LowerTriangularPositiveSemidefiniteMatrix m;
   m.componentsIncludedIntheMatrix.bytes.assign(2, 0);  // MatrixIncludedComponents SIZE(13, ...)
   m.componentsIncludedIntheMatrix.size = 13;
-  for (std::size_t i = 0; i < n; ++i) m.componentsIncludedIntheMatrix.set(static_cast<std::size_t>(first_bit) + i, true);
+  for (std::size_t i = 0; i < n; ++i)
+    m.componentsIncludedIntheMatrix.set(static_cast<std::size_t>(first_bit) + i, true);
   for (auto& col : cf::correlation_columns(v.cov, n)) {
     cpm::v2::CorrelationColumn c;
     for (int cell : col) c.push_back(cell);
@@ -805,8 +847,12 @@ cpm::v2::CollectivePerceptionMessage build_v2(const physical::v2::Cpm& c) {
       region = integer(*rsu->region, member(op, "region"), 0, 65535, "Identifier2B");
     }
     OriginatingRsuContainer oc;
-    if (in) oc.mapReference = IntersectionReferenceId{region, integer(*in, member(op, "intersectionId"), 0, 65535, "Identifier2B")};
-    if (rs) oc.mapReference = RoadSegmentReferenceId{region, integer(*rs, member(op, "roadSegmentId"), 0, 65535, "Identifier2B")};
+    if (in)
+      oc.mapReference =
+          IntersectionReferenceId{region, integer(*in, member(op, "intersectionId"), 0, 65535, "Identifier2B")};
+    if (rs)
+      oc.mapReference =
+          RoadSegmentReferenceId{region, integer(*rs, member(op, "roadSegmentId"), 0, 65535, "Identifier2B")};
     cs.push_back({2, oc});
   }
 
@@ -859,7 +905,8 @@ cpm::v2::CollectivePerceptionMessage build_v2(const physical::v2::Cpm& c) {
           si.perceptionRegionShape = r;
         }
       } else if (s.has_mounting) {
-        fail(member(s.path, "mounting_m"), "needs \"range_m\" and \"horizontalOpeningAngle_deg\" (the shape it places)");
+        fail(member(s.path, "mounting_m"),
+             "needs \"range_m\" and \"horizontalOpeningAngle_deg\" (the shape it places)");
       }
       list.push_back(si);
     }
@@ -879,8 +926,9 @@ cpm::v2::CollectivePerceptionMessage build_v2(const physical::v2::Cpm& c) {
       po.objectId = integer(o.id, at("id"), 0, 65535, "Identifier2B");
       unique_id(seen_objects, *po.objectId, c.allow_repeated_ids, at("id"), "object id");
       if (o.measurement_time_offset_s)
-        po.measurementDeltaTime = quantise(v2de::kDeltaTime, millis(*o.measurement_time_offset_s, at("measurementTimeOffset_s")),
-                                           at("measurementTimeOffset_s"));
+        po.measurementDeltaTime =
+            quantise(v2de::kDeltaTime, millis(*o.measurement_time_offset_s, at("measurementTimeOffset_s")),
+                     at("measurementTimeOffset_s"));
       if (o.age_s) po.objectAge = quantise(v2de::kObjectAge, millis(*o.age_s, at("age_s")), at("age_s"));
       if (o.quality) po.objectPerceptionQuality = std::llround(fraction(*o.quality, at("quality")) * 15);
       Vec pos = vec(o.position, at("position"));
@@ -917,8 +965,11 @@ cpm::v2::CollectivePerceptionMessage build_v2(const physical::v2::Cpm& c) {
       Scalar yaw = scalar(o.yaw_deg, o.yaw_sigma_deg, at("yaw"), "angle_deg", "sigma_deg");
       if (yaw.value)
         po.angles = EulerAnglesWithConfidence{
-            {angle_code(*yaw.value, Round::ceil), cf::to_code(cf::v2::kAngleConfidence, yaw.sigma)}, std::nullopt, std::nullopt};
-      Scalar rate = scalar(o.yaw_rate_deg_per_s, o.yaw_rate_sigma_deg_per_s, at("yawRate"), "value_degps", "sigma_degps");
+            {angle_code(*yaw.value, Round::ceil), cf::to_code(cf::v2::kAngleConfidence, yaw.sigma)},
+            std::nullopt,
+            std::nullopt};
+      Scalar rate =
+          scalar(o.yaw_rate_deg_per_s, o.yaw_rate_sigma_deg_per_s, at("yawRate"), "value_degps", "sigma_degps");
       if (rate.value)
         po.zAngularVelocity = CartesianAngularVelocityComponent{
             quantise(v2de::kAngularVelocity, *rate.value, member(at("yawRate"), "value_degps")),
@@ -970,11 +1021,13 @@ cpm::v2::CollectivePerceptionMessage build_v2(const physical::v2::Cpm& c) {
           integer(*c.number_of_perceived_objects, "numberOfPerceivedObjects", 0, 255, "CardinalNumber1B");
     cs.push_back({5, poc});
   } else if (c.number_of_perceived_objects) {
-    fail("numberOfPerceivedObjects", "needs \"perceivedObjects\" (v2 carries the count in the perceived object container)");
+    fail("numberOfPerceivedObjects",
+         "needs \"perceivedObjects\" (v2 carries the count in the perceived object container)");
   }
   if (cs.empty())
-    fail("", "a v2 CPM needs at least one container: give \"originatingVehicle\", \"originatingRsu\", "
-             "\"sensors\" or \"perceivedObjects\" (WrappedCpmContainers SIZE(1..8))");
+    fail("",
+         "a v2 CPM needs at least one container: give \"originatingVehicle\", \"originatingRsu\", "
+         "\"sensors\" or \"perceivedObjects\" (WrappedCpmContainers SIZE(1..8))");
   return m;
 }
 
@@ -1003,6 +1056,8 @@ Result to_message(const v2::Cpm& c) { return convert(c, build_v2); }
 const std::vector<Named>& station_types() { return kStationTypes; }
 const std::vector<Named>& sensor_types(int version) { return version == 1 ? kSensorTypesV1 : kSensorTypesV2; }
 std::optional<std::int64_t> station_type(std::string_view name) { return lookup(kStationTypes, name); }
-std::optional<std::int64_t> sensor_type(std::string_view name, int version) { return lookup(sensor_types(version), name); }
+std::optional<std::int64_t> sensor_type(std::string_view name, int version) {
+  return lookup(sensor_types(version), name);
+}
 
 }  // namespace cpm::physical

@@ -155,7 +155,8 @@ TEST(PhysicalModel, V2ContentReadsBack) {
   EXPECT_EQ(v.objects[1].classes.at(1).name, "group");
   // rho_xy = 0.012 / (0.2 x 0.3) = 0.2 -> CorrelationCellValue 20
   const auto& m = std::get<cpm::v2::CollectivePerceptionMessage>(t->first);
-  const auto& po = std::get<cpm::v2::PerceivedObjectContainer>(m.payload.cpmContainers.back().containerData).perceivedObjects[0];
+  const auto& po =
+      std::get<cpm::v2::PerceivedObjectContainer>(m.payload.cpmContainers.back().containerData).perceivedObjects[0];
   ASSERT_TRUE(po.lowerTriangularCorrelationMatrices);
   EXPECT_EQ(po.lowerTriangularCorrelationMatrices->at(0).matrix.at(0).at(0), 20);
   ASSERT_EQ(v.sensors.size(), 1u);
@@ -449,15 +450,18 @@ template <class C>
 void fill(C& c, int version, std::vector<Expect>& expect) {
   c.station_id = static_cast<std::uint32_t>(pick(0, 1000000));
   c.timestamp_ms = pick(0, 2000000000);
-  c.reference_position = {.latitude_deg = uniform(-90, 90), .longitude_deg = uniform(-180, 180),
-                          .altitude_m = uniform(-900, 7900), .altitude_sigma_m = uniform(0, 120)};
+  c.reference_position = {.latitude_deg = uniform(-90, 90),
+                          .longitude_deg = uniform(-180, 180),
+                          .altitude_m = uniform(-900, 7900),
+                          .altitude_sigma_m = uniform(0, 120)};
   int n = pick(0, 5);
   for (int i = 0; i < n; ++i) {
     typename decltype(c.objects)::value_type o;
     Expect e;
     o.id = i;
     std::vector<double> v;
-    gen_vec(1300, version == 1 ? 0.6 : 25, v, o.position.z_m, o.position.sigma_m, o.position.covariance_m2, e.pos_sigma);
+    gen_vec(1300, version == 1 ? 0.6 : 25, v, o.position.z_m, o.position.sigma_m, o.position.covariance_m2,
+            e.pos_sigma);
     o.position.x_m = v[0];
     o.position.y_m = v[1];
     e.pos = v;

@@ -16,8 +16,6 @@ using namespace cpm::reference;
 
 namespace {
 
-
-
 // KL(p || q) of 3-D Gaussians, the angle difference wrapped.
 double kl(const Pose& p, const Pose& q) {
   Vec<3> d = q.mean - p.mean;

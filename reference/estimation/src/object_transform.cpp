@@ -46,11 +46,13 @@ Gaussian<9> augment(const Pose& receiver, const Pose& sensing, const Pose& objec
 }
 
 Pose transform_unscented(const Pose& receiver, const Pose& sensing, const Pose& object, const UtParameters& p) {
-  return unscented_transform<3, 9>(augment(receiver, sensing, object), object_in_receiver, kAugmentedAngles, kPoseAngles, p);
+  return unscented_transform<3, 9>(augment(receiver, sensing, object), object_in_receiver, kAugmentedAngles,
+                                   kPoseAngles, p);
 }
 
 Pose transform_linearised(const Pose& receiver, const Pose& sensing, const Pose& object) {
-  return linearised_transform<3, 9>(augment(receiver, sensing, object), object_in_receiver, object_in_receiver_jacobian);
+  return linearised_transform<3, 9>(augment(receiver, sensing, object), object_in_receiver,
+                                    object_in_receiver_jacobian);
 }
 
 std::vector<Vec<3>> monte_carlo_samples(const Pose& receiver, const Pose& sensing, const Pose& object,

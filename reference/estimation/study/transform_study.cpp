@@ -15,8 +15,8 @@
 
 #include "cpm/codec.hpp"
 #include "cpm/confidence.hpp"
-#include "cpm/reference/cpm_gaussians.hpp"
 #include "cpm/physical.hpp"
+#include "cpm/reference/cpm_gaussians.hpp"
 
 namespace cpm::reference::study {
 namespace {
@@ -30,7 +30,7 @@ constexpr int kObjects = 20;
 constexpr double kObjectSpacing = 5;  // objects at 5, 10, .., 100 m along the sensing x axis
 constexpr double kObjectSigmaPos = 0.5, kObjectSigmaYawDeg = 6;
 constexpr double kIrsuSigmaPos = 0.005;
-constexpr double kPeriod = 0.1;  // 10 Hz
+constexpr double kPeriod = 0.1;                     // 10 Hz
 constexpr std::int64_t kStartMs = 720'000'000'000;  // a TimestampIts in 2026
 constexpr double kChi2_95_2d = 5.991464547107979;   // -2 ln 0.05
 
@@ -132,10 +132,12 @@ std::vector<Row> simulate(int test, Case c, int cpm_version, double duration_s, 
       if (cpm_bytes) cpm_bytes->push_back(bytes.size());
       // The receiving side: only the bytes cross.
       const auto d = decode(bytes);
-      if (!d.message) throw std::runtime_error("transform study: the receiver cannot decode the CPM at t = " + std::to_string(t));
+      if (!d.message)
+        throw std::runtime_error("transform study: the receiver cannot decode the CPM at t = " + std::to_string(t));
       const auto g = cpm_gaussians(*d.message, local);
       if (!g) throw std::runtime_error("transform study: " + g.error->to_string());
-      const Pose receiver = make_pose(kReceiverX0 + kReceiverSpeed * t, kReceiverY, 0, s.sigma_pos_m, s.sigma_heading_deg);
+      const Pose receiver =
+          make_pose(kReceiverX0 + kReceiverSpeed * t, kReceiverY, 0, s.sigma_pos_m, s.sigma_heading_deg);
       for (const auto& o : g.value->objects) {
         Row r;
         r.test = test;
@@ -191,7 +193,9 @@ class Staging {
     f << text;
     f.close();
     const int err = errno;  // why, when the stream failed in a system call (a full disk, a file size limit)
-    if (!f) throw std::runtime_error((dir_ / name).string() + ": write failed" + (err ? std::string(": ") + std::strerror(err) : ""));
+    if (!f)
+      throw std::runtime_error((dir_ / name).string() + ": write failed" +
+                               (err ? std::string(": ") + std::strerror(err) : ""));
   }
   const std::filesystem::path& tmp() const { return tmp_; }
   std::vector<std::filesystem::path> commit() {
@@ -217,12 +221,13 @@ std::string csv(const std::vector<Row>& rows) {
   char buf[512];
   for (const auto& r : rows) {
     std::snprintf(buf, sizeof buf,
-                  "%d,%s,%.1f,%d,%.6f,%.6f,%.6f,%.6f,%.9g,%.6f,%.6f,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.6f,%.6f,%.9g,%.9g,%.9g\n",
+                  "%d,%s,%.1f,%d,%.6f,%.6f,%.6f,%.6f,%.9g,%.6f,%.6f,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.6f,%.6f,%.9g,%"
+                  ".9g,%.9g\n",
                   r.test, to_string(r.study_case), r.t_s, r.object, r.object_pose.mean(0), r.object_pose.mean(1),
-                  r.sensing.mean(0), r.sensing.mean(1), r.sensing.mean(2) / kDeg, r.receiver.mean(0), r.receiver.mean(1),
-                  r.receiver.mean(2) / kDeg, r.sigma_p_pos, r.sigma_p_heading_deg, r.sigma_s_pos, r.sigma_s_heading_deg,
-                  r.sigma_r_pos, r.sigma_r_heading_deg, r.result.mean(0), r.result.mean(1), r.result.cov(0, 0),
-                  r.result.cov(0, 1), r.result.cov(1, 1));
+                  r.sensing.mean(0), r.sensing.mean(1), r.sensing.mean(2) / kDeg, r.receiver.mean(0),
+                  r.receiver.mean(1), r.receiver.mean(2) / kDeg, r.sigma_p_pos, r.sigma_p_heading_deg, r.sigma_s_pos,
+                  r.sigma_s_heading_deg, r.sigma_r_pos, r.sigma_r_heading_deg, r.result.mean(0), r.result.mean(1),
+                  r.result.cov(0, 0), r.result.cov(0, 1), r.result.cov(1, 1));
     out += buf;
   }
   return out;
@@ -272,13 +277,14 @@ struct Comparison {
 void compare(Comparison& c, const Pose& method, const Pose& mc, std::size_t n, std::size_t count) {
   const Vec<2> d = method.mean.head<2>() - mc.mean.head<2>();
   // Standard error of the MC mean along the error's direction.
-  const double se = std::sqrt(std::max(1e-30, d.norm() > 0 ? d.normalized().dot(mc.cov.topLeftCorner<2, 2>() * d.normalized())
-                                                               : mc.cov(0, 0)) /
-                              static_cast<double>(n));
+  const double se = std::sqrt(
+      std::max(1e-30, d.norm() > 0 ? d.normalized().dot(mc.cov.topLeftCorner<2, 2>() * d.normalized()) : mc.cov(0, 0)) /
+      static_cast<double>(n));
   c.max_mean_error_m = std::max(c.max_mean_error_m, d.norm());
   c.max_mean_error_in_se = std::max(c.max_mean_error_in_se, d.norm() / se);
   const auto am = axes(method), ac = axes(mc);
-  c.max_axis_rel_error = std::max({c.max_axis_rel_error, std::abs(am.major / ac.major - 1), std::abs(am.minor / ac.minor - 1)});
+  c.max_axis_rel_error =
+      std::max({c.max_axis_rel_error, std::abs(am.major / ac.major - 1), std::abs(am.minor / ac.minor - 1)});
   const double kl = kl2(mc, method);
   c.max_kl = std::max(c.max_kl, kl);
   c.mean_kl += kl / static_cast<double>(count);
@@ -393,13 +399,12 @@ Outputs run(const Options& o, const std::filesystem::path& dir) {
     const auto& t2 = o.test == 1 ? rows_other_test : rows;
     const double h0 = mean_of(per_setting(t1, 0, semi_major95)), h4 = mean_of(per_setting(t1, 4, semi_major95));
     const double p0 = mean_of(per_setting(t2, 0, semi_major95)), p4 = mean_of(per_setting(t2, 4, semi_major95));
-    sum["claims"]["heading_bloats_more_than_position"] = {
-        {"holds", h4 / h0 > p4 / p0 && h4 > p4},
-        {"case", to_string(o.study_case)},
-        {"test1_mean_semi_major_95_m_at_0.05_and_2_deg", {h0, h4}},
-        {"test2_mean_semi_major_95_m_at_0.005_and_1_m", {p0, p4}},
-        {"test1_growth", h4 / h0},
-        {"test2_growth", p4 / p0}};
+    sum["claims"]["heading_bloats_more_than_position"] = {{"holds", h4 / h0 > p4 / p0 && h4 > p4},
+                                                          {"case", to_string(o.study_case)},
+                                                          {"test1_mean_semi_major_95_m_at_0.05_and_2_deg", {h0, h4}},
+                                                          {"test2_mean_semi_major_95_m_at_0.005_and_1_m", {p0, p4}},
+                                                          {"test1_growth", h4 / h0},
+                                                          {"test2_growth", p4 / p0}};
   }
   // Claim 2: V2I ellipses are smaller than V2V ones, row by row (same time, object, setting).
   {
@@ -455,12 +460,13 @@ Outputs run(const Options& o, const std::filesystem::path& dir) {
     for (const Row* r : sel) {
       const Pose mc = transform_monte_carlo(r->receiver, r->sensing, r->object_pose, o.monte_carlo_samples, seed++);
       compare(ut, r->result, mc, o.monte_carlo_samples, sel.size());
-      compare(lin, transform_linearised(r->receiver, r->sensing, r->object_pose), mc, o.monte_carlo_samples, sel.size());
+      compare(lin, transform_linearised(r->receiver, r->sensing, r->object_pose), mc, o.monte_carlo_samples,
+              sel.size());
     }
     sum["beyond_the_paper"]["methods_vs_monte_carlo"] = {{"rows", sel.size()},
-                                                        {"monte_carlo_samples", o.monte_carlo_samples},
-                                                        {"unscented", ut.json()},
-                                                        {"linearised", lin.json()}};
+                                                         {"monte_carlo_samples", o.monte_carlo_samples},
+                                                         {"unscented", ut.json()},
+                                                         {"linearised", lin.json()}};
   }
 
   // Beyond the paper 2: where the Gaussian stops describing the true distribution. V2V, the receiver
@@ -478,10 +484,12 @@ Outputs run(const Options& o, const std::filesystem::path& dir) {
       const Pose receiver = make_pose(kReceiverX0, kReceiverY, 0, 0.25, sh);
       const Pose sensing = make_pose(kSensingX, kSensingY, 0, 0.25, sh);
       const Pose object = make_pose(kObjectSpacing * kObjects, 0, 0, kObjectSigmaPos, kObjectSigmaYawDeg);
-      const auto samples = monte_carlo_samples(receiver, sensing, object, std::max<std::size_t>(o.monte_carlo_samples, 50000),
-                                               o.seed + 1000 + static_cast<std::uint64_t>(sh * 10));
+      const auto samples =
+          monte_carlo_samples(receiver, sensing, object, std::max<std::size_t>(o.monte_carlo_samples, 50000),
+                              o.seed + 1000 + static_cast<std::uint64_t>(sh * 10));
       const Pose mc = sample_moments(samples);
-      const Pose u = transform_unscented(receiver, sensing, object), l = transform_linearised(receiver, sensing, object);
+      const Pose u = transform_unscented(receiver, sensing, object),
+                 l = transform_linearised(receiver, sensing, object);
       const auto [cm, nm] = coverage_nees(samples, mc);
       const auto [cu, nu] = coverage_nees(samples, u);
       const auto [cl, nl] = coverage_nees(samples, l);
@@ -503,11 +511,13 @@ Outputs run(const Options& o, const std::filesystem::path& dir) {
     }
     auto opt = [](const std::optional<double>& v) { return v ? nlohmann::json(*v) : nlohmann::json(nullptr); };
     sum["beyond_the_paper"]["gaussian_validity"] = {
-        {"what", "V2V, receiver at (0, 75), object 100 m ahead of the sensing CAV, both CAVs sigma_pos 0.25 m, "
-                 "both CAVs' sigma_heading swept; Monte Carlo samples of the true distribution"},
+        {"what",
+         "V2V, receiver at (0, 75), object 100 m ahead of the sensing CAV, both CAVs sigma_pos 0.25 m, "
+         "both CAVs' sigma_heading swept; Monte Carlo samples of the true distribution"},
         {"criteria",
-         {{"shape", "the Gaussian with the samples' own mean and covariance holds 0.95 of them in its 95 % ellipse, "
-                    "within 0.01"},
+         {{"shape",
+           "the Gaussian with the samples' own mean and covariance holds 0.95 of them in its 95 % ellipse, "
+           "within 0.01"},
           {"moments", "mean NEES of the samples against the method's Gaussian within 5 % of 2"}}},
         {"sweep", jv},
         {"gaussian_shape_breaks_down_at_sigma_heading_deg", opt(shape_breaks)},
@@ -538,10 +548,13 @@ Outputs run(const Options& o, const std::filesystem::path& dir) {
     const std::string stem = "fig-test" + std::to_string(o.test) + "-ellipses";
     st.write(stem + ".dat", dat);
     auto begin_figure = [&](std::ostringstream& g, const std::string& name, const char* size, std::size_t columns) {
-      g << "# " << name << ".png: 95 % ellipses of the 20 objects in the receiving CAV's frame (cpm-reference transform-study)\n"
+      g << "# " << name
+        << ".png: 95 % ellipses of the 20 objects in the receiving CAV's frame (cpm-reference transform-study)\n"
         << "set terminal pngcairo size " << size << "\nset output '" << name << ".png'\n"
-        << "set multiplot layout " << sets.size() << "," << columns << " title 'Test " << o.test << " (CPM v" << o.cpm_version
-        << "): 95 % ellipses of the 20 objects in the receiving CAV frame (x forward, y left; m)' font ',12'\nset grid\n";
+        << "set multiplot layout " << sets.size() << "," << columns << " title 'Test " << o.test << " (CPM v"
+        << o.cpm_version
+        << "): 95 % ellipses of the 20 objects in the receiving CAV frame (x forward, y left; m)' font ',12'\nset "
+           "grid\n";
     };
     // Writes the script, runs gnuplot on it, and records the picture.
     auto draw = [&](const std::string& name, const std::string& script) {
@@ -552,7 +565,8 @@ Outputs run(const Options& o, const std::filesystem::path& dir) {
     };
     auto row_yrange = [&](std::size_t si) {
       const double pad = 0.05 * (yrange[si].second - yrange[si].first);
-      return "set yrange [" + std::to_string(yrange[si].first - pad) + ":" + std::to_string(yrange[si].second + pad) + "]\n";
+      return "set yrange [" + std::to_string(yrange[si].first - pad) + ":" + std::to_string(yrange[si].second + pad) +
+             "]\n";
     };
     // The paper's layout: one panel per setting, V2I beside V2V, the three receiver positions in colour.
     std::ostringstream gp;
@@ -564,9 +578,9 @@ Outputs run(const Options& o, const std::filesystem::path& dir) {
         gp << "set title '" << (c == 0 ? "V2I" : "V2V") << ": " << setting_label(o.test, sets[si]) << "'\nplot ";
         for (std::size_t p = 0; p < times.size(); ++p) {
           char buf[200];
-          std::snprintf(buf, sizeof buf, "'%s.dat' index %zu with lines lw 1 lc %zu title 'CAV at %.0f m'%s", stem.c_str(),
-                        (c * sets.size() + si) * times.size() + p, p + 1, kReceiverX0 + kReceiverSpeed * times[p],
-                        p + 1 < times.size() ? ", " : "\n");
+          std::snprintf(buf, sizeof buf, "'%s.dat' index %zu with lines lw 1 lc %zu title 'CAV at %.0f m'%s",
+                        stem.c_str(), (c * sets.size() + si) * times.size() + p, p + 1,
+                        kReceiverX0 + kReceiverSpeed * times[p], p + 1 < times.size() ? ", " : "\n");
           gp << buf;
         }
       }
@@ -584,9 +598,10 @@ Outputs run(const Options& o, const std::filesystem::path& dir) {
         for (std::size_t p = 0; p < times.size(); ++p) {
           const std::size_t idx = (c * sets.size() + si) * times.size() + p;
           char buf[256];
-          std::snprintf(buf, sizeof buf, "set title \"%s, CAV at x = %.0f m\\n%s\"\nplot '%s.dat' index %zu with lines lw 1 lc %d\n",
-                        c == 0 ? "V2I" : "V2V", kReceiverX0 + kReceiverSpeed * times[p], setting_label(o.test, sets[si]).c_str(),
-                        stem.c_str(), idx, c == 0 ? 7 : 6);
+          std::snprintf(buf, sizeof buf,
+                        "set title \"%s, CAV at x = %.0f m\\n%s\"\nplot '%s.dat' index %zu with lines lw 1 lc %d\n",
+                        c == 0 ? "V2I" : "V2V", kReceiverX0 + kReceiverSpeed * times[p],
+                        setting_label(o.test, sets[si]).c_str(), stem.c_str(), idx, c == 0 ? 7 : 6);
           gg << buf;
         }
     }
@@ -606,17 +621,19 @@ Outputs run(const Options& o, const std::filesystem::path& dir) {
     block(banana_large, banana_large_ut, banana_large_lin);
     st.write("fig-banana.dat", bd);
     std::ostringstream bg;
-    bg << "# fig-banana.png: where the Gaussian stops describing the transformed object (cpm-reference transform-study)\n"
+    bg << "# fig-banana.png: where the Gaussian stops describing the transformed object (cpm-reference "
+          "transform-study)\n"
        << "set terminal pngcairo size 1500,650 font 'sans,10'\nset output 'fig-banana.png'\n"
-       << "set multiplot layout 1,2 title 'V2V, object 100 m ahead of the sensing CAV, receiver 100 m behind it: Monte Carlo "
+       << "set multiplot layout 1,2 title 'V2V, object 100 m ahead of the sensing CAV, receiver 100 m behind it: Monte "
+          "Carlo "
           "samples vs 95 % ellipses'\n"
        << "set xlabel 'x_r (m)'\nset ylabel 'y_r (m)'\nset grid\nset key bottom right\n";
     for (int b = 0; b < 2; ++b) {
       // Equal axes show the banana; the narrow 2 deg ellipse needs its x axis stretched.
-      bg << (b == 0 ? "set size noratio\n" : "set size ratio -1\n")
-         << "set title 'both CAVs sigma_{heading} " << (b == 0 ? 2.0 : banana_sigma) << " deg" << (b == 0 ? " (x stretched)" : "")
-         << "'\n"
-         << "plot 'fig-banana.dat' index " << 3 * b << " with points pt 7 ps 0.15 lc rgb '#909090' title 'Monte Carlo', "
+      bg << (b == 0 ? "set size noratio\n" : "set size ratio -1\n") << "set title 'both CAVs sigma_{heading} "
+         << (b == 0 ? 2.0 : banana_sigma) << " deg" << (b == 0 ? " (x stretched)" : "") << "'\n"
+         << "plot 'fig-banana.dat' index " << 3 * b
+         << " with points pt 7 ps 0.15 lc rgb '#909090' title 'Monte Carlo', "
          << "'' index " << 3 * b + 1 << " with lines lw 2 lc rgb '#0060c0' title 'unscented', "
          << "'' index " << 3 * b + 2 << " with lines lw 2 dt 2 lc rgb '#c03000' title 'linearised'\n";
     }

@@ -52,7 +52,8 @@ struct Options {
 /// Encodes, decodes and transforms every CPM of one (test, case): the rows in time, setting, object order.
 /// `cpm_bytes` receives the size of every CPM sent. Throws std::runtime_error if a CPM fails to encode or
 /// decode (which would be a codec bug).
-std::vector<Row> simulate(int test, Case c, int cpm_version, double duration_s, std::vector<std::size_t>* cpm_bytes = nullptr);
+std::vector<Row> simulate(int test, Case c, int cpm_version, double duration_s,
+                          std::vector<std::size_t>* cpm_bytes = nullptr);
 
 /// The files written into `dir`.
 struct Outputs {

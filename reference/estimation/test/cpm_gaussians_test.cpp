@@ -3,8 +3,8 @@
 #include <gtest/gtest.h>
 
 #include "cpm/confidence.hpp"
-#include "cpm/reference/cpm_gaussians.hpp"
 #include "cpm/physical.hpp"
+#include "cpm/reference/cpm_gaussians.hpp"
 
 using namespace cpm::reference;
 
@@ -148,8 +148,9 @@ TEST(CpmGaussians, RsuFrameIsEastNorthWithEpsilon) {
     EXPECT_NEAR(std::sqrt(g.frame.cov(2, 2)), GaussianOptions{}.rsu_heading_sigma_deg * kDeg, 1e-15);
     GaussianOptions wide;
     wide.rsu_heading_sigma_deg = 0.3;
-    EXPECT_NEAR(std::sqrt(cpm_gaussians(message(document(version, false, -20, 10)), kLocal, wide).value->frame.cov(2, 2)),
-                0.3 * kDeg, 1e-15);
+    EXPECT_NEAR(
+        std::sqrt(cpm_gaussians(message(document(version, false, -20, 10)), kLocal, wide).value->frame.cov(2, 2)),
+        0.3 * kDeg, 1e-15);
   }
 }
 
@@ -176,7 +177,8 @@ TEST(CpmGaussians, ErrorsNameTheField) {
     j.v2.reference_position.ellipse95.reset();
     auto r = cpm_gaussians(message(j), kLocal);
     ASSERT_FALSE(r);
-    EXPECT_EQ(r.error->path, "payload.managementContainer.referencePosition.positionConfidenceEllipse.semiMajorConfidence");
+    EXPECT_EQ(r.error->path,
+              "payload.managementContainer.referencePosition.positionConfidenceEllipse.semiMajorConfidence");
   }
   {  // v1 vehicle without a heading: its frame is unknown
     auto j = document(1, true, 0, 0);

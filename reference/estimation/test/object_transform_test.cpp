@@ -37,7 +37,8 @@ TEST(ObjectTransform, JacobianMatchesFiniteDifferences) {
 TEST(ObjectTransform, UnscentedAgreesWithMonteCarlo) {
   // the paper's V2I setting: IRSU at (100, 100) facing east (sigma 0.005 m, heading ~exact), CAV at
   // (0, 75) facing east with sigma 0.25 m / 1 deg, an object 30 m ahead of the IRSU with 0.5 m / 6 deg
-  auto recv = make_pose(0, 75, 0, 0.25, 1.0), sens = make_pose(100, 100, 0, 0.005, 1e-4), obj = make_pose(30, 0, 0, 0.5, 6);
+  auto recv = make_pose(0, 75, 0, 0.25, 1.0), sens = make_pose(100, 100, 0, 0.005, 1e-4),
+       obj = make_pose(30, 0, 0, 0.5, 6);
   auto ut = transform_unscented(recv, sens, obj);
   auto mc = transform_monte_carlo(recv, sens, obj, 200000, 7);
   auto lin = transform_linearised(recv, sens, obj);

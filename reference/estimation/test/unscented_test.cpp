@@ -26,14 +26,15 @@ Gaussian<N> random_gaussian(std::mt19937_64& rng) {
 // Typed over the state size, as manif tests its groups.
 template <class T>
 class SigmaPointsTest : public ::testing::Test {};
-using Sizes = ::testing::Types<std::integral_constant<int, 1>, std::integral_constant<int, 3>, std::integral_constant<int, 6>,
-                               std::integral_constant<int, 9>>;
+using Sizes = ::testing::Types<std::integral_constant<int, 1>, std::integral_constant<int, 3>,
+                               std::integral_constant<int, 6>, std::integral_constant<int, 9>>;
 TYPED_TEST_SUITE(SigmaPointsTest, Sizes);
 
 TYPED_TEST(SigmaPointsTest, ReproduceTheMeanAndCovariance) {
   constexpr int N = TypeParam::value;
   std::mt19937_64 rng(N);
-  for (UtParameters p : {UtParameters{}, UtParameters{0.5, 2, 0}, UtParameters{1e-3, 2, 0}, UtParameters{1, 2, 3.0 - N}}) {
+  for (UtParameters p :
+       {UtParameters{}, UtParameters{0.5, 2, 0}, UtParameters{1e-3, 2, 0}, UtParameters{1, 2, 3.0 - N}}) {
     auto g = random_gaussian<N>(rng);
     auto sp = sigma_points<N>(g, no_angles<N>(), p);
     auto back = weighted_gaussian<N>(sp.x, sp.wm, sp.wc, no_angles<N>());
@@ -49,7 +50,8 @@ TYPED_TEST(SigmaPointsTest, LinearMapsAreExact) {
   auto g = random_gaussian<N>(rng);
   Eigen::Matrix<double, 2, N> a = Eigen::Matrix<double, 2, N>::Random();
   Vec<2> b(1.5, -2);
-  auto out = unscented_transform<2, N>(g, [&](const Vec<N>& x) -> Vec<2> { return a * x + b; }, no_angles<N>(), no_angles<2>());
+  auto out = unscented_transform<2, N>(
+      g, [&](const Vec<N>& x) -> Vec<2> { return a * x + b; }, no_angles<N>(), no_angles<2>());
   EXPECT_LT((out.mean - (a * g.mean + b)).norm(), 1e-9);
   EXPECT_LT((out.cov - a * g.cov * a.transpose()).norm(), 1e-9);
 }
@@ -83,7 +85,10 @@ RC_GTEST_PROP(Unscented, CovarianceIsSymmetricPositiveSemiDefinite, ()) {
   auto g = random_gaussian<4>(rng);
   const double alpha = *rc::gen::element(1.0, 0.5, 0.1);
   auto out = unscented_transform<2, 4>(
-      g, [](const Vec<4>& x) -> Vec<2> { return Vec<2>(std::sin(x(0)) * x(1) + x(2) * x(2), std::atan2(x(3), 1 + x(0) * x(0))); },
+      g,
+      [](const Vec<4>& x) -> Vec<2> {
+        return Vec<2>(std::sin(x(0)) * x(1) + x(2) * x(2), std::atan2(x(3), 1 + x(0) * x(0)));
+      },
       no_angles<4>(), {false, true}, UtParameters{alpha, 2, 0});
   RC_ASSERT((out.cov - out.cov.transpose()).norm() == 0.0);
   Eigen::SelfAdjointEigenSolver<Mat<2>> es(out.cov);

@@ -49,7 +49,8 @@ bool GenerationService::due(const PerceivedObject& o, const Last* last, std::int
          std::abs(wrap_deg(direction_deg(o.vx_mps, o.vy_mps) - last->direction_deg)) > rules::kDirectionChange_deg;
 }
 
-Message GenerationService::build(std::int64_t now_ms, bool with_sensors, std::span<const PerceivedObject* const> objects) const {
+Message GenerationService::build(std::int64_t now_ms, bool with_sensors,
+                                 std::span<const PerceivedObject* const> objects) const {
   // The same content in either version's model: an RSU at the configured position.
   auto fill = [&](auto& c) {
     using Sensor = typename decltype(c.sensors)::value_type;
@@ -65,8 +66,8 @@ Message GenerationService::build(std::int64_t now_ms, bool with_sensors, std::sp
         const auto& s = cfg_.sensors[i];
         auto type = physical::sensor_type(s.type, cfg_.version);
         if (!type)
-          throw std::runtime_error("generation: physical input: sensors[" + std::to_string(i) + "].type: unknown SensorType \"" +
-                                   s.type + "\"");
+          throw std::runtime_error("generation: physical input: sensors[" + std::to_string(i) +
+                                   "].type: unknown SensorType \"" + s.type + "\"");
         Sensor out;
         out.id = s.id;
         out.type = *type;
@@ -79,8 +80,8 @@ Message GenerationService::build(std::int64_t now_ms, bool with_sensors, std::sp
       out.id = o->id;
       out.age_s = std::clamp(o->age_s, 0.0, rules::kObjectAgeMax_ms / 1000.0);
       out.position = {.x_m = o->x_m, .y_m = o->y_m, .sigma_m = {o->sigma_position_m, o->sigma_position_m}};
-      out.velocity = physical::Velocity{.x_mps = o->vx_mps, .y_mps = o->vy_mps,
-                                        .sigma_mps = {o->sigma_velocity_mps, o->sigma_velocity_mps}};
+      out.velocity = physical::Velocity{
+          .x_mps = o->vx_mps, .y_mps = o->vy_mps, .sigma_mps = {o->sigma_velocity_mps, o->sigma_velocity_mps}};
       out.classes = {{.name = o->class_name, .confidence = o->class_confidence}};
       out.sensor_ids = {cfg_.sensor_id_of_objects};
       c.objects.push_back(std::move(out));
@@ -117,7 +118,8 @@ std::vector<Bytes> GenerationService::generate(std::int64_t now_ms, std::span<co
     const Last* last = it == last_.end() ? nullptr : &it->second;
     if (type_a(o) ? (!last || type_a_due) : due(o, last, now_ms)) selected.push_back(&o);
   }
-  const bool sensors = !cfg_.sensors.empty() && (!last_sensor_ms_ || now_ms - *last_sensor_ms_ >= rules::kAddSensorInformation_ms);
+  const bool sensors =
+      !cfg_.sensors.empty() && (!last_sensor_ms_ || now_ms - *last_sensor_ms_ >= rules::kAddSensorInformation_ms);
   std::vector<Bytes> out;
   if (selected.empty() && !sensors) {
     std::erase_if(last_, [&](auto& kv) {

@@ -51,7 +51,8 @@ int birth_scan() {
         }
         labels += seen.size();
       }
-      std::printf("| %.2f | %.0f | %.2f | %.3f | %.1f |\n", rate, sv, ospa_sum / steps, card_sum / steps, labels / runs);
+      std::printf("| %.2f | %.0f | %.2f | %.3f | %.1f |\n", rate, sv, ospa_sum / steps, card_sum / steps,
+                  labels / runs);
     }
   return 0;
 }

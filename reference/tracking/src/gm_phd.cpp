@@ -114,7 +114,9 @@ PhdUpdater::PhdUpdater(const SensorModel& model)
   r_ = model.sigma_position * model.sigma_position * Eigen::Matrix2d::Identity();
 }
 
-double PhdUpdater::clutter_intensity(const Measurement& z) const { return region_.contains(z) ? clutter_density_ : 0.0; }
+double PhdUpdater::clutter_intensity(const Measurement& z) const {
+  return region_.contains(z) ? clutter_density_ : 0.0;
+}
 
 UpdateResult PhdUpdater::update(const GmMixture& predicted, std::span<const Measurement> z) const {
   // Per component, the terms shared by all measurements: predicted measurement, innovation
@@ -258,7 +260,8 @@ GmMixture merge(const GmMixture& m, double threshold) {
 
 GmMixture cap(const GmMixture& m, std::size_t max_components) {
   GmMixture out = m;
-  std::stable_sort(out.begin(), out.end(), [](const GmComponent& a, const GmComponent& b) { return a.weight > b.weight; });
+  std::stable_sort(out.begin(), out.end(),
+                   [](const GmComponent& a, const GmComponent& b) { return a.weight > b.weight; });
   if (out.size() > max_components) out.resize(max_components);
   return out;
 }
@@ -304,7 +307,8 @@ void LabelBook::predict_lost(const CvPredictor& predictor) {
   }
 }
 
-TrackLabel LabelBook::nearest_lost(const TrackState& mean, const TrackCovariance& cov, const std::set<TrackLabel>& used) const {
+TrackLabel LabelBook::nearest_lost(const TrackState& mean, const TrackCovariance& cov,
+                                   const std::set<TrackLabel>& used) const {
   // The whole state first: where two targets cross, their velocities tell them apart. Then
   // the position alone: a duplicate carries the velocity of the track it split from, not
   // yet its own.
@@ -416,7 +420,8 @@ std::vector<ExtractedState> LabelBook::name_copies(std::vector<ExtractedState> s
     TrackLabel chosen = 0;
     auto before = copies_.find(parent);
     const std::size_t i = static_cast<std::size_t>(s.copy) - 1;
-    if (before != copies_.end() && i < before->second.size() && !used.count(before->second[i])) chosen = before->second[i];
+    if (before != copies_.end() && i < before->second.size() && !used.count(before->second[i]))
+      chosen = before->second[i];
     if (chosen == 0) chosen = nearest_lost(s.state, s.cov, used);
     if (chosen == 0) chosen = fresh();
     used.insert(chosen);

@@ -27,7 +27,8 @@ std::vector<ClassifiedEstimate> MultiClassTracker::step(std::span<const Classifi
 
 const GmPhdFilter& MultiClassTracker::filter(RoadUserClass c) const {
   auto it = filters_.find(c);
-  if (it == filters_.end()) throw std::out_of_range("MultiClassTracker: no filter for class " + std::string(to_string(c)));
+  if (it == filters_.end())
+    throw std::out_of_range("MultiClassTracker: no filter for class " + std::string(to_string(c)));
   return it->second;
 }
 

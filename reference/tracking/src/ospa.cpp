@@ -84,9 +84,12 @@ Assignment optimal_assignment(const Eigen::MatrixXd& cost) {
   return a;
 }
 
-OspaResult ospa_detail(std::span<const Eigen::Vector2d> x, std::span<const Eigen::Vector2d> y, const OspaParameters& p) {
-  if (!(p.c > 0) || !std::isfinite(p.c)) throw std::invalid_argument("OSPA: c must be > 0 (got " + std::to_string(p.c) + ")");
-  if (!(p.p >= 1) || !std::isfinite(p.p)) throw std::invalid_argument("OSPA: p must be >= 1 (got " + std::to_string(p.p) + ")");
+OspaResult ospa_detail(std::span<const Eigen::Vector2d> x, std::span<const Eigen::Vector2d> y,
+                       const OspaParameters& p) {
+  if (!(p.c > 0) || !std::isfinite(p.c))
+    throw std::invalid_argument("OSPA: c must be > 0 (got " + std::to_string(p.c) + ")");
+  if (!(p.p >= 1) || !std::isfinite(p.p))
+    throw std::invalid_argument("OSPA: p must be >= 1 (got " + std::to_string(p.p) + ")");
   if (x.size() > y.size()) std::swap(x, y);
   const std::size_t m = x.size(), n = y.size();
   OspaResult r;

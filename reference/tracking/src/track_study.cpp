@@ -87,8 +87,8 @@ void write_all(const fs::path& dir, const std::vector<fs::path>& created, const 
     std::error_code ec;
     fs::rename(temps[i], finals[i], ec);
     if (ec) {
-      const std::string msg = "track study: cannot rename " + temps[i].string() + " to " + finals[i].string() + ": " +
-                              ec.message();
+      const std::string msg =
+          "track study: cannot rename " + temps[i].string() + " to " + finals[i].string() + ": " + ec.message();
       cleanup(i);
       throw std::runtime_error(msg);
     }
@@ -116,7 +116,8 @@ TrackStudySummary run_track_study(const TrackStudyOptions& options) {
   GmPhdFilter filter(run.spec.filter);
   const OspaParameters op{100.0, 1.0};
 
-  std::string truth_csv = "t,id,x,y\n", est_csv = "t,label,x,y\n", ospa_csv = "t,ospa,cardinality_truth,cardinality_estimate\n";
+  std::string truth_csv = "t,id,x,y\n", est_csv = "t,label,x,y\n",
+              ospa_csv = "t,ospa,cardinality_truth,cardinality_estimate\n";
   TrackStudySummary s{};
   s.ospa_c = op.c;
   s.ospa_p = op.p;
@@ -132,7 +133,8 @@ TrackStudySummary run_track_study(const TrackStudyOptions& options) {
     for (const auto& e : estimates) {
       y.push_back(e.state.head<2>());
       labels.insert(e.label);
-      est_csv += format("%.6g,%llu,%.3f,%.3f\n", scan.t, static_cast<unsigned long long>(e.label), e.state(0), e.state(1));
+      est_csv +=
+          format("%.6g,%llu,%.3f,%.3f\n", scan.t, static_cast<unsigned long long>(e.label), e.state(0), e.state(1));
     }
     const double d = ospa(x, y, op);
     const long ce = cardinality_error(y.size(), x.size());

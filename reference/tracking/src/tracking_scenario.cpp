@@ -130,7 +130,8 @@ ScenarioSpec crossing_spec() {
   s.filter.motion.sigma_v = 1.0;
   s.filter.sensor.clutter_density = 2.0 / s.filter.sensor.region.area();
   // Both at (0, 0) at k = 21, at right angles, 14.1 m/s each.
-  s.targets = {TargetPlan{1, 1, 0, TrackState(-200, -200, 10, 10), 0}, TargetPlan{2, 1, 0, TrackState(200, -200, -10, 10), 0}};
+  s.targets = {TargetPlan{1, 1, 0, TrackState(-200, -200, 10, 10), 0},
+               TargetPlan{2, 1, 0, TrackState(200, -200, -10, 10), 0}};
   return s;
 }
 

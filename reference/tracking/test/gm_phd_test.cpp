@@ -93,9 +93,9 @@ TEST(Updater, KalmanUpdateMatchesHandComputedValues) {
   const auto& d = r.mixture[1];
   EXPECT_LT((d.mean - TrackState(1, -2, 1.5, -2)).norm(), 1e-12) << d.mean.transpose();
   TrackCovariance pu;  // P - K S K^T: 4 - 2 = 2, 2 - 1 = 1, 3 - 0.5 = 2.5
-  pu << 2, 0, 1, 0,  //
-      0, 2, 0, 1,    //
-      1, 0, 2.5, 0,  //
+  pu << 2, 0, 1, 0,    //
+      0, 2, 0, 1,      //
+      1, 0, 2.5, 0,    //
       0, 1, 0, 2.5;
   EXPECT_LT((d.cov - pu).norm(), 1e-12) << d.cov;
   EXPECT_EQ(d.label, 11u);
@@ -195,7 +195,8 @@ TEST(Birth, TheShareIsNeverMoreThanTheUnexplainedPartOfTheRate) {
 // ---------------------------------------------------------------- reduction
 
 TEST(Reduction, PruneDiscardsWeightsAtOrBelowTheThreshold) {
-  const GmMixture m{component(1e-6, TrackState::Zero(), diag(1, 1, 1, 1)), component(0.2, TrackState::Zero(), diag(1, 1, 1, 1)),
+  const GmMixture m{component(1e-6, TrackState::Zero(), diag(1, 1, 1, 1)),
+                    component(0.2, TrackState::Zero(), diag(1, 1, 1, 1)),
                     component(1e-5, TrackState::Zero(), diag(1, 1, 1, 1))};
   auto out = prune(m, 1e-5);
   ASSERT_EQ(out.size(), 1u);
@@ -210,7 +211,7 @@ TEST(Reduction, MergeMatchesAHandExample) {
   auto out = merge(m, 4.0);
   ASSERT_EQ(out.size(), 2u);
   EXPECT_NEAR(out[0].weight, 0.8, 1e-15);
-  EXPECT_EQ(out[0].label, 1u);  // the heaviest's
+  EXPECT_EQ(out[0].label, 1u);                                   // the heaviest's
   EXPECT_TRUE(out[0].mean.isApprox(TrackState(0.25, 0, 0, 0)));  // (0.6 * 0 + 0.2 * 1) / 0.8
   // P = sum w (P_i + d d^T) / 0.8: xx = 1 + (0.6 * 0.25^2 + 0.2 * 0.75^2) / 0.8 = 1.1875
   TrackCovariance p = i4;
@@ -245,7 +246,8 @@ TEST(Reduction, CapKeepsTheHeaviest) {
 TEST(Reduction, ReduceIsPruneMergeCap) {
   GmMixture m;
   for (int i = 0; i < 30; ++i)  // 30 well separated components, one below the prune threshold
-    m.push_back(component(i == 0 ? 1e-6 : 0.01 * i, TrackState(100.0 * i, 0, 0, 0), TrackCovariance::Identity(), i + 1));
+    m.push_back(
+        component(i == 0 ? 1e-6 : 0.01 * i, TrackState(100.0 * i, 0, 0, 0), TrackCovariance::Identity(), i + 1));
   m.push_back(component(0.05, TrackState(100.5, 0, 0, 0), TrackCovariance::Identity(), 99));  // merges into i = 1
   auto out = reduce(m, ReductionParameters{1e-5, 4, 10});
   ASSERT_EQ(out.size(), 10u);

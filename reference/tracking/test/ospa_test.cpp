@@ -55,8 +55,8 @@ TEST(Ospa, HandComputedExamples) {
   EXPECT_EQ(ospa(none, none, p1), 0.0);
   EXPECT_DOUBLE_EQ(ospa(none, points({{0, 0}, {5, 5}, {9, 9}}), p1), 100.0);  // all missed: c
   EXPECT_DOUBLE_EQ(ospa(points({{0, 0}}), none, p2), 100.0);
-  EXPECT_DOUBLE_EQ(ospa(points({{0, 0}}), points({{3, 4}}), p1), 5.0);         // a shift below c
-  EXPECT_DOUBLE_EQ(ospa(points({{0, 0}}), points({{300, 0}}), p1), 100.0);     // cut off at c
+  EXPECT_DOUBLE_EQ(ospa(points({{0, 0}}), points({{3, 4}}), p1), 5.0);      // a shift below c
+  EXPECT_DOUBLE_EQ(ospa(points({{0, 0}}), points({{300, 0}}), p1), 100.0);  // cut off at c
   // Two points each, shifted by 1 and 2: p = 1 the mean, p = 2 the root mean square.
   const auto x = points({{0, 0}, {10, 0}}), y = points({{10, 2}, {0, 1}});
   EXPECT_DOUBLE_EQ(ospa(x, y, p1), 1.5);

@@ -182,7 +182,8 @@ TEST(MultiClass, MeasurementsOfOneClassNeverMakeTracksInTheOther) {
   std::vector<ClassifiedEstimate> last;
   for (int k = 10; k < 25; ++k) {
     const Measurement ped(20 + 1.4 * k, 5), car(-80 + 10.0 * (k - 10), 5);
-    last = tracker.step(std::vector<ClassifiedMeasurement>{{RoadUserClass::pedestrian, ped}, {RoadUserClass::vehicle, car}});
+    last = tracker.step(
+        std::vector<ClassifiedMeasurement>{{RoadUserClass::pedestrian, ped}, {RoadUserClass::vehicle, car}});
     for (const auto& e : last) {
       const Measurement& own = e.cls == RoadUserClass::vehicle ? car : ped;
       EXPECT_LT((e.estimate.state.head<2>() - own).norm(), 15.0) << "k " << k << " " << to_string(e.cls);

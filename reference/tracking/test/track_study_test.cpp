@@ -19,7 +19,8 @@ class TempDir {
  public:
   TempDir() {
     const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    path_ = fs::temp_directory_path() / ("cpm-tracking-" + std::string(info->name()) + "-" + std::to_string(::getpid()));
+    path_ =
+        fs::temp_directory_path() / ("cpm-tracking-" + std::string(info->name()) + "-" + std::to_string(::getpid()));
     fs::remove_all(path_);
     fs::create_directories(path_);
   }

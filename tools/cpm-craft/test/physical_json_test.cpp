@@ -188,7 +188,8 @@ TEST(PhysicalDocs, V1ExampleReadsBack) {
   EXPECT_NEAR(*v.sensors[0].range_m, 150.0, 1e-9);
   EXPECT_NEAR(*v.sensors[0].region_confidence, 0.9, 1e-12);
   EXPECT_EQ(v.sensors[1].type_name, "monovideo");
-  const auto& vs = std::get<cpm::v1::VehicleSensor>(m.cpm.cpmParameters.sensorInformationContainer->at(0).detectionArea);
+  const auto& vs =
+      std::get<cpm::v1::VehicleSensor>(m.cpm.cpmParameters.sensorInformationContainer->at(0).detectionArea);
   EXPECT_EQ(vs.zSensorOffset, 50);
   EXPECT_EQ(vs.vehicleSensorPropertyList.at(0).horizontalOpeningAngleStart, 3300);  // -30 deg
   EXPECT_EQ(vs.vehicleSensorPropertyList.at(0).horizontalOpeningAngleEnd, 300);
@@ -265,8 +266,8 @@ TEST(PhysicalDocs, V2ExampleReadsBack) {
   EXPECT_EQ(o.classes.at(0).name, "vehicle/passengerCar");
   EXPECT_NEAR(*o.quality, 12.0 / 15.0, 1e-12);
   // correlation matrices: position (x, y, z) and velocity (x, y)
-  const auto& po = std::get<cpm::v2::PerceivedObjectContainer>(m.payload.cpmContainers.back().containerData)
-                       .perceivedObjects.at(0);
+  const auto& po =
+      std::get<cpm::v2::PerceivedObjectContainer>(m.payload.cpmContainers.back().containerData).perceivedObjects.at(0);
   ASSERT_TRUE(po.lowerTriangularCorrelationMatrices);
   ASSERT_EQ(po.lowerTriangularCorrelationMatrices->size(), 2u);
   const auto& pm = po.lowerTriangularCorrelationMatrices->at(0);
@@ -282,8 +283,8 @@ TEST(PhysicalDocs, V2ExampleReadsBack) {
   ASSERT_EQ(w.classes.size(), 2u);
   EXPECT_EQ(w.classes[0].name, "vru/pedestrian/road-worker");
   EXPECT_EQ(w.classes[1].name, "vru/bicyclistAndLightVruVehicle/bicyclist");
-  const auto& wo = std::get<cpm::v2::PerceivedObjectContainer>(m.payload.cpmContainers.back().containerData)
-                       .perceivedObjects.at(1);
+  const auto& wo =
+      std::get<cpm::v2::PerceivedObjectContainer>(m.payload.cpmContainers.back().containerData).perceivedObjects.at(1);
   EXPECT_FALSE(wo.lowerTriangularCorrelationMatrices.has_value());  // sigmas only
 }
 
@@ -434,7 +435,9 @@ TEST(PhysicalErrors, NameTheMember) {
     expect_error(j, "perceivedObjects[0].measurementTimeOffset_s", "TimeOfMeasurement");
   }
   {
-    json j = {{"version", 2}, {"stationId", 1}, {"timestamp_ms", 0},
+    json j = {{"version", 2},
+              {"stationId", 1},
+              {"timestamp_ms", 0},
               {"referencePosition", {{"latitude_deg", 0}, {"longitude_deg", 0}}}};
     expect_error(j, "", "at least one container");
   }
@@ -530,8 +533,8 @@ TEST(PhysicalSemantics, MinimalDocuments) {
   EXPECT_EQ(m.cpm.generationDeltaTime, 65535);
   EXPECT_EQ(m.cpm.cpmParameters.numberOfPerceivedObjects, 0);
   EXPECT_FALSE(m.cpm.cpmParameters.perceivedObjectContainer);
-  EXPECT_FALSE(t->view.reference_position.altitude_m);                      // unavailable
-  EXPECT_FALSE(t->view.reference_position.semi_major_m.has_value());        // unavailable
+  EXPECT_FALSE(t->view.reference_position.altitude_m);                // unavailable
+  EXPECT_FALSE(t->view.reference_position.semi_major_m.has_value());  // unavailable
   EXPECT_FALSE(t->view.reference_position.semi_major_orientation_deg.has_value());
   // v2: an empty object list is a container with zero objects
   json v2 = {{"version", 2},
@@ -620,7 +623,9 @@ RC_GTEST_PROP(PhysicalProperties, RoundTripThroughTheView, ()) {
   json j = {{"version", version}, {"stationId", pick(0, 1000000)}, {"timestamp_ms", pick(0, 2000000000)}};
   if (version == 1) j["stationType"] = pick(0, 16);
   double lat = uniform(-90, 90), lon = uniform(-180, 180);
-  j["referencePosition"] = {{"latitude_deg", lat}, {"longitude_deg", lon}, {"altitude_m", uniform(-900, 7900)},
+  j["referencePosition"] = {{"latitude_deg", lat},
+                            {"longitude_deg", lon},
+                            {"altitude_m", uniform(-900, 7900)},
                             {"altitude_sigma_m", uniform(0, 120)}};
   // sometimes a horizontal covariance (semi-axes up to ~50 m: beyond SemiAxisLength too)
   std::optional<std::array<double, 3>> hcov;
@@ -631,7 +636,8 @@ RC_GTEST_PROP(PhysicalProperties, RoundTripThroughTheView, ()) {
     j["referencePosition"]["covariance_m2"] = {{(*hcov)[0], (*hcov)[1]}, {(*hcov)[1], (*hcov)[2]}};
   }
   int station = pick(0, 3);
-  if (station == 1) j["originatingVehicle"] = {{"heading_deg", uniform(-360, 720)}, {"heading_sigma_deg", uniform(0, 8)}};
+  if (station == 1)
+    j["originatingVehicle"] = {{"heading_deg", uniform(-360, 720)}, {"heading_sigma_deg", uniform(0, 8)}};
   if (station == 2) j["originatingRsu"] = {{"intersectionId", pick(0, 65536)}};
 
   struct Expect {
@@ -700,7 +706,8 @@ RC_GTEST_PROP(PhysicalProperties, RoundTripThroughTheView, ()) {
               return msg.cpm.cpmParameters.managementContainer.referencePosition.positionConfidenceEllipse;
             else
               return msg.payload.managementContainer.referencePosition.positionConfidenceEllipse;
-          }();
+          }
+          ();
           return cf::EllipseCodes{static_cast<int>(e.semiMajorConfidence), static_cast<int>(e.semiMinorConfidence),
                                   static_cast<int>(e.semiMajorOrientation)};
         },
@@ -734,9 +741,10 @@ RC_GTEST_PROP(PhysicalProperties, RoundTripThroughTheView, ()) {
       if (*p[k]) conf_ok((*p[k])->conf95, x.pos.sigma[k], pos_scale, at + " position");
     }
     if (version == 2 && x.pos.j.contains("covariance_m2")) {
-      const auto& po = std::get<cpm::v2::PerceivedObjectContainer>(
-                           std::get<cpm::v2::CollectivePerceptionMessage>(*d.message).payload.cpmContainers.back().containerData)
-                           .perceivedObjects.at(i);
+      const auto& po =
+          std::get<cpm::v2::PerceivedObjectContainer>(
+              std::get<cpm::v2::CollectivePerceptionMessage>(*d.message).payload.cpmContainers.back().containerData)
+              .perceivedObjects.at(i);
       const auto& c = x.pos.j["covariance_m2"];
       double rho = c[1][0].get<double>() / std::sqrt(c[0][0].get<double>() * c[1][1].get<double>());
       if (x.pos.v.size() == 2 && std::isfinite(rho) && c[1][0].get<double>() != 0) {
@@ -760,7 +768,9 @@ RC_GTEST_PROP(PhysicalProperties, RoundTripThroughTheView, ()) {
       }
     }
     near_angle(o.yaw_deg, x.yaw, version, at + " yaw");
-    if (o.yaw_deg) conf_ok(o.yaw_deg->conf95, x.yaw_sigma, version == 1 ? cf::v1::kAngleConfidence : cf::v2::kAngleConfidence, at + " yaw");
+    if (o.yaw_deg)
+      conf_ok(o.yaw_deg->conf95, x.yaw_sigma, version == 1 ? cf::v1::kAngleConfidence : cf::v2::kAngleConfidence,
+              at + " yaw");
     if (version == 2 && x.size <= 0.1) {
       EXPECT_NEAR(o.size_x_m->value, 0.1, 1e-9) << at;  // the smallest ObjectDimensionValue
     } else {

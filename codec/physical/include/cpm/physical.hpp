@@ -126,7 +126,7 @@ struct Class {
   /// As cpm::view names it ("vehicle/passengerCar", "vru/pedestrian/road-worker",
   /// "other/3"), or the last part of such a name when unique in the version ("pedestrian").
   std::string name{};
-  std::optional<double> confidence{};       ///< 0..1; nullopt: unavailable(101)
+  std::optional<double> confidence{};        ///< 0..1; nullopt: unavailable(101)
   std::optional<std::int64_t> group_size{};  ///< v2 "group" only (clusterCardinalitySize), required there
 };
 
@@ -144,7 +144,7 @@ struct ObjectBase {
   /// v1 planarObjectDimension1/2, verticalObjectDimension; v2 objectDimensionX/Y/Z.
   std::optional<double> size_x_m{}, size_y_m{}, size_z_m{};
   Sigma size_x_sigma_m{}, size_y_sigma_m{}, size_z_sigma_m{};  ///< each needs its size
-  std::vector<Class> classes{};  ///< 0 (no classification) or 1..8
+  std::vector<Class> classes{};                                ///< 0 (no classification) or 1..8
   /// 0..1: v1 objectConfidence (percent), v2 objectPerceptionQuality (0..15).
   std::optional<double> quality{};
   std::vector<std::int64_t> sensor_ids{};  ///< 0 (not sent) or 1..128 ids 0..255
@@ -207,7 +207,7 @@ struct Sensor : SensorBase {
 
 struct Object : ObjectBase {
   std::optional<double> yaw_rate_deg_per_s{};  ///< zAngularVelocity
-  Sigma yaw_rate_sigma_deg_per_s{};           ///< needs yaw_rate_deg_per_s
+  Sigma yaw_rate_sigma_deg_per_s{};            ///< needs yaw_rate_deg_per_s
 };
 
 /// A TS 103 324 V2.1.1 CPM. It needs at least one container (WrappedCpmContainers SIZE(1..8)).

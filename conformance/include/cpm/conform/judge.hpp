@@ -55,8 +55,8 @@ struct StationSummary {
   double duration_s = 0;  ///< first to last message, capture time
   /// Capture-time intervals between consecutive generation events, ms.
   std::optional<double> interval_min_ms, interval_mean_ms, interval_max_ms;
-  std::uint64_t objects = 0;         ///< perceived objects listed, over all messages
-  std::uint64_t max_size = 0;        ///< largest message, octets
+  std::uint64_t objects = 0;          ///< perceived objects listed, over all messages
+  std::uint64_t max_size = 0;         ///< largest message, octets
   std::string cpm_containers_length;  ///< v2: the length form(s) used; empty for v1
   /// v2: the CDD dialect of the station's messages: "3.1", "4.x", "either" (no value whose bits
   /// the dialects read differently), "mixed" (messages of both), "undetermined" (only messages
@@ -70,12 +70,12 @@ struct StationSummary {
 
 struct CaptureSummary {
   std::uint64_t frames = 0;
-  std::uint64_t cpm_frames = 0;      ///< frames judged as carrying a CPM
-  std::uint64_t other_frames = 0;    ///< other ITS traffic, beacons, non-ITS frames
+  std::uint64_t cpm_frames = 0;          ///< frames judged as carrying a CPM
+  std::uint64_t other_frames = 0;        ///< other ITS traffic, beacons, non-ITS frames
   std::uint64_t undecodable_frames = 0;  ///< encrypted, unknown link type, ...
-  std::uint64_t damaged_frames = 0;  ///< truncated or inconsistent headers
-  std::uint64_t unattributed = 0;    ///< CPM payloads too short to name a station
-  std::vector<std::string> notes;    ///< damaged captures, frames out of time order, ...
+  std::uint64_t damaged_frames = 0;      ///< truncated or inconsistent headers
+  std::uint64_t unattributed = 0;        ///< CPM payloads too short to name a station
+  std::vector<std::string> notes;        ///< damaged captures, frames out of time order, ...
 };
 
 struct Report {

@@ -138,7 +138,6 @@ const char* to_string(ItsPacketResult::Status status);  ///< "packet", "not-cpm"
 
 /// Parses one captured frame of the given LINKTYPE_. `bytes` must outlive the
 /// spans in the result. Never throws.
-ItsPacketResult parse_its_packet(int linktype, std::span<const std::uint8_t> bytes,
-                                 const Filter& filter = {});
+ItsPacketResult parse_its_packet(int linktype, std::span<const std::uint8_t> bytes, const Filter& filter = {});
 
 }  // namespace cpm::capture

@@ -24,8 +24,8 @@ inline constexpr int ethernet = 1;               ///< LINKTYPE_ETHERNET (DLT_EN1
 inline constexpr int ieee802_11 = 105;           ///< LINKTYPE_IEEE802_11, no radio header
 inline constexpr int linux_sll = 113;            ///< LINKTYPE_LINUX_SLL (cooked v1)
 inline constexpr int ieee802_11_radiotap = 127;  ///< LINKTYPE_IEEE802_11_RADIOTAP
-inline constexpr int user0 = 147;       ///< LINKTYPE_USER0: a bare ITS PDU (see its_packet.hpp)
-inline constexpr int linux_sll2 = 276;  ///< LINKTYPE_LINUX_SLL2 (cooked v2)
+inline constexpr int user0 = 147;                ///< LINKTYPE_USER0: a bare ITS PDU (see its_packet.hpp)
+inline constexpr int linux_sll2 = 276;           ///< LINKTYPE_LINUX_SLL2 (cooked v2)
 }  // namespace linktype
 
 /// EtherType of GeoNetworking (IEEE registry, EN 302 636-4-1).

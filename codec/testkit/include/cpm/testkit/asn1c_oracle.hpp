@@ -38,7 +38,9 @@ class Asn1cOracle {
     const Api* api;
     const void* td;
     void* p;
-    ~Value() { if (p) api->free(td, p); }
+    ~Value() {
+      if (p) api->free(td, p);
+    }
   };
   Asn1cOracle(Api api, const char* root);
   std::unique_ptr<Value> decode(const Bytes& in) const;

@@ -48,7 +48,7 @@ inline SceneObject scene_object(std::size_t i) {
   o.x_cm = ((k * 37) % 160 - 80) * 100 + (k * 13) % 97;
   o.y_cm = ((k * 53) % 120 - 60) * 100 - (k * 29) % 89;
   if (o.pedestrian) {
-    o.vx_cms = 90 + (k * 7) % 60;    // about 1.2 m/s
+    o.vx_cms = 90 + (k * 7) % 60;  // about 1.2 m/s
     o.vy_cms = -40 + (k * 11) % 80;
     o.pos_conf_cm = 15 + k % 10;
     o.speed_conf_cms = 20 + k % 15;
@@ -78,10 +78,11 @@ inline cpm::v1::CPM make_v1(std::size_t n) {
   ReferencePosition& rp = p.managementContainer.referencePosition;
   rp.latitude = kLatitude;
   rp.longitude = kLongitude;
-  rp.positionConfidenceEllipse = {50, 40, 900};  // 0.5 m x 0.4 m, 90 degrees
+  rp.positionConfidenceEllipse = {50, 40, 900};           // 0.5 m x 0.4 m, 90 degrees
   rp.altitude = {52000, AltitudeConfidence::alt_001_00};  // 520 m
 
-  p.stationDataContainer = StationDataContainer{OriginatingRSUContainer{IntersectionReferenceID{std::nullopt, kIntersectionId}}};
+  p.stationDataContainer =
+      StationDataContainer{OriginatingRSUContainer{IntersectionReferenceID{std::nullopt, kIntersectionId}}};
 
   SensorInformation lidar;
   lidar.sensorID = 1;
@@ -173,7 +174,8 @@ inline cpm::v2::CollectivePerceptionMessage make_v2(std::size_t n) {
     o.velocity = Velocity3dWithConfidence{v};
     ObjectClassWithConfidence c;
     if (s.pedestrian)
-      c.objectClass = ObjectClass{std::in_place_index<1>, VruProfileAndSubprofile{VruSubProfilePedestrian::ordinary_pedestrian}};
+      c.objectClass =
+          ObjectClass{std::in_place_index<1>, VruProfileAndSubprofile{VruSubProfilePedestrian::ordinary_pedestrian}};
     else
       c.objectClass = ObjectClass{std::in_place_index<0>, TrafficParticipantType{5}};  // passengerCar
     c.confidence = s.class_conf;

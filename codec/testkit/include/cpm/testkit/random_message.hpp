@@ -105,7 +105,9 @@ class Generator {
       if (k == total) {
         if constexpr (D::extensible) {
           std::size_t known_ext = 0;
-          [&]<class... A>(schema::List<A...>) { ((known_ext += A::extension ? 1 : 0), ...); }(typename D::alternatives{});
+          [&]<class... A>(schema::List<A...>) {
+            ((known_ext += A::extension ? 1 : 0), ...);
+          }(typename D::alternatives{});
           v = UnknownAlternative{known_ext + pick(0, 5), random_bytes(1, 6)};
         }
         return;
@@ -120,9 +122,7 @@ class Generator {
     fixup<D>(v);
   }
 
-  std::size_t pick(std::size_t lo, std::size_t hi) {
-    return std::uniform_int_distribution<std::size_t>(lo, hi)(rng_);
-  }
+  std::size_t pick(std::size_t lo, std::size_t hi) { return std::uniform_int_distribution<std::size_t>(lo, hi)(rng_); }
 
  private:
   Rng& rng_;
@@ -147,10 +147,13 @@ class Generator {
 
   long long integer(const schema::Range& r) {
     if (const auto room = room_above(r); room > 0 && cfg_.violations > 0 && chance(cfg_.violations))
-      return r.upper + 1 + static_cast<long long>(pick(0, static_cast<std::size_t>(std::min<unsigned long long>(room - 1, 1000))));
+      return r.upper + 1 +
+             static_cast<long long>(pick(0, static_cast<std::size_t>(std::min<unsigned long long>(room - 1, 1000))));
     if (r.extensible && cfg_.extension_values && chance(0.1)) {
       // outside the root, on either side when there is one
-      if (r.constrained) return chance(0.5) ? r.upper + 1 + static_cast<long long>(pick(0, 1000)) : r.lower - 1 - static_cast<long long>(pick(0, 1000));
+      if (r.constrained)
+        return chance(0.5) ? r.upper + 1 + static_cast<long long>(pick(0, 1000))
+                           : r.lower - 1 - static_cast<long long>(pick(0, 1000));
       if (r.semi) return r.lower - 1 - static_cast<long long>(pick(0, 1000));
     }
     if (r.constrained) {
@@ -169,9 +172,10 @@ class Generator {
   }
 
   std::size_t size(const schema::Range& r, std::size_t cap) {
-    if (const auto room = room_above(r); room > 0 && r.upper < 300 && list_depth_ <= 1 && cfg_.violations > 0 &&
-                                         chance(cfg_.violations))
-      return static_cast<std::size_t>(r.upper) + 1 + pick(0, static_cast<std::size_t>(std::min<unsigned long long>(room - 1, 2)));
+    if (const auto room = room_above(r);
+        room > 0 && r.upper < 300 && list_depth_ <= 1 && cfg_.violations > 0 && chance(cfg_.violations))
+      return static_cast<std::size_t>(r.upper) + 1 +
+             pick(0, static_cast<std::size_t>(std::min<unsigned long long>(room - 1, 2)));
     if (r.extensible && cfg_.extension_values && r.constrained && chance(0.05) &&
         static_cast<std::size_t>(r.upper) + 1 <= 300 && list_depth_ <= 1)
       return static_cast<std::size_t>(r.upper) + 1;  // just beyond the root
@@ -181,7 +185,9 @@ class Generator {
       auto capped = std::max(lo, std::min(hi, lo + cap));
       switch (pick(0, 4)) {
         case 0: return lo;
-        case 1: if (hi <= 300 && list_depth_ <= 1) return hi; [[fallthrough]];
+        case 1:
+          if (hi <= 300 && list_depth_ <= 1) return hi;
+          [[fallthrough]];
         default: return pick(lo, capped);
       }
     }
@@ -261,8 +267,10 @@ class Generator {
       }
     } else if constexpr (std::is_same_v<T, v2::MapPosition>) {
       if (v.laneId.has_value() == v.connectionId.has_value()) {
-        if (v.laneId) v.connectionId.reset();
-        else v.laneId = 1;
+        if (v.laneId)
+          v.connectionId.reset();
+        else
+          v.laneId = 1;
       }
     } else if constexpr (std::is_same_v<T, v2::VruClusterInformation>) {
       if (v.clusterBoundingBoxShape && v.clusterBoundingBoxShape->index() >= 3) v.clusterBoundingBoxShape.reset();

@@ -94,8 +94,8 @@ SigmaPoints<N> sigma_points(const Gaussian<N>& g, const AngleMask<N>& angles, co
 
 /// Weighted mean (circular for angles) and covariance of points, residuals wrapped.
 template <int M, std::size_t K>
-Gaussian<M> weighted_gaussian(const std::array<Vec<M>, K>& y, const std::array<double, K>& wm, const std::array<double, K>& wc,
-                              const AngleMask<M>& angles) {
+Gaussian<M> weighted_gaussian(const std::array<Vec<M>, K>& y, const std::array<double, K>& wm,
+                              const std::array<double, K>& wc, const AngleMask<M>& angles) {
   Gaussian<M> out;
   for (int i = 0; i < M; ++i) {
     if (angles[i]) {
@@ -130,8 +130,8 @@ Gaussian<M> weighted_gaussian(const std::array<Vec<M>, K>& y, const std::array<d
 /// y = f(x) for x ~ `in`: the Gaussian that the sigma points of `in`, pushed
 /// through f, describe. `in_angles` / `out_angles` mark the angle components.
 template <int M, int N, class F>
-Gaussian<M> unscented_transform(const Gaussian<N>& in, F&& f, const AngleMask<N>& in_angles, const AngleMask<M>& out_angles,
-                                const UtParameters& p = {}) {
+Gaussian<M> unscented_transform(const Gaussian<N>& in, F&& f, const AngleMask<N>& in_angles,
+                                const AngleMask<M>& out_angles, const UtParameters& p = {}) {
   const auto sp = sigma_points<N>(in, in_angles, p);
   std::array<Vec<M>, 2 * N + 1> y;
   for (std::size_t k = 0; k < y.size(); ++k) y[k] = f(sp.x[k]);

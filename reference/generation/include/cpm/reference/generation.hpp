@@ -19,8 +19,8 @@ namespace cpm::reference {
 /// A road user as the station's tracker sees it at a generation event: SI
 /// units, East/North relative to the station's reference position.
 struct PerceivedObject {
-  std::int64_t id = 0;           ///< v1: 0..255, v2: 0..65535
-  double x_m = 0, y_m = 0;       ///< East, North
+  std::int64_t id = 0;      ///< v1: 0..255, v2: 0..65535
+  double x_m = 0, y_m = 0;  ///< East, North
   double vx_mps = 0, vy_mps = 0;
   double sigma_position_m = 0.3, sigma_velocity_mps = 0.3;
   /// cpm::view class name ("vehicle/passengerCar", "vru/pedestrian"; v1 "person/pedestrian"), or

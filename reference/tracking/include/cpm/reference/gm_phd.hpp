@@ -25,10 +25,10 @@
 
 namespace cpm::reference {
 
-using TrackState = Eigen::Vector4d;       ///< [x, y, vx, vy]
+using TrackState = Eigen::Vector4d;  ///< [x, y, vx, vy]
 using TrackCovariance = Eigen::Matrix4d;
-using Measurement = Eigen::Vector2d;      ///< [x, y]
-using TrackLabel = std::uint64_t;         ///< 0 is never issued
+using Measurement = Eigen::Vector2d;  ///< [x, y]
+using TrackLabel = std::uint64_t;     ///< 0 is never issued
 
 /// An axis-aligned rectangle (m): the sensor's field of view and the support of the clutter.
 struct SurveillanceRegion {
@@ -47,8 +47,8 @@ struct MotionModel {
 /// Linear position measurement with independent errors sigma_position (m) on x and y,
 /// detection probability p_D, Poisson clutter uniform over the region.
 struct SensorModel {
-  double sigma_position = 10.0;   ///< > 0 (R must be invertible)
-  double p_detection = 0.98;      ///< p_D in (0, 1]
+  double sigma_position = 10.0;      ///< > 0 (R must be invertible)
+  double p_detection = 0.98;         ///< p_D in (0, 1]
   double clutter_density = 12.5e-6;  ///< lambda_c, false alarms per m^2 per scan, >= 0
   SurveillanceRegion region;
 };
@@ -73,9 +73,9 @@ struct ReductionParameters {
 
 /// How LabelBook keeps labels (see there).
 struct LabelPolicy {
-  int persistence = 2;  ///< steps a lighter duplicate must last to get a label of its own, >= 1
-  int memory = 5;       ///< steps a lost label can be found again, >= 0 (0: never)
-  double gate = 13.28;  ///< squared Mahalanobis distance of the states (chi-square 4 dof, 99%), > 0
+  int persistence = 2;          ///< steps a lighter duplicate must last to get a label of its own, >= 1
+  int memory = 5;               ///< steps a lost label can be found again, >= 0 (0: never)
+  double gate = 13.28;          ///< squared Mahalanobis distance of the states (chi-square 4 dof, 99%), > 0
   double position_gate = 9.21;  ///< of the positions alone (chi-square 2 dof, 99%), > 0
 };
 
@@ -85,7 +85,7 @@ struct GmPhdParameters {
   BirthModel birth;
   ReductionParameters reduction;
   double extraction_threshold = 0.5;  ///< components of weight > this are targets (paper Table III)
-  LabelPolicy labels;  ///< how labels are kept (LabelBook)
+  LabelPolicy labels;                 ///< how labels are kept (LabelBook)
 };
 
 /// Throws std::invalid_argument naming the first bad parameter.
@@ -110,7 +110,7 @@ double expected_count(const GmMixture& m);
 class CvPredictor {
  public:
   explicit CvPredictor(const MotionModel& model);
-  const TrackCovariance& transition() const { return f_; }  ///< F
+  const TrackCovariance& transition() const { return f_; }     ///< F
   const TrackCovariance& process_noise() const { return q_; }  ///< Q = sigma_v^2 G G^T, G = [T^2/2 I; T I]
   /// F m, F P F^T + Q; the weight is multiplied by p_S unless `survival` is false (a birth).
   GmComponent predict(const GmComponent& c, bool survival = true) const;
@@ -132,7 +132,7 @@ class PhdUpdater {
  public:
   explicit PhdUpdater(const SensorModel& model);
   const Eigen::Matrix<double, 2, 4>& observation() const { return h_; }  ///< H
-  const Eigen::Matrix2d& measurement_noise() const { return r_; }      ///< R
+  const Eigen::Matrix2d& measurement_noise() const { return r_; }        ///< R
   /// kappa(z): lambda_c inside the region (uniform clutter of mean lambda_c * area), 0 outside.
   double clutter_intensity(const Measurement& z) const;
   /// The missed-detection terms (1 - p_D) w first, in the order of `predicted`, then for each

@@ -40,8 +40,10 @@ struct OspaResult {
 };
 
 /// Throws std::invalid_argument for c <= 0 or p < 1.
-OspaResult ospa_detail(std::span<const Eigen::Vector2d> x, std::span<const Eigen::Vector2d> y, const OspaParameters& p = {});
-inline double ospa(std::span<const Eigen::Vector2d> x, std::span<const Eigen::Vector2d> y, const OspaParameters& p = {}) {
+OspaResult ospa_detail(std::span<const Eigen::Vector2d> x, std::span<const Eigen::Vector2d> y,
+                       const OspaParameters& p = {});
+inline double ospa(std::span<const Eigen::Vector2d> x, std::span<const Eigen::Vector2d> y,
+                   const OspaParameters& p = {}) {
   return ospa_detail(x, y, p).distance;
 }
 

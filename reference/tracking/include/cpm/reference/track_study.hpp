@@ -22,11 +22,11 @@ struct TrackStudySummary {
   double mean_ospa;                   ///< m, over the steps
   double mean_abs_cardinality_error;  ///< over the steps
   std::size_t steps;
-  std::size_t labels;                 ///< distinct labels reported over the run
-  double mean_cardinality_error;      ///< signed, |estimate| - |truth|: > 0 false tracks, < 0 misses
+  std::size_t labels;             ///< distinct labels reported over the run
+  double mean_cardinality_error;  ///< signed, |estimate| - |truth|: > 0 false tracks, < 0 misses
   double mean_truth_cardinality;
-  std::size_t estimates;              ///< rows of estimates.csv
-  double ospa_c;                      ///< the OSPA parameters used
+  std::size_t estimates;  ///< rows of estimates.csv
+  double ospa_c;          ///< the OSPA parameters used
   double ospa_p;
 };
 

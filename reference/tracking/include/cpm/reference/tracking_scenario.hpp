@@ -18,9 +18,9 @@
 namespace cpm::reference {
 
 struct TargetPlan {
-  int id = 0;           ///< > 0, unique
-  int birth_step = 1;   ///< first step the target exists (steps count from 1)
-  int death_step = 0;   ///< last step it exists; 0: to the end
+  int id = 0;          ///< > 0, unique
+  int birth_step = 1;  ///< first step the target exists (steps count from 1)
+  int death_step = 0;  ///< last step it exists; 0: to the end
   TrackState initial = TrackState::Zero();
   /// > 0: spawned from that target at birth_step: the position is the parent's there, the
   /// velocity is initial's. The parent must be born earlier.
@@ -43,8 +43,8 @@ struct TruthTarget {
 };
 
 struct ScenarioScan {
-  int step = 0;   ///< 1 ..
-  double t = 0;   ///< s: step * period
+  int step = 0;                    ///< 1 ..
+  double t = 0;                    ///< s: step * period
   std::vector<TruthTarget> truth;  ///< the targets inside the region, in plan order
   /// Detections (inside the region) and clutter, shuffled: the order says nothing.
   std::vector<Measurement> measurements;
