@@ -45,10 +45,9 @@ struct Fail {
 
 [[noreturn]] void fail(const std::string& path, std::string message) { throw Fail{{path, std::move(message)}}; }
 
-std::string member(const std::string& path, std::string_view name) {
-  return path.empty() ? std::string(name) : path + "." + std::string(name);
-}
-std::string element(const std::string& path, std::size_t i) { return path + "[" + std::to_string(i) + "]"; }
+// The field paths of cpm::Diagnostic (cpm/diagnostic.hpp).
+constexpr auto* member = &path_member;
+constexpr auto* element = &path_element;
 
 std::string num(double x) {
   std::ostringstream s;
