@@ -39,10 +39,16 @@ def library_of(rel):
 
 
 def main():
-    if len(sys.argv) > 2 or (len(sys.argv) == 2 and sys.argv[1] in ("-h", "--help")):
+    if len(sys.argv) == 2 and sys.argv[1] in ("-h", "--help"):
         print(__doc__.strip())
-        return 0 if len(sys.argv) == 2 else 2
+        return 0
+    if len(sys.argv) > 2:
+        print("usage: check-layers.py [ROOT]", file=sys.stderr)
+        return 2
     root = os.path.abspath(sys.argv[1] if len(sys.argv) == 2 else os.path.join(os.path.dirname(__file__), ".."))
+    if not os.path.isdir(os.path.join(root, "codec")):
+        print(f"check-layers: {root}: not a source tree of this project (no codec/)", file=sys.stderr)
+        return 2
     files = []
     for top in LAYERS:
         for d, dirs, names in os.walk(os.path.join(root, top)):
