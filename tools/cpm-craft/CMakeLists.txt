@@ -19,6 +19,10 @@ if(CPM_BUILD_TESTS)
   add_test(NAME cpm_craft_faults
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_cpm_craft_faults.sh $<TARGET_FILE:cpm-craft> $<TARGET_FILE:cpm-dump>
                    ${CPM_INTEROP_DIR})
+  # --from cpm --to-version: v1 <-> v2 translation of bare CPMs and captures.
+  add_test(NAME cpm_craft_translate
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_cpm_craft_translate.sh $<TARGET_FILE:cpm-craft>
+                   $<TARGET_FILE:cpm-dump> ${PROJECT_SOURCE_DIR}/examples ${CPM_INTEROP_DIR})
   # The JSON front end: the documented examples as written, its errors, and the same
   # conversion properties as the model's tests, seen through the JSON.
   add_executable(cpm_craft_physical_json_tests test/physical_json_test.cpp)

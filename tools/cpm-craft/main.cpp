@@ -16,11 +16,14 @@
 #include <string>
 #include <vector>
 
+#include "cpm/capture/capture_reader.hpp"
 #include "cpm/capture/its_frame.hpp"
+#include "cpm/capture/its_packet.hpp"
 #include "cpm/capture/pcap_writer.hpp"
 #include "cpm/codec.hpp"
 #include "cpm/hex.hpp"
 #include "cpm/jer.hpp"
+#include "cpm/translate.hpp"
 #include "io.hpp"
 #include "physical_json.hpp"
 
@@ -38,6 +41,10 @@ struct Options {
   std::optional<std::string> form;
   std::string cdd = "auto";
   int btp_port = 2009;
+  int to_version = 0;  // --from cpm
+  bool lossy = false;
+  std::optional<std::int64_t> timestamp_ms;
+  bool format_given = false;
 };
 
 struct Failure {
@@ -244,6 +251,8 @@ cpm::capture::FrameSpec frame_spec(const Item& it) {
   return s;
 }
 
+void emit(const Options& o, const std::string& data);
+
 void write_output(const Options& o, std::vector<Item>& items) {
   std::string data;
   if (o.format == "uper") {
@@ -281,6 +290,11 @@ void write_output(const Options& o, std::vector<Item>& items) {
     if (auto st = w.write_header(); !st) throw Failure{kUsage, st.error};
     data.assign(pcap.begin(), pcap.end());
   }
+  emit(o, data);
+}
+
+// Writes the whole output, or nothing: to a file atomically, or to standard output.
+void emit(const Options& o, const std::string& data) {
   std::string err;
   if (o.output.empty() || o.output == "-") {
     if (o.format != "hex" && ::isatty(1))
@@ -295,32 +309,187 @@ void write_output(const Options& o, std::vector<Item>& items) {
   if (!f.commit(err)) throw Failure{kUsage, err};
 }
 
+// ------------------------------------------------ --from cpm --to-version --
+
+cpm::EncodeOptions encode_options(const Options& o, std::optional<cpm::CpmContainersLength> seen) {
+  cpm::EncodeOptions eo;
+  eo.strict = o.strict;
+  eo.cpm_containers_length = o.form ? (*o.form == "with-extension-bit" ? cpm::CpmContainersLength::WithExtensionBit
+                                                                       : cpm::CpmContainersLength::WithoutExtensionBit)
+                                    : seen.value_or(cpm::CpmContainersLength::WithoutExtensionBit);
+  eo.cdd = o.cdd == "2.4.1" ? cpm::Cdd::V2_4_1 : cpm::Cdd::V2_1_1;
+  return eo;
+}
+
+// One CPM translated and encoded; its losses on stderr. Throws Failure for what stops the run.
+class Translator {
+ public:
+  explicit Translator(const Options& o) : opt_(o) {}
+  bool lost = false;  // a loss without --lossy: nothing is written
+
+  cpm::Bytes run(std::span<const std::uint8_t> in, const std::string& where, std::optional<std::int64_t> time_ms,
+                 std::optional<int> gn_station_type) {
+    cpm::DecodeOptions d;
+    if (opt_.cdd != "auto") d.cdd = opt_.cdd == "2.4.1" ? cpm::Cdd::V2_4_1 : cpm::Cdd::V2_1_1;
+    auto r = cpm::decode(in, d);
+    if (!r) throw Failure{kInvalid, where + ": " + r.error->to_string()};
+    cpm::translate::Options t;
+    t.to_version = opt_.to_version;
+    t.timestamp_ms = opt_.timestamp_ms ? opt_.timestamp_ms : time_ms;
+    t.gn_station_type = gn_station_type;
+    auto x = cpm::translate::translate(*r.message, t);
+    if (!x.message) throw Failure{kInvalid, where + ": " + x.error->to_string()};
+    for (const auto& l : x.losses) {
+      std::fprintf(stderr, "cpm-craft: %s: %s%s\n", where.c_str(), l.to_string().c_str(),
+                   opt_.lossy ? " (--lossy)" : "");
+      lost = true;
+    }
+    auto e = cpm::encode(*x.message, encode_options(opt_, r.cpm_containers_length));
+    for (auto& w : e.warnings)
+      std::fprintf(stderr, "cpm-craft: %s: %s (encoded anyway)\n", where.c_str(), w.to_string().c_str());
+    if (!e) throw Failure{kInvalid, where + ": " + e.error->to_string() + (opt_.strict ? " (--strict)" : "")};
+    return std::move(*e.bytes);
+  }
+
+ private:
+  const Options& opt_;
+};
+
+void losses_stop(const Options& o, const Translator& t) {
+  if (t.lost && !o.lossy)
+    throw Failure{kInvalid, "not written: the fields above have no counterpart in CPM v" +
+                                std::to_string(o.to_version) +
+                                " or do not fit it; --lossy writes the translation without them"};
+}
+
+void translate_input(const Options& o, const std::string& data, const std::string& label) {
+  Translator t(o);
+  const auto* head = reinterpret_cast<const unsigned char*>(data.data());
+  if (!cpm::capture::is_capture_magic({head, data.size()})) {
+    // One bare message: UPER, or the same as hex text (a CPM never starts with an ASCII hex digit).
+    bool is_hex = data.find_first_not_of("0123456789abcdefABCDEF \t\r\n") == std::string::npos &&
+                  data.find_first_of("0123456789abcdefABCDEF") != std::string::npos;
+    cpm::Bytes in;
+    if (is_hex) {
+      std::string err;
+      auto b = cpm::from_hex(data, &err);
+      if (!b) throw Failure{kInvalid, label + ": " + err};
+      in = std::move(*b);
+    } else {
+      in.assign(data.begin(), data.end());
+    }
+    if (in.empty()) throw Failure{kInvalid, label + ": empty input"};
+    auto bytes = t.run(in, label, std::nullopt, std::nullopt);
+    losses_stop(o, t);
+    std::string out;
+    if (o.format == "hex") {
+      cpm::append_hex(out, bytes);
+      out += '\n';
+    } else if (o.format == "pcap") {
+      throw Failure{kUsage, label + ": --format pcap needs a capture as input (a bare CPM has no frame to keep)"};
+    } else {
+      out.assign(bytes.begin(), bytes.end());
+    }
+    emit(o, out);
+    return;
+  }
+  // A capture: frame for frame, CPMs translated in place, every other byte and frame kept.
+  if (o.format_given && o.format == "uper")
+    throw Failure{kUsage, label + ": --format uper writes one bare message; a capture gives a capture (pcap) or hex"};
+  std::FILE* f = ::fmemopen(const_cast<char*>(data.data()), data.size(), "rb");
+  if (!f) throw Failure{kUsage, label + ": " + std::strerror(errno)};
+  auto opened = cpm::capture::CaptureReader::open(f, label);
+  if (!opened) throw Failure{kInvalid, opened.error};
+  auto& reader = *opened.reader;
+  cpm::capture::Bytes pcap;
+  std::string hex;
+  std::optional<cpm::capture::PcapWriter> w;
+  cpm::capture::Filter filter;
+  filter.btp_port = static_cast<std::uint16_t>(o.btp_port);
+  std::uint64_t cpms = 0;
+  while (auto frame = reader.next()) {
+    if (!w) {
+      cpm::capture::PcapWriter::Options wo;
+      wo.linktype = static_cast<std::uint32_t>(frame->linktype);
+      w.emplace(pcap, wo);
+    }
+    const std::string where = label + ": frame " + std::to_string(frame->number);
+    auto p = cpm::capture::parse_its_packet(frame->linktype, frame->bytes, filter);
+    std::vector<std::uint8_t> out(frame->bytes.begin(), frame->bytes.end());
+    if (p.status == cpm::capture::ItsPacketResult::Status::Packet) {
+      ++cpms;
+      std::optional<int> gn_type;
+      if (p.packet->gn) gn_type = p.packet->gn->source.address.station_type;
+      auto bytes = t.run(p.packet->payload, where, cpm::capture::its_time_ms(frame->time), gn_type);
+      if (o.format == "hex") {
+        cpm::append_hex(hex, bytes);
+        hex += '\n';
+      }
+      std::string err;
+      auto replaced = cpm::capture::replace_payload(frame->linktype, frame->bytes, bytes, err);
+      if (!replaced) throw Failure{kInvalid, where + ": " + err};
+      out = std::move(*replaced);
+    } else if (p.status == cpm::capture::ItsPacketResult::Status::Error) {
+      throw Failure{kInvalid, where + ": " + p.message};
+    }
+    std::uint32_t orig = frame->len - frame->caplen + static_cast<std::uint32_t>(out.size());
+    if (auto st = w->write(frame->time, out, orig); !st) throw Failure{kUsage, st.error};
+  }
+  if (reader.error())
+    throw Failure{kInvalid, label + ": capture damaged after frame " + std::to_string(reader.frames_read()) + ": " +
+                                *reader.error()};
+  if (cpms == 0)
+    throw Failure{kInvalid, label + ": no CPM in the capture (BTP port " + std::to_string(o.btp_port) + ")"};
+  losses_stop(o, t);
+  if (o.format == "hex") return emit(o, hex);
+  if (!w) w.emplace(pcap);
+  if (auto st = w->write_header(); !st) throw Failure{kUsage, st.error};
+  emit(o, std::string(pcap.begin(), pcap.end()));
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   ignore_output_signals();
   CLI::App app{
-      "Make ETSI ITS Collective Perception Messages (CPM) from JSON.\n"
+      "Make ETSI ITS Collective Perception Messages (CPM) from JSON, or translate CPMs between versions.\n"
       "  --from jer:      ITU-T X.697 JSON of the message (what cpm-dump --format jer prints; its\n"
       "                   per-frame lines for captures are accepted too, keeping time and GN source);\n"
       "  --from physical: the perception in SI units, converted with 95 % confidences\n"
-      "                   (docs/physical-input.md); \"version\" picks CPM v1 or v2.\n"
+      "                   (docs/physical-input.md); \"version\" picks CPM v1 or v2;\n"
+      "  --from cpm:      a CPM (bare UPER or hex) or a capture, translated to --to-version through the\n"
+      "                   SI model (README, \"v1 <-> v2 translation\"). A capture gives a capture, frame\n"
+      "                   for frame, with times and GeoNetworking fields kept. Every field without a\n"
+      "                   counterpart in the target, or that does not fit it, is reported with its path;\n"
+      "                   then nothing is written (exit 1) unless --lossy.\n"
       "One JSON object, or JSON Lines with one frame per line (optional \"time\": capture time in s since\n"
       "1970; frames without one follow the previous at 0.1 s). A message that breaks a semantic rule of\n"
       "the standard is encoded anyway with a warning, so non-conforming test captures can be made;\n"
       "--strict refuses it.\n\n"
-      "Exit status: 0 written; 1 an input is not a valid CPM (nothing written); 2 usage or I/O error.",
+      "Exit status: 0 written; 1 an input is not a valid CPM, or a translation loses a field without\n"
+      "--lossy (nothing written); 2 usage or I/O error.",
       "cpm-craft"};
   Options o;
-  app.add_option("--from", o.from, "Input kind: jer or physical")
+  app.add_option("--from", o.from, "Input kind: jer, physical or cpm")
       ->required()
-      ->check(CLI::IsMember({"jer", "physical"}));
+      ->check(CLI::IsMember({"jer", "physical", "cpm"}));
+  auto* to_version =
+      app.add_option("--to-version", o.to_version, "--from cpm: the CPM version to translate to (1 or 2)")
+          ->check(CLI::IsMember({1, 2}));
+  auto* lossy = app.add_flag("--lossy", o.lossy,
+                             "--from cpm: write the translation even when fields are dropped or changed (each is "
+                             "still reported)");
+  auto* timestamp = app.add_option(
+      "--timestamp-ms", o.timestamp_ms,
+      "--from cpm: TimestampIts (ms since 2004, TAI) near the generation time, for v1 -> v2 of a bare CPM\n"
+      "(v1 carries it mod 65536 only); default for a capture: each frame's time");
   app.add_option("FILE", o.input, "Input file; - for standard input")->required();
-  app.add_option("--format", o.format,
-                 "uper: one bare UPER message; hex: one line of hex per CPM; pcap: Ethernet + GeoNetworking\n"
-                 "SHB + BTP-B radio frames (LINKTYPE_ETHERNET), one per CPM")
-      ->check(CLI::IsMember({"uper", "hex", "pcap"}))
-      ->capture_default_str();
+  auto* format =
+      app.add_option("--format", o.format,
+                     "uper: one bare UPER message; hex: one line of hex per CPM; pcap: Ethernet + GeoNetworking\n"
+                     "SHB + BTP-B radio frames (LINKTYPE_ETHERNET), one per CPM")
+          ->check(CLI::IsMember({"uper", "hex", "pcap"}))
+          ->capture_default_str();
   app.add_option("--output,-o", o.output, "Output file, written atomically (default: standard output)");
   app.add_flag("--strict", o.strict, "Refuse messages that break a semantic rule (warnings)");
   app.add_option("--cpm-containers-length", o.form,
@@ -343,6 +512,15 @@ int main(int argc, char** argv) {
     int rc = app.exit(e);
     return rc == 0 ? kOk : kUsage;
   }
+  o.format_given = format->count() > 0;
+  if (o.from == "cpm" && !to_version->count()) {
+    std::fprintf(stderr, "cpm-craft: --from cpm needs --to-version 1 or 2\n");
+    return kUsage;
+  }
+  if (o.from != "cpm" && (to_version->count() || lossy->count() || timestamp->count())) {
+    std::fprintf(stderr, "cpm-craft: --to-version, --lossy and --timestamp-ms are for --from cpm\n");
+    return kUsage;
+  }
   const std::string label = o.input == "-" ? "<stdin>" : o.input;
   std::string err;
   auto text = read_all(o.input, err);
@@ -351,6 +529,10 @@ int main(int argc, char** argv) {
     return kUsage;
   }
   try {
+    if (o.from == "cpm") {
+      translate_input(o, *text, label);
+      return kOk;
+    }
     Crafter c(o);
     auto items = c.run(*text, label);
     write_output(o, items);

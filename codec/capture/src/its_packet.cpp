@@ -80,3 +80,41 @@ ItsPacketResult parse_its_packet(int linktype, std::span<const std::uint8_t> byt
 }
 
 }  // namespace cpm::capture
+
+namespace cpm::capture {
+
+std::optional<Bytes> replace_payload(int linktype, std::span<const std::uint8_t> frame,
+                                     std::span<const std::uint8_t> payload, std::string& error) {
+  using namespace detail;
+  if (linktype == linktype::user0) return Bytes(payload.begin(), payload.end());
+  auto p = parse_its_packet(linktype, frame, Filter{.btp_port = std::nullopt});
+  if (p.status != ItsPacketResult::Status::Packet || !p.packet->btp) {
+    error = p.message.empty() ? "no BTP packet in the frame" : p.message;
+    return std::nullopt;
+  }
+  if (p.packet->secured) {
+    error = "a secured packet: its signature covers the CPM, which cannot be replaced without re-signing";
+    return std::nullopt;
+  }
+  Step<Slice> gn_packet = parse_link(linktype, Slice{frame, 0});
+  Step<GnParsed> gn = gn_packet ? parse_geonetworking(*gn_packet) : Step<GnParsed>(gn_packet.stop());
+  if (!gn) {
+    error = gn.stop().message;
+    return std::nullopt;
+  }
+  const std::size_t old_len = p.packet->payload.size(), at = p.packet->payload_offset;
+  const std::size_t pl_at = gn->common_header_offset + 4;  // common header PL (9.7)
+  const std::size_t new_pl = gn->gn.payload_length - old_len + payload.size();
+  if (new_pl > 0xffff) {
+    error = "the new payload is too long for one GeoNetworking packet";
+    return std::nullopt;
+  }
+  Bytes out(frame.begin(), frame.begin() + static_cast<std::ptrdiff_t>(at));
+  out.insert(out.end(), payload.begin(), payload.end());
+  out.insert(out.end(), frame.begin() + static_cast<std::ptrdiff_t>(at + old_len), frame.end());
+  out[pl_at] = static_cast<std::uint8_t>(new_pl >> 8);
+  out[pl_at + 1] = static_cast<std::uint8_t>(new_pl);
+  return out;
+}
+
+}  // namespace cpm::capture

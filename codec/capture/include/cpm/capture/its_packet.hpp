@@ -141,3 +141,15 @@ const char* to_string(ItsPacketResult::Status status);  ///< "packet", "not-cpm"
 ItsPacketResult parse_its_packet(int linktype, std::span<const std::uint8_t> bytes, const Filter& filter = {});
 
 }  // namespace cpm::capture
+
+namespace cpm::capture {
+
+/// The frame with its BTP payload (the ITS PDU) replaced by `payload`: every other byte is kept
+/// (link layer, GeoNetworking headers, BTP ports, anything after the packet) and the common
+/// header's payload length is set for the new size. A bare ITS PDU (LINKTYPE_USER0) becomes
+/// `payload`. nullopt with `error` when the frame holds no unsecured BTP packet: a secured
+/// packet's signature covers the payload it carries, so it is refused rather than re-signed.
+std::optional<Bytes> replace_payload(int linktype, std::span<const std::uint8_t> frame,
+                                     std::span<const std::uint8_t> payload, std::string& error);
+
+}  // namespace cpm::capture

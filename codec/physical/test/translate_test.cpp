@@ -1,0 +1,450 @@
+// v1 <-> v2 translation (cpm/translate.hpp): round trips keep every value both
+// versions carry within the coarser DE's resolution, and what is reported as
+// dropped is exactly what the target lacks.
+#include "cpm/translate.hpp"
+
+#include <gtest/gtest.h>
+#include <rapidcheck.h>
+#include <rapidcheck/gtest.h>
+
+#include <cmath>
+#include <random>
+#include <regex>
+#include <set>
+
+#include "cpm/physical.hpp"
+#include "cpm/testkit/files.hpp"
+#include "cpm/testkit/random_message.hpp"
+#include "cpm/view.hpp"
+
+namespace {
+
+using cpm::translate::Loss;
+using cpm::translate::translate;
+
+constexpr std::int64_t kTime = 631152000250;  // a TimestampIts (2024)
+
+std::string losses_text(const std::vector<Loss>& l) {
+  std::string s;
+  for (auto& x : l) s += x.to_string() + "\n";
+  return s;
+}
+
+// The views of two messages agree on every value both carry, within `tol` per unit.
+void expect_same_view(const cpm::PerceptionView& a, const cpm::PerceptionView& b, double units) {
+  ASSERT_EQ(a.objects.size(), b.objects.size());
+  ASSERT_EQ(a.sensors.size(), b.sensors.size());
+  EXPECT_EQ(a.station_id, b.station_id);
+  EXPECT_EQ(a.reference_time_s, b.reference_time_s);
+  EXPECT_EQ(a.reference_position.latitude_deg, b.reference_position.latitude_deg);
+  EXPECT_EQ(a.reference_position.longitude_deg, b.reference_position.longitude_deg);
+  auto near = [&](const std::optional<cpm::Measured>& x, const std::optional<cpm::Measured>& y, double unit,
+                  double conf_unit, const std::string& what) {
+    ASSERT_EQ(x.has_value(), y.has_value()) << what;
+    if (!x) return;
+    EXPECT_NEAR(x->value, y->value, units * unit + 1e-9) << what;
+    ASSERT_EQ(x->conf95.has_value(), y->conf95.has_value()) << what;
+    if (x->conf95 && std::isfinite(*x->conf95)) {
+      EXPECT_NEAR(*x->conf95, *y->conf95, units * conf_unit + 1e-9) << what;
+    }
+    if (x->conf95 && !std::isfinite(*x->conf95)) {
+      EXPECT_FALSE(std::isfinite(*y->conf95)) << what;
+    }
+  };
+  near(a.heading_deg, b.heading_deg, 0.1, 0.1, "heading");
+  for (std::size_t i = 0; i < a.objects.size(); ++i) {
+    const auto& x = a.objects[i];
+    const auto& y = b.objects[i];
+    std::string w = "object " + std::to_string(i) + " ";
+    EXPECT_EQ(x.id, y.id) << w;
+    EXPECT_NEAR(x.measurement_time_offset_s, y.measurement_time_offset_s, 1e-9) << w;
+    EXPECT_EQ(x.age_s.has_value(), y.age_s.has_value()) << w;
+    near(x.x_m, y.x_m, 0.01, 0.01, w + "x");
+    near(x.y_m, y.y_m, 0.01, 0.01, w + "y");
+    near(x.z_m, y.z_m, 0.01, 0.01, w + "z");
+    near(x.vx_mps, y.vx_mps, 0.01, 0.01, w + "vx");
+    near(x.vy_mps, y.vy_mps, 0.01, 0.01, w + "vy");
+    near(x.ax_mps2, y.ax_mps2, 0.1, 0.1, w + "ax");
+    near(x.yaw_deg, y.yaw_deg, 0.1, 0.1, w + "yaw");
+    near(x.size_x_m, y.size_x_m, 0.1, 0.1, w + "size_x");
+    near(x.size_y_m, y.size_y_m, 0.1, 0.1, w + "size_y");
+    EXPECT_EQ(x.classes.size(), y.classes.size()) << w;
+    for (std::size_t k = 0; k < std::min(x.classes.size(), y.classes.size()); ++k)
+      EXPECT_EQ(x.classes[k].name, y.classes[k].name) << w;
+    EXPECT_EQ(x.sensor_ids, y.sensor_ids) << w;
+  }
+  for (std::size_t i = 0; i < a.sensors.size(); ++i) {
+    EXPECT_EQ(a.sensors[i].id, b.sensors[i].id);
+    EXPECT_EQ(a.sensors[i].type_name, b.sensors[i].type_name);
+    EXPECT_EQ(a.sensors[i].range_m.has_value(), b.sensors[i].range_m.has_value());
+    if (a.sensors[i].range_m) {
+      EXPECT_NEAR(*a.sensors[i].range_m, *b.sensors[i].range_m, 1e-9);
+    }
+  }
+}
+
+cpm::Message decode_file(const std::string& name) {
+  auto bytes = cpm::testkit::interop(name);
+  auto r = cpm::decode(bytes);
+  EXPECT_TRUE(r) << name;
+  return *r.message;
+}
+
+// ------------------------------------------------ other encoders' CPMs --
+
+TEST(Translate, InteropV1ThroughV2AndBack) {
+  for (const char* f : {"erlang-checked-v1-2objects.uper", "vanetza_cpm_v1_one_object.uper",
+                        "vanetza_cpm_v1_plain.uper", "tshark-checked-v1-empty.uper"}) {
+    SCOPED_TRACE(f);
+    auto m1 = decode_file(f);
+    auto to2 = translate(m1, {.to_version = 2, .timestamp_ms = kTime});
+    ASSERT_TRUE(to2.message) << (to2.error ? to2.error->to_string() : "");
+    auto enc = cpm::encode(*to2.message);
+    ASSERT_TRUE(enc) << enc.error->to_string();
+    auto back = translate(*to2.message, {.to_version = 1, .timestamp_ms = kTime});
+    ASSERT_TRUE(back.message);
+    // What was not dropped on the way to v2 comes back.
+    if (to2.losses.empty()) expect_same_view(cpm::view(m1), cpm::view(*back.message), 2);
+    // Each loss names a member of the source.
+    for (auto& l : to2.losses)
+      EXPECT_EQ(l.path.rfind("cpm.", 0) == 0 || l.path.rfind("header", 0) == 0, true) << l.path;
+  }
+}
+
+TEST(Translate, V1VehicleObjectsAreRotatedIntoEastNorth) {
+  auto m1 = decode_file("erlang-checked-v1-2objects.uper");
+  auto v1 = cpm::view(m1);
+  ASSERT_TRUE(v1.heading_deg);
+  ASSERT_FALSE(v1.objects.empty());
+  auto to2 = translate(m1, {.to_version = 2, .timestamp_ms = kTime});
+  ASSERT_TRUE(to2.message);
+  auto v2 = cpm::view(*to2.message);
+  ASSERT_EQ(v2.objects.size(), v1.objects.size());
+  double th = (90.0 - v1.heading_deg->value) * 3.14159265358979 / 180.0;
+  const auto& a = v1.objects[0];
+  const auto& b = v2.objects[0];
+  EXPECT_NEAR(b.x_m->value, std::cos(th) * a.x_m->value - std::sin(th) * a.y_m->value, 0.011);
+  EXPECT_NEAR(b.y_m->value, std::sin(th) * a.x_m->value + std::cos(th) * a.y_m->value, 0.011);
+}
+
+TEST(Translate, V1ToV2NeedsTheAbsoluteTime) {
+  auto r = translate(decode_file("vanetza_cpm_v1_plain.uper"), {.to_version = 2});
+  ASSERT_TRUE(r.error);
+  EXPECT_FALSE(r.message);
+  EXPECT_EQ(r.error->path, "cpm.generationDeltaTime");
+}
+
+TEST(Translate, V1StationTypeHasNoV2CounterpartUnlessTheFrameCarriesIt) {
+  auto m1 = decode_file("tshark-checked-v1-empty.uper");  // stationType 5
+  auto bare = translate(m1, {.to_version = 2, .timestamp_ms = kTime});
+  ASSERT_TRUE(bare.message) << bare.error->to_string();
+  ASSERT_EQ(bare.losses.size(), 1u) << losses_text(bare.losses);
+  EXPECT_EQ(bare.losses[0].path, "cpm.cpmParameters.managementContainer.stationType");
+  EXPECT_EQ(bare.losses[0].kind, Loss::Kind::dropped);
+  auto framed = translate(m1, {.to_version = 2, .timestamp_ms = kTime, .gn_station_type = 5});
+  EXPECT_TRUE(framed.losses.empty()) << losses_text(framed.losses);
+}
+
+TEST(Translate, V2OnlyMembersAreReportedWithTheirPaths) {
+  cpm::physical::v2::Cpm c;
+  c.station_id = 7;
+  c.timestamp_ms = kTime;
+  c.reference_position = {.latitude_deg = 48.1, .longitude_deg = 11.5};
+  c.originating_rsu = cpm::physical::OriginatingRsu{.intersection_id = 3};
+  auto& o = c.objects.emplace_back();
+  o.id = 4;
+  o.position = {.x_m = 3, .y_m = 4, .sigma_m = {0.2, 0.2}};
+  o.yaw_rate_deg_per_s = 12;
+  auto m = cpm::physical::to_message(c);
+  ASSERT_TRUE(m);
+  auto r = translate(*m.message, {.to_version = 1, .timestamp_ms = kTime});
+  ASSERT_TRUE(r.message);
+  bool yaw_rate = false;
+  for (auto& l : r.losses)
+    if (l.path == "payload.cpmContainers[1].containerData.perceivedObjects[0].zAngularVelocity.value" ||
+        l.path.find("zAngularVelocity") != std::string::npos)
+      yaw_rate = l.kind == Loss::Kind::dropped;
+  EXPECT_TRUE(yaw_rate) << losses_text(r.losses);
+  // With the time of the frame, the absolute referenceTime is recovered: nothing else is lost.
+  for (auto& l : r.losses) EXPECT_NE(l.path.find("zAngularVelocity"), std::string::npos) << l.to_string();
+  auto without_time = translate(*m.message, {.to_version = 1});
+  bool time = false;
+  for (auto& l : without_time.losses) time |= l.path == "payload.managementContainer.referenceTime";
+  EXPECT_TRUE(time) << losses_text(without_time.losses);
+}
+
+TEST(Translate, AValueBeyondTheTargetsRangeIsReportedAndItsObjectLeftOut) {
+  cpm::physical::v2::Cpm c;
+  c.station_id = 7;
+  c.timestamp_ms = kTime;
+  c.reference_position = {.latitude_deg = 48.1, .longitude_deg = 11.5};
+  auto& o = c.objects.emplace_back();
+  o.id = 300;  // v1 objectID is 0..255
+  o.position = {.x_m = 3, .y_m = 4};
+  auto& o2 = c.objects.emplace_back();
+  o2.id = 5;
+  o2.position = {.x_m = 1, .y_m = 2};
+  auto m = cpm::physical::to_message(c);
+  ASSERT_TRUE(m);
+  auto r = translate(*m.message, {.to_version = 1, .timestamp_ms = kTime});
+  ASSERT_TRUE(r.message);
+  EXPECT_EQ(cpm::view(*r.message).objects.size(), 1u);
+  ASSERT_FALSE(r.losses.empty());
+  bool named = false;
+  for (auto& l : r.losses)
+    named |= l.path.rfind("payload.cpmContainers[0].containerData.perceivedObjects[0]", 0) == 0 &&
+             l.message.find("0..255") != std::string::npos;
+  EXPECT_TRUE(named) << losses_text(r.losses);
+}
+
+TEST(Translate, SameVersionIsUnchanged) {
+  auto m1 = decode_file("vanetza_cpm_v1_one_object.uper");
+  auto r = translate(m1, {.to_version = 1});
+  ASSERT_TRUE(r.message);
+  EXPECT_TRUE(r.losses.empty());
+  EXPECT_EQ(*r.message, m1);
+}
+
+// ---------------------------------------------------------- properties --
+
+// A CPM holding only what both versions carry, with values inside both versions' ranges.
+struct Common {
+  bool vehicle = false;
+  double heading = 0;
+  std::vector<std::array<double, 8>> objects;  // x, y, vx, vy, sx, sy, yaw, size
+  std::vector<int> classes;                    // index into the shared class list
+  double range = 50;
+};
+
+const char* const kSharedV1[] = {"vehicle/passengerCar", "person/pedestrian", "person/cyclist",
+                                 "animal/unknown",       "vehicle/bus",       "vehicle/heavyTruck"};
+
+rc::Gen<Common> gen_common() {
+  return rc::gen::exec([] {
+    Common c;
+    c.vehicle = *rc::gen::arbitrary<bool>();
+    c.heading = *rc::gen::inRange(0, 3600) * 0.1;
+    int n = *rc::gen::inRange(0, 6);
+    for (int i = 0; i < n; ++i) {
+      std::array<double, 8> o;
+      o[0] = *rc::gen::inRange(-50000, 50000) * 0.01;
+      o[1] = *rc::gen::inRange(-50000, 50000) * 0.01;
+      o[2] = *rc::gen::inRange(-3000, 3000) * 0.01;
+      o[3] = *rc::gen::inRange(-3000, 3000) * 0.01;
+      o[4] = *rc::gen::inRange(1, 40) * 0.01;  // sigmas small enough for v1's 1 m DistanceConfidence
+      o[5] = *rc::gen::inRange(1, 40) * 0.01;
+      o[6] = *rc::gen::inRange(0, 3599) * 0.1;
+      o[7] = *rc::gen::inRange(1, 200) * 0.1;
+      c.objects.push_back(o);
+      c.classes.push_back(*rc::gen::inRange(0, 6));
+    }
+    c.range = *rc::gen::inRange(1, 4000) * 0.1;
+    return c;
+  });
+}
+
+template <class C>
+C make(const Common& k) {
+  C c;
+  c.station_id = 4242;
+  c.timestamp_ms = kTime;
+  c.reference_position = {.latitude_deg = 52.5, .longitude_deg = 13.4, .ellipse95 = cpm::physical::Ellipse95{2, 1, 30}};
+  if (k.vehicle) {
+    c.originating_vehicle.emplace();
+    c.originating_vehicle->heading_deg = k.heading;
+    c.originating_vehicle->heading_sigma_deg = 0.5;
+  } else {
+    c.originating_rsu = cpm::physical::OriginatingRsu{.intersection_id = 17};
+  }
+  if constexpr (std::is_same_v<C, cpm::physical::v1::Cpm>) c.station_type = k.vehicle ? 5 : 15;
+  auto& s = c.sensors.emplace_back();
+  s.id = 1;
+  s.type = *cpm::physical::sensor_type("lidar", std::is_same_v<C, cpm::physical::v1::Cpm> ? 1 : 2);
+  s.range_m = k.range;
+  s.horizontal_opening_angle_deg = {{10, 120}};
+  for (std::size_t i = 0; i < k.objects.size(); ++i) {
+    const auto& v = k.objects[i];
+    auto& o = c.objects.emplace_back();
+    o.id = static_cast<std::int64_t>(i + 1);
+    o.position = {.x_m = v[0], .y_m = v[1], .sigma_m = {v[4], v[5]}};
+    o.velocity = cpm::physical::Velocity{.x_mps = v[2], .y_mps = v[3], .sigma_mps = {0.1, 0.2}};
+    o.yaw_deg = v[6];
+    o.yaw_sigma_deg = 1.0;
+    o.size_x_m = v[7];
+    o.size_x_sigma_m = 0.2;
+    std::string name = kSharedV1[k.classes[i]];
+    if constexpr (std::is_same_v<C, cpm::physical::v2::Cpm>) {
+      // the same classes by their v2 names
+      static const char* const v2[] = {
+          "vehicle/passengerCar", "vru/pedestrian", "vru/bicyclistAndLightVruVehicle/bicyclist",
+          "vru/animal",           "vehicle/bus",    "vehicle/heavyTruck"};
+      name = v2[k.classes[i]];
+    }
+    o.classes = {{.name = name, .confidence = 0.8}};
+    o.sensor_ids = {1};
+  }
+  return c;
+}
+
+RC_GTEST_PROP(TranslateProperties, V1ToV2ToV1KeepsWhatBothCarry, ()) {
+  auto k = *gen_common();
+  auto c = make<cpm::physical::v1::Cpm>(k);
+  auto m = cpm::physical::to_message(c);
+  RC_ASSERT(m.message.has_value());
+  auto to2 = translate(*m.message, {.to_version = 2, .timestamp_ms = kTime, .gn_station_type = k.vehicle ? 5 : 15});
+  RC_ASSERT(to2.message.has_value());
+  RC_LOG() << losses_text(to2.losses);
+  RC_ASSERT(to2.losses.empty());
+  RC_ASSERT(cpm::encode(*to2.message).bytes.has_value());
+  auto back = translate(*to2.message, {.to_version = 1, .timestamp_ms = kTime, .gn_station_type = k.vehicle ? 5 : 15});
+  RC_ASSERT(back.message.has_value());
+  RC_LOG() << losses_text(back.losses);
+  RC_ASSERT(back.losses.empty());
+  // One unit of each DE per translation; a vehicle's rotation adds the rounding of the other component.
+  expect_same_view(cpm::view(*m.message), cpm::view(*back.message), k.vehicle ? 4 : 2);
+  RC_ASSERT(!::testing::Test::HasFailure());
+}
+
+RC_GTEST_PROP(TranslateProperties, V2ToV1ToV2KeepsWhatBothCarry, ()) {
+  auto k = *gen_common();
+  const std::optional<int> gn = k.vehicle ? 5 : 15;
+  // A vehicle's v2 covariances are East/North; v1 holds only those that are diagonal in the vehicle's
+  // frame, so the v2 message of a vehicle is the translation of a v1 one (an RSU's is made directly).
+  cpm::Message m2;
+  if (k.vehicle) {
+    auto m1 = cpm::physical::to_message(make<cpm::physical::v1::Cpm>(k));
+    RC_ASSERT(m1.message.has_value());
+    auto t = translate(*m1.message, {.to_version = 2, .timestamp_ms = kTime, .gn_station_type = gn});
+    RC_ASSERT(t.message.has_value());
+    m2 = *t.message;
+  } else {
+    auto m = cpm::physical::to_message(make<cpm::physical::v2::Cpm>(k));
+    RC_ASSERT(m.message.has_value());
+    m2 = *m.message;
+  }
+  const cpm::translate::Options o{.to_version = 1, .timestamp_ms = kTime + 1234, .gn_station_type = gn};
+  auto to1 = translate(m2, o);
+  RC_ASSERT(to1.message.has_value());
+  RC_LOG() << losses_text(to1.losses);
+  RC_ASSERT(to1.losses.empty());
+  auto back = translate(*to1.message, {.to_version = 2, .timestamp_ms = kTime + 1234, .gn_station_type = gn});
+  RC_ASSERT(back.message.has_value());
+  RC_LOG() << losses_text(back.losses);
+  RC_ASSERT(back.losses.empty());
+  expect_same_view(cpm::view(m2), cpm::view(*back.message), k.vehicle ? 4 : 2);
+  RC_ASSERT(!::testing::Test::HasFailure());
+}
+
+// What v1 lacks of a v2 CPM, by member path: the TS 103 324 / CDD 2.1.1 members TR 103 562 has no
+// field for, and the v1 members of the same meaning the translation does not carry (trailer data).
+const std::regex kV2Only(
+    "payload\\.managementContainer\\.(segmentationInfo|messageRateRange).*|"
+    ".*\\.(zAngularVelocity|mapPosition|lowerTriangularCorrelationMatrices)(\\..*|\\[.*)?|"
+    ".*\\.angles\\.(yAngle|xAngle).*|"
+    ".*\\.trailerDataSet(\\..*|\\[.*)?|"
+    // Both versions carry these, the translation does not yet (README, "v1 <-> v2 translation"):
+    // sensor areas other than the radial ones, more than one radial shape of a sensor, and trailer data.
+    ".*\\.perceptionRegionShape\\.(rectangular|circular|polygonal|elliptical)\\..*|"
+    ".*\\.radialShapes\\.(refPointId|radialShapesList\\[[1-9].*)|"
+    ".*\\.shadowingApplies|.*\\.groupSubClass.*");
+
+// Every member v1 lacks is reported, and nothing else is reported as not translated.
+RC_GTEST_PROP(TranslateProperties, WhatV2ToV1DropsIsWhatV1Lacks, ()) {
+  cpm::testkit::GenConfig cfg;
+  cfg.extension_values = false;
+  cfg.unknown_extensions = false;
+  cfg.violations = 0;
+  auto seed = *rc::gen::arbitrary<std::uint64_t>();
+  std::mt19937_64 rng(seed);
+  auto m = cpm::testkit::random_message(rng, 2, cfg);
+  const auto& m2 = std::get<cpm::v2::CollectivePerceptionMessage>(m);
+  // Perception regions (container 4) are v2's own.
+  std::vector<std::string> regions;
+  for (std::size_t k = 0; k < m2.payload.cpmContainers.size(); ++k)
+    if (std::holds_alternative<cpm::v2::PerceptionRegionContainer>(m2.payload.cpmContainers[k].containerData))
+      regions.push_back("payload.cpmContainers[" + std::to_string(k) + "]");
+  auto v2_only = [&](const std::string& p) {
+    if (std::regex_match(p, kV2Only)) return true;
+    for (auto& r : regions)
+      if (p.rfind(r, 0) == 0) return true;
+    return false;
+  };
+  auto r = translate(m, {.to_version = 1, .timestamp_ms = m2.payload.managementContainer.referenceTime});
+  if (r.error) RC_LOG() << r.error->to_string() << "\n";
+  RC_ASSERT(r.message.has_value());
+  std::set<std::string> reported;
+  for (const auto& l : r.losses) {
+    RC_LOG() << l.to_string() << "\n";
+    reported.insert(l.path);
+    if (l.message.find("not translated") != std::string::npos && !v2_only(l.path)) {
+      for (auto& rg : regions) RC_LOG() << "region " << rg << "\n";
+      RC_FAIL("reported as not translated, but v1 has it: " + l.to_string());
+    }
+  }
+  // Conversely: each leaf of a member v1 lacks is reported (sensor shapes and values that do not fit
+  // are reported as values; they are checked by the other tests).
+  cpm::v2::CollectivePerceptionMessage copy = m2;
+  std::size_t lacking = 0;
+  for (const auto& l : r.losses) lacking += v2_only(l.path);
+  if (m2.payload.managementContainer.segmentationInfo) RC_ASSERT(lacking > 0);
+  for (auto& rg : regions) {
+    bool found = false;
+    for (auto& p : reported) found |= p.rfind(rg, 0) == 0;
+    RC_ASSERT(found);
+  }
+  for (std::size_t k = 0; k < m2.payload.cpmContainers.size(); ++k)
+    if (const auto* po = std::get_if<cpm::v2::PerceivedObjectContainer>(&m2.payload.cpmContainers[k].containerData))
+      for (std::size_t i = 0; i < po->perceivedObjects.size(); ++i)
+        if (po->perceivedObjects[i].zAngularVelocity) {
+          std::string p = "payload.cpmContainers[" + std::to_string(k) + "].containerData.perceivedObjects[" +
+                          std::to_string(i) + "]";
+          bool found = false;
+          for (auto& q : reported) found |= q.rfind(p, 0) == 0;
+          RC_ASSERT(found);
+        }
+}
+
+// What v2 lacks of a v1 CPM (TR 103 562 members TS 103 324 has no field for), and the members both
+// carry that the translation does not yet (README): the same check the other way.
+const std::regex kV1Only(
+    "cpm\\.cpmParameters\\.managementContainer\\.perceivedObjectContainerSegmentInfo.*|"
+    "cpm\\.cpmParameters\\.freeSpaceAddendumContainer.*|"
+    ".*\\.originatingVehicleContainer\\.(driveDirection|longitudinalAcceleration|lateralAcceleration|"
+    "verticalAcceleration|yawRate|vehicleLength|vehicleWidth|vehicleHeight|vehicleOrientationAngle)(\\..*)?|"
+    ".*\\.(objectRefPoint|dynamicStatus)|.*\\.class\\.(vehicle|person|animal|other)\\.confidence|"
+    // not yet: trailer data, lane positions, sensor areas other than the radial ones, a radial area's
+    // sensor offset, more than one property of a vehicle sensor, a reference point other than 0
+    ".*\\.(trailerDataContainer|matchedPosition)(\\..*|\\[.*)?|"
+    ".*\\.detectionArea\\.stationarySensor(Polygon|Circular|Ellipse|Rectangle)\\..*|"
+    ".*\\.stationarySensorRadial\\.sensorPositionOffset\\..*|"
+    ".*\\.vehicleSensor\\.(refPointId|vehicleSensorPropertyList\\[[1-9].*)");
+
+RC_GTEST_PROP(TranslateProperties, WhatV1ToV2DropsIsWhatV2Lacks, ()) {
+  cpm::testkit::GenConfig cfg;
+  cfg.extension_values = false;
+  cfg.unknown_extensions = false;
+  cfg.violations = 0;
+  auto seed = *rc::gen::arbitrary<std::uint64_t>();
+  std::mt19937_64 rng(seed);
+  auto m = cpm::testkit::random_message(rng, 1, cfg);
+  auto r = translate(m, {.to_version = 2, .timestamp_ms = kTime});
+  if (r.error) RC_LOG() << r.error->to_string() << "\n";
+  RC_ASSERT(r.message.has_value());
+  RC_ASSERT(cpm::encode(*r.message).bytes.has_value());
+  for (const auto& l : r.losses) {
+    RC_LOG() << l.to_string() << "\n";
+    if (l.message.find("not translated") != std::string::npos && !std::regex_match(l.path, kV1Only))
+      RC_FAIL("reported as not translated, but v2 has it: " + l.to_string());
+  }
+  // Conversely: a v1 vehicle's speed (v2 has none) is always reported.
+  const auto& p = std::get<cpm::v1::CPM>(m).cpm.cpmParameters;
+  if (p.stationDataContainer)
+    if (const auto* v = std::get_if<cpm::v1::OriginatingVehicleContainer>(&*p.stationDataContainer))
+      if (v->speed.speedValue != 16383) {
+        bool found = false;
+        for (const auto& l : r.losses) found |= l.path.find("originatingVehicleContainer.speed") != std::string::npos;
+        RC_ASSERT(found);
+      }
+}
+
+}  // namespace
