@@ -7,6 +7,8 @@
 // decode() on valid input, and what it prints of the rest is one line of valid JSON.
 // (Only there: a lenient reading of garbage goes on much further, at about a tenth
 // of the executions per second, which decode_v1/v2 keep for the strict decoder.)
+// decode_v1/v2 also translate every message that decodes into the other version
+// (cpm/translate.hpp): it must give a message that encodes and decodes again.
 #include <cstdint>
 #include <nlohmann/json.hpp>
 #include <vector>
@@ -14,6 +16,7 @@
 #include "check.hpp"
 #include "cpm/jer.hpp"
 #include "cpm/text.hpp"
+#include "cpm/translate.hpp"
 
 #ifndef CPM_FUZZ_VERSION
 #define CPM_FUZZ_VERSION 0
@@ -31,6 +34,14 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   if (d) {
     cpm::fuzz::check_reencodes(d);
     if (!options.cdd) cpm::fuzz::check_dialect(in, d, options);
+    if (CPM_FUZZ_VERSION != 0) {
+      auto t =
+          cpm::translate::translate(*d.message, {.to_version = 3 - CPM_FUZZ_VERSION, .timestamp_ms = 643852800000});
+      if (!t.message) cpm::fuzz::finding("translation gave no message: " + t.error->to_string());
+      auto e = cpm::encode(*t.message);
+      if (!e) cpm::fuzz::finding("translated message does not encode: " + e.error->to_string());
+      if (!cpm::decode(*e.bytes)) cpm::fuzz::finding("translated message does not decode");
+    }
   }
   // strict decoding refuses a superset of what lax decoding refuses
   cpm::DecodeOptions strict = options;

@@ -93,7 +93,8 @@ check "capture: --format uper refused" test "$(status "$craft" --from cpm "$tmp/
 fault "--from cpm without --to-version" "--to-version" "$craft" --from cpm "$v1"
 fault "--to-version with --from jer" "--from cpm" "$craft" --from jer "$tmp/one.json" --to-version 2
 check "--to-version 3: exit 2" test "$(status "$craft" --from cpm "$v1" --to-version 3)" = 2
-fault "--format pcap for a bare CPM" "a capture" "$craft" --from cpm "$v1" --to-version 2 --timestamp-ms $t --format pcap -o "$tmp/p.pcap"
+cp "$v1" "$tmp/v1.uper"  # fault() refuses messages that name the source tree
+fault "--format pcap for a bare CPM" "a capture" "$craft" --from cpm "$tmp/v1.uper" --to-version 2 --timestamp-ms $t --format pcap -o "$tmp/p.pcap"
 mkdir "$tmp/dir"
 fault "input a directory" "$tmp/dir: is a directory" "$craft" --from cpm "$tmp/dir" --to-version 2
 fault "output /dev/full" "No space left" "$craft" --from cpm "$v1" --to-version 2 --timestamp-ms $t --format hex -o /dev/full

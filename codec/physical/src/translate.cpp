@@ -238,8 +238,8 @@ struct ClassPair {
 };
 constexpr ClassPair kClasses[] = {
     {"vehicle/unknown", "vehicle/unknown"},
-    {"vehicle/moped", "vehicle/moped"},
-    {"vehicle/motorcycle", "vehicle/motorcycle"},
+    {"vehicle/moped", "vru/motorcyclist/moped"},  // v2 counts their riders as VRUs
+    {"vehicle/motorcycle", "vru/motorcyclist/motorcycle"},
     {"vehicle/passengerCar", "vehicle/passengerCar"},
     {"vehicle/bus", "vehicle/bus"},
     {"vehicle/lightTruck", "vehicle/lightTruck"},
@@ -250,7 +250,7 @@ constexpr ClassPair kClasses[] = {
     {"vehicle/agricultural", "vehicle/agricultural"},
     {"person/pedestrian", "vru/pedestrian"},
     {"person/cyclist", "vru/bicyclistAndLightVruVehicle/bicyclist"},
-    {"person/personInWheelchair", "vru/bicyclistAndLightVruVehicle/wheelchairUser"},
+    {"person/personInWheelchair", "vru/bicyclistAndLightVruVehicle/wheelchair-user"},
     {"person/personOnSkates", "vru/bicyclistAndLightVruVehicle/rollerskater"},
     {"animal/unknown", "vru/animal"},
     {"other/unknown", "other/unknown"},
@@ -264,6 +264,9 @@ constexpr ClassPair kBroader[] = {
     {"animal/unknown", "vehicle/animal"},
     {"animal/unknown", "vru/animal/"},
     {"person/personGroup", "group"},
+    {"vehicle/moped", "vehicle/moped"},
+    {"vehicle/motorcycle", "vehicle/motorcycle"},
+    {"vehicle/motorcycle", "vru/motorcyclist"},
 };
 
 std::string canonical_class_v1(const std::string& v1) {
@@ -340,15 +343,12 @@ void vehicle_angle(Reading& r, const std::string& key, const std::string& path, 
     r.num(key + ".conf95", m1(path, "confidence"), a->confidence == 126 ? kInf : a->confidence * 0.1, 0.1);
 }
 
-void reference_position(Reading& r, const std::string& path, const PerceptionView::ReferencePosition& rp,
-                        std::int64_t lat_code, std::int64_t lon_code, Neutral& n) {
+void reference_position(Reading& r, const std::string& path, const PerceptionView::ReferencePosition& rp, Neutral& n) {
   std::string lat = m1(path, "latitude"), lon = m1(path, "longitude");
   r.use(lat);
   r.use(lon);
   if (rp.latitude_deg) r.num("latitude", lat, *rp.latitude_deg, 1e-7);
   if (rp.longitude_deg) r.num("longitude", lon, *rp.longitude_deg, 1e-7);
-  (void)lat_code;
-  (void)lon_code;
   n.reference_position.latitude_deg = rp.latitude_deg.value_or(0);
   n.reference_position.longitude_deg = rp.longitude_deg.value_or(0);
   std::string alt = m1(path, "altitude");
@@ -380,7 +380,7 @@ void reference_position(Reading& r, const std::string& path, const PerceptionVie
 
 /// Object facts and the Neutral object, from the view (frame: East/North after `theta`).
 void object_common(Reading& r, const std::string& key, const PerceptionView::Object& vo, Object& o,
-                   std::optional<double> theta, double size_conf_unit, double quality_unit) {
+                   std::optional<double> theta, double quality_unit) {
   o.path = vo.path;
   if (vo.id) o.id = *vo.id;
   o.time_offset_s = vo.measurement_time_offset_s;
@@ -420,7 +420,6 @@ void object_common(Reading& r, const std::string& key, const PerceptionView::Obj
     for (int id : vo.sensor_ids) t += (t.empty() ? "" : ",") + std::to_string(id);
     r.facts[key + ".sensorIds"] = Fact{vo.path, kNaN, t, 0, false, false};
   }
-  (void)size_conf_unit;
 }
 
 /// `rotated`: a v1 vehicle's vectors, whose East/North components come from both of its own.
@@ -488,9 +487,7 @@ Reading read_v1(const cpm::v1::CPM& m, const Options& o, Neutral& n) {
     n.station_type = p.managementContainer.stationType;
     r.num("stationType", m1(mc, "stationType"), static_cast<double>(*n.station_type), 0);
   }
-  reference_position(r, m1(mc, "referencePosition"), view.reference_position,
-                     p.managementContainer.referencePosition.latitude,
-                     p.managementContainer.referencePosition.longitude, n);
+  reference_position(r, m1(mc, "referencePosition"), view.reference_position, n);
   n.number_of_perceived_objects = p.numberOfPerceivedObjects;
   r.use(m1(P, "numberOfPerceivedObjects"));
   if (p.numberOfPerceivedObjects > 0)  // 0: none, what a message without the count says too
@@ -628,7 +625,7 @@ Reading read_v1(const cpm::v1::CPM& m, const Options& o, Neutral& n) {
       if (po.objectConfidence) r.use(m1(op, "objectConfidence"));
       if (po.sensorIDList)
         for (std::size_t k = 0; k < po.sensorIDList->size(); ++k) r.use(e1(m1(op, "sensorIDList"), k));
-      object_common(r, key, vo, ob, theta, 0.01, 0.01);
+      object_common(r, key, vo, ob, theta, 0.01);
       if (!n.objects_readable) {
         // A v1 vehicle without a heading: the objects' frame cannot be rotated; they are not translated.
         n.left_out[op] = "the object is in the frame of a vehicle whose heading is unavailable";
@@ -720,8 +717,7 @@ Reading read_v2(const cpm::v2::CollectivePerceptionMessage& m, const Options& o,
   n.time_mod = mgmt.referenceTime % 65536;
   r.num("time.mod65536", m1(mc, "referenceTime"), static_cast<double>(n.time_mod), 0);
   r.num("time.absolute", m1(mc, "referenceTime"), static_cast<double>(*n.time_abs), 0);
-  reference_position(r, m1(mc, "referencePosition"), view.reference_position, mgmt.referencePosition.latitude,
-                     mgmt.referencePosition.longitude, n);
+  reference_position(r, m1(mc, "referencePosition"), view.reference_position, n);
   if (view.reference_position.altitude_m && view.reference_position.altitude_m->value_out_of_range)
     r.text("altitude.outOfRange", m1(m1(m1(mc, "referencePosition"), "altitude"), "altitudeValue"), "yes");
   std::optional<double> rsu_type;
@@ -870,6 +866,7 @@ Reading read_v2(const cpm::v2::CollectivePerceptionMessage& m, const Options& o,
         const std::string op = path_element(m1(dp, "perceivedObjects"), i);
         auto vo_it = std::find_if(view.objects.begin(), view.objects.end(),
                                   [&](const PerceptionView::Object& x) { return x.path == op; });
+        if (vo_it == view.objects.end()) continue;  // the view lists every object; never taken
         const auto& vo = *vo_it;
         std::string key = key_of("object", po.objectId, seen);
         Object ob;
@@ -879,7 +876,7 @@ Reading read_v2(const cpm::v2::CollectivePerceptionMessage& m, const Options& o,
         if (po.objectPerceptionQuality) r.use(m1(op, "objectPerceptionQuality"));
         if (po.sensorIdList)
           for (std::size_t k = 0; k < po.sensorIdList->size(); ++k) r.use(e1(m1(op, "sensorIdList"), k));
-        object_common(r, key, vo, ob, std::nullopt, 0.1, 1.0 / 15.0);
+        object_common(r, key, vo, ob, std::nullopt, 1.0 / 15.0);
         auto pair = [&](const std::string& base, const char* a, const char* b) {
           r.use(m1(base, a));
           r.use(m1(base, b));

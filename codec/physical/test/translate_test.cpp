@@ -205,6 +205,50 @@ TEST(Translate, SameVersionIsUnchanged) {
   EXPECT_EQ(*r.message, m1);
 }
 
+TEST(Translate, EveryClassBothVersionsHaveSurvivesTheRoundTrip) {
+  const char* const classes[] = {"vehicle/unknown",
+                                 "vehicle/moped",
+                                 "vehicle/motorcycle",
+                                 "vehicle/passengerCar",
+                                 "vehicle/bus",
+                                 "vehicle/lightTruck",
+                                 "vehicle/heavyTruck",
+                                 "vehicle/trailer",
+                                 "vehicle/specialVehicles",
+                                 "vehicle/tram",
+                                 "vehicle/agricultural",
+                                 "person/pedestrian",
+                                 "person/cyclist",
+                                 "person/personInWheelchair",
+                                 "person/personOnSkates",
+                                 "animal/unknown",
+                                 "other/unknown"};
+  for (const char* name : classes) {
+    SCOPED_TRACE(name);
+    cpm::physical::v1::Cpm c;
+    c.station_id = 1;
+    c.station_type = 15;
+    c.timestamp_ms = kTime;
+    c.originating_rsu = cpm::physical::OriginatingRsu{.intersection_id = 1};
+    auto& o = c.objects.emplace_back();
+    o.id = 1;
+    o.classes = {{.name = name, .confidence = 0.7}};
+    auto m = cpm::physical::to_message(c);
+    ASSERT_TRUE(m.message) << m.error->to_string();
+    auto to2 = translate(*m.message, {.to_version = 2, .timestamp_ms = kTime});
+    ASSERT_TRUE(to2.message);
+    EXPECT_TRUE(to2.losses.empty()) << losses_text(to2.losses);
+    ASSERT_EQ(cpm::view(*to2.message).objects.at(0).classes.size(), 1u);
+    auto back = translate(*to2.message, {.to_version = 1, .timestamp_ms = kTime});
+    ASSERT_TRUE(back.message);
+    EXPECT_TRUE(back.losses.empty()) << losses_text(back.losses);
+    auto v = cpm::view(*back.message);
+    ASSERT_EQ(v.objects.at(0).classes.size(), 1u);
+    EXPECT_EQ(v.objects[0].classes[0].name, name);
+    EXPECT_EQ(v.objects[0].classes[0].confidence, 0.7);
+  }
+}
+
 // ---------------------------------------------------------- properties --
 
 // A CPM holding only what both versions carry, with values inside both versions' ranges.
