@@ -305,4 +305,9 @@ bool AtomicFile::commit(std::string& error) {
   return true;
 }
 
+bool is_hex_text(std::string_view data) {
+  return data.find_first_not_of("0123456789abcdefABCDEF \t\r\n") == std::string_view::npos &&
+         data.find_first_of("0123456789abcdefABCDEF") != std::string_view::npos;
+}
+
 }  // namespace cpm::tools

@@ -48,6 +48,10 @@ std::FILE* input_file(int fd, std::string head);
 /// capture on a pipe to libpcap without reading it all into memory.
 std::FILE* stdin_with_prefix(std::string prefix);
 
+/// Whether a bare input is hex text rather than UPER: only hex digits and white space, and at least
+/// one digit (a CPM starts with protocolVersion 1 or 2, never an ASCII hex digit).
+bool is_hex_text(std::string_view data);
+
 /// Writes `data` to standard output and flushes it. False on failure, with `error` the reason
 /// ("standard output: No space left on device"), or empty when the reader has gone away (EPIPE:
 /// `tool ... | head`), which the tools take as a request to stop: no message, exit status 2.

@@ -366,9 +366,7 @@ void translate_input(const Options& o, const std::string& data, const std::strin
   Translator t(o);
   const auto* head = reinterpret_cast<const unsigned char*>(data.data());
   if (!cpm::capture::is_capture_magic({head, data.size()})) {
-    // One bare message: UPER, or the same as hex text (a CPM never starts with an ASCII hex digit).
-    bool is_hex = data.find_first_not_of("0123456789abcdefABCDEF \t\r\n") == std::string::npos &&
-                  data.find_first_of("0123456789abcdefABCDEF") != std::string::npos;
+    const bool is_hex = is_hex_text(data);  // one bare message: UPER, or the same as hex text
     cpm::Bytes in;
     if (is_hex) {
       std::string err;

@@ -129,10 +129,7 @@ class Dumper {
 
   // One bare message: UPER bytes, or the same as hex text.
   void message(const std::string& label, const std::string& data) {
-    // A CPM starts with protocolVersion 1 or 2, never an ASCII hex digit, so
-    // text made only of hex digits and white space is hex.
-    bool is_hex = data.find_first_not_of("0123456789abcdefABCDEF \t\r\n") == std::string::npos &&
-                  data.find_first_of("0123456789abcdefABCDEF") != std::string::npos;
+    const bool is_hex = is_hex_text(data);  // one bare message: UPER, or the same as hex text
     cpm::Bytes bytes;
     if (is_hex) {
       std::string err;

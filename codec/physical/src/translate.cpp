@@ -330,6 +330,27 @@ void vertical_angles(Reading& r, const std::string& key, const std::string& path
   if (a && b) out.vertical = {{*a * 0.1, *b * 0.1}};
 }
 
+/// A radial area (0.1 m range, 0.1 deg angles): v1 VehicleSensorProperties and v2 RadialShapeDetails
+/// (horizontalOpeningAngle*), v1 AreaRadial and v2 RadialShape (stationaryHorizontalOpeningAngle*).
+template <class A>
+void radial_area(Reading& r, const std::string& key, const std::string& path, const A& a, Sensor& out) {
+  out.range_m = a.range * 0.1;
+  r.num(key + ".range", m1(path, "range"), *out.range_m, 0.1);
+  std::int64_t start, end;
+  const char *start_name, *end_name;
+  if constexpr (requires { a.stationaryHorizontalOpeningAngleStart; }) {
+    start = a.stationaryHorizontalOpeningAngleStart, end = a.stationaryHorizontalOpeningAngleEnd;
+    start_name = "stationaryHorizontalOpeningAngleStart", end_name = "stationaryHorizontalOpeningAngleEnd";
+  } else {
+    start = a.horizontalOpeningAngleStart, end = a.horizontalOpeningAngleEnd;
+    start_name = "horizontalOpeningAngleStart", end_name = "horizontalOpeningAngleEnd";
+  }
+  out.horizontal = {{start * 0.1, end * 0.1}};
+  r.num(key + ".horizontal.start", m1(path, start_name), (*out.horizontal)[0], 0.1, true);
+  r.num(key + ".horizontal.end", m1(path, end_name), (*out.horizontal)[1], 0.1, true);
+  vertical_angles(r, key, path, a.verticalOpeningAngleStart, a.verticalOpeningAngleEnd, out);
+}
+
 /// Originating vehicle pitch / roll (CartesianAngle: 0.1 deg, 3601 unavailable; AngleConfidence 0.1 deg).
 template <class A>
 void vehicle_angle(Reading& r, const std::string& key, const std::string& path, const std::optional<A>& a,
@@ -575,25 +596,12 @@ Reading read_v1(const cpm::v1::CPM& m, const Options& o, Neutral& n) {
         }
         if (!v->vehicleSensorPropertyList.empty()) {
           const auto& pr = v->vehicleSensorPropertyList[0];
-          const std::string pp = e1(m1(vp, "vehicleSensorPropertyList"), 0);
-          out.range_m = pr.range * 0.1;
-          r.num(key + ".range", m1(pp, "range"), *out.range_m, 0.1);
-          out.horizontal = {{pr.horizontalOpeningAngleStart * 0.1, pr.horizontalOpeningAngleEnd * 0.1}};
-          r.num(key + ".horizontal.start", m1(pp, "horizontalOpeningAngleStart"), (*out.horizontal)[0], 0.1, true);
-          r.num(key + ".horizontal.end", m1(pp, "horizontalOpeningAngleEnd"), (*out.horizontal)[1], 0.1, true);
-          vertical_angles(r, key, pp, pr.verticalOpeningAngleStart, pr.verticalOpeningAngleEnd, out);
+          radial_area(r, key, e1(m1(vp, "vehicleSensorPropertyList"), 0), pr, out);
         }
       } else if (const auto* a = std::get_if<cpm::v1::AreaRadial>(&s.detectionArea)) {
         const std::string ap = m1(da, "stationarySensorRadial");
         out.area = "stationary";
-        out.range_m = a->range * 0.1;
-        r.num(key + ".range", m1(ap, "range"), *out.range_m, 0.1);
-        out.horizontal = {
-            {a->stationaryHorizontalOpeningAngleStart * 0.1, a->stationaryHorizontalOpeningAngleEnd * 0.1}};
-        r.num(key + ".horizontal.start", m1(ap, "stationaryHorizontalOpeningAngleStart"), (*out.horizontal)[0], 0.1,
-              true);
-        r.num(key + ".horizontal.end", m1(ap, "stationaryHorizontalOpeningAngleEnd"), (*out.horizontal)[1], 0.1, true);
-        vertical_angles(r, key, ap, a->verticalOpeningAngleStart, a->verticalOpeningAngleEnd, out);
+        radial_area(r, key, ap, *a, out);
         if (a->sensorHeight) {
           out.mz = *a->sensorHeight * 0.01;
           r.num(key + ".mounting.z", m1(ap, "sensorHeight"), *out.mz, 0.01);
@@ -804,14 +812,7 @@ Reading read_v2(const cpm::v2::CollectivePerceptionMessage& m, const Options& o,
               r.num(key + ".mounting.z", m1(rp, "zCoordinate"), *out.mz, 0.01);
             }
             if (!rs->radialShapesList.empty()) {
-              const auto& d0 = rs->radialShapesList[0];
-              const std::string pp = e1(m1(rp, "radialShapesList"), 0);
-              out.range_m = d0.range * 0.1;
-              r.num(key + ".range", m1(pp, "range"), *out.range_m, 0.1);
-              out.horizontal = {{d0.horizontalOpeningAngleStart * 0.1, d0.horizontalOpeningAngleEnd * 0.1}};
-              r.num(key + ".horizontal.start", m1(pp, "horizontalOpeningAngleStart"), (*out.horizontal)[0], 0.1, true);
-              r.num(key + ".horizontal.end", m1(pp, "horizontalOpeningAngleEnd"), (*out.horizontal)[1], 0.1, true);
-              vertical_angles(r, key, pp, d0.verticalOpeningAngleStart, d0.verticalOpeningAngleEnd, out);
+              radial_area(r, key, e1(m1(rp, "radialShapesList"), 0), rs->radialShapesList[0], out);
             }
           } else if (const auto* rd = std::get_if<cpm::v2::RadialShape>(&*s.perceptionRegionShape)) {
             const std::string rp = m1(shp, "radial");
@@ -830,15 +831,7 @@ Reading read_v2(const cpm::v2::CollectivePerceptionMessage& m, const Options& o,
                 r.num(key + ".mounting.z", m1(qp, "zCoordinate"), *out.mz, 0.01);
               }
             }
-            out.range_m = rd->range * 0.1;
-            r.num(key + ".range", m1(rp, "range"), *out.range_m, 0.1);
-            out.horizontal = {
-                {rd->stationaryHorizontalOpeningAngleStart * 0.1, rd->stationaryHorizontalOpeningAngleEnd * 0.1}};
-            r.num(key + ".horizontal.start", m1(rp, "stationaryHorizontalOpeningAngleStart"), (*out.horizontal)[0], 0.1,
-                  true);
-            r.num(key + ".horizontal.end", m1(rp, "stationaryHorizontalOpeningAngleEnd"), (*out.horizontal)[1], 0.1,
-                  true);
-            vertical_angles(r, key, rp, rd->verticalOpeningAngleStart, rd->verticalOpeningAngleEnd, out);
+            radial_area(r, key, rp, *rd, out);
           }
         }
         if (s.perceptionRegionConfidence) {

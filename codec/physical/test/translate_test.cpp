@@ -379,6 +379,16 @@ RC_GTEST_PROP(TranslateProperties, V2ToV1ToV2KeepsWhatBothCarry, ()) {
   RC_ASSERT(!::testing::Test::HasFailure());
 }
 
+// A random valid message of the schema as it is (no additions of a newer one, no values beyond roots).
+cpm::Message random_of(int version) {
+  cpm::testkit::GenConfig cfg;
+  cfg.extension_values = false;
+  cfg.unknown_extensions = false;
+  cfg.violations = 0;
+  std::mt19937_64 rng(*rc::gen::arbitrary<std::uint64_t>());
+  return cpm::testkit::random_message(rng, version, cfg);
+}
+
 // What v1 lacks of a v2 CPM, by member path: the TS 103 324 / CDD 2.1.1 members TR 103 562 has no
 // field for, and the v1 members of the same meaning the translation does not carry (trailer data).
 const std::regex kV2Only(
@@ -394,13 +404,7 @@ const std::regex kV2Only(
 
 // Every member v1 lacks is reported, and nothing else is reported as not translated.
 RC_GTEST_PROP(TranslateProperties, WhatV2ToV1DropsIsWhatV1Lacks, ()) {
-  cpm::testkit::GenConfig cfg;
-  cfg.extension_values = false;
-  cfg.unknown_extensions = false;
-  cfg.violations = 0;
-  auto seed = *rc::gen::arbitrary<std::uint64_t>();
-  std::mt19937_64 rng(seed);
-  auto m = cpm::testkit::random_message(rng, 2, cfg);
+  auto m = random_of(2);
   const auto& m2 = std::get<cpm::v2::CollectivePerceptionMessage>(m);
   // Perception regions (container 4) are v2's own.
   std::vector<std::string> regions;
@@ -464,13 +468,7 @@ const std::regex kV1Only(
     ".*\\.vehicleSensor\\.(refPointId|vehicleSensorPropertyList\\[[1-9].*)");
 
 RC_GTEST_PROP(TranslateProperties, WhatV1ToV2DropsIsWhatV2Lacks, ()) {
-  cpm::testkit::GenConfig cfg;
-  cfg.extension_values = false;
-  cfg.unknown_extensions = false;
-  cfg.violations = 0;
-  auto seed = *rc::gen::arbitrary<std::uint64_t>();
-  std::mt19937_64 rng(seed);
-  auto m = cpm::testkit::random_message(rng, 1, cfg);
+  auto m = random_of(1);
   auto r = translate(m, {.to_version = 2, .timestamp_ms = kTime});
   if (r.error) RC_LOG() << r.error->to_string() << "\n";
   RC_ASSERT(r.message.has_value());
