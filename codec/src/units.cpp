@@ -11,6 +11,9 @@
 // for (c−1)·s).
 #include "units.hpp"
 
+#include "cpm/confidence.hpp"
+#include "cpm/de.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -18,6 +21,8 @@
 
 namespace cpm::units {
 namespace {
+
+namespace cf = cpm::confidence;
 
 using B = Bound;
 constexpr std::span<const Special> kNone{};
@@ -42,52 +47,52 @@ constexpr Special kV1YawRate[] = {{0, "straight"}, {32767, "unavailable"}};
 constexpr Entry kV1[] = {
     // ---- ITS-Container.asn (ETSI TS 102 894-2 V1.3.1) ----
     // AccelerationConfidence ::= INTEGER {pointOneMeterPerSecSquared(1), outOfRange(101), unavailable(102)} (0..102)
-    {"AccelerationConfidence", {0.1, "m/s²", kV1Conf101_102, true}},
+    {"AccelerationConfidence", {cf::v1::kAccelerationConfidence.unit, "m/s²", kV1Conf101_102, true}},
     // AltitudeValue ::= INTEGER {referenceEllipsoidSurface(0), oneCentimeter(1), unavailable(800001)} (-100000..800001)
-    {"AltitudeValue", {0.01, "m", kV1Altitude, false}},
+    {"AltitudeValue", {de::v1::kAltitude.unit, "m", kV1Altitude, false}},
     // HeadingConfidence ::= INTEGER {equalOrWithinZeroPointOneDegree (1), equalOrWithinOneDegree (10), outOfRange(126), unavailable(127)} (1..127)
-    {"HeadingConfidence", {0.1, "deg", kV1ConfEqOrWithin126_127, true}},
+    {"HeadingConfidence", {cf::v1::kHeadingConfidence.unit, "deg", kV1ConfEqOrWithin126_127, true}},
     // HeadingValue ::= INTEGER {wgs84North(0), wgs84East(900), wgs84South(1800), wgs84West(2700), unavailable(3601)} (0..3601)
-    {"HeadingValue", {0.1, "deg", kV1Angle3601, false}},
+    {"HeadingValue", {de::v1::kAngle.unit, "deg", kV1Angle3601, false}},
     // LateralAccelerationValue ::= INTEGER {pointOneMeterPerSecSquaredToRight(-1), pointOneMeterPerSecSquaredToLeft(1), unavailable(161)} (-160 .. 161)
-    {"LateralAccelerationValue", {0.1, "m/s²", kV1Unavail161, false}},
+    {"LateralAccelerationValue", {de::v1::kAccel.unit, "m/s²", kV1Unavail161, false}},
     // Latitude ::= INTEGER {oneMicrodegreeNorth (10), oneMicrodegreeSouth (-10), unavailable(900000001)} (-900000000..900000001)
-    {"Latitude", {1e-7, "deg", kV1Latitude, false}},
+    {"Latitude", {de::v1::kLatitude.unit, "deg", kV1Latitude, false}},
     // Longitude ::= INTEGER {oneMicrodegreeEast (10), oneMicrodegreeWest (-10), unavailable(1800000001)} (-1800000000..1800000001)
-    {"Longitude", {1e-7, "deg", kV1Longitude, false}},
+    {"Longitude", {de::v1::kLongitude.unit, "deg", kV1Longitude, false}},
     // LongitudinalAccelerationValue ::= INTEGER {pointOneMeterPerSecSquaredForward(1), pointOneMeterPerSecSquaredBackward(-1), unavailable(161)} (-160 .. 161)
-    {"LongitudinalAccelerationValue", {0.1, "m/s²", kV1Unavail161, false}},
+    {"LongitudinalAccelerationValue", {de::v1::kAccel.unit, "m/s²", kV1Unavail161, false}},
     // SemiAxisLength ::= INTEGER{oneCentimeter(1), outOfRange(4094), unavailable(4095)} (0..4095)
-    {"SemiAxisLength", {0.01, "m", kV1SemiAxis, true}},
+    {"SemiAxisLength", {cf::v1::kSemiAxisLength.unit, "m", kV1SemiAxis, true}},
     // SpeedConfidence ::= INTEGER {equalOrWithinOneCentimeterPerSec(1), equalOrWithinOneMeterPerSec(100), outOfRange(126), unavailable(127)} (1..127)
-    {"SpeedConfidence", {0.01, "m/s", kV1ConfEqOrWithin126_127, true}},
+    {"SpeedConfidence", {cf::v1::kSpeedConfidence.unit, "m/s", kV1ConfEqOrWithin126_127, true}},
     // SpeedValue ::= INTEGER {standstill(0), oneCentimeterPerSec(1), unavailable(16383)} (0..16383)
     // (no outOfRange code in v1, unlike v2's 16382)
-    {"SpeedValue", {0.01, "m/s", kV1Speed, false}},
+    {"SpeedValue", {de::v1::kSpeed.unit, "m/s", kV1Speed, false}},
     // VehicleLengthValue ::= INTEGER {tenCentimeters(1), outOfRange(1022), unavailable(1023)} (1..1023)
     {"VehicleLengthValue", {0.1, "m", kV1VehicleLength, false}},
     // VehicleWidth ::= INTEGER {tenCentimeters(1), outOfRange(61), unavailable(62)} (1..62)
     {"VehicleWidth", {0.1, "m", kV1VehicleWidth, false}},
     // VerticalAccelerationValue ::= INTEGER {pointOneMeterPerSecSquaredUp(1), pointOneMeterPerSecSquaredDown(-1), unavailable(161)} (-160 .. 161)
-    {"VerticalAccelerationValue", {0.1, "m/s²", kV1Unavail161, false}},
+    {"VerticalAccelerationValue", {de::v1::kAccel.unit, "m/s²", kV1Unavail161, false}},
     // YawRateValue ::= INTEGER {straight(0), degSec-000-01ToRight(-1), degSec-000-01ToLeft(1), unavailable(32767)} (-32766..32767)
     {"YawRateValue", {0.01, "deg/s", kV1YawRate, false}},
 
     // ---- CAM-PDU-Descriptions.asn ----
     // GenerationDeltaTime ::= INTEGER { oneMilliSec(1) } (0..65535); EN 302 637-2: TimestampIts mod 65 536
-    {"GenerationDeltaTime", {1, "ms", kNone, false, Format::delta_time16}},
+    {"GenerationDeltaTime", {de::v1::kGenerationDeltaTime.unit, "ms", kNone, false, Format::delta_time16}},
 
     // ---- TR103562v211-CPM.asn ----
     // AngleConfidence ::= INTEGER {zeroPointOneDegree (1), oneDegree (10), outOfRange(126), unavailable(127)} (1..127)
-    {"AngleConfidence", {0.1, "deg", kV1Conf126_127, true}},
+    {"AngleConfidence", {cf::v1::kAngleConfidence.unit, "deg", kV1Conf126_127, true}},
     // CartesianAngleValue ::= INTEGER {zeroPointOneDegree(1), oneDegree(10), unavailable(3601)} (0..3601)
-    {"CartesianAngleValue", {0.1, "deg", kV1Angle3601, false}},
+    {"CartesianAngleValue", {de::v1::kAngle.unit, "deg", kV1Angle3601, false}},
     // ClassConfidence ::= INTEGER {unknown(0), onePercent(1), oneHundredPercent(100), unavailable(101)} (0..101)
     {"ClassConfidence", {1, "%", kV1Percent, false}},
     // DistanceConfidence ::= INTEGER {zeroPointZeroOneMeter(1), oneMeter(100), outOfRange(101), unavailable(102)} (0..102)
-    {"DistanceConfidence", {0.01, "m", kV1Conf101_102, true}},
+    {"DistanceConfidence", {cf::v1::kDistanceConfidence.unit, "m", kV1Conf101_102, true}},
     // DistanceValue ::= INTEGER {zeroPointZeroOneMeter(1), oneMeter(100)} (-132768..132767)
-    {"DistanceValue", {0.01, "m", kNone, false}},
+    {"DistanceValue", {de::v1::kDistance.unit, "m", kNone, false}},
     // FreeSpaceConfidence ::= INTEGER {unknown(0), onePercent(1), oneHundredPercent(100), unavailable(101)} (0..101)
     {"FreeSpaceConfidence", {1, "%", kV1Percent, false}},
     // FrontOverhang ::= INTEGER {zeroPointOneMeter(1), oneMeter(10)} (0..50)
@@ -96,7 +101,8 @@ constexpr Entry kV1[] = {
     {"HitchPointOffset", {0.1, "m", kNone, false}},
     // LongitudinalLanePositionConfidence ::= INTEGER {zeroPointZeroOneMeter(1), oneMeter(100), outOfRange(101), unavailable(102)} (0..102)
     // (0.01 m in v1; v2's is 0.1 m)
-    {"LongitudinalLanePositionConfidence", {0.01, "m", kV1Conf101_102, true}},
+    {"LongitudinalLanePositionConfidence",
+     {cf::v1::kLongitudinalLanePositionConfidence.unit, "m", kV1Conf101_102, true}},
     // LongitudinalLanePositionValue ::= INTEGER {zeroPointOneMeter(1)} (0..32767)  (no special codes in v1)
     {"LongitudinalLanePositionValue", {0.1, "m", kNone, false}},
     // ObjectAge ::= INTEGER {oneMiliSec(1)} (0..1500)
@@ -105,31 +111,31 @@ constexpr Entry kV1[] = {
     {"ObjectConfidence", {1, "%", kV1Percent, false}},
     // ObjectDimensionConfidence ::= INTEGER {zeroPointZeroOneMeter(1), oneMeter(100), outOfRange(101), unavailable(102)} (0..102)
     // (0.01 m in v1; v2's is 0.1 m, 1..32)
-    {"ObjectDimensionConfidence", {0.01, "m", kV1Conf101_102, true}},
+    {"ObjectDimensionConfidence", {cf::v1::kObjectDimensionConfidence.unit, "m", kV1Conf101_102, true}},
     // ObjectDimensionValue ::= INTEGER {zeroPointOneMeter(1), oneMeter(10)} (0..1023)  (no special codes in v1)
-    {"ObjectDimensionValue", {0.1, "m", kNone, false}},
+    {"ObjectDimensionValue", {de::v1::kDimension.unit, "m", kNone, false}},
     // Radius ::= INTEGER {zeroPointOneMeter(1), oneMeter(10)} (0..10000)
     {"Radius", {0.1, "m", kNone, false}},
     // Range ::= INTEGER {zeroPointOneMeter(1), oneMeter(10)} (0..10000)
-    {"Range", {0.1, "m", kNone, false}},
+    {"Range", {de::v1::kRange.unit, "m", kNone, false}},
     // RearOverhang ::= INTEGER {zeroPointOneMeter(1), oneMeter(10)} (0..150)
     {"RearOverhang", {0.1, "m", kNone, false}},
     // SemiRangeLength ::= INTEGER {zeroPointOneMeter(1), oneMeter(10)} (0..10000)
     {"SemiRangeLength", {0.1, "m", kNone, false}},
     // SensorHeight ::= INTEGER {zeroPointZeroOneMeter(1)} (-5000..5000)
-    {"SensorHeight", {0.01, "m", kNone, false}},
+    {"SensorHeight", {de::v1::kSensorHeight.unit, "m", kNone, false}},
     // SpeedValueExtended ::= INTEGER {standstill(0), oneCentimeterPerSec(1),unavailable(16383)} (-16383..16383)
-    {"SpeedValueExtended", {0.01, "m/s", kV1Speed, false}},
+    {"SpeedValueExtended", {de::v1::kSpeedExtended.unit, "m/s", kV1Speed, false}},
     // TimeOfMeasurement ::= INTEGER {oneMilliSecond(1)} (-1500..1500)
     {"TimeOfMeasurement", {0.001, "s", kNone, false}},
     // WGS84AngleValue ::= INTEGER {wgs84North(0), wgs84East(900), wgs84South(1800), wgs84West(2700), unavailable(3601)} (0..3601)
-    {"WGS84AngleValue", {0.1, "deg", kV1Angle3601, false}},
+    {"WGS84AngleValue", {de::v1::kAngle.unit, "deg", kV1Angle3601, false}},
     // XSensorOffset ::= INTEGER {negativeZeroPointZeroOneMeter(-1), negativeOneMeter(-100)} (-5000..0)
-    {"XSensorOffset", {0.01, "m", kNone, false}},
+    {"XSensorOffset", {de::v1::kXSensorOffset.unit, "m", kNone, false}},
     // YSensorOffset ::= INTEGER {zeroPointZeroOneMeter(1), oneMeter(100)} (-1000..1000)
-    {"YSensorOffset", {0.01, "m", kNone, false}},
+    {"YSensorOffset", {de::v1::kYSensorOffset.unit, "m", kNone, false}},
     // ZSensorOffset ::= INTEGER {zeroPointZeroOneMeter(1), oneMeter(100)} (0..1000)
-    {"ZSensorOffset", {0.01, "m", kNone, false}},
+    {"ZSensorOffset", {de::v1::kZSensorOffset.unit, "m", kNone, false}},
 
     // ---- ISO_TS_19091_CPM.asn (DSRC subset; no comments in this copy) ----
     // VehicleHeight ::= INTEGER (0..127). Unit not in the shipped subset; ISO TS 19091 /
@@ -209,41 +215,41 @@ constexpr Entry kV2[] = {
     // AccelerationConfidence (0..102): "n (n > 0 and n < 101) if the confidence value is equal to or
     // less than n x 0,1 m/s^2 ...; 101 ... out of range i.e. greater than 10 m/s^2; 102 unavailable;
     // The value 0 shall not be used"; default confidence level 95 %; @unit 0,1 m/s^2
-    {"AccelerationConfidence", {0.1, "m/s²", kV2AccelerationConfidence, true}},
+    {"AccelerationConfidence", {cf::v2::kAccelerationConfidence.unit, "m/s²", kV2AccelerationConfidence, true}},
     // AccelerationMagnitudeValue (0..161): "0 no acceleration; n ... n x 0,1 m/s^2; 160 for
     // acceleration values greater than 15,9 m/s^2; 161 unavailable"; @unit 0,1 m/s^2
-    {"AccelerationMagnitudeValue", {0.1, "m/s²", kV2AccelerationMagnitude, false}},
+    {"AccelerationMagnitudeValue", {de::v2::kAccelMagnitude.unit, "m/s²", kV2AccelerationMagnitude, false}},
     // AccelerationValue (-160..161): "-160 for acceleration values equal to or less than -16 m/s^2;
     // 160 ... greater than 15,9 m/s^2; 161 unavailable"; @unit 0,1 m/s^2
-    {"AccelerationValue", {0.1, "m/s²", kV2Acceleration, false}},
+    {"AccelerationValue", {de::v2::kAccel.unit, "m/s²", kV2Acceleration, false}},
     // AltitudeValue (-100000..800001): "-100 000 if the altitude is equal to or less than -1 000 m;
     // 800 000 if the altitude greater than 7 999,99 m; 800 001 not available"; @unit 0,01 metre
     // (named numbers negativeOutOfRange, postiveOutOfRange [sic], unavailable)
-    {"AltitudeValue", {0.01, "m", kV2Altitude, false}},
+    {"AltitudeValue", {de::v2::kAltitude.unit, "m", kV2Altitude, false}},
     // AngleConfidence (1..127): "n ... equal to or less than n * 0,1 degrees; 126 out of range,
     // i.e. greater than 12,5 degrees; 127 not available"; 95 %; @unit 0,1 degrees
-    {"AngleConfidence", {0.1, "deg", kV2Conf126_127, true}},
+    {"AngleConfidence", {cf::v2::kAngleConfidence.unit, "deg", kV2Conf126_127, true}},
     // CartesianAngleValue (0..3601): "n (n >= 0 and n < 3600) ... n x 0,1 degrees; `36001` [sic,
     // named number unavailable(3601)] not available; The value 3600 shall not be used"; @unit 0,1 degrees
-    {"CartesianAngleValue", {0.1, "deg", kV2Angle3600_3601, false}},
+    {"CartesianAngleValue", {de::v2::kAngle.unit, "deg", kV2Angle3600_3601, false}},
     // CartesianAngularVelocityComponentValue (-255..256): "-255 ... equal to or less than
     // -255 degrees/s; n ... n x 1 degree/s; 255 ... greater than 254 degrees/s; 256 unavailable"; @unit degree/s
-    {"CartesianAngularVelocityComponentValue", {1, "deg/s", kV2AngularVelocity, false}},
+    {"CartesianAngularVelocityComponentValue", {de::v2::kAngularVelocity.unit, "deg/s", kV2AngularVelocity, false}},
     // CartesianCoordinate (-32768..32767): "-32 768 ... out of range, i.e. less than or equal to
     // -327,68 metres; 32 767 ... greater than + 327,66 metres"; @unit 0,01 m
-    {"CartesianCoordinate", {0.01, "m", kV2Coordinate, false}},
+    {"CartesianCoordinate", {de::v2::kCoordinate.unit, "m", kV2Coordinate, false}},
     // CartesianCoordinateLarge (-131072..131071): "-131072 ... less than or equal to -1 310,72
     // metres; 131 071 ... greater than + 1 310,70 metres"; @unit 0,01 m
-    {"CartesianCoordinateLarge", {0.01, "m", kV2CoordinateLarge, false}},
+    {"CartesianCoordinateLarge", {de::v2::kCoordinateLarge.unit, "m", kV2CoordinateLarge, false}},
     // CartesianCoordinateSmall (-3094..1001): "`3094` [sic, negativeOutOfRange(-3094)] ... less
     // than or equal to -30,94 metres; 1001 ... greater than 10 metres"; @unit 0,01 m
-    {"CartesianCoordinateSmall", {0.01, "m", kV2CoordinateSmall, false}},
+    {"CartesianCoordinateSmall", {de::v2::kCoordinateSmall.unit, "m", kV2CoordinateSmall, false}},
     // ConfidenceLevel (1..101): "n (n > 0 and n < 101) : for the confidence level in %;
     // 101 : not available"; @unit Percent
     {"ConfidenceLevel", {1, "%", kV2ConfidenceLevel, false}},
     // CoordinateConfidence (1..4096): "n ... equal to or less than n x 0,01 metre; 4095 ... greater
     // than 40,94 metres; 4096 not available"; 95 %; @unit 0,01 m
-    {"CoordinateConfidence", {0.01, "m", kV2CoordinateConfidence, true}},
+    {"CoordinateConfidence", {cf::v2::kCoordinateConfidence.unit, "m", kV2CoordinateConfidence, true}},
     // CorrelationCellValue (-100..101): "-100 full negative correlation; n ... equal to n x 100
     // [i.e. n/100]; 0 no correlation; 100 full positive correlation; 101 unavailable";
     // @unit: the value is scaled by 100 (dimensionless, printed as the coefficient)
@@ -256,41 +262,42 @@ constexpr Entry kV2[] = {
     {"DeltaTimeMilliSecondSigned", {0.001, "s", kV2DeltaTime, false}},
     // HeadingValue (0..3601): "When the information is not available, the DE shall be set to 3 601.
     // The value 3600 shall not be used"; Unit: 0,1 degree (doNotUse(3600), unavailable(3601))
-    {"HeadingValue", {0.1, "deg", kV2Angle3600_3601, false}},
+    {"HeadingValue", {de::v2::kAngle.unit, "deg", kV2Angle3600_3601, false}},
     // Latitude (-900000000..900000001): "n x 10^-7 degree ...; 900 000 001 when the information
     // is unavailable"; @unit: 10^-7 degree
-    {"Latitude", {1e-7, "deg", kV2Latitude, false}},
+    {"Latitude", {de::v2::kLatitude.unit, "deg", kV2Latitude, false}},
     // Longitude (-1800000000..1800000001): "1 800 000 001 when the information is unavailable;
     // The value -1 800 000 000 shall not be used" (valueNotUsed); @unit: 10^-7 degree
-    {"Longitude", {1e-7, "deg", kV2Longitude, false}},
+    {"Longitude", {de::v2::kLongitude.unit, "deg", kV2Longitude, false}},
     // LongitudinalLanePositionConfidence (0..1023): "n (n > 0 and n < 1 022) ... equal to or less
     // than n x 0,1 m; 1 022 ... out of range i.e. greater than 102,1 m; 1 023 unavailable";
     // 95 %; @unit 0,1 metre (0 is in the range but not described)
-    {"LongitudinalLanePositionConfidence", {0.1, "m", kV2LanePositionConfidence, true}},
+    {"LongitudinalLanePositionConfidence",
+     {cf::v2::kLongitudinalLanePositionConfidence.unit, "m", kV2LanePositionConfidence, true}},
     // LongitudinalLanePositionValue (0..32767): "n (n >= 0 and n < 32766) ... n x 0,1 metre;
     // 32 766 ... out of range, i.e. greater than 3276,5 m; 32 767 not available"; @unit 0,1 metre
     {"LongitudinalLanePositionValue", {0.1, "m", kV2LanePosition, false}},
     // ObjectDimensionConfidence (1..32): "n (n > 0 and n < 31) ... equal to or less than n x 0,1
     // metre; 31 ... out of range i.e. greater than 3,0 m; 32 unavailable"; 95 %; @unit 0,1 m
-    {"ObjectDimensionConfidence", {0.1, "m", kV2ObjectDimensionConfidence, true}},
+    {"ObjectDimensionConfidence", {cf::v2::kObjectDimensionConfidence.unit, "m", kV2ObjectDimensionConfidence, true}},
     // ObjectDimensionValue (1..256): "n (n > 0 and n < 255) if the accuracy [sic] is equal to or
     // less than n x 0,1 m; 255 ... out of range i.e. greater than 25,4 m; 256 unavailable"; @unit 0,1 m
-    {"ObjectDimensionValue", {0.1, "m", kV2ObjectDimension, false}},
+    {"ObjectDimensionValue", {de::v2::kDimension.unit, "m", kV2ObjectDimension, false}},
     // ObjectPerceptionQuality (0..15): "0 : no confidence ...; n (n > 0 and n < 15) : for the
     // applicable confidence value; 15 : full confidence"; @unit n/a (printed as the bare level)
     {"ObjectPerceptionQuality", {1, "", kV2PerceptionQuality, false}},
     // SemiAxisLength (0..4095): "n (n > 0 and n < 4 094) if the accuracy is equal to or less than
     // n * 0,01 metre; 4 094 ... out of range, i.e. greater than 4,093 m [sic: 40,93 m at 0,01 m];
     // 4 095 unavailable; The value 0 shall not be used" (doNotUse(0)); 95 %; @unit 0,01 metre
-    {"SemiAxisLength", {0.01, "m", kV2SemiAxis, true}},
+    {"SemiAxisLength", {cf::v2::kSemiAxisLength.unit, "m", kV2SemiAxis, true}},
     // SpeedConfidence (1..127): "n ... equal to or less than n * 0,01 m/s; 126 ... out of range,
     // i.e. greater than 1,25 m/s; 127 not available"; 95 %; @unit: 0,01 m/s
-    {"SpeedConfidence", {0.01, "m/s", kV2Conf126_127, true}},
+    {"SpeedConfidence", {cf::v2::kSpeedConfidence.unit, "m/s", kV2Conf126_127, true}},
     // SpeedValue (0..16383): "0 in a standstill situation; n ... n x 0,01 m/s; 16 382 for speed
     // values greater than 163,81 m/s; 16 383 ... not available"; @unit: 0,01 m/s
-    {"SpeedValue", {0.01, "m/s", kV2Speed, false}},
+    {"SpeedValue", {de::v2::kSpeed.unit, "m/s", kV2Speed, false}},
     // StandardLength12b ::= INTEGER (0..4095); @unit: 0,1 metre (no special codes)
-    {"StandardLength12b", {0.1, "m", kNone, false}},
+    {"StandardLength12b", {de::v2::kStandardLength12b.unit, "m", kNone, false}},
     // StandardLength1B ::= INTEGER (0..255); @unit: 0,1 metre (no special codes)
     {"StandardLength1B", {0.1, "m", kNone, false}},
     // TimestampIts (0..4398046511103): "number of elapsed (TAI) milliseconds since the ITS Epoch
@@ -302,14 +309,14 @@ constexpr Entry kV2[] = {
     // VelocityComponentValue (-16383..16383): "-16 383 if the velocity is equal to or smaller than
     // -163,83 m/s; n ... n x 0,01 m/s; 16 382 for velocity values equal to or greater than
     // 163,81 m/s; 16 383 ... not available"; @unit: 0,01 m/s
-    {"VelocityComponentValue", {0.01, "m/s", kV2Velocity, false}},
+    {"VelocityComponentValue", {de::v2::kVelocity.unit, "m/s", kV2Velocity, false}},
     // Wgs84AngleConfidence (1..127): "n (n >= 1 and n < 126) ... equal to or less than n x 0,1
     // degrees; 126 ... out of range, i.e. greater than 12,5 degrees; 127 not available"; 95 %;
     // @unit 0,1 degrees
-    {"Wgs84AngleConfidence", {0.1, "deg", kV2Conf126_127, true}},
+    {"Wgs84AngleConfidence", {cf::v2::kWgs84AngleConfidence.unit, "deg", kV2Conf126_127, true}},
     // Wgs84AngleValue (0..3601): "When the information is not available, the DE shall be set to
     // 3 601. The value 3600 shall not be used"; @unit 0,1 degrees
-    {"Wgs84AngleValue", {0.1, "deg", kV2Angle3600_3601, false}},
+    {"Wgs84AngleValue", {de::v2::kAngle.unit, "deg", kV2Angle3600_3601, false}},
 };
 
 // v2 INTEGER types with no physical meaning: identifiers, counts, code lists.

@@ -3,6 +3,8 @@
 // ETSI-ITS-CDD); where the versions differ the constant says so.
 #include "cpm/view.hpp"
 
+#include "cpm/confidence.hpp"
+#include "cpm/de.hpp"
 #include "cpm/v2/schema.hpp"
 
 #include <algorithm>
@@ -16,14 +18,23 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
+namespace cf = cpm::confidence;
 using Conf = std::optional<double>;
 
-/// A confidence with linear scale `unit` and the two sentinel codes.
-Conf linear_conf(std::int64_t c, double unit, std::int64_t out_of_range, std::int64_t unavailable) {
-  if (c == unavailable) return std::nullopt;
-  if (c == out_of_range) return kInf;
-  if (c < 0 || c > out_of_range) return std::nullopt;  // outside the DE: not guessed
-  return static_cast<double>(c) * unit;
+/// A linear confidence DE: its bin's upper bound; outOfRange -> +inf; unavailable and codes
+/// outside the DE -> nullopt (not guessed).
+Conf linear_conf(std::int64_t c, const cf::Scale& s) {
+  if (c == s.unavailable) return std::nullopt;
+  if (c == s.out_of_range) return kInf;
+  if (c < 0 || c > s.out_of_range) return std::nullopt;
+  return static_cast<double>(c) * s.unit;
+}
+
+/// An ENUMERATED confidence DE (AltitudeConfidence, AngularSpeedConfidence): the upper bound of its bin.
+Conf binned_conf(std::int64_t i, const cf::Scale& s) {
+  if (i >= s.min_code && i <= s.max_code) return s.bins[i - s.min_code];
+  if (i == s.out_of_range) return kInf;
+  return std::nullopt;
 }
 
 /// A percentage 1..100 (0 "unknown" and 101 "unavailable" -> nullopt).
@@ -36,69 +47,56 @@ Measured measured(std::int64_t v, double unit, Conf conf, bool out_of_range = fa
   return Measured{static_cast<double>(v) * unit, conf, out_of_range};
 }
 
-/// Angle DEs (HeadingValue, Wgs84AngleValue, CartesianAngleValue: 0.1 deg in
-/// both versions): 3601 unavailable; 3600 is "doNotUse"/"valueNotUsed" in v2.
-std::optional<double> angle_deg(std::int64_t v) {
-  if (v < 0 || v >= 3600) return std::nullopt;
-  return static_cast<double>(v) * 0.1;
+/// A value DE with its confidence; nullopt for the DE's unavailable code.
+std::optional<Measured> measured(std::int64_t v, const de::Value& d, Conf conf) {
+  if (v == d.unavailable) return std::nullopt;
+  return Measured{d.si_of(v), conf, d.out_of_range(v)};
 }
 
-/// HeadingConfidence / AngleConfidence / Wgs84AngleConfidence (both versions):
-/// 0.1 deg, 126 outOfRange, 127 unavailable.
-Conf angle_conf(std::int64_t c) { return linear_conf(c, 0.1, 126, 127); }
+/// Angle DEs (HeadingValue, Wgs84AngleValue, CartesianAngleValue: 0.1 deg in
+/// both versions): 3601 unavailable; 3600 is "doNotUse"/"valueNotUsed" in v2
+/// and unnamed in v1: not an angle either.
+std::optional<double> angle_deg(std::int64_t v) {
+  if (!de::v2::kAngle.regular(v)) return std::nullopt;
+  return de::v2::kAngle.si_of(v);
+}
 
-std::optional<Measured> angle(std::int64_t v, std::int64_t c) {
+/// An angle and its HeadingConfidence / AngleConfidence / Wgs84AngleConfidence.
+std::optional<Measured> angle(std::int64_t v, std::int64_t c, const cf::Scale& s) {
   auto a = angle_deg(v);
   if (!a) return std::nullopt;
-  return Measured{*a, angle_conf(c), false};
+  return Measured{*a, linear_conf(c, s), false};
 }
 
-/// SpeedConfidence (both versions): 0.01 m/s, 126 outOfRange, 127 unavailable.
-Conf speed_conf(std::int64_t c) { return linear_conf(c, 0.01, 126, 127); }
-
-/// AccelerationConfidence (both versions): 0.1 m/s^2, 101 outOfRange, 102 unavailable.
-Conf accel_conf(std::int64_t c) { return linear_conf(c, 0.1, 101, 102); }
-
-/// Latitude/Longitude (both): 1e-7 deg; 900000001 / 1800000001 unavailable.
+/// Latitude/Longitude (the same DEs in both): 1e-7 deg; 900000001 / 1800000001 unavailable.
 std::optional<double> latitude(std::int64_t v) {
-  if (v < -900000000 || v > 900000000) return std::nullopt;
-  return static_cast<double>(v) * 1e-7;
+  if (!de::v2::kLatitude.regular(v)) return std::nullopt;
+  return de::v2::kLatitude.si_of(v);
 }
 std::optional<double> longitude(std::int64_t v) {
-  if (v <= -1800000000 || v > 1800000000) return std::nullopt;  // v2: -1800000000 "valueNotUsed"
-  return static_cast<double>(v) * 1e-7;
+  const auto& d = de::v2::kLongitude;
+  if (!d.regular(v) || v == d.min) return std::nullopt;  // v2: -1800000000 "valueNotUsed"
+  return d.si_of(v);
 }
 
-/// SemiAxisLength (both): 0.01 m, 4094 outOfRange, 4095 unavailable.
-Conf semi_axis(std::int64_t v) { return linear_conf(v, 0.01, 4094, 4095); }
-
-/// AltitudeConfidence (same ENUMERATED in both): upper bound of each bin.
-template <class E>
-Conf altitude_conf(E e) {
-  static constexpr double kBins[] = {0.01, 0.02, 0.05, 0.1, 0.2, 0.5, 1, 2, 5, 10, 20, 50, 100, 200};
-  auto i = static_cast<std::int64_t>(e);
-  if (i >= 0 && i < 14) return kBins[i];
-  if (i == 14) return kInf;
-  return std::nullopt;
-}
-
-/// AltitudeValue (both): 0.01 m, 800001 unavailable; v2 adds -100000 / 800000
-/// as out-of-range codes (v1 names neither).
+/// AltitudeValue: 0.01 m, 800001 unavailable; v2 adds -100000 / 800000 as
+/// out-of-range codes (v1 names neither).
 template <class Alt>
 std::optional<Measured> altitude(const Alt& a, int version) {
-  if (a.altitudeValue == 800001) return std::nullopt;
-  bool oor = version == 2 && (a.altitudeValue == -100000 || a.altitudeValue == 800000);
-  return measured(a.altitudeValue, 0.01, altitude_conf(a.altitudeConfidence), oor);
+  const auto& d = version == 1 ? de::v1::kAltitude : de::v2::kAltitude;
+  const auto& c = version == 1 ? cf::v1::kAltitudeConfidence : cf::v2::kAltitudeConfidence;
+  return measured(a.altitudeValue, d, binned_conf(static_cast<std::int64_t>(a.altitudeConfidence), c));
 }
 
 template <class RP>
 PerceptionView::ReferencePosition reference_position(const RP& rp, int version) {
   PerceptionView::ReferencePosition out;
+  const auto& axis = version == 1 ? cf::v1::kSemiAxisLength : cf::v2::kSemiAxisLength;
   out.latitude_deg = latitude(rp.latitude);
   out.longitude_deg = longitude(rp.longitude);
   out.altitude_m = altitude(rp.altitude, version);
-  out.semi_major_m = semi_axis(rp.positionConfidenceEllipse.semiMajorConfidence);
-  out.semi_minor_m = semi_axis(rp.positionConfidenceEllipse.semiMinorConfidence);
+  out.semi_major_m = linear_conf(rp.positionConfidenceEllipse.semiMajorConfidence, axis);
+  out.semi_minor_m = linear_conf(rp.positionConfidenceEllipse.semiMinorConfidence, axis);
   out.semi_major_orientation_deg = angle_deg(rp.positionConfidenceEllipse.semiMajorOrientation);
   return out;
 }
@@ -154,25 +152,23 @@ const char* const kArea[] = {"vehicleSensor",           "stationarySensorRadial"
 
 /// DistanceValue 0.01 m (no sentinel); DistanceConfidence 0.01 m, 101 outOfRange, 102 unavailable.
 Measured v1_distance(const v1::ObjectDistanceWithConfidence& d) {
-  return measured(d.value, 0.01, linear_conf(d.confidence, 0.01, 101, 102));
+  return *measured(d.value, de::v1::kDistance, linear_conf(d.confidence, cf::v1::kDistanceConfidence));
 }
 
 /// SpeedValueExtended 0.01 m/s, 16383 unavailable (no out-of-range code in v1).
 std::optional<Measured> v1_speed(const v1::SpeedExtended& s) {
-  if (s.value == 16383) return std::nullopt;
-  return measured(s.value, 0.01, speed_conf(s.confidence));
+  return measured(s.value, de::v1::kSpeedExtended, linear_conf(s.confidence, cf::v1::kSpeedConfidence));
 }
 
 /// Longitudinal/Lateral/VerticalAccelerationValue 0.1 m/s^2, 161 unavailable (no out-of-range code in v1).
 std::optional<Measured> v1_accel(std::int64_t v, std::int64_t c) {
-  if (v == 161) return std::nullopt;
-  return measured(v, 0.1, accel_conf(c));
+  return measured(v, de::v1::kAccel, linear_conf(c, cf::v1::kAccelerationConfidence));
 }
 
 /// ObjectDimensionValue 0.1 m (no sentinel); ObjectDimensionConfidence
 /// 0.01 m (!= v2's 0.1 m), 101 outOfRange, 102 unavailable.
 Measured v1_dimension(const v1::ObjectDimension& d) {
-  return measured(d.value, 0.1, linear_conf(d.confidence, 0.01, 101, 102));
+  return *measured(d.value, de::v1::kDimension, linear_conf(d.confidence, cf::v1::kObjectDimensionConfidence));
 }
 
 template <class Sub>
@@ -203,7 +199,7 @@ PerceptionView::Object v1_object(const v1::PerceivedObject& o) {
     out.ay_mps2 = v1_accel(o.yAcceleration->lateralAccelerationValue, o.yAcceleration->lateralAccelerationConfidence);
   if (o.zAcceleration)
     out.az_mps2 = v1_accel(o.zAcceleration->verticalAccelerationValue, o.zAcceleration->verticalAccelerationConfidence);
-  if (o.yawAngle) out.yaw_deg = angle(o.yawAngle->value, o.yawAngle->confidence);
+  if (o.yawAngle) out.yaw_deg = angle(o.yawAngle->value, o.yawAngle->confidence, cf::v1::kAngleConfidence);
   if (o.planarObjectDimension1) out.size_x_m = v1_dimension(*o.planarObjectDimension1);
   if (o.planarObjectDimension2) out.size_y_m = v1_dimension(*o.planarObjectDimension2);
   if (o.verticalObjectDimension) out.size_z_m = v1_dimension(*o.verticalObjectDimension);
@@ -247,9 +243,9 @@ PerceptionView::Sensor v1_sensor(const v1::SensorInformation& s) {
   // Range: 0.1 m.
   if (const auto* vs = std::get_if<v1::VehicleSensor>(&s.detectionArea)) {
     for (const auto& p : vs->vehicleSensorPropertyList)
-      out.range_m = std::max(out.range_m.value_or(0.0), static_cast<double>(p.range) * 0.1);
+      out.range_m = std::max(out.range_m.value_or(0.0), de::v1::kRange.si_of(p.range));
   } else if (const auto* r = std::get_if<v1::AreaRadial>(&s.detectionArea)) {
-    out.range_m = static_cast<double>(r->range) * 0.1;
+    out.range_m = de::v1::kRange.si_of(r->range);
   }
   if (s.freeSpaceConfidence) out.region_confidence = percent(*s.freeSpaceConfidence);
   return out;
@@ -266,7 +262,7 @@ PerceptionView view_v1(const v1::CPM& m) {
   if (p.stationDataContainer) {
     if (const auto* v = std::get_if<v1::OriginatingVehicleContainer>(&*p.stationDataContainer)) {
       out.originating_station = OriginatingStation::vehicle;
-      out.heading_deg = angle(v->heading.headingValue, v->heading.headingConfidence);
+      out.heading_deg = angle(v->heading.headingValue, v->heading.headingConfidence, cf::v1::kHeadingConfidence);
     } else if (std::holds_alternative<v1::OriginatingRSUContainer>(*p.stationDataContainer)) {
       out.originating_station = OriginatingStation::rsu;
     }
@@ -300,35 +296,23 @@ const char* const kShape[] = {"rectangular", "circular", "polygonal", "elliptica
 /// CartesianCoordinateLarge 0.01 m, -131072 / 131071 out of range;
 /// CoordinateConfidence 0.01 m, 4095 outOfRange, 4096 unavailable.
 Measured v2_coordinate(const v2::CartesianCoordinateWithConfidence& c) {
-  return measured(c.value, 0.01, linear_conf(c.confidence, 0.01, 4095, 4096), c.value == -131072 || c.value == 131071);
+  return *measured(c.value, de::v2::kCoordinateLarge, linear_conf(c.confidence, cf::v2::kCoordinateConfidence));
 }
 
 /// VelocityComponentValue 0.01 m/s: -16383 / 16382 out of range, 16383 unavailable.
 std::optional<Measured> v2_velocity_component(const v2::VelocityComponent& c) {
-  if (c.value == 16383) return std::nullopt;
-  return measured(c.value, 0.01, speed_conf(c.confidence), c.value == -16383 || c.value == 16382);
+  return measured(c.value, de::v2::kVelocity, linear_conf(c.confidence, cf::v2::kSpeedConfidence));
 }
 
 /// AccelerationValue 0.1 m/s^2: -160 / 160 out of range, 161 unavailable.
 std::optional<Measured> v2_accel_component(const v2::AccelerationComponent& c) {
-  if (c.value == 161) return std::nullopt;
-  return measured(c.value, 0.1, accel_conf(c.confidence), c.value == -160 || c.value == 160);
+  return measured(c.value, de::v2::kAccel, linear_conf(c.confidence, cf::v2::kAccelerationConfidence));
 }
 
 /// ObjectDimensionValue 0.1 m (255 out of range, 256 unavailable);
 /// ObjectDimensionConfidence 0.1 m (!= v1's 0.01 m), 31 outOfRange, 32 unavailable.
 std::optional<Measured> v2_dimension(const v2::ObjectDimension& d) {
-  if (d.value == 256) return std::nullopt;
-  return measured(d.value, 0.1, linear_conf(d.confidence, 0.1, 31, 32), d.value == 255);
-}
-
-/// AngularSpeedConfidence: upper bound of each bin, deg/s.
-Conf angular_speed_conf(v2::AngularSpeedConfidence e) {
-  static constexpr double kBins[] = {1, 2, 5, 10, 20, 50};
-  auto i = static_cast<std::int64_t>(e);
-  if (i >= 0 && i < 6) return kBins[i];
-  if (i == 6) return kInf;
-  return std::nullopt;
+  return measured(d.value, de::v2::kDimension, linear_conf(d.confidence, cf::v2::kObjectDimensionConfidence));
 }
 
 void v2_velocity(const v2::Velocity3dWithConfidence& v, PerceptionView::Object& out) {
@@ -339,9 +323,9 @@ void v2_velocity(const v2::Velocity3dWithConfidence& v, PerceptionView::Object& 
   } else if (const auto* p = std::get_if<v2::VelocityPolarWithZ>(&v)) {
     // SpeedValue 0.01 m/s: 16382 out of range, 16383 unavailable.
     const auto& m = p->velocityMagnitude;
-    if (m.speedValue != 16383)
-      out.speed_mps = measured(m.speedValue, 0.01, speed_conf(m.speedConfidence), m.speedValue == 16382);
-    out.velocity_direction_deg = angle(p->velocityDirection.value, p->velocityDirection.confidence);
+    out.speed_mps = measured(m.speedValue, de::v2::kSpeed, linear_conf(m.speedConfidence, cf::v2::kSpeedConfidence));
+    out.velocity_direction_deg =
+        angle(p->velocityDirection.value, p->velocityDirection.confidence, cf::v2::kAngleConfidence);
     if (out.speed_mps && out.velocity_direction_deg) {
       auto [x, y] = polar_to_xy(*out.speed_mps, *out.velocity_direction_deg);
       out.vx_mps = x;
@@ -359,11 +343,11 @@ void v2_acceleration(const v2::Acceleration3dWithConfidence& a, PerceptionView::
   } else if (const auto* p = std::get_if<v2::AccelerationPolarWithZ>(&a)) {
     // AccelerationMagnitudeValue 0.1 m/s^2: 160 out of range, 161 unavailable.
     const auto& m = p->accelerationMagnitude;
-    auto dir = angle(p->accelerationDirection.value, p->accelerationDirection.confidence);
-    if (m.accelerationMagnitudeValue != 161 && dir) {
-      auto mag = measured(m.accelerationMagnitudeValue, 0.1, accel_conf(m.accelerationConfidence),
-                          m.accelerationMagnitudeValue == 160);
-      auto [x, y] = polar_to_xy(mag, *dir);
+    auto dir = angle(p->accelerationDirection.value, p->accelerationDirection.confidence, cf::v2::kAngleConfidence);
+    auto mag = measured(m.accelerationMagnitudeValue, de::v2::kAccelMagnitude,
+                        linear_conf(m.accelerationConfidence, cf::v2::kAccelerationConfidence));
+    if (mag && dir) {
+      auto [x, y] = polar_to_xy(*mag, *dir);
       out.ax_mps2 = x;
       out.ay_mps2 = y;
     }
@@ -418,13 +402,12 @@ PerceptionView::Object v2_object(const v2::PerceivedObject& o) {
   if (o.position.zCoordinate) out.z_m = v2_coordinate(*o.position.zCoordinate);
   if (o.velocity) v2_velocity(*o.velocity, out);
   if (o.acceleration) v2_acceleration(*o.acceleration, out);
-  if (o.angles) out.yaw_deg = angle(o.angles->zAngle.value, o.angles->zAngle.confidence);
+  if (o.angles) out.yaw_deg = angle(o.angles->zAngle.value, o.angles->zAngle.confidence, cf::v2::kAngleConfidence);
   if (o.zAngularVelocity) {
     // CartesianAngularVelocityComponentValue: 1 deg/s, -255 / 255 out of range, 256 unavailable.
-    auto v = o.zAngularVelocity->value;
-    if (v != 256)
-      out.yaw_rate_deg_per_s =
-          measured(v, 1.0, angular_speed_conf(o.zAngularVelocity->confidence), v == -255 || v == 255);
+    out.yaw_rate_deg_per_s = measured(
+        o.zAngularVelocity->value, de::v2::kAngularVelocity,
+        binned_conf(static_cast<std::int64_t>(o.zAngularVelocity->confidence), cf::v2::kAngularSpeedConfidence));
   }
   if (o.objectDimensionX) out.size_x_m = v2_dimension(*o.objectDimensionX);
   if (o.objectDimensionY) out.size_y_m = v2_dimension(*o.objectDimensionY);
@@ -450,10 +433,10 @@ PerceptionView::Sensor v2_sensor(const v2::SensorInformation& s) {
     out.area_kind = i < std::size(v2n::kShape) ? v2n::kShape[i] : "unknown";
     // StandardLength12b: 0.1 m.
     if (const auto* r = std::get_if<v2::RadialShape>(&shape)) {
-      out.range_m = static_cast<double>(r->range) * 0.1;
+      out.range_m = de::v2::kStandardLength12b.si_of(r->range);
     } else if (const auto* rs = std::get_if<v2::RadialShapes>(&shape)) {
       for (const auto& d : rs->radialShapesList)
-        out.range_m = std::max(out.range_m.value_or(0.0), static_cast<double>(d.range) * 0.1);
+        out.range_m = std::max(out.range_m.value_or(0.0), de::v2::kStandardLength12b.si_of(d.range));
     }
   }
   if (s.perceptionRegionConfidence) out.region_confidence = percent(*s.perceptionRegionConfidence);
@@ -471,7 +454,7 @@ PerceptionView view_v2(const v2::CollectivePerceptionMessage& m) {
     const auto& d = m.payload.cpmContainers[k].containerData;
     if (const auto* v = std::get_if<v2::OriginatingVehicleContainer>(&d)) {
       out.originating_station = OriginatingStation::vehicle;
-      out.heading_deg = angle(v->orientationAngle.value, v->orientationAngle.confidence);
+      out.heading_deg = angle(v->orientationAngle.value, v->orientationAngle.confidence, cf::v2::kWgs84AngleConfidence);
     } else if (std::holds_alternative<v2::OriginatingRsuContainer>(d)) {
       out.originating_station = OriginatingStation::rsu;
     } else if (const auto* si = std::get_if<v2::SensorInformationContainer>(&d)) {

@@ -6,13 +6,15 @@ include(GoogleTest)
 gtest_discover_tests(cpm_codec_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "RC_PARAMS=max_success=1000")
 
 # The physical-meaning table of cpm-dump --format text (codec/src/units.hpp). units.cpp is
-# compiled in directly: the test needs only it and the generated schemas, not the whole codec.
-add_executable(cpm_units_test units_test.cpp ${PROJECT_SOURCE_DIR}/codec/src/units.cpp)
+# compiled in directly: the test needs only it, the confidence table it is checked against and
+# the generated schemas, not the whole codec.
+add_executable(cpm_units_test units_test.cpp ${PROJECT_SOURCE_DIR}/codec/src/units.cpp
+                              ${PROJECT_SOURCE_DIR}/codec/src/confidence.cpp)
 target_include_directories(cpm_units_test PRIVATE ${PROJECT_SOURCE_DIR}/codec/src ${PROJECT_SOURCE_DIR}/codec/include
                            ${CPM_GENERATED_INCLUDE})
 add_dependencies(cpm_units_test cpm_model_v1 cpm_model_v2)
 target_compile_options(cpm_units_test PRIVATE -Wall -Wextra)
-target_link_libraries(cpm_units_test PRIVATE GTest::gtest GTest::gtest_main)
+target_link_libraries(cpm_units_test PRIVATE Eigen3::Eigen GTest::gtest GTest::gtest_main)
 gtest_discover_tests(cpm_units_test DISCOVERY_TIMEOUT 60)
 
 # Random valid CPMs as files, for the external oracles (Erlang) and fuzz seeds.

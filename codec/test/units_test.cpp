@@ -13,6 +13,8 @@
 #include <typeindex>
 #include <vector>
 
+#include "cpm/confidence.hpp"
+#include "cpm/de.hpp"
 #include "cpm/v1/schema.hpp"
 #include "cpm/v2/schema.hpp"
 
@@ -311,6 +313,96 @@ TEST(Find, NotPhysicalAndUnknownNamesGiveNullptr) {
   ASSERT_NE(cpm::units::find(1, "SemiAxisLength"), nullptr);
   EXPECT_TRUE(cpm::units::find(1, "SemiAxisLength")->confidence95);
   EXPECT_FALSE(cpm::units::find(2, "SpeedValue")->confidence95);
+}
+
+// ------------------------------------------ the value and confidence tables --
+// cpm/de.hpp (value DEs) and cpm/confidence.hpp (confidence DEs) are what the view and the
+// physical model read; units.cpp prints the same DEs. They must agree on the scale, and every
+// code the tables give a meaning (unavailable, out of range) must be one units.cpp names.
+
+bool names_code(const cpm::units::Unit& u, long long code) {
+  for (const auto& sp : u.specials)
+    if (sp.code == code) return true;
+  return false;
+}
+
+TEST(DeTables, UnitsAgreeWithTheValueTable) {
+  namespace de = cpm::de;
+  struct Row {
+    int version;
+    const char* name;
+    const de::Value& d;
+  };
+  const Row rows[] = {
+      {1, "Latitude", de::v1::kLatitude},
+      {1, "Longitude", de::v1::kLongitude},
+      {1, "AltitudeValue", de::v1::kAltitude},
+      {1, "HeadingValue", de::v1::kAngle},
+      {1, "CartesianAngleValue", de::v1::kAngle},
+      {1, "WGS84AngleValue", de::v1::kAngle},
+      {1, "DistanceValue", de::v1::kDistance},
+      {1, "SpeedValueExtended", de::v1::kSpeedExtended},
+      {1, "SpeedValue", de::v1::kSpeed},
+      {1, "LongitudinalAccelerationValue", de::v1::kAccel},
+      {1, "LateralAccelerationValue", de::v1::kAccel},
+      {1, "VerticalAccelerationValue", de::v1::kAccel},
+      {1, "ObjectDimensionValue", de::v1::kDimension},
+      {1, "TimeOfMeasurement", de::v1::kTimeOfMeasurement},
+      {1, "ObjectAge", de::v1::kObjectAge},
+      {1, "GenerationDeltaTime", de::v1::kGenerationDeltaTime},
+      {1, "Range", de::v1::kRange},
+      {1, "XSensorOffset", de::v1::kXSensorOffset},
+      {1, "YSensorOffset", de::v1::kYSensorOffset},
+      {1, "ZSensorOffset", de::v1::kZSensorOffset},
+      {1, "SensorHeight", de::v1::kSensorHeight},
+      {2, "Latitude", de::v2::kLatitude},
+      {2, "Longitude", de::v2::kLongitude},
+      {2, "AltitudeValue", de::v2::kAltitude},
+      {2, "Wgs84AngleValue", de::v2::kAngle},
+      {2, "CartesianAngleValue", de::v2::kAngle},
+      {2, "HeadingValue", de::v2::kAngle},
+      {2, "CartesianCoordinateLarge", de::v2::kCoordinateLarge},
+      {2, "CartesianCoordinate", de::v2::kCoordinate},
+      {2, "CartesianCoordinateSmall", de::v2::kCoordinateSmall},
+      {2, "VelocityComponentValue", de::v2::kVelocity},
+      {2, "SpeedValue", de::v2::kSpeed},
+      {2, "AccelerationValue", de::v2::kAccel},
+      {2, "AccelerationMagnitudeValue", de::v2::kAccelMagnitude},
+      {2, "ObjectDimensionValue", de::v2::kDimension},
+      {2, "CartesianAngularVelocityComponentValue", de::v2::kAngularVelocity},
+      {2, "DeltaTimeMilliSecondSigned", de::v2::kDeltaTime},
+      {2, "TimestampIts", de::v2::kTimestampIts},
+      {2, "StandardLength12b", de::v2::kStandardLength12b},
+  };
+  for (const auto& r : rows) {
+    SCOPED_TRACE(std::string(r.name) + " v" + std::to_string(r.version));
+    const auto* u = cpm::units::find(r.version, r.name);
+    ASSERT_NE(u, nullptr);
+    // units.cpp prints milliseconds as seconds.
+    const double scale = std::string(r.d.si) == "ms" && std::string(u->unit) == "s" ? u->scale * 1000 : u->scale;
+    EXPECT_NEAR(scale, r.d.unit, 1e-12 * r.d.unit);
+    for (auto code : {r.d.unavailable, r.d.below, r.d.above}) {
+      if (code) {
+        EXPECT_TRUE(names_code(*u, *code)) << "code " << *code;
+      }
+    }
+  }
+}
+
+TEST(DeTables, UnitsAgreeWithTheConfidenceTable) {
+  int checked = 0;
+  for (const auto* s : cpm::confidence::all_scales()) {
+    if (s->bins) continue;  // ENUMERATED bins: not INTEGER types, units.cpp has no entry
+    SCOPED_TRACE(std::string(s->de) + " v" + std::to_string(s->version));
+    const auto* u = cpm::units::find(s->version, s->de);
+    ASSERT_NE(u, nullptr);
+    EXPECT_TRUE(u->confidence95);
+    EXPECT_NEAR(u->scale, s->unit, 1e-12 * s->unit);
+    EXPECT_TRUE(names_code(*u, s->out_of_range));
+    EXPECT_TRUE(names_code(*u, s->unavailable));
+    ++checked;
+  }
+  EXPECT_GE(checked, 16);
 }
 
 }  // namespace

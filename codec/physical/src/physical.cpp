@@ -27,6 +27,7 @@
 #include <vector>
 
 #include "cpm/confidence.hpp"
+#include "cpm/de.hpp"
 
 namespace cpm::physical {
 
@@ -92,18 +93,10 @@ int conf(const cf::Scale& s, const Sigma& x, const std::string& path) { return c
 
 // ----------------------------------------------------------- value DEs --
 
-enum class Round { nearest, ceil };
-
-/// A value DE: regular codes [min, max]; `below`/`above` the codes for values
-/// beyond them (v2 "out of range" codes), or none (an error).
-struct ValueDe {
-  const char* de;
-  const char* si;
-  double unit;
-  Round round;
-  std::int64_t min, max;
-  std::optional<std::int64_t> below, above;
-};
+// The value DEs (cpm/de.hpp): regular codes [min, max]; `below`/`above` the codes for values
+// beyond them (v2 "out of range" codes), or none (an error).
+using ValueDe = de::Value;
+using de::Round;
 
 std::int64_t quantise(const ValueDe& d, double x, const std::string& path) {
   double q = x / d.unit;
@@ -141,43 +134,8 @@ std::int64_t angle_code(double deg, Round round) {
   return c >= 3600 ? 0 : c;
 }
 
-namespace v1de {
-// TR 103 562 V2.1.1 / ITS-Container V1.3.1: named numbers only, rounded to nearest.
-const ValueDe kLatitude{"Latitude", "deg", 1e-7, Round::nearest, -900000000, 900000000, {}, {}};
-const ValueDe kLongitude{"Longitude", "deg", 1e-7, Round::nearest, -1800000000, 1800000000, {}, {}};
-const ValueDe kAltitude{"AltitudeValue", "m", 0.01, Round::nearest, -100000, 800000, {}, {}};
-const ValueDe kDistance{"DistanceValue", "m", 0.01, Round::nearest, -132768, 132767, {}, {}};
-const ValueDe kSpeedExtended{
-    "SpeedValueExtended", "m/s", 0.01, Round::nearest, -16383, 16382, {}, {}};      // 16383 unavailable
-const ValueDe kSpeed{"SpeedValue", "m/s", 0.01, Round::nearest, 0, 16382, {}, {}};  // 16383 unavailable
-const ValueDe kAccel{"Longitudinal/Lateral/VerticalAccelerationValue", "m/s^2", 0.1, Round::nearest, -160, 160, {}, {}};
-const ValueDe kDimension{"ObjectDimensionValue", "m", 0.1, Round::nearest, 0, 1023, {}, {}};
-const ValueDe kTimeOfMeasurement{"TimeOfMeasurement", "ms", 1, Round::nearest, -1500, 1500, {}, {}};
-const ValueDe kObjectAge{"ObjectAge", "ms", 1, Round::nearest, 0, 1500, {}, {}};
-const ValueDe kRange{"Range", "m", 0.1, Round::nearest, 0, 10000, {}, {}};
-const ValueDe kXSensorOffset{"XSensorOffset", "m", 0.01, Round::nearest, -5000, 0, {}, {}};
-const ValueDe kYSensorOffset{"YSensorOffset", "m", 0.01, Round::nearest, -1000, 1000, {}, {}};
-const ValueDe kZSensorOffset{"ZSensorOffset", "m", 0.01, Round::nearest, 0, 1000, {}, {}};
-const ValueDe kSensorHeight{"SensorHeight", "m", 0.01, Round::nearest, -5000, 5000, {}, {}};
-}  // namespace v1de
-
-namespace v2de {
-// ETSI-ITS-CDD V2.1.1: bins "<= n x unit and > (n-1) x unit" (ceil) with out-of-range codes.
-const ValueDe kLatitude{"Latitude", "deg", 1e-7, Round::nearest, -900000000, 900000000, {}, {}};
-const ValueDe kLongitude{"Longitude", "deg", 1e-7, Round::nearest, -1800000000, 1800000000, {}, {}};
-const ValueDe kAltitude{"AltitudeValue", "m", 0.01, Round::ceil, -99999, 799999, -100000, 800000};
-const ValueDe kCoordinateLarge{"CartesianCoordinateLarge", "m", 0.01, Round::ceil, -131071, 131070, -131072, 131071};
-const ValueDe kCoordinate{"CartesianCoordinate", "m", 0.01, Round::ceil, -32767, 32766, -32768, 32767};
-const ValueDe kCoordinateSmall{"CartesianCoordinateSmall", "m", 0.01, Round::ceil, -3093, 1000, -3094, 1001};
-const ValueDe kVelocity{"VelocityComponentValue", "m/s", 0.01, Round::ceil, -16382, 16381, -16383, 16382};
-const ValueDe kAccel{"AccelerationValue", "m/s^2", 0.1, Round::ceil, -159, 159, -160, 160};
-const ValueDe kDimension{"ObjectDimensionValue", "m", 0.1, Round::ceil, 1, 254, {}, 255};
-const ValueDe kAngularVelocity{"CartesianAngularVelocityComponentValue", "deg/s", 1, Round::ceil, -254, 254, -255, 255};
-const ValueDe kDeltaTime{"DeltaTimeMilliSecondSigned", "ms", 1, Round::ceil, -2047, 2046, -2048, 2047};
-// PerceivedObject.objectAge is DeltaTimeMilliSecondSigned (0..2047): a negative age is an error.
-const ValueDe kObjectAge{"objectAge (DeltaTimeMilliSecondSigned (0..2047))", "ms", 1, Round::ceil, 0, 2046, {}, 2047};
-const ValueDe kStandardLength12b{"StandardLength12b", "m", 0.1, Round::nearest, 0, 4095, {}, {}};
-}  // namespace v2de
+namespace v1de = de::v1;
+namespace v2de = de::v2;
 
 /// Percent DEs (v1 ClassConfidence / ObjectConfidence / FreeSpaceConfidence,
 /// v2 ConfidenceLevel): 1..100 from a probability (0 -> 1, the smallest);
@@ -285,7 +243,7 @@ std::optional<std::int64_t> lookup(const std::vector<Named>& names, std::string_
   return std::nullopt;
 }
 
-constexpr std::int64_t kTimestampMax = 4398046511103;  // TimestampIts (0..4398046511103)
+constexpr std::int64_t kTimestampMax = de::v2::kTimestampIts.max;
 
 /// ReferencePosition (same type in both versions: ITS-Container V1.3.1 / CDD 2.1.1).
 template <class RP>
