@@ -43,10 +43,6 @@ std::optional<double> percent(std::int64_t c) {
   return static_cast<double>(c) / 100.0;
 }
 
-Measured measured(std::int64_t v, double unit, Conf conf, bool out_of_range = false) {
-  return Measured{static_cast<double>(v) * unit, conf, out_of_range};
-}
-
 /// A value DE with its confidence; nullopt for the DE's unavailable code.
 std::optional<Measured> measured(std::int64_t v, const de::Value& d, Conf conf) {
   if (v == d.unavailable) return std::nullopt;

@@ -106,6 +106,21 @@ std::optional<cpm::capture::GnAddress> parse_gn_address(const json& a, const std
   return g;
 }
 
+// --cpm-containers-length and --cdd, else what the input showed (a cpm-dump line, the JER's names), else
+// the defaults: without the extension bit, CDD 2.1.1.
+cpm::EncodeOptions encode_options(const Options& o, std::optional<cpm::CpmContainersLength> seen_form,
+                                  std::optional<cpm::Cdd> seen_cdd) {
+  cpm::EncodeOptions eo;
+  eo.strict = o.strict;
+  eo.cpm_containers_length = o.form ? (*o.form == "with-extension-bit" ? cpm::CpmContainersLength::WithExtensionBit
+                                                                       : cpm::CpmContainersLength::WithoutExtensionBit)
+                                    : seen_form.value_or(cpm::CpmContainersLength::WithoutExtensionBit);
+  eo.cdd = o.cdd == "2.4.1"   ? cpm::Cdd::V2_4_1
+           : o.cdd == "2.1.1" ? cpm::Cdd::V2_1_1
+                              : seen_cdd.value_or(cpm::Cdd::V2_1_1);
+  return eo;
+}
+
 class Crafter {
  public:
   explicit Crafter(const Options& o) : opt_(o) {}
@@ -194,16 +209,7 @@ class Crafter {
       r.message = std::move(*p.message);
     }
     it.message = std::move(*r.message);
-    cpm::EncodeOptions eo;
-    eo.strict = opt_.strict;
-    eo.cpm_containers_length =
-        opt_.form ? (*opt_.form == "with-extension-bit" ? cpm::CpmContainersLength::WithExtensionBit
-                                                        : cpm::CpmContainersLength::WithoutExtensionBit)
-                  : it.form.value_or(cpm::CpmContainersLength::WithoutExtensionBit);
-    eo.cdd = opt_.cdd == "2.4.1"   ? cpm::Cdd::V2_4_1
-             : opt_.cdd == "2.1.1" ? cpm::Cdd::V2_1_1
-                                   : it.cdd.value_or(cpm::Cdd::V2_1_1);
-    auto e = cpm::encode(it.message, eo);
+    auto e = cpm::encode(it.message, encode_options(opt_, it.form, it.cdd));
     for (auto& w : e.warnings)
       std::fprintf(stderr, "cpm-craft: %s: %s (encoded anyway)\n", where.c_str(), w.to_string().c_str());
     if (!e) throw Failure{kInvalid, where + ": " + e.error->to_string() + (opt_.strict ? " (--strict)" : "")};
@@ -311,16 +317,6 @@ void emit(const Options& o, const std::string& data) {
 
 // ------------------------------------------------ --from cpm --to-version --
 
-cpm::EncodeOptions encode_options(const Options& o, std::optional<cpm::CpmContainersLength> seen) {
-  cpm::EncodeOptions eo;
-  eo.strict = o.strict;
-  eo.cpm_containers_length = o.form ? (*o.form == "with-extension-bit" ? cpm::CpmContainersLength::WithExtensionBit
-                                                                       : cpm::CpmContainersLength::WithoutExtensionBit)
-                                    : seen.value_or(cpm::CpmContainersLength::WithoutExtensionBit);
-  eo.cdd = o.cdd == "2.4.1" ? cpm::Cdd::V2_4_1 : cpm::Cdd::V2_1_1;
-  return eo;
-}
-
 // One CPM translated and encoded; its losses on stderr. Throws Failure for what stops the run.
 class Translator {
  public:
@@ -344,7 +340,7 @@ class Translator {
                    opt_.lossy ? " (--lossy)" : "");
       lost = true;
     }
-    auto e = cpm::encode(*x.message, encode_options(opt_, r.cpm_containers_length));
+    auto e = cpm::encode(*x.message, encode_options(opt_, r.cpm_containers_length, std::nullopt));
     for (auto& w : e.warnings)
       std::fprintf(stderr, "cpm-craft: %s: %s (encoded anyway)\n", where.c_str(), w.to_string().c_str());
     if (!e) throw Failure{kInvalid, where + ": " + e.error->to_string() + (opt_.strict ? " (--strict)" : "")};
