@@ -77,6 +77,19 @@ CaptureOpenResult CaptureReader::open_stream(std::FILE* file, const std::string&
     return result;
   }
   impl->pcap.reset(p);
+  // libpcap sizes its frame buffer from each record's claimed length, up to
+  // the link type's maximum: 128 MiB for D-Bus, 8 MiB for EBHSCR, 256 KiB for
+  // the rest. A few hundred bytes of a D-Bus "capture" would make it allocate
+  // 128 MiB before finding the file short, and neither carries ITS packets.
+  // (libpcap 1.10 gives all of a pcapng's interfaces the first one's type.)
+  const int linktype = pcap_datalink(p);
+  if (linktype == DLT_DBUS || linktype == DLT_EBHSCR) {
+    result.error = name + ": cannot open capture: link type " + std::to_string(linktype) + " (" +
+                   (linktype == DLT_DBUS ? "D-Bus" : "EBHSCR") +
+                   ") carries no ITS packets, and its frames may claim up to " +
+                   (linktype == DLT_DBUS ? "128" : "8") + " MiB each";
+    return result;  // impl's pcap_t closes the file
+  }
   result.reader.emplace(CaptureReader(std::move(impl)));
   return result;
 }

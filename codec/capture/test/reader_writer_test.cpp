@@ -383,6 +383,37 @@ TEST(Pcapng, TruncatedBlock) {
   EXPECT_EQ(opened.reader->error()->rfind("frame 2: truncated", 0), 0u) << *opened.reader->error();
 }
 
+// libpcap would size its buffer from a D-Bus record's claimed length (up to
+// 128 MiB) before finding the file short: such captures are refused at open.
+TEST(LinkTypes, FramesOfManyMegabytesAreRefusedAtOpen) {
+  Bytes pcap = three_frames();
+  pcap[20] = 231;  // DLT_DBUS, little-endian file header
+  pcap[21] = 0;
+  TempFile a(".pcap");
+  a.write(pcap);
+  CaptureOpenResult p = CaptureReader::open(a.path());
+  EXPECT_FALSE(p);
+  EXPECT_EQ(p.error, a.path() + ": cannot open capture: link type 231 (D-Bus) carries no ITS packets, and its "
+                                "frames may claim up to 128 MiB each");
+
+  Bytes idb = pcapng_idb(false);
+  idb[8] = 0x17;  // 279 = DLT_EBHSCR
+  idb[9] = 0x01;
+  TempFile b(".pcapng");
+  b.write(cat({pcapng_shb(), idb, pcapng_epb(1, test::kShbFrame)}));
+  CaptureOpenResult g = CaptureReader::open(b.path());
+  EXPECT_FALSE(g);
+  EXPECT_EQ(g.error, b.path() + ": cannot open capture: link type 279 (EBHSCR) carries no ITS packets, and its "
+                                "frames may claim up to 8 MiB each");
+
+  pcap[20] = 249;  // DLT_USBPCAP: at most 1 MiB, read as before
+  TempFile c(".pcap");
+  c.write(pcap);
+  CaptureOpenResult u = CaptureReader::open(c.path());
+  ASSERT_TRUE(u) << u.error;
+  EXPECT_TRUE(u.reader->next());
+}
+
 // ---- standard input -------------------------------------------------------------------
 
 TEST(Stdin, ReadsAPipe) {
