@@ -86,8 +86,8 @@ CaptureOpenResult CaptureReader::open_stream(std::FILE* file, const std::string&
   if (linktype == DLT_DBUS || linktype == DLT_EBHSCR) {
     result.error = name + ": cannot open capture: link type " + std::to_string(linktype) + " (" +
                    (linktype == DLT_DBUS ? "D-Bus" : "EBHSCR") +
-                   ") carries no ITS packets, and its frames may claim up to " +
-                   (linktype == DLT_DBUS ? "128" : "8") + " MiB each";
+                   ") carries no ITS packets, and its frames may claim up to " + (linktype == DLT_DBUS ? "128" : "8") +
+                   " MiB each";
     return result;  // impl's pcap_t closes the file
   }
   result.reader.emplace(CaptureReader(std::move(impl)));

@@ -393,8 +393,9 @@ TEST(LinkTypes, FramesOfManyMegabytesAreRefusedAtOpen) {
   a.write(pcap);
   CaptureOpenResult p = CaptureReader::open(a.path());
   EXPECT_FALSE(p);
-  EXPECT_EQ(p.error, a.path() + ": cannot open capture: link type 231 (D-Bus) carries no ITS packets, and its "
-                                "frames may claim up to 128 MiB each");
+  EXPECT_EQ(p.error, a.path() +
+                         ": cannot open capture: link type 231 (D-Bus) carries no ITS packets, and its "
+                         "frames may claim up to 128 MiB each");
 
   Bytes idb = pcapng_idb(false);
   idb[8] = 0x17;  // 279 = DLT_EBHSCR
@@ -403,8 +404,9 @@ TEST(LinkTypes, FramesOfManyMegabytesAreRefusedAtOpen) {
   b.write(cat({pcapng_shb(), idb, pcapng_epb(1, test::kShbFrame)}));
   CaptureOpenResult g = CaptureReader::open(b.path());
   EXPECT_FALSE(g);
-  EXPECT_EQ(g.error, b.path() + ": cannot open capture: link type 279 (EBHSCR) carries no ITS packets, and its "
-                                "frames may claim up to 8 MiB each");
+  EXPECT_EQ(g.error, b.path() +
+                         ": cannot open capture: link type 279 (EBHSCR) carries no ITS packets, and its "
+                         "frames may claim up to 8 MiB each");
 
   pcap[20] = 249;  // DLT_USBPCAP: at most 1 MiB, read as before
   TempFile c(".pcap");
