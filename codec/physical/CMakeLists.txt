@@ -15,6 +15,7 @@ if(CPM_BUILD_TESTS)
   target_link_libraries(cpm_physical_tests PRIVATE cpm_physical cpm::testkit GTest::gtest GTest::gtest_main rapidcheck rapidcheck_gtest)
   target_compile_options(cpm_physical_tests PRIVATE -Wall -Wextra)
   target_compile_definitions(cpm_physical_tests PRIVATE CPM_INTEROP_DIR="${_interop}")
+  target_include_directories(cpm_physical_tests PRIVATE src)  # offset_point.hpp, to build v1 offsets as the writer does
   include(GoogleTest)
   gtest_discover_tests(cpm_physical_tests TEST_PREFIX "physical." DISCOVERY_TIMEOUT 60
                        PROPERTIES ENVIRONMENT "RC_PARAMS=max_success=300")

@@ -52,6 +52,12 @@ ov=$vectors/erlang-checked-v1-2objects.uper
 check "interop v1 vehicle: the speed reported" grep -q "originatingVehicleContainer.speed.speedValue: dropped" "$tmp/err"
 check "interop v1 vehicle --lossy" test "$(status "$craft" --from cpm "$ov" --to-version 2 --timestamp-ms $t --lossy -o "$tmp/o2.uper")" = 0
 check "interop v1 vehicle --lossy: decodes" test "$(status "$dump" "$tmp/o2.uper")" = 0
+# Its circular sensor area (not radial) becomes a v2 circular shape and comes back the same.
+check "interop v1 vehicle: the circular area as a v2 shape" grep -q "perceptionRegionShape: circular" <("$dump" "$tmp/o2.uper" --format text)
+check "interop v1 vehicle: no sensor field lost" test -z "$(grep sensorInformationContainer "$tmp/err")"
+"$craft" --from cpm "$tmp/o2.uper" --to-version 1 --lossy -o "$tmp/o1.uper" 2>/dev/null
+sensors() { "$dump" "$1" --format text | sed -n '/sensorInformationContainer/,/perceivedObjectContainer/p'; }
+check "interop v1 vehicle -> v2 -> v1: the same sensors" cmp -s <(sensors "$ov") <(sensors "$tmp/o1.uper")
 
 # A capture: frame for frame, with the frames' times, GN source and BTP port kept.
 "$dump" "$v1" --format jer >"$tmp/one.json"

@@ -54,6 +54,8 @@ inline constexpr Value kXSensorOffset{"XSensorOffset", "m", 0.01, Round::nearest
 inline constexpr Value kYSensorOffset{"YSensorOffset", "m", 0.01, Round::nearest, -1000, 1000};
 inline constexpr Value kZSensorOffset{"ZSensorOffset", "m", 0.01, Round::nearest, 0, 1000};
 inline constexpr Value kSensorHeight{"SensorHeight", "m", 0.01, Round::nearest, -5000, 5000};
+/// OffsetPoint node-XY / node-Z (DSRC Offset-B10 .. Offset-B16; the writer picks the narrowest).
+inline constexpr Value kNodeOffset{"Offset-B16", "m", 0.01, Round::nearest, -32768, 32767};
 }  // namespace v1
 
 namespace v2 {

@@ -28,6 +28,7 @@
 
 #include "cpm/confidence.hpp"
 #include "cpm/de.hpp"
+#include "offset_point.hpp"
 
 namespace cpm::physical {
 
@@ -644,9 +645,12 @@ cpm::v1::CPM build_v1(const physical::v1::Cpm& c) {
           ar.verticalOpeningAngleEnd = angle_code(s.vertical->second, Round::nearest);
         }
         if (s.has_mounting) {
-          if (s.mx != 0 || s.my != 0)
-            fail(member(s.path, "mounting_m"),
-                 "a v1 stationary sensor carries only its height (mounting_m.z -> sensorHeight); x and y must be 0");
+          // x, y East/North of the reference position as sensorPositionOffset, z as sensorHeight.
+          if (s.mx != 0 || s.my != 0) {
+            const std::int64_t x = quantise(v1de::kNodeOffset, s.mx, member(s.path, "mounting_m.x"));
+            const std::int64_t y = quantise(v1de::kNodeOffset, s.my, member(s.path, "mounting_m.y"));
+            ar.sensorPositionOffset = OffsetPoint{detail::node_xy(x, y), std::nullopt};
+          }
           if (s.has_mz) ar.sensorHeight = quantise(v1de::kSensorHeight, s.mz, member(s.path, "mounting_m.z"));
         }
         si.detectionArea = ar;

@@ -23,6 +23,7 @@
 #include "cpm/v1/schema.hpp"
 #include "cpm/v2/schema.hpp"
 #include "cpm/view.hpp"
+#include "offset_point.hpp"
 #include "walk.hpp"
 
 namespace cpm::translate {
@@ -89,6 +90,14 @@ struct Class {
   std::optional<std::int64_t> group_size;
 };
 
+/// v1 MatchedPosition / v2 MapPosition: lane id, longitudinal lane position (0.1 m code) and its 95 %
+/// half-width (m; +inf outOfRange; nullopt unavailable).
+struct MapPos {
+  std::optional<std::int64_t> lane;
+  std::optional<std::int64_t> longitudinal;
+  std::optional<double> conf;
+};
+
 struct Object {
   std::string path;
   std::optional<std::int64_t> id;
@@ -100,6 +109,41 @@ struct Object {
   std::vector<Class> classes;
   std::optional<double> quality;
   std::vector<std::int64_t> sensor_ids;
+  std::optional<MapPos> map_position;
+};
+
+/// Offsets in cm East/North of the reference position: v1 OffsetPoint, v2 CartesianPosition3d.
+struct Point {
+  std::int64_t x = 0, y = 0;
+  std::optional<std::int64_t> z;
+};
+
+/// A sensor area other than radial, in the codes both versions share: v1 AreaCircular / AreaEllipse /
+/// AreaRectangle / AreaPolygon, v2 CircularShape / EllipticalShape / RectangularShape / PolygonalShape.
+/// Lengths in 0.1 m (v1 Radius, SemiRangeLength; v2 StandardLength12b). The height in v2's terms: the
+/// solid rises `height` from the reference point; v1's semiHeight is half of it about the centre.
+struct Area {
+  std::string kind;  ///< "circular", "elliptical", "rectangular", "polygonal"
+  std::optional<Point> centre;
+  std::int64_t major = 0, minor = 0;        ///< radius / semi-major / semi-length; semi-minor / semi-breadth
+  std::optional<std::int64_t> orientation;  ///< WGS84AngleValue; nullopt: v1 3601 (unavailable), v2 absent
+  std::optional<std::int64_t> height;       ///< 0.1 m
+  std::vector<Point> points;                ///< polygon corners, the reference point added
+};
+
+/// A vehicle sensor's further radial shape (v1 VehicleSensorProperties, v2 RadialShapeDetails), as codes.
+struct Radial {
+  std::string path;
+  std::int64_t range = 0, start = 0, end = 0;
+  std::optional<std::int64_t> vertical_start, vertical_end;
+};
+
+/// v1 TrailerData / v2 TrailerData (whose overhangs and width the TS's TrailerDataSet leaves ABSENT), as codes.
+struct Trailer {
+  std::string path;
+  std::int64_t ref_point = 0, hitch = 0;
+  std::optional<std::int64_t> front, rear, width;
+  std::optional<std::array<std::int64_t, 2>> angle;  ///< CartesianAngle {value, confidence}
 };
 
 struct Sensor {
@@ -112,6 +156,9 @@ struct Sensor {
   std::optional<double> mx, my, mz;
   std::optional<double> region_confidence;  ///< NaN: unavailable(101)
   bool shadowing_applies = true;
+  std::int64_t ref_point = 0;  ///< a vehicle sensor's reference point: v1 refPointId (DEFAULT 0), v2 refPointId
+  std::optional<Area> shape;   ///< area kinds other than radial
+  std::vector<Radial> more;    ///< a vehicle sensor's radial shapes after the first
 };
 
 struct Neutral {
@@ -126,6 +173,7 @@ struct Neutral {
   std::optional<Value> speed;  ///< v1 only
   /// Originating vehicle pitch and roll: CartesianAngle {value, confidence}, the same DE in both versions.
   std::optional<std::array<std::int64_t, 2>> pitch, roll;
+  std::vector<Trailer> trailers;
   physical::OriginatingRsu rsu_ids;
   std::vector<Sensor> sensors;
   std::vector<Object> objects;
@@ -135,6 +183,8 @@ struct Neutral {
   bool objects_readable = true;
   /// Source paths the reader already knows the target cannot hold, and why.
   std::map<std::string, std::string> left_out;
+  /// Source paths whose translation has to fill in a mandatory value the source does not give, and what.
+  std::map<std::string, std::string> filled_in;
 };
 
 std::string key_of(const char* what, std::optional<std::int64_t> id, std::map<std::string, int>& seen) {
@@ -487,6 +537,229 @@ void object_vector_facts(Reading& r, const std::string& key, const Object& o, co
         r.facts[key + vn[k] + comp[i] + ".outOfRange"] = Fact{at(f.vec[k][i]), kNaN, "yes", 0, false, false};
 }
 
+// ------------------------------------- areas, further radial shapes, trailers, map positions --
+
+namespace dt = cpm::physical::detail;
+
+/// v1 OffsetPoint at `path`, its leaves used; nullopt for node-LatLon / regional (excluded by its constraint).
+std::optional<Point> offset_v1(Reading& r, const std::string& path, const cpm::v1::OffsetPoint& p) {
+  auto xy = dt::node_xy_cm(p.nodeOffsetPointxy);
+  if (!xy) return std::nullopt;
+  const std::string xp = m1(m1(path, "nodeOffsetPointxy"), dt::node_xy_name(p.nodeOffsetPointxy));
+  r.use(m1(xp, "x"));
+  r.use(m1(xp, "y"));
+  Point out{(*xy)[0], (*xy)[1], std::nullopt};
+  if (p.nodeOffsetPointZ) {
+    out.z = dt::node_z_cm(*p.nodeOffsetPointZ);
+    r.use(m1(m1(path, "nodeOffsetPointZ"), dt::node_z_name(*p.nodeOffsetPointZ)));
+  }
+  return out;
+}
+
+cpm::v1::OffsetPoint offset_point(const Point& p) {
+  cpm::v1::OffsetPoint o;
+  o.nodeOffsetPointxy = dt::node_xy(p.x, p.y);
+  if (p.z) o.nodeOffsetPointZ = dt::node_z(*p.z);
+  return o;
+}
+
+Point position_v2(Reading& r, const std::string& path, const cpm::v2::CartesianPosition3d& p) {
+  r.use(m1(path, "xCoordinate"));
+  r.use(m1(path, "yCoordinate"));
+  if (p.zCoordinate) r.use(m1(path, "zCoordinate"));
+  return Point{p.xCoordinate, p.yCoordinate, p.zCoordinate};
+}
+
+cpm::v2::CartesianPosition3d position(const Point& p) { return {p.x, p.y, p.z}; }
+
+/// v1 carries a height for ellipses and rectangles only (semiHeight).
+bool v1_has_height(const Area& a) { return a.kind == "elliptical" || a.kind == "rectangular"; }
+
+/// An area's facts, all at the area's path. A v1 centre's z under a semiHeight moves by its rounding.
+void area_facts(Reading& r, const std::string& key, const std::string& path, const Area& a, int version) {
+  const std::string k = key + ".area";
+  r.text(k, path, a.kind);
+  auto point = [&](const std::string& pk, const Point& p, double z_unit) {
+    r.num(pk + ".x", path, p.x * 0.01, 0.01);
+    r.num(pk + ".y", path, p.y * 0.01, 0.01);
+    if (p.z) r.num(pk + ".z", path, *p.z * 0.01, z_unit);
+  };
+  if (a.centre) point(k + ".centre", *a.centre, version == 1 && a.height ? 0.06 : 0.01);
+  if (a.kind != "polygonal") r.num(k + ".major", path, a.major * 0.1, 0.1);
+  if (a.kind == "elliptical" || a.kind == "rectangular") r.num(k + ".minor", path, a.minor * 0.1, 0.1);
+  if (a.orientation) r.num(k + ".orientation", path, *a.orientation * 0.1, 0.1, true);
+  if (a.height) r.num(k + ".height", path, *a.height * 0.1, version == 1 ? 0.2 : 0.1);
+  for (std::size_t i = 0; i < a.points.size(); ++i) point(k + ".point[" + std::to_string(i) + "]", a.points[i], 0.01);
+}
+
+/// Why the target version cannot hold the area, if it cannot.
+std::optional<std::string> area_misfit(const Area& a, int to_version) {
+  // v2 CartesianCoordinate keeps -32768 / 32767 for out of range; v1's Offset-B16 is all values.
+  const std::int64_t lo = to_version == 2 ? -32767 : -32768, hi = to_version == 2 ? 32766 : 32767;
+  auto fits = [&](const Point& p) {
+    return p.x >= lo && p.x <= hi && p.y >= lo && p.y <= hi && (!p.z || (*p.z >= lo && *p.z <= hi));
+  };
+  const std::string beyond =
+      std::string(" is beyond CPM v") + std::to_string(to_version) + "'s " +
+      (to_version == 2 ? "CartesianCoordinate (-327.67 .. 327.66 m)" : "Offset-B16 (+-327.68 m)");
+  if (a.centre) {
+    Point c = *a.centre;
+    if (to_version == 1 && a.height && v1_has_height(a)) c.z = c.z.value_or(0) + *a.height * 5;
+    if (!fits(c)) return "the area's centre" + beyond;
+  }
+  for (const auto& p : a.points)
+    if (!fits(p)) return "a polygon corner" + beyond;
+  if (to_version == 2)
+    for (auto [v, what] : {std::pair{a.major, "its radius or semi-major length"},
+                           std::pair{a.minor, "its semi-minor length"}, std::pair{a.height.value_or(0), "its height"}})
+      if (v > 4095) return std::string(what) + " " + show(v * 0.1) + " m is beyond v2's StandardLength12b (409.5 m)";
+  return std::nullopt;
+}
+
+cpm::v1::DetectionArea area_v1(const Area& a) {
+  std::optional<Point> c = a.centre;
+  std::optional<std::int64_t> semi;
+  if (a.height && v1_has_height(a)) {  // v1: half the height about the centre
+    semi = (*a.height + 1) / 2;
+    Point q = c.value_or(Point{});
+    q.z = q.z.value_or(0) + *a.height * 5;
+    c = q;
+  }
+  std::optional<cpm::v1::OffsetPoint> oc;
+  if (c) oc = offset_point(*c);
+  const std::int64_t orientation = a.orientation.value_or(3601);
+  if (a.kind == "circular") return cpm::v1::AreaCircular{oc, a.major};
+  if (a.kind == "elliptical") return cpm::v1::AreaEllipse{oc, a.minor, a.major, orientation, semi};
+  if (a.kind == "rectangular") return cpm::v1::AreaRectangle{oc, a.major, a.minor, orientation, semi};
+  cpm::v1::AreaPolygon p;
+  for (const auto& q : a.points) p.polyPointList.push_back(offset_point(q));
+  return p;
+}
+
+cpm::v2::Shape area_v2(const Area& a) {
+  std::optional<cpm::v2::CartesianPosition3d> c;
+  if (a.centre) c = position(*a.centre);
+  if (a.kind == "circular") return cpm::v2::CircularShape{c, a.major, a.height};
+  if (a.kind == "elliptical") return cpm::v2::EllipticalShape{c, a.major, a.minor, a.orientation, a.height};
+  if (a.kind == "rectangular") return cpm::v2::RectangularShape{c, a.major, a.minor, a.orientation, a.height};
+  cpm::v2::PolygonalShape p;
+  for (const auto& q : a.points) p.polygon.push_back(position(q));
+  p.height = a.height;
+  return p;
+}
+
+/// A further radial shape's facts (as the first one's, under "shape[k]") and codes.
+template <class D>
+Radial further_radial(Reading& r, const std::string& key, const std::string& path, const D& d) {
+  Sensor scratch;
+  radial_area(r, key, path, d, scratch);
+  return Radial{path,
+                d.range,
+                d.horizontalOpeningAngleStart,
+                d.horizontalOpeningAngleEnd,
+                d.verticalOpeningAngleStart,
+                d.verticalOpeningAngleEnd};
+}
+
+/// The trailers of an originating vehicle: v1 trailerDataContainer, v2 trailerDataSet.
+template <class T>
+void read_trailers(Reading& r, const std::string& path, const std::vector<T>& list, int to_version, Neutral& n) {
+  const int from = std::is_same_v<T, cpm::v1::TrailerData> ? 1 : 2;
+  for (std::size_t k = 0; k < list.size(); ++k) {
+    const auto& t = list[k];
+    const std::string tp = e1(path, k);
+    const std::string key = "trailer[" + std::to_string(k) + "]";
+    Trailer out;
+    out.path = tp;
+    out.ref_point = t.refPointId;
+    out.hitch = t.hitchPointOffset;
+    r.num(key + ".refPointId", m1(tp, "refPointId"), static_cast<double>(t.refPointId), 0);
+    r.num(key + ".hitchPointOffset", m1(tp, "hitchPointOffset"), t.hitchPointOffset * 0.1, 0.1);
+    auto opt = [&](const char* name, std::optional<std::int64_t> v, std::optional<std::int64_t>& to) {
+      if (!v) return;
+      to = *v;
+      r.num(key + "." + name, m1(tp, name), *v * 0.1, 0.1);
+    };
+    if constexpr (std::is_same_v<T, cpm::v1::TrailerData>) {
+      opt("frontOverhang", t.frontOverhang, out.front);
+      opt("rearOverhang", t.rearOverhang, out.rear);
+      vehicle_angle(r, key + ".hitchAngle", m1(tp, "hitchAngle"), t.hitchAngle, out.angle);
+    } else {
+      opt("frontOverhang", t.frontOverhang, out.front);
+      opt("rearOverhang", t.rearOverhang, out.rear);
+      vehicle_angle(r, key + ".hitchAngle", m1(tp, "hitchAngle"), std::optional{t.hitchAngle}, out.angle);
+    }
+    opt("trailerWidth", t.trailerWidth, out.width);
+    if (to_version != from) {
+      if (to_version == 1 && k >= 2)
+        n.left_out[tp] = "v1's trailerDataContainer holds at most 2 trailers";
+      else if (to_version == 1 && out.hitch > 100)
+        n.left_out[tp] = "hitchPointOffset " + show(out.hitch * 0.1) + " m is beyond v1's HitchPointOffset (10 m)";
+      else if (to_version == 1 && ((out.front && *out.front > 50) || (out.rear && *out.rear > 150)))
+        n.left_out[tp] = "an overhang is beyond v1's FrontOverhang (5 m) / RearOverhang (15 m)";
+      else if (to_version == 1 && !(out.front && out.rear))
+        n.filled_in[tp] = "v1's frontOverhang and rearOverhang are mandatory and the trailer has none: written as 0";
+    }
+    if (!n.left_out.count(tp)) n.trailers.push_back(out);
+  }
+}
+
+/// v1 MatchedPosition / v2 MapPosition. LongitudinalLanePositionConfidence: v1 0.01 m (101 outOfRange,
+/// 102 unavailable), v2 0.1 m (1022, 1023).
+template <class M>
+void read_map_position(Reading& r, const std::string& key, const std::string& path, const M& m, Object& ob,
+                       int to_version, Neutral& n) {
+  constexpr bool v1 = std::is_same_v<M, cpm::v1::MatchedPosition>;
+  MapPos out;
+  r.text(key + ".mapPosition", path, "yes");
+  const auto& lane = [&]() -> const auto& {
+    if constexpr (v1)
+      return m.laneID;
+    else
+      return m.laneId;
+  }
+  ();
+  if (lane) {
+    out.lane = *lane;
+    r.num(key + ".mapPosition.laneId", m1(path, v1 ? "laneID" : "laneId"), static_cast<double>(*lane), 0);
+  }
+  if (m.longitudinalLanePosition) {
+    const std::string lp = m1(path, "longitudinalLanePosition");
+    const auto& l = *m.longitudinalLanePosition;
+    out.longitudinal = l.longitudinalLanePositionValue;
+    r.num(key + ".mapPosition.longitudinal", m1(lp, "longitudinalLanePositionValue"),
+          l.longitudinalLanePositionValue * 0.1, 0.1);
+    const std::int64_t c = l.longitudinalLanePositionConfidence;
+    const double unit = v1 ? 0.01 : 0.1;
+    const std::int64_t out_of_range = v1 ? 101 : 1022;
+    const std::string cp = m1(lp, "longitudinalLanePositionConfidence");
+    r.use(cp);
+    if (c < out_of_range)
+      out.conf = c * unit;
+    else if (c == out_of_range)
+      out.conf = kInf;
+    if (out.conf) r.num(key + ".mapPosition.longitudinal.conf95", cp, *out.conf, unit);
+  }
+  if constexpr (!v1) {
+    if (m.connectionId)
+      r.num(key + ".mapPosition.connectionId", m1(path, "connectionId"), static_cast<double>(*m.connectionId), 0);
+  }
+  if (v1 && to_version == 2 && !out.lane) {  // MapPosition: exactly one of laneId and connectionId
+    n.left_out[path] = "v2's MapPosition needs a laneId (or connectionId), and this matchedPosition has no laneID";
+    return;
+  }
+  ob.map_position = out;
+}
+
+std::int64_t lane_confidence(const std::optional<double>& conf, int version) {
+  const double unit = version == 1 ? 0.01 : 0.1;
+  const std::int64_t out_of_range = version == 1 ? 101 : 1022;
+  if (!conf) return out_of_range + 1;
+  if (std::isinf(*conf)) return out_of_range;
+  const auto c = static_cast<std::int64_t>(std::ceil(*conf / unit - 1e-7));
+  return std::min(c, out_of_range);
+}
+
 Reading read_v1(const cpm::v1::CPM& m, const Options& o, Neutral& n) {
   Reading r;
   auto view = cpm::view(m);
@@ -544,6 +817,8 @@ Reading read_v1(const cpm::v1::CPM& m, const Options& o, Neutral& n) {
       if (v->driveDirection && *v->driveDirection == cpm::v1::DriveDirection{0}) r.use(m1(ov, "driveDirection"));
       vehicle_angle(r, "originatingVehicle.pitch", m1(ov, "pitchAngle"), v->pitchAngle, n.pitch);
       vehicle_angle(r, "originatingVehicle.roll", m1(ov, "rollAngle"), v->rollAngle, n.roll);
+      if (v->trailerDataContainer)
+        read_trailers(r, m1(ov, "trailerDataContainer"), *v->trailerDataContainer, o.to_version, n);
     } else if (const auto* rsu = std::get_if<cpm::v1::OriginatingRSUContainer>(&*p.stationDataContainer)) {
       const std::string rc = m1(sd, "originatingRSUContainer");
       n.rsu = true;
@@ -585,7 +860,9 @@ Reading read_v1(const cpm::v1::CPM& m, const Options& o, Neutral& n) {
       if (const auto* v = std::get_if<cpm::v1::VehicleSensor>(&s.detectionArea)) {
         const std::string vp = m1(da, "vehicleSensor");
         out.area = "vehicle";
-        if (!v->refPointId || *v->refPointId == 0) r.use(m1(vp, "refPointId"));
+        out.ref_point = v->refPointId.value_or(0);
+        if (out.ref_point != 0) r.num(key + ".refPointId", m1(vp, "refPointId"), static_cast<double>(out.ref_point), 0);
+        r.use(m1(vp, "refPointId"));
         out.mx = v->xSensorOffset * 0.01;
         out.my = v->ySensorOffset * 0.01;
         r.num(key + ".mounting.x", m1(vp, "xSensorOffset"), *out.mx, 0.01);
@@ -594,17 +871,96 @@ Reading read_v1(const cpm::v1::CPM& m, const Options& o, Neutral& n) {
           out.mz = *v->zSensorOffset * 0.01;
           r.num(key + ".mounting.z", m1(vp, "zSensorOffset"), *out.mz, 0.01);
         }
-        if (!v->vehicleSensorPropertyList.empty()) {
-          const auto& pr = v->vehicleSensorPropertyList[0];
-          radial_area(r, key, e1(m1(vp, "vehicleSensorPropertyList"), 0), pr, out);
+        const auto& list = v->vehicleSensorPropertyList;
+        const std::string lp = m1(vp, "vehicleSensorPropertyList");
+        if (!list.empty()) radial_area(r, key, e1(lp, 0), list[0], out);
+        for (std::size_t k = 1; k < list.size(); ++k) {
+          out.more.push_back(further_radial(r, key + ".shape[" + std::to_string(k) + "]", e1(lp, k), list[k]));
+          if (o.to_version == 2 && list[k].range > 4095)
+            n.left_out[e1(lp, k)] =
+                "range " + show(list[k].range * 0.1) + " m is beyond v2's StandardLength12b (409.5 m)";
         }
       } else if (const auto* a = std::get_if<cpm::v1::AreaRadial>(&s.detectionArea)) {
         const std::string ap = m1(da, "stationarySensorRadial");
         out.area = "stationary";
         radial_area(r, key, ap, *a, out);
+        if (a->sensorPositionOffset) {  // East/North of the reference position, as v2's shapeReferencePoint
+          if (auto q = offset_v1(r, m1(ap, "sensorPositionOffset"), *a->sensorPositionOffset)) {
+            out.mx = q->x * 0.01;
+            out.my = q->y * 0.01;
+            if (q->x != 0) r.num(key + ".mounting.x", m1(ap, "sensorPositionOffset"), *out.mx, 0.01);
+            if (q->y != 0) r.num(key + ".mounting.y", m1(ap, "sensorPositionOffset"), *out.my, 0.01);
+            if (q->z && !a->sensorHeight) {
+              out.mz = *q->z * 0.01;
+              r.num(key + ".mounting.z", m1(ap, "sensorPositionOffset"), *out.mz, 0.01);
+            } else if (q->z && *q->z != *a->sensorHeight) {
+              r.text(key + ".sensorPositionOffset.z", m1(ap, "sensorPositionOffset"),
+                     show(*q->z * 0.01) + " m beside sensorHeight");
+            }
+          }
+        }
         if (a->sensorHeight) {
           out.mz = *a->sensorHeight * 0.01;
           r.num(key + ".mounting.z", m1(ap, "sensorHeight"), *out.mz, 0.01);
+        }
+      } else if (s.detectionArea.index() >= 2 && s.detectionArea.index() <= 5) {
+        // Polygon, circle, ellipse, rectangle: offsets East/North of the reference position.
+        Area a;
+        std::string ap;
+        bool readable = true;
+        auto centre = [&](const std::optional<cpm::v1::OffsetPoint>& c) {
+          if (!c) return;
+          a.centre = offset_v1(r, m1(ap, "nodeCenterPoint"), *c);
+          readable = readable && a.centre.has_value();
+        };
+        auto semi_height = [&](const auto& area) {
+          a.orientation = area.semiMajorRangeOrientation == 3601
+                              ? std::nullopt
+                              : std::optional<std::int64_t>{area.semiMajorRangeOrientation};
+          r.use(m1(ap, "semiMajorRangeOrientation"));
+          r.use(m1(ap, "semiMajorRangeLength"));
+          r.use(m1(ap, "semiMinorRangeLength"));
+          a.major = area.semiMajorRangeLength;
+          a.minor = area.semiMinorRangeLength;
+          if (area.semiHeight) {  // in v2's terms: from the base, twice as high
+            r.use(m1(ap, "semiHeight"));
+            a.height = *area.semiHeight * 2;
+            Point c = a.centre.value_or(Point{});
+            c.z = c.z.value_or(0) - *area.semiHeight * 10;
+            a.centre = c;
+          }
+        };
+        if (const auto* c = std::get_if<cpm::v1::AreaCircular>(&s.detectionArea)) {
+          ap = m1(da, "stationarySensorCircular");
+          a.kind = "circular";
+          centre(c->nodeCenterPoint);
+          a.major = c->radius;
+          r.use(m1(ap, "radius"));
+        } else if (const auto* e = std::get_if<cpm::v1::AreaEllipse>(&s.detectionArea)) {
+          ap = m1(da, "stationarySensorEllipse");
+          a.kind = "elliptical";
+          centre(e->nodeCenterPoint);
+          semi_height(*e);
+        } else if (const auto* q = std::get_if<cpm::v1::AreaRectangle>(&s.detectionArea)) {
+          ap = m1(da, "stationarySensorRectangle");
+          a.kind = "rectangular";
+          centre(q->nodeCenterPoint);
+          semi_height(*q);
+        } else if (const auto* g = std::get_if<cpm::v1::AreaPolygon>(&s.detectionArea)) {
+          ap = m1(da, "stationarySensorPolygon");
+          a.kind = "polygonal";
+          for (std::size_t k = 0; k < g->polyPointList.size(); ++k) {
+            auto q = offset_v1(r, e1(m1(ap, "polyPointList"), k), g->polyPointList[k]);
+            if (q) a.points.push_back(*q);
+            readable = readable && q.has_value();
+          }
+        }
+        out.area = a.kind;
+        if (readable) {
+          out.shape = a;
+          area_facts(r, key, ap, a, 1);
+          if (o.to_version == 2)
+            if (auto why = area_misfit(a, 2)) n.left_out[sp] = *why;
         }
       }
       if (s.freeSpaceConfidence) {
@@ -699,6 +1055,8 @@ Reading read_v1(const cpm::v1::CPM& m, const Options& o, Neutral& n) {
           r.facts[key + ".class." + cl.canonical] = Fact{ck, vc.confidence.value_or(-1), {}, 0.01, false, false};
         }
       }
+      if (po.matchedPosition)
+        read_map_position(r, key, m1(op, "matchedPosition"), *po.matchedPosition, ob, o.to_version, n);
       n.objects.push_back(ob);
     }
   }
@@ -740,6 +1098,7 @@ Reading read_v2(const cpm::v2::CollectivePerceptionMessage& m, const Options& o,
       n.vehicle = true;
       vehicle_angle(r, "originatingVehicle.pitch", m1(dp, "pitchAngle"), ovc->pitchAngle, n.pitch);
       vehicle_angle(r, "originatingVehicle.roll", m1(dp, "rollAngle"), ovc->rollAngle, n.roll);
+      if (ovc->trailerDataSet) read_trailers(r, m1(dp, "trailerDataSet"), *ovc->trailerDataSet, o.to_version, n);
       r.text("originatingVehicle", dp, "yes");
       r.use(m1(m1(dp, "orientationAngle"), "value"));
       r.use(m1(m1(dp, "orientationAngle"), "confidence"));
@@ -802,7 +1161,10 @@ Reading read_v2(const cpm::v2::CollectivePerceptionMessage& m, const Options& o,
           if (const auto* rs = std::get_if<cpm::v2::RadialShapes>(&*s.perceptionRegionShape)) {
             const std::string rp = m1(shp, "radialShapes");
             out.area = "vehicle";
-            if (rs->refPointId == 0) r.use(m1(rp, "refPointId"));
+            out.ref_point = rs->refPointId;
+            if (out.ref_point != 0)
+              r.num(key + ".refPointId", m1(rp, "refPointId"), static_cast<double>(out.ref_point), 0);
+            r.use(m1(rp, "refPointId"));
             out.mx = rs->xCoordinate * 0.01;
             out.my = rs->yCoordinate * 0.01;
             r.num(key + ".mounting.x", m1(rp, "xCoordinate"), *out.mx, 0.01);
@@ -811,8 +1173,13 @@ Reading read_v2(const cpm::v2::CollectivePerceptionMessage& m, const Options& o,
               out.mz = *rs->zCoordinate * 0.01;
               r.num(key + ".mounting.z", m1(rp, "zCoordinate"), *out.mz, 0.01);
             }
-            if (!rs->radialShapesList.empty()) {
-              radial_area(r, key, e1(m1(rp, "radialShapesList"), 0), rs->radialShapesList[0], out);
+            const auto& list = rs->radialShapesList;
+            const std::string lp = m1(rp, "radialShapesList");
+            if (!list.empty()) radial_area(r, key, e1(lp, 0), list[0], out);
+            for (std::size_t k = 1; k < list.size(); ++k) {
+              out.more.push_back(further_radial(r, key + ".shape[" + std::to_string(k) + "]", e1(lp, k), list[k]));
+              if (o.to_version == 1 && k >= 10)
+                n.left_out[e1(lp, k)] = "v1's vehicleSensorPropertyList holds at most 10";
             }
           } else if (const auto* rd = std::get_if<cpm::v2::RadialShape>(&*s.perceptionRegionShape)) {
             const std::string rp = m1(shp, "radial");
@@ -832,6 +1199,65 @@ Reading read_v2(const cpm::v2::CollectivePerceptionMessage& m, const Options& o,
               }
             }
             radial_area(r, key, rp, *rd, out);
+          } else if (s.perceptionRegionShape->index() <= 3) {
+            // Rectangle, circle, polygon, ellipse: relative to the reference position.
+            Area a;
+            std::string ap;
+            auto centre = [&](const std::optional<cpm::v2::CartesianPosition3d>& c, const char* name) {
+              if (c) a.centre = position_v2(r, m1(ap, name), *c);
+            };
+            auto height = [&](const std::optional<std::int64_t>& h) {
+              if (h) a.height = *h, r.use(m1(ap, "height"));
+            };
+            auto orientation = [&](const std::optional<std::int64_t>& w) {
+              if (w) r.use(m1(ap, "orientation"));
+              if (w && *w != 3601) a.orientation = *w;
+            };
+            if (const auto* c = std::get_if<cpm::v2::CircularShape>(&*s.perceptionRegionShape)) {
+              ap = m1(shp, "circular");
+              a.kind = "circular";
+              centre(c->shapeReferencePoint, "shapeReferencePoint");
+              a.major = c->radius;
+              r.use(m1(ap, "radius"));
+              height(c->height);
+            } else if (const auto* e = std::get_if<cpm::v2::EllipticalShape>(&*s.perceptionRegionShape)) {
+              ap = m1(shp, "elliptical");
+              a.kind = "elliptical";
+              centre(e->shapeReferencePoint, "shapeReferencePoint");
+              a.major = e->semiMajorAxisLength, a.minor = e->semiMinorAxisLength;
+              r.use(m1(ap, "semiMajorAxisLength"));
+              r.use(m1(ap, "semiMinorAxisLength"));
+              orientation(e->orientation);
+              height(e->height);
+            } else if (const auto* q = std::get_if<cpm::v2::RectangularShape>(&*s.perceptionRegionShape)) {
+              ap = m1(shp, "rectangular");
+              a.kind = "rectangular";
+              centre(q->centerPoint, "centerPoint");
+              a.major = q->semiLength, a.minor = q->semiBreadth;
+              r.use(m1(ap, "semiLength"));
+              r.use(m1(ap, "semiBreadth"));
+              orientation(q->orientation);
+              height(q->height);
+            } else if (const auto* g = std::get_if<cpm::v2::PolygonalShape>(&*s.perceptionRegionShape)) {
+              ap = m1(shp, "polygonal");
+              a.kind = "polygonal";
+              std::optional<Point> ref;
+              if (g->shapeReferencePoint) ref = position_v2(r, m1(ap, "shapeReferencePoint"), *g->shapeReferencePoint);
+              for (std::size_t k = 0; k < g->polygon.size(); ++k) {
+                Point q = position_v2(r, e1(m1(ap, "polygon"), k), g->polygon[k]);
+                if (ref) {  // the corners as offsets from the reference position
+                  q.x += ref->x, q.y += ref->y;
+                  if (q.z || ref->z) q.z = q.z.value_or(0) + ref->z.value_or(0);
+                }
+                a.points.push_back(q);
+              }
+              height(g->height);
+            }
+            out.area = a.kind;
+            out.shape = a;
+            area_facts(r, key, ap, a, 2);
+            if (o.to_version == 1)
+              if (auto why = area_misfit(a, 1)) n.left_out[sp] = *why;
           }
         }
         if (s.perceptionRegionConfidence) {
@@ -985,6 +1411,7 @@ Reading read_v2(const cpm::v2::CollectivePerceptionMessage& m, const Options& o,
             r.facts[key + ".class." + cl.canonical] = Fact{ck, vc.confidence.value_or(-1), {}, 0.01, false, false};
           }
         }
+        if (po.mapPosition) read_map_position(r, key, m1(op, "mapPosition"), *po.mapPosition, ob, o.to_version, n);
         n.objects.push_back(ob);
       }
     }
@@ -1107,8 +1534,10 @@ void fill_sensor(const Sensor& in, S& out, int version, bool vehicle) {
     out.horizontal_opening_angle_deg = in.horizontal;
     out.vertical_opening_angle_deg = in.vertical;
     if (in.mx || in.my || in.mz) out.mounting_m = physical::Mounting{in.mx.value_or(0), in.my.value_or(0), in.mz};
-    // A v1 stationary sensor carries its height only (the offset is reported as dropped).
-    if (version == 1 && !vehicle && out.mounting_m) out.mounting_m->x = out.mounting_m->y = 0;
+  } else if (in.shape && version == 1) {
+    // v1's detection area is mandatory: a placeholder radial area, replaced by the shape after the build.
+    out.range_m = 0;
+    out.horizontal_opening_angle_deg = {{0, 0}};
   }
   out.region_confidence = in.region_confidence;
 }
@@ -1257,6 +1686,122 @@ std::vector<std::string> leaves_any(const T& m) {
     return leaves<cpm::v2::schema::CollectivePerceptionMessage>(m);
 }
 
+/// What the physical model does not hold, written into the built message: sensor areas other than
+/// radial, a vehicle sensor's further radial shapes, trailers, objects' map positions. The built
+/// message's sensors and objects are those of `sensor_paths` / `object_paths`, in order.
+void complete(const Neutral& n, Message& target, const std::vector<std::string>& sensor_paths,
+              const std::vector<std::string>& object_paths) {
+  std::map<std::string, const Sensor*> sensors;
+  for (const auto& s : n.sensors) sensors[s.path] = &s;
+  std::map<std::string, const Object*> objects;
+  for (const auto& o : n.objects) objects[o.path] = &o;
+  auto kept = [&](const std::string& path) { return !n.left_out.count(path); };
+  std::visit(
+      [&](auto& t) {
+        using T = std::decay_t<decltype(t)>;
+        constexpr int version = std::is_same_v<T, cpm::v1::CPM> ? 1 : 2;
+        std::vector<std::conditional_t<version == 1, cpm::v1::SensorInformation, cpm::v2::SensorInformation>*>
+            built_sensors;
+        std::vector<std::conditional_t<version == 1, cpm::v1::PerceivedObject, cpm::v2::PerceivedObject>*>
+            built_objects;
+        if constexpr (version == 1) {
+          auto& p = t.cpm.cpmParameters;
+          if (p.sensorInformationContainer)
+            for (auto& s : *p.sensorInformationContainer) built_sensors.push_back(&s);
+          if (p.perceivedObjectContainer)
+            for (auto& o : *p.perceivedObjectContainer) built_objects.push_back(&o);
+          if (p.stationDataContainer && !n.trailers.empty())
+            if (auto* ov = std::get_if<cpm::v1::OriginatingVehicleContainer>(&*p.stationDataContainer)) {
+              cpm::v1::TrailerDataContainer list;
+              for (const auto& tr : n.trailers) {
+                cpm::v1::TrailerData d;
+                d.refPointId = tr.ref_point;
+                d.hitchPointOffset = tr.hitch;
+                d.frontOverhang = tr.front.value_or(0);  // mandatory in v1 (reported as filled in)
+                d.rearOverhang = tr.rear.value_or(0);
+                d.trailerWidth = tr.width;
+                if (tr.angle) d.hitchAngle = cpm::v1::CartesianAngle{(*tr.angle)[0], (*tr.angle)[1]};
+                list.push_back(d);
+              }
+              ov->trailerDataContainer = list;
+            }
+        } else {
+          for (auto& c : t.payload.cpmContainers) {
+            if (auto* si = std::get_if<cpm::v2::SensorInformationContainer>(&c.containerData))
+              for (auto& s : *si) built_sensors.push_back(&s);
+            if (auto* po = std::get_if<cpm::v2::PerceivedObjectContainer>(&c.containerData))
+              for (auto& o : po->perceivedObjects) built_objects.push_back(&o);
+            if (auto* ov = std::get_if<cpm::v2::OriginatingVehicleContainer>(&c.containerData);
+                ov && !n.trailers.empty()) {
+              cpm::v2::TrailerDataSet list;
+              for (const auto& tr : n.trailers) {
+                cpm::v2::TrailerData d;
+                d.refPointId = tr.ref_point;
+                d.hitchPointOffset = tr.hitch;
+                // The overhangs and the width are ABSENT in the TS's TrailerDataSet (reported as dropped).
+                d.hitchAngle = tr.angle ? cpm::v2::CartesianAngle{(*tr.angle)[0], (*tr.angle)[1]}
+                                        : cpm::v2::CartesianAngle{3601, 127};  // unavailable
+                list.push_back(d);
+              }
+              ov->trailerDataSet = list;
+            }
+          }
+        }
+        for (std::size_t i = 0; i < built_sensors.size() && i < sensor_paths.size(); ++i) {
+          const Sensor& s = *sensors.at(sensor_paths[i]);
+          auto& out = *built_sensors[i];
+          if constexpr (version == 1) {
+            if (s.shape) out.detectionArea = area_v1(*s.shape);
+            if (auto* vs = std::get_if<cpm::v1::VehicleSensor>(&out.detectionArea); vs && s.ref_point != 0)
+              vs->refPointId = s.ref_point;
+            if (auto* vs = std::get_if<cpm::v1::VehicleSensor>(&out.detectionArea))
+              for (const auto& m : s.more)
+                if (kept(m.path)) {
+                  cpm::v1::VehicleSensorProperties d;
+                  d.range = m.range, d.horizontalOpeningAngleStart = m.start, d.horizontalOpeningAngleEnd = m.end;
+                  d.verticalOpeningAngleStart = m.vertical_start, d.verticalOpeningAngleEnd = m.vertical_end;
+                  vs->vehicleSensorPropertyList.push_back(d);
+                }
+          } else {
+            if (s.shape) out.perceptionRegionShape = area_v2(*s.shape);
+            if (out.perceptionRegionShape)
+              if (auto* rs = std::get_if<cpm::v2::RadialShapes>(&*out.perceptionRegionShape)) {
+                rs->refPointId = s.ref_point;
+                for (const auto& m : s.more)
+                  if (kept(m.path)) {
+                    cpm::v2::RadialShapeDetails d;
+                    d.range = m.range, d.horizontalOpeningAngleStart = m.start, d.horizontalOpeningAngleEnd = m.end;
+                    d.verticalOpeningAngleStart = m.vertical_start, d.verticalOpeningAngleEnd = m.vertical_end;
+                    rs->radialShapesList.push_back(d);
+                  }
+              }
+          }
+        }
+        for (std::size_t i = 0; i < built_objects.size() && i < object_paths.size(); ++i) {
+          const Object& o = *objects.at(object_paths[i]);
+          if (!o.map_position) continue;
+          const MapPos& mp = *o.map_position;
+          auto& out = *built_objects[i];
+          if constexpr (version == 1) {
+            cpm::v1::MatchedPosition m;
+            m.laneID = mp.lane;
+            if (mp.longitudinal)
+              m.longitudinalLanePosition =
+                  cpm::v1::LongitudinalLanePosition{*mp.longitudinal, lane_confidence(mp.conf, 1)};
+            out.matchedPosition = m;
+          } else {
+            cpm::v2::MapPosition m;
+            m.laneId = mp.lane;
+            if (mp.longitudinal)
+              m.longitudinalLanePosition =
+                  cpm::v2::LongitudinalLanePosition{*mp.longitudinal, lane_confidence(mp.conf, 2)};
+            out.mapPosition = m;
+          }
+        }
+      },
+      target);
+}
+
 Result run(const Message& m, const Options& o) {
   Result res;
   int from = std::holds_alternative<cpm::v1::CPM>(m) ? 1 : 2;
@@ -1293,10 +1838,19 @@ Result run(const Message& m, const Options& o) {
       if (why.count(ob.path)) skip_objects.insert(ob.path);
     }
   }
+  // v2 holds up to 128 sensors per container, v1 128 in all.
+  if (o.to_version == 1 && n.sensors.size() > 128)
+    for (std::size_t k = 128; k < n.sensors.size(); ++k) {
+      why[n.sensors[k].path] = "v1's SensorInformationContainer holds at most 128 sensors";
+      skip_sensors.insert(n.sensors[k].path);
+    }
+  for (const auto& [p, w] : n.left_out) skip_sensors.insert(p);  // a sensor's area the target cannot hold
   Built b;
+  std::vector<std::string> object_paths, sensor_paths;
   const std::size_t attempts = n.objects.size() + n.sensors.size() + 2;
   for (std::size_t attempt = 0; attempt < attempts; ++attempt) {
-    std::vector<std::string> object_paths, sensor_paths;
+    object_paths.clear();
+    sensor_paths.clear();
     b = o.to_version == 1 ? build<physical::v1::Cpm>(n, 1, skip_objects, skip_sensors, object_paths, sensor_paths)
                           : build<physical::v2::Cpm>(n, 2, skip_objects, skip_sensors, object_paths, sensor_paths);
     if (b.message) break;
@@ -1337,6 +1891,7 @@ Result run(const Message& m, const Options& o) {
         }
       },
       *b.message);
+  complete(n, *b.message, sensor_paths, object_paths);
   Neutral back;
   Options ob = o;
   Reading tgt = std::visit([&](const auto& x) { return read_any(x, ob, back); }, *b.message);
@@ -1346,6 +1901,7 @@ Result run(const Message& m, const Options& o) {
     left_out.insert(p);
     res.losses.push_back({Loss::Kind::dropped, p, "left out of " + target + ": " + w});
   }
+  for (const auto& [p, w] : n.filled_in) res.losses.push_back({Loss::Kind::changed, p, w});
   auto under_left_out = [&](const std::string& path) {
     for (const auto& p : left_out)
       if (path.rfind(p, 0) == 0) return true;

@@ -16,6 +16,7 @@
 #include "cpm/testkit/files.hpp"
 #include "cpm/testkit/random_message.hpp"
 #include "cpm/view.hpp"
+#include "offset_point.hpp"
 
 namespace {
 
@@ -390,16 +391,12 @@ cpm::Message random_of(int version) {
 }
 
 // What v1 lacks of a v2 CPM, by member path: the TS 103 324 / CDD 2.1.1 members TR 103 562 has no
-// field for, and the v1 members of the same meaning the translation does not carry (trailer data).
+// field for. Everything else, sensor areas, trailers and map positions included, is translated.
 const std::regex kV2Only(
     "payload\\.managementContainer\\.(segmentationInfo|messageRateRange).*|"
-    ".*\\.(zAngularVelocity|mapPosition|lowerTriangularCorrelationMatrices)(\\..*|\\[.*)?|"
+    ".*\\.(zAngularVelocity|lowerTriangularCorrelationMatrices)(\\..*|\\[.*)?|"
+    ".*\\.mapPosition\\.mapReference\\..*|"
     ".*\\.angles\\.(yAngle|xAngle).*|"
-    ".*\\.trailerDataSet(\\..*|\\[.*)?|"
-    // Both versions carry these, the translation does not yet (README, "v1 <-> v2 translation"):
-    // sensor areas other than the radial ones, more than one radial shape of a sensor, and trailer data.
-    ".*\\.perceptionRegionShape\\.(rectangular|circular|polygonal|elliptical)\\..*|"
-    ".*\\.radialShapes\\.(refPointId|radialShapesList\\[[1-9].*)|"
     ".*\\.shadowingApplies|.*\\.groupSubClass.*");
 
 // Every member v1 lacks is reported, and nothing else is reported as not translated.
@@ -452,27 +449,23 @@ RC_GTEST_PROP(TranslateProperties, WhatV2ToV1DropsIsWhatV1Lacks, ()) {
         }
 }
 
-// What v2 lacks of a v1 CPM (TR 103 562 members TS 103 324 has no field for), and the members both
-// carry that the translation does not yet (README): the same check the other way.
+// What v2 lacks of a v1 CPM (TR 103 562 members TS 103 324 has no field for): the same check the
+// other way.
 const std::regex kV1Only(
     "cpm\\.cpmParameters\\.managementContainer\\.perceivedObjectContainerSegmentInfo.*|"
     "cpm\\.cpmParameters\\.freeSpaceAddendumContainer.*|"
     ".*\\.originatingVehicleContainer\\.(driveDirection|longitudinalAcceleration|lateralAcceleration|"
     "verticalAcceleration|yawRate|vehicleLength|vehicleWidth|vehicleHeight|vehicleOrientationAngle)(\\..*)?|"
-    ".*\\.(objectRefPoint|dynamicStatus)|.*\\.class\\.(vehicle|person|animal|other)\\.confidence|"
-    // not yet: trailer data, lane positions, sensor areas other than the radial ones, a radial area's
-    // sensor offset, more than one property of a vehicle sensor, a reference point other than 0
-    ".*\\.(trailerDataContainer|matchedPosition)(\\..*|\\[.*)?|"
-    ".*\\.detectionArea\\.stationarySensor(Polygon|Circular|Ellipse|Rectangle)\\..*|"
-    ".*\\.stationarySensorRadial\\.sensorPositionOffset\\..*|"
-    ".*\\.vehicleSensor\\.(refPointId|vehicleSensorPropertyList\\[[1-9].*)");
+    ".*\\.(objectRefPoint|dynamicStatus)|.*\\.class\\.(vehicle|person|animal|other)\\.confidence");
 
 RC_GTEST_PROP(TranslateProperties, WhatV1ToV2DropsIsWhatV2Lacks, ()) {
   auto m = random_of(1);
   auto r = translate(m, {.to_version = 2, .timestamp_ms = kTime});
   if (r.error) RC_LOG() << r.error->to_string() << "\n";
   RC_ASSERT(r.message.has_value());
-  RC_ASSERT(cpm::encode(*r.message).bytes.has_value());
+  auto e = cpm::encode(*r.message);
+  if (e.error) RC_LOG() << "encode: " << e.error->to_string() << "\n";
+  RC_ASSERT(e.bytes.has_value());
   for (const auto& l : r.losses) {
     RC_LOG() << l.to_string() << "\n";
     if (l.message.find("not translated") != std::string::npos && !std::regex_match(l.path, kV1Only))
@@ -487,6 +480,395 @@ RC_GTEST_PROP(TranslateProperties, WhatV1ToV2DropsIsWhatV2Lacks, ()) {
         for (const auto& l : r.losses) found |= l.path.find("originatingVehicleContainer.speed") != std::string::npos;
         RC_ASSERT(found);
       }
+}
+
+// ------------------------------ sensor areas, further radial shapes, trailers, lane positions --
+
+namespace dt = cpm::physical::detail;
+
+std::int64_t pick(std::int64_t lo, std::int64_t hi) { return *rc::gen::inRange<std::int64_t>(lo, hi + 1); }
+
+// An offset both versions hold: v2's CartesianCoordinate keeps +-327.67 m for its regular values.
+// `z_low`: a centre's z under a semiHeight sits that far above v2's lowest coordinate.
+cpm::v1::OffsetPoint gen_offset_v1(bool z, std::int64_t z_low = -32766) {
+  cpm::v1::OffsetPoint p;
+  // Mostly short offsets, so that every node-XY width is used.
+  const std::int64_t r = *rc::gen::element<std::int64_t>(500, 2000, 8000, 32766);
+  p.nodeOffsetPointxy = dt::node_xy(pick(-r, r), pick(-r, r));
+  if (z) p.nodeOffsetPointZ = dt::node_z(pick(std::max(-r, z_low), r));
+  return p;
+}
+
+cpm::v2::CartesianPosition3d gen_position_v2(bool z) {
+  const std::int64_t r = *rc::gen::element<std::int64_t>(500, 8000, 16000);
+  cpm::v2::CartesianPosition3d p{pick(-r, r), pick(-r, r), std::nullopt};
+  if (z) p.zCoordinate = pick(-r, r);
+  return p;
+}
+
+/// A v1 area other than radial that v2 can hold (lengths up to 409.5 m, semiHeight up to 100 m).
+cpm::v1::DetectionArea gen_area_v1() {
+  std::optional<std::int64_t> semi;
+  if (*rc::gen::arbitrary<bool>()) semi = pick(0, 1000);
+  std::optional<cpm::v1::OffsetPoint> c;
+  if (*rc::gen::arbitrary<bool>()) c = gen_offset_v1(*rc::gen::arbitrary<bool>(), -32766 + semi.value_or(0) * 10);
+  switch (pick(0, 3)) {
+    case 0: return cpm::v1::AreaCircular{c, pick(0, 4095)};
+    case 1: return cpm::v1::AreaEllipse{c, pick(0, 4095), pick(0, 4095), pick(0, 3601), semi};
+    case 2: return cpm::v1::AreaRectangle{c, pick(0, 4095), pick(0, 4095), pick(0, 3601), semi};
+    default: {
+      cpm::v1::AreaPolygon g;
+      for (std::int64_t k = 0, n = pick(3, 16); k < n; ++k)
+        g.polyPointList.push_back(gen_offset_v1(*rc::gen::arbitrary<bool>()));
+      return g;
+    }
+  }
+}
+
+cpm::v2::Shape gen_shape_v2() {
+  std::optional<cpm::v2::CartesianPosition3d> c;
+  if (*rc::gen::arbitrary<bool>()) c = gen_position_v2(*rc::gen::arbitrary<bool>());
+  std::optional<std::int64_t> h, o;
+  if (*rc::gen::arbitrary<bool>()) h = pick(0, 4095);
+  if (*rc::gen::arbitrary<bool>()) o = pick(0, 3601);
+  switch (pick(0, 3)) {
+    case 0: return cpm::v2::CircularShape{c, pick(0, 4095), h};
+    case 1: return cpm::v2::EllipticalShape{c, pick(0, 4095), pick(0, 4095), o, h};
+    case 2: return cpm::v2::RectangularShape{c, pick(0, 4095), pick(0, 4095), o, h};
+    default: {
+      cpm::v2::PolygonalShape g;
+      g.shapeReferencePoint = c;
+      for (std::int64_t k = 0, n = pick(3, 16); k < n; ++k)
+        g.polygon.push_back(gen_position_v2(*rc::gen::arbitrary<bool>()));
+      g.height = h;
+      return g;
+    }
+  }
+}
+
+cpm::v1::CPM base_v1(bool vehicle) {
+  Common k;
+  k.vehicle = vehicle;
+  k.heading = 90;  // East: the vehicle's frame is East/North, so the rotation changes no covariance
+  k.range = 80;
+  k.objects = {{3, 4, 1, 0, 0.2, 0.2, 10, 4.5}, {-8, 2, 0, 1, 0.2, 0.3, 20, 1.8}};
+  k.classes = {0, 1};
+  auto m = cpm::physical::to_message(make<cpm::physical::v1::Cpm>(k));
+  EXPECT_TRUE(m.message) << m.error->to_string();
+  return std::get<cpm::v1::CPM>(*m.message);
+}
+
+cpm::v2::CollectivePerceptionMessage base_v2(bool vehicle) {
+  Common k;
+  k.vehicle = vehicle;
+  k.heading = 90;  // East: the vehicle's frame is East/North, so the rotation changes no covariance
+  k.range = 80;
+  k.objects = {{3, 4, 1, 0, 0.2, 0.2, 10, 4.5}, {-8, 2, 0, 1, 0.2, 0.3, 20, 1.8}};
+  k.classes = {0, 1};
+  auto m = cpm::physical::to_message(make<cpm::physical::v2::Cpm>(k));
+  EXPECT_TRUE(m.message) << m.error->to_string();
+  return std::get<cpm::v2::CollectivePerceptionMessage>(*m.message);
+}
+
+/// A CartesianAngle that v1 omits is sent by v2 as unavailable: the same for the comparison.
+std::optional<cpm::v1::CartesianAngle> angle_or_unavailable(const std::optional<cpm::v1::CartesianAngle>& a) {
+  return a.value_or(cpm::v1::CartesianAngle{3601, 127});
+}
+
+/// v1 -> v2 -> v1: every sensor area, further vehicle sensor property, sensor offset, trailer value v2
+/// carries and lane position comes back; what is lost on the way is what v2's TrailerDataSet excludes.
+RC_GTEST_PROP(TranslateProperties, V1AreasTrailersAndLanePositionsSurviveV2, ()) {
+  const bool vehicle = *rc::gen::arbitrary<bool>();
+  auto m = base_v1(vehicle);
+  auto& p = m.cpm.cpmParameters;
+  auto& sensors = *p.sensorInformationContainer;
+  if (vehicle) {
+    auto& vs = std::get<cpm::v1::VehicleSensor>(sensors[0].detectionArea);
+    if (*rc::gen::arbitrary<bool>()) vs.refPointId = pick(1, 255);
+    for (std::int64_t k = 0, n = pick(0, 9); k < n; ++k) {
+      cpm::v1::VehicleSensorProperties d;
+      d.range = pick(0, 4095), d.horizontalOpeningAngleStart = pick(0, 3601),
+      d.horizontalOpeningAngleEnd = pick(0, 3601);
+      if (*rc::gen::arbitrary<bool>())
+        d.verticalOpeningAngleStart = pick(0, 3601), d.verticalOpeningAngleEnd = pick(0, 3601);
+      vs.vehicleSensorPropertyList.push_back(d);
+    }
+    auto& ov = std::get<cpm::v1::OriginatingVehicleContainer>(*p.stationDataContainer);
+    cpm::v1::TrailerDataContainer trailers;
+    for (std::int64_t k = 0, n = pick(0, 2); k < n; ++k) {
+      cpm::v1::TrailerData t;
+      t.refPointId = pick(0, 255), t.hitchPointOffset = pick(0, 100), t.frontOverhang = pick(0, 50);
+      t.rearOverhang = pick(0, 150);
+      if (*rc::gen::arbitrary<bool>()) t.trailerWidth = pick(1, 62);
+      if (*rc::gen::arbitrary<bool>()) t.hitchAngle = cpm::v1::CartesianAngle{pick(0, 3601), pick(1, 127)};
+      trailers.push_back(t);
+    }
+    if (!trailers.empty()) ov.trailerDataContainer = trailers;
+  } else {
+    auto& ar = std::get<cpm::v1::AreaRadial>(sensors[0].detectionArea);
+    if (*rc::gen::arbitrary<bool>()) ar.sensorPositionOffset = gen_offset_v1(false);
+  }
+  for (std::int64_t k = 0, n = pick(0, 4); k < n; ++k) {
+    cpm::v1::SensorInformation s;
+    s.sensorID = 10 + k;
+    s.type = 1;
+    s.detectionArea = gen_area_v1();
+    sensors.push_back(s);
+  }
+  for (auto& o : *p.perceivedObjectContainer)
+    if (*rc::gen::arbitrary<bool>()) {
+      cpm::v1::MatchedPosition mp;
+      mp.laneID = pick(0, 255);
+      if (*rc::gen::arbitrary<bool>())
+        mp.longitudinalLanePosition = cpm::v1::LongitudinalLanePosition{pick(0, 32767), pick(0, 102)};
+      o.matchedPosition = mp;
+    }
+  RC_ASSERT(cpm::encode(m).bytes.has_value());
+
+  auto to2 = translate(m, {.to_version = 2, .timestamp_ms = kTime, .gn_station_type = vehicle ? 5 : 15});
+  RC_ASSERT(to2.message.has_value());
+  RC_LOG() << losses_text(to2.losses);
+  const std::regex v2_lacks(
+      ".*\\.originatingVehicleContainer\\.(speed\\..*|trailerDataContainer\\[[01]\\]\\.(frontOverhang|rearOverhang|"
+      "trailerWidth))");
+  for (const auto& l : to2.losses) RC_ASSERT(std::regex_match(l.path, v2_lacks));
+  auto e = cpm::encode(*to2.message);
+  if (e.error) RC_LOG() << e.error->to_string() << "\n";
+  RC_ASSERT(e.bytes.has_value());
+
+  auto back = translate(*to2.message, {.to_version = 1, .timestamp_ms = kTime, .gn_station_type = vehicle ? 5 : 15});
+  RC_ASSERT(back.message.has_value());
+  RC_LOG() << losses_text(back.losses);
+  const auto& q = std::get<cpm::v1::CPM>(*back.message).cpm.cpmParameters;
+  RC_ASSERT(q.sensorInformationContainer.has_value());
+  RC_ASSERT(q.sensorInformationContainer->size() == sensors.size());
+  for (std::size_t i = 0; i < sensors.size(); ++i) {
+    auto want = sensors[i].detectionArea;
+    const auto& got = (*q.sensorInformationContainer)[i].detectionArea;
+    if (auto* vs = std::get_if<cpm::v1::VehicleSensor>(&want); vs && vs->refPointId == 0) vs->refPointId.reset();
+    // Under a semiHeight an absent centre, or z, is the reference position's: it comes back as 0.
+    auto zero_centre = [](auto& area) {
+      if (!area.semiHeight) return;
+      if (!area.nodeCenterPoint) area.nodeCenterPoint = cpm::v1::OffsetPoint{dt::node_xy(0, 0), std::nullopt};
+      if (!area.nodeCenterPoint->nodeOffsetPointZ) area.nodeCenterPoint->nodeOffsetPointZ = dt::node_z(0);
+    };
+    if (auto* e = std::get_if<cpm::v1::AreaEllipse>(&want)) zero_centre(*e);
+    if (auto* r = std::get_if<cpm::v1::AreaRectangle>(&want)) zero_centre(*r);
+    if (!(got == want))
+      RC_LOG() << "sensor " << i << ": area " << want.index() << " came back as " << got.index() << "\n";
+    RC_ASSERT(got == want);
+  }
+  for (std::size_t i = 0; i < p.perceivedObjectContainer->size(); ++i) {
+    const auto& a = (*p.perceivedObjectContainer)[i].matchedPosition;
+    const auto& b = (*q.perceivedObjectContainer)[i].matchedPosition;
+    RC_ASSERT(a.has_value() == b.has_value());
+    if (!a) continue;
+    RC_ASSERT(a->laneID == b->laneID);
+    RC_ASSERT(a->longitudinalLanePosition.has_value() == b->longitudinalLanePosition.has_value());
+    if (!a->longitudinalLanePosition) continue;
+    RC_ASSERT(a->longitudinalLanePosition->longitudinalLanePositionValue ==
+              b->longitudinalLanePosition->longitudinalLanePositionValue);
+    // v2's 0.1 m confidence: v1's 0.01 m code comes back rounded up to the next 0.1 m.
+    const auto ca = a->longitudinalLanePosition->longitudinalLanePositionConfidence;
+    const auto cb = b->longitudinalLanePosition->longitudinalLanePositionConfidence;
+    const bool kept = ca > 100 ? cb == ca : (cb >= ca && cb - ca < 10 && cb % 10 == 0);
+    RC_ASSERT(kept);
+  }
+  if (vehicle) {
+    const auto& a = std::get<cpm::v1::OriginatingVehicleContainer>(*p.stationDataContainer).trailerDataContainer;
+    const auto& b = std::get<cpm::v1::OriginatingVehicleContainer>(*q.stationDataContainer).trailerDataContainer;
+    RC_ASSERT(a.has_value() == b.has_value());
+    if (a) {
+      RC_ASSERT(a->size() == b->size());
+      for (std::size_t k = 0; k < a->size(); ++k) {
+        RC_ASSERT((*a)[k].refPointId == (*b)[k].refPointId);
+        RC_ASSERT((*a)[k].hitchPointOffset == (*b)[k].hitchPointOffset);
+        RC_ASSERT(angle_or_unavailable((*a)[k].hitchAngle) == (*b)[k].hitchAngle);
+      }
+    }
+  }
+}
+
+/// v2 -> v1 -> v2: the shapes and map positions come back within v1's resolution (a height in
+/// v1's half-heights); trailers are reported, as v1 needs overhangs v2 does not carry.
+RC_GTEST_PROP(TranslateProperties, V2ShapesTrailersAndMapPositionsSurviveV1, ()) {
+  const bool vehicle = *rc::gen::arbitrary<bool>();
+  auto m = base_v2(vehicle);
+  cpm::v2::SensorInformationContainer* si = nullptr;
+  cpm::v2::PerceivedObjectContainer* po = nullptr;
+  cpm::v2::OriginatingVehicleContainer* ov = nullptr;
+  for (auto& c : m.payload.cpmContainers) {
+    if (auto* x = std::get_if<cpm::v2::SensorInformationContainer>(&c.containerData)) si = x;
+    if (auto* x = std::get_if<cpm::v2::PerceivedObjectContainer>(&c.containerData)) po = x;
+    if (auto* x = std::get_if<cpm::v2::OriginatingVehicleContainer>(&c.containerData)) ov = x;
+  }
+  RC_ASSERT(si && po);
+  for (std::int64_t k = 0, n = pick(0, 4); k < n; ++k) {
+    cpm::v2::SensorInformation s;
+    s.sensorId = 10 + k;
+    s.sensorType = 1;
+    s.perceptionRegionShape = gen_shape_v2();
+    s.shadowingApplies = true;
+    si->push_back(s);
+  }
+  bool trailers = false;
+  if (vehicle && *rc::gen::arbitrary<bool>()) {
+    cpm::v2::TrailerData t;
+    t.refPointId = pick(0, 255), t.hitchPointOffset = pick(0, 100), t.hitchAngle = {pick(0, 3601), pick(1, 127)};
+    ov->trailerDataSet = cpm::v2::TrailerDataSet{t};
+    trailers = true;
+  }
+  for (auto& o : po->perceivedObjects)
+    if (*rc::gen::arbitrary<bool>()) {
+      cpm::v2::MapPosition mp;
+      mp.laneId = pick(0, 255);
+      if (*rc::gen::arbitrary<bool>())
+        mp.longitudinalLanePosition = cpm::v2::LongitudinalLanePosition{pick(0, 32767), pick(0, 1023)};
+      o.mapPosition = mp;
+    }
+  RC_ASSERT(cpm::encode(m).bytes.has_value());
+
+  auto to1 = translate(m, {.to_version = 1, .timestamp_ms = kTime});
+  RC_ASSERT(to1.message.has_value());
+  RC_LOG() << losses_text(to1.losses);
+  bool filled = false;
+  for (const auto& l : to1.losses) {
+    const bool trailer = l.path.find(".trailerDataSet[0]") != std::string::npos && l.kind == Loss::Kind::changed &&
+                         l.message.find("written as 0") != std::string::npos;
+    // v1 holds a lane position's confidence up to 1 m only; the rest is outOfRange.
+    const bool confidence = l.path.find("longitudinalLanePositionConfidence") != std::string::npos;
+    // v1's AreaCircular and AreaPolygon have no height.
+    const bool height =
+        l.message.find("area.height") != std::string::npos &&
+        (l.path.find(".circular") != std::string::npos || l.path.find(".polygonal") != std::string::npos);
+    filled |= trailer;
+    RC_ASSERT(trailer || confidence || height);
+  }
+  RC_ASSERT(filled == trailers);
+  auto back = translate(*to1.message, {.to_version = 2, .timestamp_ms = kTime});
+  RC_ASSERT(back.message.has_value());
+  RC_LOG() << losses_text(back.losses);
+  const auto& b2 = std::get<cpm::v2::CollectivePerceptionMessage>(*back.message);
+  std::vector<const cpm::v2::SensorInformation*> got;
+  std::vector<const cpm::v2::PerceivedObject*> objects;
+  for (auto& c : b2.payload.cpmContainers) {
+    if (auto* x = std::get_if<cpm::v2::SensorInformationContainer>(&c.containerData))
+      for (auto& s : *x) got.push_back(&s);
+    if (auto* x = std::get_if<cpm::v2::PerceivedObjectContainer>(&c.containerData))
+      for (auto& o : x->perceivedObjects) objects.push_back(&o);
+  }
+  RC_ASSERT(got.size() == si->size());
+  for (std::size_t i = 1; i < si->size(); ++i) {
+    const auto& want = *(*si)[i].perceptionRegionShape;
+    RC_ASSERT(got[i]->perceptionRegionShape.has_value());
+    const auto& have = *got[i]->perceptionRegionShape;
+    RC_ASSERT(have.index() == want.index());
+    auto orientation = [](const std::optional<std::int64_t>& o) { return o && *o != 3601 ? o : std::nullopt; };
+    // A height comes back as twice v1's semiHeight (0.1 m), the base z by what that moved the centre.
+    auto same_height = [&](const auto& a, const auto& b, bool v1_has_it) {
+      if (!v1_has_it) return !b.height && true;
+      if (a.height.has_value() != b.height.has_value()) return false;
+      return !a.height || (*b.height - *a.height >= 0 && *b.height - *a.height <= 1);
+    };
+    auto same_centre = [&](const auto& a, const auto& b, const std::optional<std::int64_t>& height, bool v1_height) {
+      if (!a) return !b || (height && v1_height && b->xCoordinate == 0 && b->yCoordinate == 0);
+      if (!b || a->xCoordinate != b->xCoordinate || a->yCoordinate != b->yCoordinate) return false;
+      const std::int64_t za = a->zCoordinate.value_or(0), zb = b->zCoordinate.value_or(0);
+      return height && v1_height ? (za - zb >= 0 && za - zb <= 5) : (a->zCoordinate == b->zCoordinate);
+    };
+    if (auto* c = std::get_if<cpm::v2::CircularShape>(&want)) {
+      auto& d = std::get<cpm::v2::CircularShape>(have);
+      RC_ASSERT(d.radius == c->radius);
+      RC_ASSERT(same_centre(c->shapeReferencePoint, d.shapeReferencePoint, c->height, false));
+      RC_ASSERT(same_height(*c, d, false));  // v1's AreaCircular has no height
+    } else if (auto* e = std::get_if<cpm::v2::EllipticalShape>(&want)) {
+      auto& d = std::get<cpm::v2::EllipticalShape>(have);
+      RC_ASSERT(d.semiMajorAxisLength == e->semiMajorAxisLength && d.semiMinorAxisLength == e->semiMinorAxisLength);
+      RC_ASSERT(orientation(d.orientation) == orientation(e->orientation));
+      RC_ASSERT(same_centre(e->shapeReferencePoint, d.shapeReferencePoint, e->height, true));
+      RC_ASSERT(same_height(*e, d, true));
+    } else if (auto* r = std::get_if<cpm::v2::RectangularShape>(&want)) {
+      auto& d = std::get<cpm::v2::RectangularShape>(have);
+      RC_ASSERT(d.semiLength == r->semiLength && d.semiBreadth == r->semiBreadth);
+      RC_ASSERT(orientation(d.orientation) == orientation(r->orientation));
+      RC_ASSERT(same_centre(r->centerPoint, d.centerPoint, r->height, true));
+      RC_ASSERT(same_height(*r, d, true));
+    } else {
+      auto& g = std::get<cpm::v2::PolygonalShape>(want);
+      auto& d = std::get<cpm::v2::PolygonalShape>(have);
+      RC_ASSERT(d.polygon.size() == g.polygon.size());
+      const auto ref = g.shapeReferencePoint.value_or(cpm::v2::CartesianPosition3d{0, 0, std::nullopt});
+      for (std::size_t k = 0; k < g.polygon.size(); ++k) {  // the corners, with the reference point added
+        RC_ASSERT(d.polygon[k].xCoordinate == g.polygon[k].xCoordinate + ref.xCoordinate);
+        RC_ASSERT(d.polygon[k].yCoordinate == g.polygon[k].yCoordinate + ref.yCoordinate);
+        RC_ASSERT(d.polygon[k].zCoordinate.value_or(0) ==
+                  g.polygon[k].zCoordinate.value_or(0) + ref.zCoordinate.value_or(0));
+      }
+      RC_ASSERT(!d.height);  // v1's AreaPolygon has no height
+    }
+  }
+  for (std::size_t i = 0; i < po->perceivedObjects.size(); ++i) {
+    const auto& a = po->perceivedObjects[i].mapPosition;
+    const auto& b = objects[i]->mapPosition;
+    RC_ASSERT(a.has_value() == b.has_value());
+    if (!a) continue;
+    RC_ASSERT(a->laneId == b->laneId);
+    RC_ASSERT(a->longitudinalLanePosition.has_value() == b->longitudinalLanePosition.has_value());
+    if (!a->longitudinalLanePosition) continue;
+    RC_ASSERT(a->longitudinalLanePosition->longitudinalLanePositionValue ==
+              b->longitudinalLanePosition->longitudinalLanePositionValue);
+    const auto ca = a->longitudinalLanePosition->longitudinalLanePositionConfidence;
+    const auto cb = b->longitudinalLanePosition->longitudinalLanePositionConfidence;
+    const bool kept = (ca <= 10 || ca == 1023) ? cb == ca : cb == 1022;  // v1: up to 1 m, then outOfRange
+    RC_ASSERT(kept);
+  }
+}
+
+TEST(Translate, AnAreaTheTargetCannotHoldLeavesItsSensorOutWithTheReason) {
+  auto m = base_v1(false);
+  cpm::v1::SensorInformation s;
+  s.sensorID = 9;
+  s.type = 2;
+  s.detectionArea = cpm::v1::AreaCircular{std::nullopt, 5000};  // 500 m: v2's radius ends at 409.5 m
+  m.cpm.cpmParameters.sensorInformationContainer->push_back(s);
+  auto r = translate(m, {.to_version = 2, .timestamp_ms = kTime, .gn_station_type = 15});
+  ASSERT_TRUE(r.message);
+  ASSERT_EQ(r.losses.size(), 1u) << losses_text(r.losses);
+  EXPECT_EQ(r.losses[0].to_string(),
+            "cpm.cpmParameters.sensorInformationContainer[1]: dropped: left out of CPM v2: its radius or semi-major "
+            "length 500 m is beyond v2's StandardLength12b (409.5 m)");
+  EXPECT_EQ(cpm::view(*r.message).sensors.size(), 1u);
+}
+
+TEST(Translate, AV1LanePositionWithoutALaneIsReported) {
+  auto m = base_v1(false);
+  (*m.cpm.cpmParameters.perceivedObjectContainer)[1].matchedPosition =
+      cpm::v1::MatchedPosition{std::nullopt, cpm::v1::LongitudinalLanePosition{120, 30}, {}};
+  auto r = translate(m, {.to_version = 2, .timestamp_ms = kTime, .gn_station_type = 15});
+  ASSERT_TRUE(r.message);
+  ASSERT_EQ(r.losses.size(), 1u) << losses_text(r.losses);
+  EXPECT_EQ(r.losses[0].path, "cpm.cpmParameters.perceivedObjectContainer[1].matchedPosition");
+  EXPECT_NE(r.losses[0].message.find("needs a laneId"), std::string::npos) << r.losses[0].message;
+}
+
+TEST(Translate, V2TrailersBeyondV1sTwoAreLeftOut) {
+  auto m = base_v2(true);
+  for (auto& c : m.payload.cpmContainers)
+    if (auto* ov = std::get_if<cpm::v2::OriginatingVehicleContainer>(&c.containerData))
+      ov->trailerDataSet = cpm::v2::TrailerDataSet(3, cpm::v2::TrailerData{1, 20, 5, 7, std::nullopt, {100, 10}, {}});
+  auto r = translate(m, {.to_version = 1, .timestamp_ms = kTime, .gn_station_type = 5});
+  ASSERT_TRUE(r.message);
+  std::string all = losses_text(r.losses);
+  EXPECT_NE(all.find("payload.cpmContainers[0].containerData.trailerDataSet[2]: dropped: left out of CPM v1: v1's "
+                     "trailerDataContainer holds at most 2 trailers"),
+            std::string::npos)
+      << all;
+  const auto& p = std::get<cpm::v1::CPM>(*r.message).cpm.cpmParameters;
+  const auto& t = *std::get<cpm::v1::OriginatingVehicleContainer>(*p.stationDataContainer).trailerDataContainer;
+  ASSERT_EQ(t.size(), 2u);
+  EXPECT_EQ(t[0].frontOverhang, 5);  // the overhangs the v2 message carried (outside the TS's constraint)
+  EXPECT_EQ(t[0].rearOverhang, 7);
+  EXPECT_EQ(t[0].hitchAngle, (cpm::v1::CartesianAngle{100, 10}));
 }
 
 }  // namespace
