@@ -336,6 +336,41 @@ TEST(PhysicalModel, ValuesAreChecked) {
   }
 }
 
+// A v1 stationary sensor's position East/North of the reference position is its AreaRadial's
+// sensorPositionOffset, in the narrowest DSRC node-XY alternative; the height is sensorHeight.
+TEST(PhysicalModel, V1StationarySensorOffset) {
+  ph::v1::Cpm c;
+  c.station_id = 1;
+  c.station_type = 15;
+  c.timestamp_ms = 631152000250;
+  c.reference_position = {.latitude_deg = 52.52, .longitude_deg = 13.405};
+  auto& s = c.sensors.emplace_back();
+  s.id = 1;
+  s.type = *ph::sensor_type("lidar", 1);
+  s.range_m = 50;
+  s.horizontal_opening_angle_deg = {{0, 90}};
+  auto area = [&](double x, double y) {
+    s.mounting_m = ph::Mounting{x, y, 6.5};
+    auto r = ph::to_message(c);
+    EXPECT_TRUE(r) << r.error->to_string();
+    return std::get<cpm::v1::AreaRadial>(
+        (*std::get<cpm::v1::CPM>(*r.message).cpm.cpmParameters.sensorInformationContainer)[0].detectionArea);
+  };
+  auto a = area(3.2, -1.5);
+  ASSERT_TRUE(a.sensorPositionOffset);
+  EXPECT_EQ(a.sensorPositionOffset->nodeOffsetPointxy,
+            cpm::v1::NodeOffsetPointXY(cpm::v1::NodeOffsetPointXY_node_XY1{320, -150}));
+  EXPECT_FALSE(a.sensorPositionOffset->nodeOffsetPointZ);
+  EXPECT_EQ(a.sensorHeight, 650);
+  EXPECT_EQ(area(-20.48, 0).sensorPositionOffset->nodeOffsetPointxy,  // -2048 cm: Offset-B12's lowest
+            cpm::v1::NodeOffsetPointXY(cpm::v1::NodeOffsetPointXY_node_XY3{-2048, 0}));
+  EXPECT_EQ(area(0, 327.67).sensorPositionOffset->nodeOffsetPointxy,
+            cpm::v1::NodeOffsetPointXY(cpm::v1::NodeOffsetPointXY_node_XY6{0, 32767}));
+  EXPECT_FALSE(area(0, 0).sensorPositionOffset);  // at the reference position: not sent
+  s.mounting_m = ph::Mounting{400, 0, std::nullopt};
+  expect_error(c, "sensors[0].mounting_m.x", "Offset-B16");
+}
+
 TEST(PhysicalModel, ExplicitViolations) {
   auto c = rsu_v2();
   c.objects[1].id = c.objects[0].id;
