@@ -1209,9 +1209,15 @@ Reading read_v2(const cpm::v2::CollectivePerceptionMessage& m, const Options& o,
             auto height = [&](const std::optional<std::int64_t>& h) {
               if (h) a.height = *h, r.use(m1(ap, "height"));
             };
-            auto orientation = [&](const std::optional<std::int64_t>& w) {
+            // Ellipse and rectangle: two lengths, an orientation, a height.
+            auto lengths = [&](const char* major, std::int64_t x, const char* minor, std::int64_t y,
+                               const std::optional<std::int64_t>& w, const std::optional<std::int64_t>& h) {
+              a.major = x, a.minor = y;
+              r.use(m1(ap, major));
+              r.use(m1(ap, minor));
               if (w) r.use(m1(ap, "orientation"));
               if (w && *w != 3601) a.orientation = *w;
+              height(h);
             };
             if (const auto* c = std::get_if<cpm::v2::CircularShape>(&*s.perceptionRegionShape)) {
               ap = m1(shp, "circular");
@@ -1224,20 +1230,13 @@ Reading read_v2(const cpm::v2::CollectivePerceptionMessage& m, const Options& o,
               ap = m1(shp, "elliptical");
               a.kind = "elliptical";
               centre(e->shapeReferencePoint, "shapeReferencePoint");
-              a.major = e->semiMajorAxisLength, a.minor = e->semiMinorAxisLength;
-              r.use(m1(ap, "semiMajorAxisLength"));
-              r.use(m1(ap, "semiMinorAxisLength"));
-              orientation(e->orientation);
-              height(e->height);
+              lengths("semiMajorAxisLength", e->semiMajorAxisLength, "semiMinorAxisLength", e->semiMinorAxisLength,
+                      e->orientation, e->height);
             } else if (const auto* q = std::get_if<cpm::v2::RectangularShape>(&*s.perceptionRegionShape)) {
               ap = m1(shp, "rectangular");
               a.kind = "rectangular";
               centre(q->centerPoint, "centerPoint");
-              a.major = q->semiLength, a.minor = q->semiBreadth;
-              r.use(m1(ap, "semiLength"));
-              r.use(m1(ap, "semiBreadth"));
-              orientation(q->orientation);
-              height(q->height);
+              lengths("semiLength", q->semiLength, "semiBreadth", q->semiBreadth, q->orientation, q->height);
             } else if (const auto* g = std::get_if<cpm::v2::PolygonalShape>(&*s.perceptionRegionShape)) {
               ap = m1(shp, "polygonal");
               a.kind = "polygonal";
@@ -1686,6 +1685,15 @@ std::vector<std::string> leaves_any(const T& m) {
     return leaves<cpm::v2::schema::CollectivePerceptionMessage>(m);
 }
 
+/// v1 VehicleSensorProperties / v2 RadialShapeDetails: the same members and DEs.
+template <class D>
+D radial_details(const Radial& m) {
+  D d;
+  d.range = m.range, d.horizontalOpeningAngleStart = m.start, d.horizontalOpeningAngleEnd = m.end;
+  d.verticalOpeningAngleStart = m.vertical_start, d.verticalOpeningAngleEnd = m.vertical_end;
+  return d;
+}
+
 /// What the physical model does not hold, written into the built message: sensor areas other than
 /// radial, a vehicle sensor's further radial shapes, trailers, objects' map positions. The built
 /// message's sensors and objects are those of `sensor_paths` / `object_paths`, in order.
@@ -1756,24 +1764,15 @@ void complete(const Neutral& n, Message& target, const std::vector<std::string>&
               vs->refPointId = s.ref_point;
             if (auto* vs = std::get_if<cpm::v1::VehicleSensor>(&out.detectionArea))
               for (const auto& m : s.more)
-                if (kept(m.path)) {
-                  cpm::v1::VehicleSensorProperties d;
-                  d.range = m.range, d.horizontalOpeningAngleStart = m.start, d.horizontalOpeningAngleEnd = m.end;
-                  d.verticalOpeningAngleStart = m.vertical_start, d.verticalOpeningAngleEnd = m.vertical_end;
-                  vs->vehicleSensorPropertyList.push_back(d);
-                }
+                if (kept(m.path))
+                  vs->vehicleSensorPropertyList.push_back(radial_details<cpm::v1::VehicleSensorProperties>(m));
           } else {
             if (s.shape) out.perceptionRegionShape = area_v2(*s.shape);
             if (out.perceptionRegionShape)
               if (auto* rs = std::get_if<cpm::v2::RadialShapes>(&*out.perceptionRegionShape)) {
                 rs->refPointId = s.ref_point;
                 for (const auto& m : s.more)
-                  if (kept(m.path)) {
-                    cpm::v2::RadialShapeDetails d;
-                    d.range = m.range, d.horizontalOpeningAngleStart = m.start, d.horizontalOpeningAngleEnd = m.end;
-                    d.verticalOpeningAngleStart = m.vertical_start, d.verticalOpeningAngleEnd = m.vertical_end;
-                    rs->radialShapesList.push_back(d);
-                  }
+                  if (kept(m.path)) rs->radialShapesList.push_back(radial_details<cpm::v2::RadialShapeDetails>(m));
               }
           }
         }

@@ -546,28 +546,40 @@ cpm::v2::Shape gen_shape_v2() {
   }
 }
 
-cpm::v1::CPM base_v1(bool vehicle) {
+/// A message of the model's values, of an RSU or of a vehicle heading East (its frame is then
+/// East/North, so the rotation changes no covariance).
+template <class C>
+cpm::Message base(bool vehicle) {
   Common k;
   k.vehicle = vehicle;
-  k.heading = 90;  // East: the vehicle's frame is East/North, so the rotation changes no covariance
+  k.heading = 90;
   k.range = 80;
   k.objects = {{3, 4, 1, 0, 0.2, 0.2, 10, 4.5}, {-8, 2, 0, 1, 0.2, 0.3, 20, 1.8}};
   k.classes = {0, 1};
-  auto m = cpm::physical::to_message(make<cpm::physical::v1::Cpm>(k));
+  auto m = cpm::physical::to_message(make<C>(k));
   EXPECT_TRUE(m.message) << m.error->to_string();
-  return std::get<cpm::v1::CPM>(*m.message);
+  return *m.message;
+}
+cpm::v1::CPM base_v1(bool vehicle) { return std::get<cpm::v1::CPM>(base<cpm::physical::v1::Cpm>(vehicle)); }
+cpm::v2::CollectivePerceptionMessage base_v2(bool vehicle) {
+  return std::get<cpm::v2::CollectivePerceptionMessage>(base<cpm::physical::v2::Cpm>(vehicle));
 }
 
-cpm::v2::CollectivePerceptionMessage base_v2(bool vehicle) {
-  Common k;
-  k.vehicle = vehicle;
-  k.heading = 90;  // East: the vehicle's frame is East/North, so the rotation changes no covariance
-  k.range = 80;
-  k.objects = {{3, 4, 1, 0, 0.2, 0.2, 10, 4.5}, {-8, 2, 0, 1, 0.2, 0.3, 20, 1.8}};
-  k.classes = {0, 1};
-  auto m = cpm::physical::to_message(make<cpm::physical::v2::Cpm>(k));
-  EXPECT_TRUE(m.message) << m.error->to_string();
-  return std::get<cpm::v2::CollectivePerceptionMessage>(*m.message);
+/// A lane position came back: the same lane and value, the confidence as `conf_kept` says.
+template <class M, class F>
+void same_lane_position(const std::optional<M>& a, const std::optional<M>& b, F conf_kept) {
+  RC_ASSERT(a.has_value() == b.has_value());
+  if (!a) return;
+  if constexpr (requires { a->laneID; })
+    RC_ASSERT(a->laneID == b->laneID);
+  else
+    RC_ASSERT(a->laneId == b->laneId);
+  RC_ASSERT(a->longitudinalLanePosition.has_value() == b->longitudinalLanePosition.has_value());
+  if (!a->longitudinalLanePosition) return;
+  const auto& x = *a->longitudinalLanePosition;
+  const auto& y = *b->longitudinalLanePosition;
+  RC_ASSERT(x.longitudinalLanePositionValue == y.longitudinalLanePositionValue);
+  RC_ASSERT(conf_kept(x.longitudinalLanePositionConfidence, y.longitudinalLanePositionConfidence));
 }
 
 /// A CartesianAngle that v1 omits is sent by v2 as unavailable: the same for the comparison.
@@ -661,18 +673,10 @@ RC_GTEST_PROP(TranslateProperties, V1AreasTrailersAndLanePositionsSurviveV2, ())
   for (std::size_t i = 0; i < p.perceivedObjectContainer->size(); ++i) {
     const auto& a = (*p.perceivedObjectContainer)[i].matchedPosition;
     const auto& b = (*q.perceivedObjectContainer)[i].matchedPosition;
-    RC_ASSERT(a.has_value() == b.has_value());
-    if (!a) continue;
-    RC_ASSERT(a->laneID == b->laneID);
-    RC_ASSERT(a->longitudinalLanePosition.has_value() == b->longitudinalLanePosition.has_value());
-    if (!a->longitudinalLanePosition) continue;
-    RC_ASSERT(a->longitudinalLanePosition->longitudinalLanePositionValue ==
-              b->longitudinalLanePosition->longitudinalLanePositionValue);
     // v2's 0.1 m confidence: v1's 0.01 m code comes back rounded up to the next 0.1 m.
-    const auto ca = a->longitudinalLanePosition->longitudinalLanePositionConfidence;
-    const auto cb = b->longitudinalLanePosition->longitudinalLanePositionConfidence;
-    const bool kept = ca > 100 ? cb == ca : (cb >= ca && cb - ca < 10 && cb % 10 == 0);
-    RC_ASSERT(kept);
+    same_lane_position(a, b, [](std::int64_t ca, std::int64_t cb) {
+      return ca > 100 ? cb == ca : (cb >= ca && cb - ca < 10 && cb % 10 == 0);
+    });
   }
   if (vehicle) {
     const auto& a = std::get<cpm::v1::OriginatingVehicleContainer>(*p.stationDataContainer).trailerDataContainer;
@@ -810,17 +814,9 @@ RC_GTEST_PROP(TranslateProperties, V2ShapesTrailersAndMapPositionsSurviveV1, ())
   for (std::size_t i = 0; i < po->perceivedObjects.size(); ++i) {
     const auto& a = po->perceivedObjects[i].mapPosition;
     const auto& b = objects[i]->mapPosition;
-    RC_ASSERT(a.has_value() == b.has_value());
-    if (!a) continue;
-    RC_ASSERT(a->laneId == b->laneId);
-    RC_ASSERT(a->longitudinalLanePosition.has_value() == b->longitudinalLanePosition.has_value());
-    if (!a->longitudinalLanePosition) continue;
-    RC_ASSERT(a->longitudinalLanePosition->longitudinalLanePositionValue ==
-              b->longitudinalLanePosition->longitudinalLanePositionValue);
-    const auto ca = a->longitudinalLanePosition->longitudinalLanePositionConfidence;
-    const auto cb = b->longitudinalLanePosition->longitudinalLanePositionConfidence;
-    const bool kept = (ca <= 10 || ca == 1023) ? cb == ca : cb == 1022;  // v1: up to 1 m, then outOfRange
-    RC_ASSERT(kept);
+    same_lane_position(a, b, [](std::int64_t ca, std::int64_t cb) {  // v1: up to 1 m, then outOfRange
+      return (ca <= 10 || ca == 1023) ? cb == ca : cb == 1022;
+    });
   }
 }
 
