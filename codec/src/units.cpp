@@ -96,15 +96,15 @@ constexpr Entry kV1[] = {
     // FreeSpaceConfidence ::= INTEGER {unknown(0), onePercent(1), oneHundredPercent(100), unavailable(101)} (0..101)
     {"FreeSpaceConfidence", {1, "%", kV1Percent, false}},
     // FrontOverhang ::= INTEGER {zeroPointOneMeter(1), oneMeter(10)} (0..50)
-    {"FrontOverhang", {0.1, "m", kNone, false}},
+    {"FrontOverhang", {de::v1::kFrontOverhang.unit, "m", kNone, false}},
     // HitchPointOffset ::= INTEGER {zeroPointOneMeter(1), oneMeter(10)} (0..100)
-    {"HitchPointOffset", {0.1, "m", kNone, false}},
+    {"HitchPointOffset", {de::v1::kHitchPointOffset.unit, "m", kNone, false}},
     // LongitudinalLanePositionConfidence ::= INTEGER {zeroPointZeroOneMeter(1), oneMeter(100), outOfRange(101), unavailable(102)} (0..102)
     // (0.01 m in v1; v2's is 0.1 m)
     {"LongitudinalLanePositionConfidence",
      {cf::v1::kLongitudinalLanePositionConfidence.unit, "m", kV1Conf101_102, true}},
     // LongitudinalLanePositionValue ::= INTEGER {zeroPointOneMeter(1)} (0..32767)  (no special codes in v1)
-    {"LongitudinalLanePositionValue", {0.1, "m", kNone, false}},
+    {"LongitudinalLanePositionValue", {de::v1::kLanePosition.unit, "m", kNone, false}},
     // ObjectAge ::= INTEGER {oneMiliSec(1)} (0..1500)
     {"ObjectAge", {0.001, "s", kNone, false}},
     // ObjectConfidence ::= INTEGER {unknown(0), onePercent(1), oneHundredPercent(100), unavailable(101)} (0..101)
@@ -115,13 +115,13 @@ constexpr Entry kV1[] = {
     // ObjectDimensionValue ::= INTEGER {zeroPointOneMeter(1), oneMeter(10)} (0..1023)  (no special codes in v1)
     {"ObjectDimensionValue", {de::v1::kDimension.unit, "m", kNone, false}},
     // Radius ::= INTEGER {zeroPointOneMeter(1), oneMeter(10)} (0..10000)
-    {"Radius", {0.1, "m", kNone, false}},
+    {"Radius", {de::v1::kRadius.unit, "m", kNone, false}},
     // Range ::= INTEGER {zeroPointOneMeter(1), oneMeter(10)} (0..10000)
     {"Range", {de::v1::kRange.unit, "m", kNone, false}},
     // RearOverhang ::= INTEGER {zeroPointOneMeter(1), oneMeter(10)} (0..150)
-    {"RearOverhang", {0.1, "m", kNone, false}},
+    {"RearOverhang", {de::v1::kRearOverhang.unit, "m", kNone, false}},
     // SemiRangeLength ::= INTEGER {zeroPointOneMeter(1), oneMeter(10)} (0..10000)
-    {"SemiRangeLength", {0.1, "m", kNone, false}},
+    {"SemiRangeLength", {de::v1::kSemiRangeLength.unit, "m", kNone, false}},
     // SensorHeight ::= INTEGER {zeroPointZeroOneMeter(1)} (-5000..5000)
     {"SensorHeight", {de::v1::kSensorHeight.unit, "m", kNone, false}},
     // SpeedValueExtended ::= INTEGER {standstill(0), oneCentimeterPerSec(1),unavailable(16383)} (-16383..16383)
@@ -146,12 +146,12 @@ constexpr Entry kV1[] = {
     // 5.11m of last node" ... "node-Z6 Offset-B16 -- ... 327.67m") give 1 cm per LSB (as J2735's
     // "a range of +- 5.11 meters"). J2735's "most negative value = unknown" is not in these modules
     // and is not applied. The generator leaves these inline INTEGERs unnamed: look up by xml_tag.
-    {"Offset-B10", {0.01, "m", kNone, false}},
-    {"Offset-B11", {0.01, "m", kNone, false}},
-    {"Offset-B12", {0.01, "m", kNone, false}},
-    {"Offset-B13", {0.01, "m", kNone, false}},
-    {"Offset-B14", {0.01, "m", kNone, false}},
-    {"Offset-B16", {0.01, "m", kNone, false}},
+    {"Offset-B10", {de::v1::kNodeOffset.unit, "m", kNone, false}},
+    {"Offset-B11", {de::v1::kNodeOffset.unit, "m", kNone, false}},
+    {"Offset-B12", {de::v1::kNodeOffset.unit, "m", kNone, false}},
+    {"Offset-B13", {de::v1::kNodeOffset.unit, "m", kNone, false}},
+    {"Offset-B14", {de::v1::kNodeOffset.unit, "m", kNone, false}},
+    {"Offset-B16", {de::v1::kNodeOffset.unit, "m", kNone, false}},
 };
 
 // v1 INTEGER types with no physical meaning: identifiers, counts, code lists.
@@ -276,7 +276,7 @@ constexpr Entry kV2[] = {
      {cf::v2::kLongitudinalLanePositionConfidence.unit, "m", kV2LanePositionConfidence, true}},
     // LongitudinalLanePositionValue (0..32767): "n (n >= 0 and n < 32766) ... n x 0,1 metre;
     // 32 766 ... out of range, i.e. greater than 3276,5 m; 32 767 not available"; @unit 0,1 metre
-    {"LongitudinalLanePositionValue", {0.1, "m", kV2LanePosition, false}},
+    {"LongitudinalLanePositionValue", {de::v2::kLanePosition.unit, "m", kV2LanePosition, false}},
     // ObjectDimensionConfidence (1..32): "n (n > 0 and n < 31) ... equal to or less than n x 0,1
     // metre; 31 ... out of range i.e. greater than 3,0 m; 32 unavailable"; 95 %; @unit 0,1 m
     {"ObjectDimensionConfidence", {cf::v2::kObjectDimensionConfidence.unit, "m", kV2ObjectDimensionConfidence, true}},
@@ -299,7 +299,7 @@ constexpr Entry kV2[] = {
     // StandardLength12b ::= INTEGER (0..4095); @unit: 0,1 metre (no special codes)
     {"StandardLength12b", {de::v2::kStandardLength12b.unit, "m", kNone, false}},
     // StandardLength1B ::= INTEGER (0..255); @unit: 0,1 metre (no special codes)
-    {"StandardLength1B", {0.1, "m", kNone, false}},
+    {"StandardLength1B", {de::v2::kStandardLength1B.unit, "m", kNone, false}},
     // TimestampIts (0..4398046511103): "number of elapsed (TAI) milliseconds since the ITS Epoch
     // 00:00:00.000 UTC, 1 January 2004 ... not altered by leap seconds"; @unit: 0,001 s
     {"TimestampIts", {0.001, "s", kNone, false, Format::its_time}},

@@ -355,6 +355,13 @@ TEST(DeTables, UnitsAgreeWithTheValueTable) {
       {1, "YSensorOffset", de::v1::kYSensorOffset},
       {1, "ZSensorOffset", de::v1::kZSensorOffset},
       {1, "SensorHeight", de::v1::kSensorHeight},
+      {1, "Offset-B16", de::v1::kNodeOffset},
+      {1, "Radius", de::v1::kRadius},
+      {1, "SemiRangeLength", de::v1::kSemiRangeLength},
+      {1, "HitchPointOffset", de::v1::kHitchPointOffset},
+      {1, "FrontOverhang", de::v1::kFrontOverhang},
+      {1, "RearOverhang", de::v1::kRearOverhang},
+      {1, "LongitudinalLanePositionValue", de::v1::kLanePosition},
       {2, "Latitude", de::v2::kLatitude},
       {2, "Longitude", de::v2::kLongitude},
       {2, "AltitudeValue", de::v2::kAltitude},
@@ -373,6 +380,8 @@ TEST(DeTables, UnitsAgreeWithTheValueTable) {
       {2, "DeltaTimeMilliSecondSigned", de::v2::kDeltaTime},
       {2, "TimestampIts", de::v2::kTimestampIts},
       {2, "StandardLength12b", de::v2::kStandardLength12b},
+      {2, "StandardLength1B", de::v2::kStandardLength1B},
+      {2, "LongitudinalLanePositionValue", de::v2::kLanePosition},
   };
   for (const auto& r : rows) {
     SCOPED_TRACE(std::string(r.name) + " v" + std::to_string(r.version));

@@ -56,6 +56,15 @@ inline constexpr Value kZSensorOffset{"ZSensorOffset", "m", 0.01, Round::nearest
 inline constexpr Value kSensorHeight{"SensorHeight", "m", 0.01, Round::nearest, -5000, 5000};
 /// OffsetPoint node-XY / node-Z (DSRC Offset-B10 .. Offset-B16; the writer picks the narrowest).
 inline constexpr Value kNodeOffset{"Offset-B16", "m", 0.01, Round::nearest, -32768, 32767};
+/// Sensor and free space areas.
+inline constexpr Value kRadius{"Radius", "m", 0.1, Round::nearest, 0, 10000};
+inline constexpr Value kSemiRangeLength{"SemiRangeLength", "m", 0.1, Round::nearest, 0, 10000};
+/// TrailerData.
+inline constexpr Value kHitchPointOffset{"HitchPointOffset", "m", 0.1, Round::nearest, 0, 100};
+inline constexpr Value kFrontOverhang{"FrontOverhang", "m", 0.1, Round::nearest, 0, 50};
+inline constexpr Value kRearOverhang{"RearOverhang", "m", 0.1, Round::nearest, 0, 150};
+/// MatchedPosition: no special codes in v1.
+inline constexpr Value kLanePosition{"LongitudinalLanePositionValue", "m", 0.1, Round::nearest, 0, 32767};
 }  // namespace v1
 
 namespace v2 {
@@ -86,6 +95,10 @@ inline constexpr Value kObjectAge{
     "objectAge (DeltaTimeMilliSecondSigned (0..2047))", "ms", 1, Round::ceil, 0, 2046, {}, 2047};
 inline constexpr Value kTimestampIts{"TimestampIts", "ms", 1, Round::nearest, 0, 4398046511103};
 inline constexpr Value kStandardLength12b{"StandardLength12b", "m", 0.1, Round::nearest, 0, 4095};
+inline constexpr Value kStandardLength1B{"StandardLength1B", "m", 0.1, Round::nearest, 0, 255};
+/// MapPosition: 32766 outOfRange (> 3276.5 m), 32767 unavailable.
+inline constexpr Value kLanePosition{
+    "LongitudinalLanePositionValue", "m", 0.1, Round::ceil, 0, 32765, {}, 32766, 32767};
 }  // namespace v2
 
 }  // namespace cpm::de

@@ -19,6 +19,7 @@
 #include <string_view>
 
 #include "cpm/confidence.hpp"
+#include "cpm/de.hpp"
 #include "cpm/physical.hpp"
 #include "cpm/v1/schema.hpp"
 #include "cpm/v2/schema.hpp"
@@ -541,6 +542,14 @@ void object_vector_facts(Reading& r, const std::string& key, const Object& o, co
 
 namespace dt = cpm::physical::detail;
 
+// The DEs of areas and trailers have the same unit in both versions: offsets in cm, lengths in 0.1 m.
+constexpr double kOffsetUnit = de::v1::kNodeOffset.unit;
+constexpr double kLengthUnit = de::v1::kSemiRangeLength.unit;
+static_assert(de::v2::kCoordinate.unit == kOffsetUnit && de::v1::kRadius.unit == kLengthUnit &&
+              de::v2::kStandardLength12b.unit == kLengthUnit && de::v1::kHitchPointOffset.unit == kLengthUnit &&
+              de::v2::kStandardLength1B.unit == kLengthUnit &&
+              de::v1::kLanePosition.unit == de::v2::kLanePosition.unit);
+
 /// v1 OffsetPoint at `path`, its leaves used; nullopt for node-LatLon / regional (excluded by its constraint).
 std::optional<Point> offset_v1(Reading& r, const std::string& path, const cpm::v1::OffsetPoint& p) {
   auto xy = dt::node_xy_cm(p.nodeOffsetPointxy);
@@ -580,16 +589,19 @@ void area_facts(Reading& r, const std::string& key, const std::string& path, con
   const std::string k = key + ".area";
   r.text(k, path, a.kind);
   auto point = [&](const std::string& pk, const Point& p, double z_unit) {
-    r.num(pk + ".x", path, p.x * 0.01, 0.01);
-    r.num(pk + ".y", path, p.y * 0.01, 0.01);
-    if (p.z) r.num(pk + ".z", path, *p.z * 0.01, z_unit);
+    r.num(pk + ".x", path, p.x * kOffsetUnit, kOffsetUnit);
+    r.num(pk + ".y", path, p.y * kOffsetUnit, kOffsetUnit);
+    if (p.z) r.num(pk + ".z", path, *p.z * kOffsetUnit, z_unit);
   };
-  if (a.centre) point(k + ".centre", *a.centre, version == 1 && a.height ? 0.06 : 0.01);
-  if (a.kind != "polygonal") r.num(k + ".major", path, a.major * 0.1, 0.1);
-  if (a.kind == "elliptical" || a.kind == "rectangular") r.num(k + ".minor", path, a.minor * 0.1, 0.1);
-  if (a.orientation) r.num(k + ".orientation", path, *a.orientation * 0.1, 0.1, true);
-  if (a.height) r.num(k + ".height", path, *a.height * 0.1, version == 1 ? 0.2 : 0.1);
-  for (std::size_t i = 0; i < a.points.size(); ++i) point(k + ".point[" + std::to_string(i) + "]", a.points[i], 0.01);
+  // v1 halves the height: its centre z moves by up to half a length unit.
+  const bool halved = version == 1 && a.height;
+  if (a.centre) point(k + ".centre", *a.centre, halved ? kOffsetUnit + kLengthUnit / 2 : kOffsetUnit);
+  if (a.kind != "polygonal") r.num(k + ".major", path, a.major * kLengthUnit, kLengthUnit);
+  if (a.kind == "elliptical" || a.kind == "rectangular") r.num(k + ".minor", path, a.minor * kLengthUnit, kLengthUnit);
+  if (a.orientation) r.num(k + ".orientation", path, *a.orientation * de::v2::kAngle.unit, de::v2::kAngle.unit, true);
+  if (a.height) r.num(k + ".height", path, *a.height * kLengthUnit, halved ? 2 * kLengthUnit : kLengthUnit);
+  for (std::size_t i = 0; i < a.points.size(); ++i)
+    point(k + ".point[" + std::to_string(i) + "]", a.points[i], kOffsetUnit);
 }
 
 /// Why the target version cannot hold the area, if it cannot.
@@ -609,10 +621,11 @@ std::optional<std::string> area_misfit(const Area& a, int to_version) {
   }
   for (const auto& p : a.points)
     if (!fits(p)) return "a polygon corner" + beyond;
-  if (to_version == 2)
+  if (to_version == 2)  // v1's lengths reach 1000 m
     for (auto [v, what] : {std::pair{a.major, "its radius or semi-major length"},
                            std::pair{a.minor, "its semi-minor length"}, std::pair{a.height.value_or(0), "its height"}})
-      if (v > 4095) return std::string(what) + " " + show(v * 0.1) + " m is beyond v2's StandardLength12b (409.5 m)";
+      if (v > de::v2::kStandardLength12b.max)
+        return std::string(what) + " " + show(v * kLengthUnit) + " m is beyond v2's StandardLength12b (409.5 m)";
   return std::nullopt;
 }
 
@@ -674,11 +687,11 @@ void read_trailers(Reading& r, const std::string& path, const std::vector<T>& li
     out.ref_point = t.refPointId;
     out.hitch = t.hitchPointOffset;
     r.num(key + ".refPointId", m1(tp, "refPointId"), static_cast<double>(t.refPointId), 0);
-    r.num(key + ".hitchPointOffset", m1(tp, "hitchPointOffset"), t.hitchPointOffset * 0.1, 0.1);
+    r.num(key + ".hitchPointOffset", m1(tp, "hitchPointOffset"), t.hitchPointOffset * kLengthUnit, kLengthUnit);
     auto opt = [&](const char* name, std::optional<std::int64_t> v, std::optional<std::int64_t>& to) {
       if (!v) return;
       to = *v;
-      r.num(key + "." + name, m1(tp, name), *v * 0.1, 0.1);
+      r.num(key + "." + name, m1(tp, name), *v * kLengthUnit, kLengthUnit);
     };
     if constexpr (std::is_same_v<T, cpm::v1::TrailerData>) {
       opt("frontOverhang", t.frontOverhang, out.front);
@@ -693,9 +706,11 @@ void read_trailers(Reading& r, const std::string& path, const std::vector<T>& li
     if (to_version != from) {
       if (to_version == 1 && k >= 2)
         n.left_out[tp] = "v1's trailerDataContainer holds at most 2 trailers";
-      else if (to_version == 1 && out.hitch > 100)
-        n.left_out[tp] = "hitchPointOffset " + show(out.hitch * 0.1) + " m is beyond v1's HitchPointOffset (10 m)";
-      else if (to_version == 1 && ((out.front && *out.front > 50) || (out.rear && *out.rear > 150)))
+      else if (to_version == 1 && out.hitch > de::v1::kHitchPointOffset.max)
+        n.left_out[tp] =
+            "hitchPointOffset " + show(out.hitch * kLengthUnit) + " m is beyond v1's HitchPointOffset (10 m)";
+      else if (to_version == 1 && ((out.front && *out.front > de::v1::kFrontOverhang.max) ||
+                                   (out.rear && *out.rear > de::v1::kRearOverhang.max)))
         n.left_out[tp] = "an overhang is beyond v1's FrontOverhang (5 m) / RearOverhang (15 m)";
       else if (to_version == 1 && !(out.front && out.rear))
         n.filled_in[tp] = "v1's frontOverhang and rearOverhang are mandatory and the trailer has none: written as 0";
@@ -723,12 +738,26 @@ void read_map_position(Reading& r, const std::string& key, const std::string& pa
     out.lane = *lane;
     r.num(key + ".mapPosition.laneId", m1(path, v1 ? "laneID" : "laneId"), static_cast<double>(*lane), 0);
   }
-  if (m.longitudinalLanePosition) {
+  if constexpr (!v1) {
+    if (m.connectionId)
+      r.num(key + ".mapPosition.connectionId", m1(path, "connectionId"), static_cast<double>(*m.connectionId), 0);
+  }
+  // v2 names 32766 outOfRange (> 3276.5 m) and 32767 unavailable; in v1 they are 3276.6 and 3276.7 m.
+  if (m.longitudinalLanePosition && !v1 &&
+      m.longitudinalLanePosition->longitudinalLanePositionValue == de::v2::kLanePosition.unavailable) {
+    const std::string lp = m1(path, "longitudinalLanePosition");
+    r.text(key + ".mapPosition.longitudinal", m1(lp, "longitudinalLanePositionValue"), "unavailable");
+    r.use(m1(lp, "longitudinalLanePositionConfidence"));
+  } else if (m.longitudinalLanePosition) {
     const std::string lp = m1(path, "longitudinalLanePosition");
     const auto& l = *m.longitudinalLanePosition;
-    out.longitudinal = l.longitudinalLanePositionValue;
-    r.num(key + ".mapPosition.longitudinal", m1(lp, "longitudinalLanePositionValue"),
-          l.longitudinalLanePositionValue * 0.1, 0.1);
+    const std::string vp = m1(lp, "longitudinalLanePositionValue");
+    const std::int64_t v = l.longitudinalLanePositionValue;
+    out.longitudinal = v;
+    if (!v1 && v == de::v2::kLanePosition.above)
+      r.text(key + ".mapPosition.longitudinal", vp, "outOfRange");
+    else
+      r.num(key + ".mapPosition.longitudinal", vp, v * de::v1::kLanePosition.unit, de::v1::kLanePosition.unit);
     const std::int64_t c = l.longitudinalLanePositionConfidence;
     const double unit = v1 ? 0.01 : 0.1;
     const std::int64_t out_of_range = v1 ? 101 : 1022;
@@ -739,10 +768,6 @@ void read_map_position(Reading& r, const std::string& key, const std::string& pa
     else if (c == out_of_range)
       out.conf = kInf;
     if (out.conf) r.num(key + ".mapPosition.longitudinal.conf95", cp, *out.conf, unit);
-  }
-  if constexpr (!v1) {
-    if (m.connectionId)
-      r.num(key + ".mapPosition.connectionId", m1(path, "connectionId"), static_cast<double>(*m.connectionId), 0);
   }
   if (v1 && to_version == 2 && !out.lane) {  // MapPosition: exactly one of laneId and connectionId
     n.left_out[path] = "v2's MapPosition needs a laneId (or connectionId), and this matchedPosition has no laneID";
@@ -876,7 +901,7 @@ Reading read_v1(const cpm::v1::CPM& m, const Options& o, Neutral& n) {
         if (!list.empty()) radial_area(r, key, e1(lp, 0), list[0], out);
         for (std::size_t k = 1; k < list.size(); ++k) {
           out.more.push_back(further_radial(r, key + ".shape[" + std::to_string(k) + "]", e1(lp, k), list[k]));
-          if (o.to_version == 2 && list[k].range > 4095)
+          if (o.to_version == 2 && list[k].range > de::v2::kStandardLength12b.max)
             n.left_out[e1(lp, k)] =
                 "range " + show(list[k].range * 0.1) + " m is beyond v2's StandardLength12b (409.5 m)";
         }
@@ -1792,8 +1817,9 @@ void complete(const Neutral& n, Message& target, const std::vector<std::string>&
             cpm::v2::MapPosition m;
             m.laneId = mp.lane;
             if (mp.longitudinal)
-              m.longitudinalLanePosition =
-                  cpm::v2::LongitudinalLanePosition{*mp.longitudinal, lane_confidence(mp.conf, 2)};
+              m.longitudinalLanePosition = cpm::v2::LongitudinalLanePosition{
+                  std::min(*mp.longitudinal, *de::v2::kLanePosition.above),  // v1's 3276.6 m and more: outOfRange
+                  lane_confidence(mp.conf, 2)};
             out.mapPosition = m;
           }
         }

@@ -632,7 +632,7 @@ RC_GTEST_PROP(TranslateProperties, V1AreasTrailersAndLanePositionsSurviveV2, ())
       cpm::v1::MatchedPosition mp;
       mp.laneID = pick(0, 255);
       if (*rc::gen::arbitrary<bool>())
-        mp.longitudinalLanePosition = cpm::v1::LongitudinalLanePosition{pick(0, 32767), pick(0, 102)};
+        mp.longitudinalLanePosition = cpm::v1::LongitudinalLanePosition{pick(0, 32765), pick(0, 102)};
       o.matchedPosition = mp;
     }
   RC_ASSERT(cpm::encode(m).bytes.has_value());
@@ -726,8 +726,9 @@ RC_GTEST_PROP(TranslateProperties, V2ShapesTrailersAndMapPositionsSurviveV1, ())
     if (*rc::gen::arbitrary<bool>()) {
       cpm::v2::MapPosition mp;
       mp.laneId = pick(0, 255);
+      // (v2 names 32766 outOfRange and 32767 unavailable: TEST V2LanePositionCodes)
       if (*rc::gen::arbitrary<bool>())
-        mp.longitudinalLanePosition = cpm::v2::LongitudinalLanePosition{pick(0, 32767), pick(0, 1023)};
+        mp.longitudinalLanePosition = cpm::v2::LongitudinalLanePosition{pick(0, 32765), pick(0, 1023)};
       o.mapPosition = mp;
     }
   RC_ASSERT(cpm::encode(m).bytes.has_value());
@@ -845,6 +846,40 @@ TEST(Translate, AV1LanePositionWithoutALaneIsReported) {
   ASSERT_EQ(r.losses.size(), 1u) << losses_text(r.losses);
   EXPECT_EQ(r.losses[0].path, "cpm.cpmParameters.perceivedObjectContainer[1].matchedPosition");
   EXPECT_NE(r.losses[0].message.find("needs a laneId"), std::string::npos) << r.losses[0].message;
+}
+
+// v2's lane position 32766 is outOfRange (> 3276.5 m) and 32767 unavailable; in v1 both are plain values.
+TEST(Translate, V2LanePositionCodes) {
+  auto m2 = base_v2(false);
+  for (auto& c : m2.payload.cpmContainers)
+    if (auto* po = std::get_if<cpm::v2::PerceivedObjectContainer>(&c.containerData))
+      po->perceivedObjects[0].mapPosition =
+          cpm::v2::MapPosition{{}, 3, {}, cpm::v2::LongitudinalLanePosition{32767, 5}, {}};
+  auto unavailable = translate(m2, {.to_version = 1, .timestamp_ms = kTime});
+  ASSERT_TRUE(unavailable.message);
+  EXPECT_NE(losses_text(unavailable.losses)
+                .find("longitudinalLanePositionValue: dropped: mapPosition.longitudinal unavailable"),
+            std::string::npos)
+      << losses_text(unavailable.losses);
+  const auto& o1 = (*std::get<cpm::v1::CPM>(*unavailable.message).cpm.cpmParameters.perceivedObjectContainer)[0];
+  ASSERT_TRUE(o1.matchedPosition);
+  EXPECT_EQ(o1.matchedPosition->laneID, 3);
+  EXPECT_FALSE(o1.matchedPosition->longitudinalLanePosition);  // v1 has no "unavailable"
+
+  auto m1 = base_v1(false);
+  (*m1.cpm.cpmParameters.perceivedObjectContainer)[0].matchedPosition =
+      cpm::v1::MatchedPosition{3, cpm::v1::LongitudinalLanePosition{32767, 20}, {}};
+  auto beyond = translate(m1, {.to_version = 2, .timestamp_ms = kTime, .gn_station_type = 15});
+  ASSERT_TRUE(beyond.message);  // 3276.7 m: beyond v2's regular range
+  EXPECT_NE(losses_text(beyond.losses)
+                .find("changed: mapPosition.longitudinal 3276.7 does not fit CPM v2, which holds outOfRange"),
+            std::string::npos)
+      << losses_text(beyond.losses);
+  for (auto& c : std::get<cpm::v2::CollectivePerceptionMessage>(*beyond.message).payload.cpmContainers) {
+    if (auto* po = std::get_if<cpm::v2::PerceivedObjectContainer>(&c.containerData)) {
+      EXPECT_EQ(po->perceivedObjects[0].mapPosition->longitudinalLanePosition->longitudinalLanePositionValue, 32766);
+    }
+  }
 }
 
 TEST(Translate, V2TrailersBeyondV1sTwoAreLeftOut) {
