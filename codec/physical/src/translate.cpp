@@ -606,21 +606,19 @@ void area_facts(Reading& r, const std::string& key, const std::string& path, con
 
 /// Why the target version cannot hold the area, if it cannot.
 std::optional<std::string> area_misfit(const Area& a, int to_version) {
-  // v2 CartesianCoordinate keeps -32768 / 32767 for out of range; v1's Offset-B16 is all values.
-  const std::int64_t lo = to_version == 2 ? -32767 : -32768, hi = to_version == 2 ? 32766 : 32767;
-  auto fits = [&](const Point& p) {
-    return p.x >= lo && p.x <= hi && p.y >= lo && p.y <= hi && (!p.z || (*p.z >= lo && *p.z <= hi));
-  };
-  const std::string beyond =
-      std::string(" is beyond CPM v") + std::to_string(to_version) + "'s " +
-      (to_version == 2 ? "CartesianCoordinate (-327.67 .. 327.66 m)" : "Offset-B16 (+-327.68 m)");
+  // v2's CartesianCoordinate keeps -32768 / 32767 for "out of range": not values, either way.
+  const auto& c2 = de::v2::kCoordinate;
+  auto regular = [&](const Point& p) { return c2.regular(p.x) && c2.regular(p.y) && (!p.z || c2.regular(*p.z)); };
+  const std::string why = to_version == 2 ? " is beyond CPM v2's CartesianCoordinate (-327.67 .. 327.66 m)"
+                                          : " is out of v2's CartesianCoordinate range (its outOfRange code)";
   if (a.centre) {
-    Point c = *a.centre;
-    if (to_version == 1 && a.height && v1_has_height(a)) c.z = c.z.value_or(0) + *a.height * 5;
-    if (!fits(c)) return "the area's centre" + beyond;
+    if (!regular(*a.centre)) return "the area's centre" + why;
+    if (to_version == 1 && a.height && v1_has_height(a) &&
+        !de::v1::kNodeOffset.regular(a.centre->z.value_or(0) + *a.height * 5))
+      return std::string("the area's centre, raised by half its height, is beyond CPM v1's Offset-B16 (+-327.68 m)");
   }
   for (const auto& p : a.points)
-    if (!fits(p)) return "a polygon corner" + beyond;
+    if (!regular(p)) return "a polygon corner" + why;
   if (to_version == 2)  // v1's lengths reach 1000 m
     for (auto [v, what] : {std::pair{a.major, "its radius or semi-major length"},
                            std::pair{a.minor, "its semi-minor length"}, std::pair{a.height.value_or(0), "its height"}})

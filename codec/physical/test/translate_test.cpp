@@ -835,6 +835,19 @@ TEST(Translate, AnAreaTheTargetCannotHoldLeavesItsSensorOutWithTheReason) {
             "cpm.cpmParameters.sensorInformationContainer[1]: dropped: left out of CPM v2: its radius or semi-major "
             "length 500 m is beyond v2's StandardLength12b (409.5 m)");
   EXPECT_EQ(cpm::view(*r.message).sensors.size(), 1u);
+
+  // v2's coordinate 32767 is "greater than 327.66 m", not a v1 offset of 327.67 m.
+  auto m2 = base_v2(false);
+  for (auto& c : m2.payload.cpmContainers)
+    if (auto* si = std::get_if<cpm::v2::SensorInformationContainer>(&c.containerData))
+      si->push_back(
+          {9, 2, cpm::v2::CircularShape{cpm::v2::CartesianPosition3d{32767, 0, std::nullopt}, 50, {}}, {}, true});
+  auto r2 = translate(m2, {.to_version = 1, .timestamp_ms = kTime});
+  ASSERT_TRUE(r2.message);
+  EXPECT_NE(losses_text(r2.losses).find("containerData[1]: dropped: left out of CPM v1: the area's centre is out of "
+                                        "v2's CartesianCoordinate range (its outOfRange code)"),
+            std::string::npos)
+      << losses_text(r2.losses);
 }
 
 TEST(Translate, AV1LanePositionWithoutALaneIsReported) {
