@@ -691,16 +691,11 @@ void read_trailers(Reading& r, const std::string& path, const std::vector<T>& li
       to = *v;
       r.num(key + "." + name, m1(tp, name), *v * kLengthUnit, kLengthUnit);
     };
-    if constexpr (std::is_same_v<T, cpm::v1::TrailerData>) {
-      opt("frontOverhang", t.frontOverhang, out.front);
-      opt("rearOverhang", t.rearOverhang, out.rear);
-      vehicle_angle(r, key + ".hitchAngle", m1(tp, "hitchAngle"), t.hitchAngle, out.angle);
-    } else {
-      opt("frontOverhang", t.frontOverhang, out.front);
-      opt("rearOverhang", t.rearOverhang, out.rear);
-      vehicle_angle(r, key + ".hitchAngle", m1(tp, "hitchAngle"), std::optional{t.hitchAngle}, out.angle);
-    }
+    opt("frontOverhang", t.frontOverhang, out.front);
+    opt("rearOverhang", t.rearOverhang, out.rear);
     opt("trailerWidth", t.trailerWidth, out.width);
+    // v1's hitchAngle is OPTIONAL, v2's mandatory: std::optional{} gives the optional either way.
+    vehicle_angle(r, key + ".hitchAngle", m1(tp, "hitchAngle"), std::optional{t.hitchAngle}, out.angle);
     if (to_version != from) {
       if (to_version == 1 && k >= 2)
         n.left_out[tp] = "v1's trailerDataContainer holds at most 2 trailers";
