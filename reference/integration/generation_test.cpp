@@ -1,6 +1,11 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <map>
+#include <numbers>
+#include <ostream>
+#include <stdexcept>
+#include <tuple>
 #include <vector>
 
 #include "capture_builder.hpp"
@@ -15,22 +20,45 @@ using cpm::reference::GenerationService;
 
 namespace {
 
-// The service at 10 Hz over `seconds` of the scene; capture time = generation time + 2 ms.
-std::vector<ct::Tx> run(int version, double seconds, std::size_t max_size = 1100, int extra = 0) {
+struct RunSpec {
+  int version = 2;
+  cpm::reference::StationKind kind = cpm::reference::StationKind::rsu;
+  std::int64_t period_ms = 100;  ///< T_GenCpm: one generation event every period
+  double seconds = 30;
+  std::size_t max_size = 1100;
+  int extra = 0;
+};
+
+// The service over `seconds` of the scene, an event every period_ms (the vehicle on its loop);
+// capture time = generation time + 2 ms. The GN source's station type is the sender's.
+std::vector<ct::Tx> run(const RunSpec& p) {
   cpm::reference::StationConfig c;
-  c.version = version;
+  c.version = p.version;
+  c.kind = p.kind;
   c.station_id = 77;
   c.latitude_deg = 48.137, c.longitude_deg = 11.575;
-  c.max_size = max_size;
+  c.max_size = p.max_size;
   GenerationService g(c);
+  const bool vehicle = p.kind == cpm::reference::StationKind::vehicle;
+  cpm::capture::FrameSpec spec;
+  spec.source.station_type = vehicle ? 5 : 15;
+  spec.lifetime_ms = 1000;
   const std::int64_t t0 = ct::its_ms(1767225600.0);
   std::vector<ct::Tx> out;
-  for (int k = 0; k * 0.1 < seconds; ++k) {
-    std::int64_t now = t0 + 100 * k;
-    auto objs = cpm::reference::test::scene(0.1 * k, version, extra);
-    for (auto& b : g.generate(now, objs)) out.push_back({ct::unix_s(now) + 0.002, b, {}, false});
+  for (std::int64_t k = 0; static_cast<double>(k * p.period_ms) < p.seconds * 1000; ++k) {
+    const std::int64_t now = t0 + p.period_ms * k;
+    const double t = static_cast<double>(k * p.period_ms) / 1000;
+    auto objs = cpm::reference::test::scene(t, p.version, p.extra);
+    const auto ego = cpm::reference::test::ego(t);
+    for (auto& b : g.generate(now, objs, vehicle ? &ego : nullptr))
+      out.push_back({ct::unix_s(now) + 0.002, b, spec, false});
   }
   return out;
+}
+
+// The RSU at 10 Hz.
+std::vector<ct::Tx> run(int version, double seconds, std::size_t max_size = 1100, int extra = 0) {
+  return run({.version = version, .seconds = seconds, .max_size = max_size, .extra = extra});
 }
 
 void expect_no_fail_no_warn(const cpm::conform::Report& r) {
@@ -130,3 +158,151 @@ TEST_P(Generation, ShortClassNamesFollowTheRuleOfTheirClass) {
 
 INSTANTIATE_TEST_SUITE_P(Versions, Generation, ::testing::Values(1, 2),
                          [](auto& i) { return "v" + std::to_string(i.param); });
+
+// Versions x sender x T_GenCpm: every combination passes the whole catalogue. The vehicle turns
+// through the scene, so v1's relative velocities and frame rotation are exercised.
+namespace cpm::reference {
+// gtest names the kind in a failing parameter's message.
+inline void PrintTo(StationKind k, std::ostream* os) { *os << (k == StationKind::rsu ? "rsu" : "vehicle"); }
+}  // namespace cpm::reference
+
+using Sender = std::tuple<int, cpm::reference::StationKind, std::int64_t>;
+class GenerationSender : public ::testing::TestWithParam<Sender> {};
+
+TEST_P(GenerationSender, OutputPassesCpmConformWithoutFailOrWarn) {
+  auto [version, kind, period] = GetParam();
+  auto txs = run({.version = version, .kind = kind, .period_ms = period});
+  ASSERT_FALSE(txs.empty());
+  const bool vehicle = kind == cpm::reference::StationKind::vehicle;
+  for (auto& t : txs) {
+    auto d = cpm::decode(t.payload);
+    ASSERT_TRUE(d);
+    auto v = cpm::view(*d.message);
+    EXPECT_EQ(v.heading_deg.has_value(), vehicle);  // the originating vehicle container
+    if (version == 1) EXPECT_EQ(v.station_type, vehicle ? 5 : 15);
+  }
+  auto r = ct::judge(txs);
+  ASSERT_EQ(r.stations.size(), 1u) << ct::dump(r);
+  expect_no_fail_no_warn(r);
+  for (const char* tp : {"TIM-001", "CAD-001", "OBJ-002", "OBJ-004"}) {
+    auto* l = ct::line(r, "CPM" + std::to_string(version) + "-" + tp);
+    ASSERT_NE(l, nullptr) << tp;
+    EXPECT_EQ(l->verdict, Verdict::Pass) << tp << ": " << l->evidence;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Generation, GenerationSender,
+    ::testing::Combine(::testing::Values(1, 2),
+                       ::testing::Values(cpm::reference::StationKind::rsu, cpm::reference::StationKind::vehicle),
+                       ::testing::Values(std::int64_t{100}, std::int64_t{500}, std::int64_t{1000})),
+    [](auto& i) {
+      return "v" + std::to_string(std::get<0>(i.param)) +
+             (std::get<1>(i.param) == cpm::reference::StationKind::rsu ? "_rsu_" : "_vehicle_") +
+             std::to_string(std::get<2>(i.param)) + "ms";
+    });
+
+namespace {
+
+// One v1/v2 vehicle message of objects around an ego heading East at 12 m/s, read back.
+cpm::PerceptionView vehicle_view(int version, const std::vector<cpm::reference::PerceivedObject>& objs) {
+  cpm::reference::StationConfig c;
+  c.version = version;
+  c.kind = cpm::reference::StationKind::vehicle;
+  c.latitude_deg = 48.137, c.longitude_deg = 11.575;
+  c.sensors.clear();
+  GenerationService g(c);
+  cpm::reference::EgoState ego{.east_m = 100, .north_m = 50, .heading_deg = 90, .speed_mps = 12};
+  auto out = g.generate(ct::its_ms(1767225600.0), objs, &ego);
+  EXPECT_EQ(out.size(), 1u);
+  auto d = cpm::decode(out.at(0));
+  EXPECT_TRUE(d);
+  return cpm::view(*d.message);
+}
+
+std::vector<cpm::reference::PerceivedObject> alongside_and_parked() {
+  cpm::reference::PerceivedObject ahead, left;
+  ahead.id = 1, ahead.x_m = 110, ahead.y_m = 50, ahead.vx_mps = 12;  // 10 m ahead, same velocity
+  left.id = 2, left.x_m = 100, left.y_m = 55;                        // 5 m to the left (North), parked
+  return {ahead, left};
+}
+
+}  // namespace
+
+// v1: the vehicle's frame (x forward, y left) and velocities relative to the vehicle.
+TEST(GenerationVehicle, V1CarriesVehicleFramePositionsAndRelativeVelocities) {
+  auto v = vehicle_view(1, alongside_and_parked());
+  ASSERT_EQ(v.objects.size(), 2u);
+  ASSERT_TRUE(v.heading_deg);
+  EXPECT_NEAR(v.heading_deg->value, 90, 0.05);
+  EXPECT_EQ(v.station_type, 5);
+  auto& a = v.objects[0];
+  EXPECT_NEAR(a.x_m->value, 10, 0.01);
+  EXPECT_NEAR(a.y_m->value, 0, 0.01);
+  EXPECT_NEAR(a.vx_mps->value, 0, 0.01);
+  EXPECT_NEAR(a.vy_mps->value, 0, 0.01);
+  auto& b = v.objects[1];
+  EXPECT_NEAR(b.x_m->value, 0, 0.01);
+  EXPECT_NEAR(b.y_m->value, 5, 0.01);
+  EXPECT_NEAR(b.vx_mps->value, -12, 0.01);  // a parked car goes backwards past the vehicle
+  EXPECT_NEAR(b.vy_mps->value, 0, 0.01);
+  // The reference position is the ego position: 100 m East, 50 m North of the origin.
+  const double m_per_deg = 6378137.0 * std::numbers::pi / 180;
+  EXPECT_NEAR((*v.reference_position.latitude_deg - 48.137) * m_per_deg, 50, 0.02);
+  EXPECT_NEAR((*v.reference_position.longitude_deg - 11.575) * m_per_deg * std::cos(48.137 * std::numbers::pi / 180),
+              100, 0.02);
+}
+
+// v2: East/North relative to the ego position, velocities over ground.
+TEST(GenerationVehicle, V2CarriesEastNorthOffsetsAndGroundVelocities) {
+  auto v = vehicle_view(2, alongside_and_parked());
+  ASSERT_EQ(v.objects.size(), 2u);
+  ASSERT_TRUE(v.heading_deg);
+  EXPECT_NEAR(v.heading_deg->value, 90, 0.05);
+  auto& a = v.objects[0];
+  EXPECT_NEAR(a.x_m->value, 10, 0.01);
+  EXPECT_NEAR(a.y_m->value, 0, 0.01);
+  EXPECT_NEAR(a.vx_mps->value, 12, 0.01);
+  EXPECT_NEAR(a.vy_mps->value, 0, 0.01);
+  auto& b = v.objects[1];
+  EXPECT_NEAR(b.x_m->value, 0, 0.01);
+  EXPECT_NEAR(b.y_m->value, 5, 0.01);
+  EXPECT_NEAR(b.vx_mps->value, 0, 0.01);
+}
+
+// The inclusion rules see the ground: a parked car is not re-sent as the vehicle passes it
+// (its relative position and velocity change every event), only every T_GenCpmMax.
+TEST(GenerationVehicle, InclusionRulesUseAbsolutePositionsAndGroundVelocities) {
+  for (int version : {1, 2}) {
+    cpm::reference::StationConfig c;
+    c.version = version;
+    c.kind = cpm::reference::StationKind::vehicle;
+    GenerationService g(c);
+    cpm::reference::PerceivedObject parked;
+    parked.id = 1, parked.x_m = 50, parked.y_m = 5;
+    const std::vector<cpm::reference::PerceivedObject> objs{parked};
+    int n = 0;
+    const std::int64_t t0 = ct::its_ms(1767225600.0);
+    for (int k = 0; k < 30; ++k) {
+      auto ego = cpm::reference::test::ego(0.1 * k);
+      for (auto& b : g.generate(t0 + 100 * k, objs, &ego)) {
+        auto d = cpm::decode(b);
+        ASSERT_TRUE(d);
+        n += static_cast<int>(cpm::view(*d.message).objects.size());
+      }
+    }
+    EXPECT_EQ(n, 3) << "v" << version;  // t = 0, 1, 2 s
+  }
+}
+
+TEST(GenerationVehicle, EgoStateMustFitTheStationKind) {
+  cpm::reference::StationConfig c;
+  GenerationService rsu(c);
+  cpm::reference::EgoState ego;
+  EXPECT_THROW(rsu.generate(0, {}, &ego), std::runtime_error);
+  c.kind = cpm::reference::StationKind::vehicle;
+  GenerationService car(c);
+  EXPECT_THROW(car.generate(0, {}), std::runtime_error);
+  ego.speed_mps = -1;
+  EXPECT_THROW(car.generate(0, {}, &ego), std::runtime_error);
+}

@@ -1,5 +1,6 @@
 // A small roadside scene for the generation service's tests: a car passing at 10 m/s, a parked
-// car, a car turning, a pedestrian, and a cyclist that appears after 5 s and leaves after 15 s.
+// car, a car turning, a pedestrian, and a cyclist that appears after 5 s and leaves after 15 s;
+// and a vehicle sender driving a loop around it. East/North of the scene's origin, ground velocities.
 #pragma once
 #include <cmath>
 #include <numbers>
@@ -31,6 +32,18 @@ inline std::vector<PerceivedObject> scene(double t, int version, int extra_stati
   for (int i = 0; i < extra_static; ++i)
     add(100 + i, -40 + 2.0 * i, 30, 0, 0, "vehicle/passengerCar", "vehicle/passengerCar", 0);
   return v;
+}
+
+/// A sending vehicle at 12 m/s on a 60 m circle around the origin, counter-clockwise (heading
+/// turning 11.5 deg/s): its own speed and turning show in any v1 relative-velocity mistake.
+inline EgoState ego(double t) {
+  constexpr double r = 60, speed = 12, w = speed / r;  // rad/s
+  const double a = w * t - std::numbers::pi / 2;       // starts south of the origin heading East
+  EgoState e;
+  e.east_m = r * std::cos(a), e.north_m = r * std::sin(a);
+  e.heading_deg = 90 - (a + std::numbers::pi / 2) * 180 / std::numbers::pi;  // velocity (-sin a, cos a)
+  e.speed_mps = speed;
+  return e;
 }
 
 }  // namespace cpm::reference::test

@@ -21,6 +21,23 @@ double wrap_deg(double d) {
   return d;
 }
 
+// The same flat Earth as the judge places reference positions on (conformance/src/judge_inclusion.cpp).
+constexpr double kMetresPerDeg = 6378137.0 * std::numbers::pi / 180;
+
+// An object's position and velocity in the message's frame (the header's "Frames").
+struct InFrame {
+  double x, y, vx, vy;
+};
+InFrame in_frame(const PerceivedObject& o, const EgoState* ego, int version) {
+  if (!ego) return {o.x_m, o.y_m, o.vx_mps, o.vy_mps};
+  const double dx = o.x_m - ego->east_m, dy = o.y_m - ego->north_m;
+  if (version != 1) return {dx, dy, o.vx_mps, o.vy_mps};
+  const double h = ego->heading_deg * std::numbers::pi / 180;
+  const double fe = std::sin(h), fn = std::cos(h);  // forward; left is (-fn, fe)
+  const double dvx = o.vx_mps - ego->speed_mps * fe, dvy = o.vy_mps - ego->speed_mps * fn;
+  return {dx * fe + dy * fn, -dx * fn + dy * fe, dvx * fe + dvy * fn, -dvx * fn + dvy * fe};
+}
+
 }  // namespace
 
 GenerationService::GenerationService(StationConfig config) : cfg_(std::move(config)) {}
@@ -34,11 +51,14 @@ bool GenerationService::type_a(const PerceivedObject& o) {
     PerceivedObject probe;
     probe.class_name = o.class_name;
     const PerceivedObject* one[] = {&probe};
-    it = type_a_.emplace(o.class_name, rules::type_a(view(build(0, false, one)).objects.at(0))).first;
+    const EgoState still;
+    const EgoState* ego = cfg_.kind == StationKind::vehicle ? &still : nullptr;
+    it = type_a_.emplace(o.class_name, rules::type_a(view(build(0, false, one, ego)).objects.at(0))).first;
   }
   return it->second;
 }
 
+// `o` and `last` are in the input's fixed frame: a moving sender does not make objects move.
 bool GenerationService::due(const PerceivedObject& o, const Last* last, std::int64_t now_ms) const {
   if (!last) return true;  // first detected since the last generation event
   if (now_ms - last->t_ms >= rules::kGenCpmMax_ms) return true;
@@ -50,8 +70,9 @@ bool GenerationService::due(const PerceivedObject& o, const Last* last, std::int
 }
 
 Message GenerationService::build(std::int64_t now_ms, bool with_sensors,
-                                 std::span<const PerceivedObject* const> objects) const {
-  // The same content in either version's model: an RSU at the configured position.
+                                 std::span<const PerceivedObject* const> objects, const EgoState* ego) const {
+  // The same content in either version's model: an RSU at the configured position, or a
+  // vehicle at its own.
   auto fill = [&](auto& c) {
     using Sensor = typename decltype(c.sensors)::value_type;
     using Object = typename decltype(c.objects)::value_type;
@@ -59,8 +80,17 @@ Message GenerationService::build(std::int64_t now_ms, bool with_sensors,
     c.timestamp_ms = now_ms;
     c.reference_position.latitude_deg = cfg_.latitude_deg;
     c.reference_position.longitude_deg = cfg_.longitude_deg;
+    if (ego) {
+      c.reference_position.latitude_deg += ego->north_m / kMetresPerDeg;
+      c.reference_position.longitude_deg +=
+          ego->east_m / (kMetresPerDeg * std::cos(cfg_.latitude_deg * std::numbers::pi / 180));
+      c.originating_vehicle.emplace();
+      c.originating_vehicle->heading_deg = ego->heading_deg;
+      c.originating_vehicle->heading_sigma_deg = ego->sigma_heading_deg;
+    } else {
+      c.originating_rsu = physical::OriginatingRsu{.intersection_id = 1};
+    }
     c.reference_position.covariance_m2 = {{0.01, 0.0, 0.0, 0.01}};
-    c.originating_rsu = physical::OriginatingRsu{.intersection_id = 1};
     if (with_sensors)
       for (std::size_t i = 0; i < cfg_.sensors.size(); ++i) {
         const auto& s = cfg_.sensors[i];
@@ -79,9 +109,10 @@ Message GenerationService::build(std::int64_t now_ms, bool with_sensors,
       Object out;
       out.id = o->id;
       out.age_s = std::clamp(o->age_s, 0.0, rules::kObjectAgeMax_ms / 1000.0);
-      out.position = {.x_m = o->x_m, .y_m = o->y_m, .sigma_m = {o->sigma_position_m, o->sigma_position_m}};
-      out.velocity = physical::Velocity{
-          .x_mps = o->vx_mps, .y_mps = o->vy_mps, .sigma_mps = {o->sigma_velocity_mps, o->sigma_velocity_mps}};
+      const InFrame f = in_frame(*o, ego, cfg_.version);
+      out.position = {.x_m = f.x, .y_m = f.y, .sigma_m = {o->sigma_position_m, o->sigma_position_m}};
+      out.velocity =
+          physical::Velocity{.x_mps = f.vx, .y_mps = f.vy, .sigma_mps = {o->sigma_velocity_mps, o->sigma_velocity_mps}};
       out.classes = {{.name = o->class_name, .confidence = o->class_confidence}};
       out.sensor_ids = {cfg_.sensor_id_of_objects};
       c.objects.push_back(std::move(out));
@@ -90,8 +121,12 @@ Message GenerationService::build(std::int64_t now_ms, bool with_sensors,
   physical::Result r;
   if (cfg_.version == 1) {
     physical::v1::Cpm c;
-    c.station_type = 15;  // roadSideUnit
+    c.station_type = ego ? 5 : 15;  // passengerCar, roadSideUnit
     fill(c);
+    if (ego) {
+      c.originating_vehicle->speed_mps = ego->speed_mps;
+      c.originating_vehicle->speed_sigma_mps = ego->sigma_speed_mps;
+    }
     r = physical::to_message(c);
   } else if (cfg_.version == 2) {
     physical::v2::Cpm c;
@@ -105,7 +140,14 @@ Message GenerationService::build(std::int64_t now_ms, bool with_sensors,
   return std::move(*r.message);
 }
 
-std::vector<Bytes> GenerationService::generate(std::int64_t now_ms, std::span<const PerceivedObject> objects) {
+std::vector<Bytes> GenerationService::generate(std::int64_t now_ms, std::span<const PerceivedObject> objects,
+                                               const EgoState* ego) {
+  const bool vehicle = cfg_.kind == StationKind::vehicle;
+  if (vehicle && !ego) throw std::runtime_error("generation: a vehicle needs its own state (ego) at each event");
+  if (!vehicle && ego) throw std::runtime_error("generation: an RSU does not move: pass no ego state");
+  if (ego && !(ego->speed_mps >= 0))
+    throw std::runtime_error("generation: ego.speed_mps: a speed over ground is >= 0, got " +
+                             std::to_string(ego->speed_mps));
   // Type-A objects go together: when one has waited T_GenCpmMax / 2, all are included.
   bool type_a_due = false;
   for (auto& o : objects) {
@@ -135,7 +177,7 @@ std::vector<Bytes> GenerationService::generate(std::int64_t now_ms, std::span<co
   };
   // Segments: the sensor information in the first, then as many objects as fit in each.
   std::vector<std::vector<const PerceivedObject*>> segments{{}};
-  Bytes whole = encode(build(now_ms, sensors, selected));
+  Bytes whole = encode(build(now_ms, sensors, selected, ego));
   if (whole.size() <= cfg_.max_size) {
     out.push_back(std::move(whole));
   } else {
@@ -143,7 +185,7 @@ std::vector<Bytes> GenerationService::generate(std::int64_t now_ms, std::span<co
       auto trial = segments.back();
       trial.push_back(o);
       bool first = segments.size() == 1;
-      if (encode(build(now_ms, sensors && first, trial)).size() > cfg_.max_size && !segments.back().empty())
+      if (encode(build(now_ms, sensors && first, trial, ego)).size() > cfg_.max_size && !segments.back().empty())
         segments.push_back({o});
       else
         segments.back() = std::move(trial);
@@ -152,7 +194,7 @@ std::vector<Bytes> GenerationService::generate(std::int64_t now_ms, std::span<co
     if (total > (cfg_.version == 2 ? 8 : 127))
       throw std::runtime_error("generation: the content needs " + std::to_string(total) + " segments");
     for (std::int64_t i = 0; i < total; ++i) {
-      Message m = build(now_ms, sensors && i == 0, segments[static_cast<std::size_t>(i)]);
+      Message m = build(now_ms, sensors && i == 0, segments[static_cast<std::size_t>(i)], ego);
       if (auto* v2m = std::get_if<v2::CollectivePerceptionMessage>(&m))
         v2m->payload.managementContainer.segmentationInfo = v2::MessageSegmentationInfo{total, i + 1};
       else
