@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <numbers>
@@ -305,4 +306,50 @@ TEST(GenerationVehicle, EgoStateMustFitTheStationKind) {
   EXPECT_THROW(car.generate(0, {}), std::runtime_error);
   ego.speed_mps = -1;
   EXPECT_THROW(car.generate(0, {}, &ego), std::runtime_error);
+}
+
+// What a receiver (and the judge once it adds the sender's velocity) rebuilds from each message
+// alone, the heading and speed as sent: every object's ground position and velocity, v1 and v2,
+// along the whole loop. Tolerances: 0.1 deg heading rounding at up to ~150 m and 12 m/s.
+TEST(GenerationVehicle, MessagesGiveBackGroundPositionsAndVelocities) {
+  for (int version : {1, 2}) {
+    auto txs = run({.version = version, .kind = cpm::reference::StationKind::vehicle});
+    const double t0 = ct::unix_s(ct::its_ms(1767225600.0));
+    const double m_per_deg = 6378137.0 * std::numbers::pi / 180, coslat = std::cos(48.137 * std::numbers::pi / 180);
+    int checked = 0;
+    for (auto& tx : txs) {
+      const double t = std::round((tx.time_s - 0.002 - t0) * 10) / 10;
+      auto d = cpm::decode(tx.payload);
+      ASSERT_TRUE(d);
+      auto v = cpm::view(*d.message);
+      ASSERT_TRUE(v.heading_deg);
+      const double e0 = (*v.reference_position.longitude_deg - 11.575) * m_per_deg * coslat;
+      const double n0 = (*v.reference_position.latitude_deg - 48.137) * m_per_deg;
+      double c = 1, s = 0, ve = 0, vn = 0;  // v2: East/North already, ground velocities
+      if (version == 1) {
+        const double h = v.heading_deg->value * std::numbers::pi / 180;
+        c = std::sin(h), s = std::cos(h);  // forward = (sin h, cos h), as facts.cpp
+        auto& p = std::get<cpm::v1::CPM>(*d.message).cpm.cpmParameters;
+        const double speed =
+            static_cast<double>(
+                std::get<cpm::v1::OriginatingVehicleContainer>(*p.stationDataContainer).speed.speedValue) /
+            100;
+        ve = speed * c, vn = speed * s;
+      }
+      auto rot = [&](double x, double y) { return std::pair{x * c - y * s, x * s + y * c}; };
+      for (auto& o : v.objects) {
+        auto truth = cpm::reference::test::scene(t, version);
+        auto it = std::find_if(truth.begin(), truth.end(), [&](auto& g) { return g.id == *o.id; });
+        ASSERT_NE(it, truth.end());
+        auto [e, n] = rot(o.x_m->value, o.y_m->value);
+        auto [vx, vy] = rot(o.vx_mps->value, o.vy_mps->value);
+        EXPECT_NEAR(e0 + e, it->x_m, 0.3) << "v" << version << " t " << t << " object " << it->id;
+        EXPECT_NEAR(n0 + n, it->y_m, 0.3) << "v" << version << " t " << t << " object " << it->id;
+        EXPECT_NEAR(vx + ve, it->vx_mps, 0.05) << "v" << version << " t " << t << " object " << it->id;
+        EXPECT_NEAR(vy + vn, it->vy_mps, 0.05) << "v" << version << " t " << t << " object " << it->id;
+        ++checked;
+      }
+    }
+    EXPECT_GT(checked, 100) << "v" << version;
+  }
 }
