@@ -4,13 +4,17 @@
 #include <functional>
 #include <numbers>
 
+#include "cpm/de.hpp"
 #include "cpm/rules.hpp"
 #include "cpm/view.hpp"
 
 namespace cpm::conform {
 namespace {
 
-void add_view(MessageFacts& f, const PerceptionView& v, bool rotate_by_heading) {
+// `own_speed_mps`: a v1 vehicle's speed, whose velocity its objects' xSpeed / ySpeed are relative
+// to (TR 103 562: "relative speed ... from the ITS-S's reference point"); nullopt otherwise.
+void add_view(MessageFacts& f, const PerceptionView& v, bool rotate_by_heading, bool relative_velocity,
+              std::optional<double> own_speed_mps) {
   f.latitude_deg = v.reference_position.latitude_deg;
   f.longitude_deg = v.reference_position.longitude_deg;
   // v1 vehicle frame (x forward, y left) to East/North: heading is clockwise from North.
@@ -25,6 +29,10 @@ void add_view(MessageFacts& f, const PerceptionView& v, bool rotate_by_heading) 
     }
   }
   auto rot = [&](double x, double y) { return std::pair{x * c - y * s, x * s + y * c}; };
+  // The sender's ground velocity, East / North, along its heading.
+  const bool can_move = can_place && (!relative_velocity || own_speed_mps);
+  const double own_e = relative_velocity && own_speed_mps ? *own_speed_mps * c : 0.0;
+  const double own_n = relative_velocity && own_speed_mps ? *own_speed_mps * s : 0.0;
   for (auto& o : v.objects) {
     ObjectFacts of;
     if (o.id) of.id = *o.id;
@@ -32,8 +40,9 @@ void add_view(MessageFacts& f, const PerceptionView& v, bool rotate_by_heading) 
       auto [e, n] = rot(o.x_m->value, o.y_m->value);
       of.east_m = e, of.north_m = n;
     }
-    if (can_place && o.vx_mps && o.vy_mps && !o.vx_mps->value_out_of_range && !o.vy_mps->value_out_of_range) {
+    if (can_move && o.vx_mps && o.vy_mps && !o.vx_mps->value_out_of_range && !o.vy_mps->value_out_of_range) {
       auto [ve, vn] = rot(o.vx_mps->value, o.vy_mps->value);
+      ve += own_e, vn += own_n;
       of.speed_mps = std::hypot(ve, vn);
       of.direction_deg = std::atan2(vn, ve) * 180 / std::numbers::pi;
     }
@@ -85,8 +94,18 @@ MessageFacts facts_v1(const v1::CPM& m) {
                                             ? std::vector<std::int64_t>(a.sensorIDList->begin(), a.sensorIDList->end())
                                             : std::vector<std::int64_t>{});
   }
+  f.originating = f.station_data == 1 ? 1 : f.station_data == 2 ? 2 : 0;
+  if (f.originating == 0 && f.station_type)
+    f.originating = *f.station_type == 15 ? 2 : (*f.station_type >= 1 && *f.station_type <= 10 ? 1 : 0);
+  std::optional<double> own_speed;
+  if (p.stationDataContainer)
+    if (auto* veh = std::get_if<v1::OriginatingVehicleContainer>(&*p.stationDataContainer))
+      if (de::v1::kSpeed.regular(veh->speed.speedValue)) {
+        own_speed = de::v1::kSpeed.si_of(veh->speed.speedValue);
+        if (veh->driveDirection == v1::DriveDirection::backward) own_speed = -*own_speed;  // backward
+      }
   auto v = view(m);
-  add_view(f, v, f.station_data == 1);
+  add_view(f, v, f.station_data == 1, f.station_data == 1, own_speed);
   f.sensor_fingerprint = fingerprint(v);
   if (p.perceivedObjectContainer) {
     for (std::size_t i = 0; i < f.objects.size() && i < p.perceivedObjectContainer->size(); ++i) {
@@ -132,13 +151,23 @@ MessageFacts facts_v2(const v2::CollectivePerceptionMessage& m) {
       for (auto& o : poc->perceivedObjects) raw.push_back(&o);
     }
   }
+  if (mc.messageRateRange) {
+    auto hz = [](const v2::MessageRateHz& r) {
+      return static_cast<double>(r.mantissa) * std::pow(10.0, static_cast<double>(r.exponent));
+    };
+    f.rate_min_hz = hz(mc.messageRateRange->messageRateMin);
+    f.rate_max_hz = hz(mc.messageRateRange->messageRateMax);
+  }
+  for (auto id : f.container_ids)
+    if (id == 1 || id == 2) f.originating = static_cast<int>(id);
   auto v = view(m);
-  add_view(f, v, false);
+  add_view(f, v, false, false, std::nullopt);
   f.sensor_fingerprint = fingerprint(v);
   for (std::size_t i = 0; i < f.objects.size() && i < raw.size(); ++i) {
     f.objects[i].measurement_raw = raw[i]->measurementDeltaTime;
     f.objects[i].age_raw = raw[i]->objectAge;
     f.objects[i].age_at_cap = raw[i]->objectAge && *raw[i]->objectAge >= rules::kObjectAgeMax_ms;
+    f.objects[i].quality_raw = raw[i]->objectPerceptionQuality;
   }
   return f;
 }

@@ -15,12 +15,15 @@ struct ObjectFacts {
   /// Position relative to the reference position, East / North (a v1 vehicle's
   /// frame is rotated by its heading).
   std::optional<double> east_m, north_m;
-  std::optional<double> speed_mps, direction_deg;  ///< ground speed, velocity direction (East = 0, CCW)
-  bool type_a = false;                             ///< VRU-like (TS 103 324 Type-A; v1 person / animal)
+  /// Ground speed and velocity direction (East = 0, CCW); a v1 vehicle's relative velocity has
+  /// its own added (nullopt when the sender's speed or heading is unavailable).
+  std::optional<double> speed_mps, direction_deg;
+  bool type_a = false;  ///< VRU-like (TS 103 324 Type-A; v1 person / animal)
   std::optional<double> age_ms;
   bool age_at_cap = false;           ///< objectAge at its "or more" value
   std::int64_t measurement_raw = 0;  ///< v2 measurementDeltaTime / v1 timeOfMeasurement
   std::optional<std::int64_t> age_raw;
+  std::optional<std::int64_t> quality_raw;  ///< v2 objectPerceptionQuality (0..15)
   std::vector<std::int64_t> sensor_ids;
 };
 
@@ -46,6 +49,10 @@ struct MessageFacts {
   bool has_regions = false;
   std::vector<RegionFacts> regions;
   std::vector<std::int64_t> container_ids;  ///< v2
+  /// The originating station as the message says (v1 stationType / station data container, v2
+  /// originating container): 0 unknown, 1 vehicle, 2 RSU.
+  int originating = 0;
+  std::optional<double> rate_min_hz, rate_max_hz;  ///< v2 messageRateRange
   /// (numberOfPerceivedObjects, objects listed) per perceived object container.
   std::vector<std::pair<std::int64_t, std::size_t>> object_counts;
   std::vector<ObjectFacts> objects;

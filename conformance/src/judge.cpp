@@ -41,6 +41,7 @@ void Judge::add(const capture::Frame& frame) { impl_->add(frame); }
 
 void Judge::Impl::add(const capture::Frame& frame) {
   ++capture.frames;
+  if (!capture_start_ms) capture_start_ms = ms_of(frame.time);
   auto r = capture::parse_its_packet(frame.linktype, frame.bytes, capture::Filter{std::nullopt});
   if (r.status == capture::ItsPacketResult::Status::NotCpm) {
     ++capture.other_frames;
@@ -176,8 +177,11 @@ void Judge::Impl::judge(Station& s, const MessageFacts& f, const DecodeResult& d
   // Does this message continue the open event (another segment of it)?
   bool same_event = s.open && s.cur.segmented && f.segment && f.reference == s.cur.reference &&
                     t_ms - s.cur.t_ms < static_cast<double>(rules::kGenCpmMax_ms);
-  if (!same_event) begin_event(s, f, frame, t_ms);
+  if (!same_event) begin_event(s, f, frame, t_ms, pkt.payload);
   Event& ev = s.cur;
+  ++ev.messages;
+  station_type(s, f, pkt, frame);
+  message_rate(s, f, frame);
 
   segment_numbering(s, f, frame, same_event);
   if (f.has_sensor_information) {
@@ -193,7 +197,7 @@ void Judge::Impl::judge(Station& s, const MessageFacts& f, const DecodeResult& d
 
   reference_time(s, f, frame, t_ms);
   measurement_times(s, f, frame);
-  sensor_references(s, f, frame, t_ms);
+  sensor_references(s, f, frame);
   if (f.has_sensor_information) {
     s.sensor_ids = f.sensor_ids;
     s.sensor_seen = true;
@@ -209,15 +213,24 @@ bool Judge::Impl::event_between(const Station& s, double from_ms, double before_
   return it != s.event_times.end() && *it < before_ms;
 }
 
-void Judge::Impl::begin_event(Station& s, const MessageFacts& f, std::uint64_t frame, double t_ms) {
+void Judge::Impl::begin_event(Station& s, const MessageFacts& f, std::uint64_t frame, double t_ms,
+                              std::span<const std::uint8_t> payload) {
   if (s.open) close_event(s);
   auto& sum = s.summary;
   ++sum.events;
-  event_timing(s, f, frame, t_ms);
-  if (!s.first_event_ms) s.first_event_ms = t_ms;
+  Event now;
+  now.t_ms = t_ms;
+  const std::int64_t offset = reference_offset(s.version, f.reference, t_ms);
+  now.on_reference = std::llabs(offset) <= kTimeOffset;
+  now.gen_ms = now.on_reference ? t_ms + static_cast<double>(offset) : t_ms;
+  event_timing(s, f, frame, t_ms, now, payload);
+  if (!s.first_event_ms) s.first_event_ms = now.gen_ms;
+  if (!s.first_gen_ms) s.first_gen_ms = now.gen_ms;
+  s.last_gen_ms = now.gen_ms;
+  ++s.gen_events;
   s.open = true;
-  s.cur = Event{};
-  s.cur.t_ms = t_ms;
+  s.cur = std::move(now);
+  if (!f.segment) s.cur.first_payload.assign(payload.begin(), payload.end());
   s.cur.frame = frame;
   s.cur.reference = f.reference;
   s.cur.segmented = f.segment.has_value();
@@ -230,14 +243,15 @@ void Judge::Impl::close_event(Station& s) {
   Event& ev = s.cur;
   event_cadence(s);
   event_segments(s);
-  s.event_times.push_back(ev.t_ms);
+  // (sorted: a reference time that goes back is a finding, TIM-003, not a reason to lose events)
+  s.event_times.insert(std::upper_bound(s.event_times.begin(), s.event_times.end(), ev.gen_ms), ev.gen_ms);
   while (!s.event_times.empty() &&
-         s.event_times.front() < ev.t_ms - static_cast<double>(kObjectMemory + rules::kGenCpmMax_ms))
+         s.event_times.front() < ev.gen_ms - static_cast<double>(kObjectMemory + rules::kGenCpmMax_ms))
     s.event_times.pop_front();
   if (++s.events_since_prune >= 64) {
     s.events_since_prune = 0;
     std::erase_if(s.objects,
-                  [&](auto& kv) { return kv.second.last_ms < ev.t_ms - static_cast<double>(kObjectMemory); });
+                  [&](auto& kv) { return kv.second.last_ms < ev.gen_ms - static_cast<double>(kObjectMemory); });
   }
   s.prev = std::move(s.cur);
   s.prev->object_ids.clear();
@@ -251,6 +265,7 @@ Report Judge::finish() {
   for (auto& [key, s] : I.stations) {
     if (!s.held.empty()) I.release(s);
     if (s.open) I.close_event(s);
+    I.message_rate_at_end(s);
     auto sum = s.summary;
     sum.duration_s = (s.last_ms - s.first_ms) / 1000;
     if (s.intervals) sum.interval_mean_ms = s.interval_sum / static_cast<double>(s.intervals);

@@ -151,7 +151,7 @@ void Judge::Impl::dialect(Station& s, const DecodeResult& d, std::uint64_t frame
   at(Verdict::Pass, [] { return std::string(); });  // either
 }
 
-void Judge::Impl::sensor_references(Station& s, const MessageFacts& f, std::uint64_t frame, double t_ms) {
+void Judge::Impl::sensor_references(Station& s, const MessageFacts& f, std::uint64_t frame) {
   Event& ev = s.cur;
   // FMT-009: sensor references; FMT-011: free space addenda
   {
@@ -184,7 +184,8 @@ void Judge::Impl::sensor_references(Station& s, const MessageFacts& f, std::uint
     if (f.has_free_space) {
       bool recent = f.has_sensor_information || ev.sensor_information ||
                     (s.last_sensor_ms &&
-                     t_ms - *s.last_sensor_ms <= static_cast<double>(rules::kAddSensorInformation_ms + kJitter));
+                     ev.gen_ms - *s.last_sensor_ms <= static_cast<double>(rules::kAddSensorInformation_ms) +
+                                                          tolerance(ev.on_reference, s.last_sensor_on_reference));
       if (recent)
         s.tally[FMT011].see(Verdict::Pass, frame, [] { return std::string(); });
       else
@@ -232,6 +233,74 @@ void Judge::Impl::perception_regions(Station& s, const MessageFacts& f, std::uin
     }
     if (clean) s.tally[FMT010].see(Verdict::Pass, frame, [] { return std::string(); });
   }
+}
+
+}  // namespace cpm::conform
+
+namespace cpm::conform {
+
+void Judge::Impl::station_type(Station& s, const MessageFacts& f, const capture::ItsPacket& pkt, std::uint64_t frame) {
+  // FMT-014: the GeoNetworking address's station type against the message's originating station
+  const int gn = pkt.gn ? pkt.gn->source.address.station_type : -1;
+  if (f.originating == 2 || gn == 15) s.rsu = true;
+  auto at = [&](Verdict v, const std::string& what) {
+    s.tally[FMT014].see(v, frame, [&] { return fmt("frame %llu: %s", (unsigned long long)frame, what.c_str()); });
+  };
+  const bool gn_vehicle = gn >= 1 && gn <= 10;
+  if (gn < 0)
+    at(Verdict::Inconc, "a bare ITS PDU: no GeoNetworking address");
+  else if (gn == 0)
+    at(Verdict::Inconc, "the GeoNetworking address says station type 0 (unknown)");
+  else if (gn == 15 && f.originating == 1)
+    at(Verdict::Warn, s.version == 2
+                          ? "an originating vehicle container from a GeoNetworking address of a roadside unit (15)"
+                          : "a vehicle CPM from a GeoNetworking address of a roadside unit (15)");
+  else if (gn_vehicle && f.originating == 2)
+    at(Verdict::Warn, fmt("an originating RSU %s from a GeoNetworking address of a vehicle (station type %d)",
+                          s.version == 2 ? "container" : "CPM", gn));
+  else if (gn_vehicle && f.originating == 0)
+    at(Verdict::Warn, fmt("a vehicle (GeoNetworking station type %d) without an originating vehicle container", gn));
+  else if (s.version == 1 && f.station_type && *f.station_type != gn)
+    at(Verdict::Warn, fmt("stationType %lld, but the GeoNetworking address says %d", (long long)*f.station_type, gn));
+  else
+    at(Verdict::Pass, "");
+}
+
+void Judge::Impl::message_rate(Station& s, const MessageFacts& f, std::uint64_t frame) {
+  // FMT-013: messageRateRange (v2), the range itself here, the observed rate at the end
+  if (!f.rate_min_hz) return;
+  if (*f.rate_min_hz > *f.rate_max_hz) {
+    s.tally[FMT013].see(Verdict::Warn, frame, [&] {
+      return fmt("frame %llu: messageRateRange from %g Hz to %g Hz: the minimum is above the maximum",
+                 (unsigned long long)frame, *f.rate_min_hz, *f.rate_max_hz);
+    });
+    return;
+  }
+  s.rate_min_hz = std::min(s.rate_min_hz.value_or(*f.rate_min_hz), *f.rate_min_hz);
+  s.rate_max_hz = std::max(s.rate_max_hz.value_or(*f.rate_max_hz), *f.rate_max_hz);
+  s.rate_frame = frame;
+}
+
+void Judge::Impl::message_rate_at_end(Station& s) {
+  if (!s.rate_min_hz) return;
+  const double span_s = s.first_gen_ms && s.last_gen_ms ? (*s.last_gen_ms - *s.first_gen_ms) / 1000 : 0.0;
+  if (s.gen_events < 2 || span_s < static_cast<double>(rules::kGenCpmMax_ms) / 1000) {
+    s.tally[FMT013].see(Verdict::Inconc, s.rate_frame, [] {
+      return std::string("messageRateRange announced, but the capture is too short to measure the rate");
+    });
+    return;
+  }
+  const double rate = static_cast<double>(s.gen_events - 1) / span_s;
+  const bool low = rate<*s.rate_min_hz*(1 - kRateSlack), high = rate> * s.rate_max_hz * (1 + kRateSlack);
+  if (low || high)
+    s.tally[FMT013].see(low && opt.lossy ? Verdict::Inconc : Verdict::Warn, s.rate_frame, [&] {
+      return fmt(
+          "%.2f generation events per second over %.1f s, outside the messageRateRange of %g Hz to %g Hz "
+          "announced (last in frame %llu)",
+          rate, span_s, *s.rate_min_hz, *s.rate_max_hz, (unsigned long long)s.rate_frame);
+    });
+  else
+    s.tally[FMT013].see(Verdict::Pass, s.rate_frame, [] { return std::string(); });
 }
 
 }  // namespace cpm::conform

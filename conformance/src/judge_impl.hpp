@@ -39,6 +39,8 @@ enum Tp {
   FMT010,
   FMT011,
   FMT012,
+  FMT013,
+  FMT014,
   TIM001,
   TIM002,
   TIM003,
@@ -51,19 +53,24 @@ enum Tp {
   OBJ002,
   OBJ003,
   OBJ004,
+  OBJ005,
+  OBJ006,
   SEG001,
   SEG002,
   SEG003,
   SEG004,
+  SEG005,
   TRN001,
   TRN002,
+  TRN003,
   kTpCount
 };
 // The judge's tallies by catalogue key (TestPurpose::key).
 inline constexpr std::array<std::string_view, kTpCount> kTpName = {
-    "FMT-001", "FMT-002", "FMT-003", "FMT-004", "FMT-005", "FMT-006", "FMT-007", "FMT-008", "FMT-009", "FMT-010",
-    "FMT-011", "FMT-012", "TIM-001", "TIM-002", "TIM-003", "TIM-004", "TIM-005", "CAD-001", "CAD-002", "CAD-003",
-    "OBJ-001", "OBJ-002", "OBJ-003", "OBJ-004", "SEG-001", "SEG-002", "SEG-003", "SEG-004", "TRN-001", "TRN-002"};
+    "FMT-001", "FMT-002", "FMT-003", "FMT-004", "FMT-005", "FMT-006", "FMT-007", "FMT-008", "FMT-009",
+    "FMT-010", "FMT-011", "FMT-012", "FMT-013", "FMT-014", "TIM-001", "TIM-002", "TIM-003", "TIM-004",
+    "TIM-005", "CAD-001", "CAD-002", "CAD-003", "OBJ-001", "OBJ-002", "OBJ-003", "OBJ-004", "OBJ-005",
+    "OBJ-006", "SEG-001", "SEG-002", "SEG-003", "SEG-004", "SEG-005", "TRN-001", "TRN-002", "TRN-003"};
 
 std::string fmt(const char* f, auto... a) {
   char buf[512];
@@ -87,15 +94,22 @@ struct Tally {
 };
 
 struct ObjectState {
-  double last_ms = 0;  // capture time of the event that last included it
+  double last_ms = 0;  // time (Event::gen_ms) of the event that last included it
+  bool last_on_reference = false;
   std::uint64_t last_frame = 0;
   std::optional<double> east, north, speed, direction;
 };
 
 struct Event {
   double t_ms = 0;  // capture time of its first message
+  // Its generation time on the capture clock: the reference time, when that is on the
+  // TimestampIts clock (within kTimeOffset of the capture time); else t_ms.
+  double gen_ms = 0;
+  bool on_reference = false;
   std::uint64_t frame = 0;
   std::int64_t reference = 0;
+  std::uint64_t messages = 0;
+  Bytes first_payload;  // of an unsegmented event: told apart from a repetition (SEG-005)
   bool segmented = false;
   std::int64_t total = 0;
   std::uint64_t seen = 0;  // bit i: segment i+1 seen (segments 1..8 in v2, 1..127 in v1: only 64 tracked)
@@ -127,9 +141,15 @@ struct Station {
   bool open = false;
   Event cur;
   std::optional<Event> prev;       // the last closed event
-  std::deque<double> event_times;  // recent events' capture times (ms), ascending
+  std::deque<double> event_times;  // recent events' times (Event::gen_ms), ascending
   std::optional<double> first_event_ms;
-  std::optional<double> last_sensor_ms;  // event with sensor information
+  std::optional<double> last_sensor_ms;  // event with sensor information (Event::gen_ms)
+  bool last_sensor_on_reference = false;
+  bool rsu = false;                                // a message or the GN address says roadside unit
+  std::optional<double> rate_min_hz, rate_max_hz;  // widest messageRateRange announced
+  std::uint64_t rate_frame = 0;
+  std::optional<double> first_gen_ms, last_gen_ms;
+  std::uint64_t gen_events = 0;
   std::uint64_t last_sensor_frame = 0;
   std::uint64_t last_sensor_fingerprint = 0;
   std::vector<std::int64_t> sensor_ids;  // latest sensor information
@@ -161,6 +181,16 @@ inline DecodeOptions decode_options(std::optional<CpmContainersLength> form, std
 
 inline double ms_of(capture::Timestamp t) { return static_cast<double>(t.seconds) * 1000.0 + t.nanoseconds / 1e6; }
 
+/// A reference time's offset (ms) from the capture time `t_ms` converted to TimestampIts; v1's
+/// generationDeltaTime (mod 65 536) is taken into -32 768..32 767.
+std::int64_t reference_offset(int version, std::int64_t reference, double t_ms);
+
+/// The tolerance between two event times (Event::gen_ms): kJitter when both are reference
+/// times, kQueueing when one is a capture time.
+inline double tolerance(bool a_on_reference, bool b_on_reference) {
+  return static_cast<double>(a_on_reference && b_on_reference ? kJitter : kQueueing);
+}
+
 inline double wrap_deg(double d) {
   while (d > 180) d -= 360;
   while (d <= -180) d += 360;
@@ -174,6 +204,7 @@ using namespace judging;
 struct Judge::Impl {
   Options opt;
   CaptureSummary capture;
+  std::optional<double> capture_start_ms;  // the first frame's time, whatever it carries
   std::map<std::pair<std::uint32_t, int>, Station> stations;
 
   Station& station(std::uint32_t id, int version) {
@@ -192,23 +223,28 @@ struct Judge::Impl {
   void dialect(Station& s, const DecodeResult& d, std::uint64_t frame, bool undetermined);
   void judge(Station& s, const MessageFacts& f, const DecodeResult& d, const capture::ItsPacket& pkt,
              std::uint64_t frame, double t_ms, std::size_t size, bool mislabelled);
-  void begin_event(Station& s, const MessageFacts& f, std::uint64_t frame, double t_ms);
+  void begin_event(Station& s, const MessageFacts& f, std::uint64_t frame, double t_ms,
+                   std::span<const std::uint8_t> payload);
   void close_event(Station& s);
   bool event_between(const Station& s, double from_ms, double before_ms) const;
 
   // The checks, by catalogue group (judge_<group>.cpp), in the order judge() calls them.
   void transport(Station& s, const capture::ItsPacket& pkt, std::uint64_t frame);
   void format(Station& s, const MessageFacts& f, const DecodeResult& d, std::uint64_t frame, bool mislabelled);
-  void sensor_references(Station& s, const MessageFacts& f, std::uint64_t frame, double t_ms);      // FMT-009, FMT-011
+  void sensor_references(Station& s, const MessageFacts& f, std::uint64_t frame);                   // FMT-009, FMT-011
   void perception_regions(Station& s, const MessageFacts& f, std::uint64_t frame);                  // FMT-010
   void message_size(Station& s, std::uint64_t frame, std::size_t size);                             // SEG-003
   void segment_numbering(Station& s, const MessageFacts& f, std::uint64_t frame, bool same_event);  // SEG-001
   void event_segments(Station& s);                                                                  // SEG-002
-  void event_timing(Station& s, const MessageFacts& f, std::uint64_t frame, double t_ms);           // TIM-001..003
-  void reference_time(Station& s, const MessageFacts& f, std::uint64_t frame, double t_ms);         // TIM-004
-  void measurement_times(Station& s, const MessageFacts& f, std::uint64_t frame);                   // TIM-005
-  void event_cadence(Station& s);                                                                   // CAD-*
-  void objects(Station& s, const MessageFacts& f, std::uint64_t frame);                             // OBJ-*, SEG-004
+  void event_timing(Station& s, const MessageFacts& f, std::uint64_t frame, double t_ms, const Event& now,
+                    std::span<const std::uint8_t> payload);                                  // TIM-001..003, SEG-005
+  void reference_time(Station& s, const MessageFacts& f, std::uint64_t frame, double t_ms);  // TIM-004
+  void measurement_times(Station& s, const MessageFacts& f, std::uint64_t frame);            // TIM-005
+  void event_cadence(Station& s);                                                            // CAD-*
+  void objects(Station& s, const MessageFacts& f, std::uint64_t frame);                      // OBJ-*, SEG-004
+  void station_type(Station& s, const MessageFacts& f, const capture::ItsPacket& pkt, std::uint64_t frame);  // FMT-014
+  void message_rate(Station& s, const MessageFacts& f, std::uint64_t frame);                                 // FMT-013
+  void message_rate_at_end(Station& s);                                                                      // FMT-013
 };
 
 }  // namespace cpm::conform

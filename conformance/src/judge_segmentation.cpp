@@ -11,17 +11,20 @@ using namespace judging;
 using namespace limits;
 
 void Judge::Impl::message_size(Station& s, std::uint64_t frame, std::size_t size) {
-  // SEG-003: size
-  {
-    std::size_t limit = opt.max_size.value_or(kDefaultMaxSize);
-    if (size > limit)
-      s.tally[SEG003].see(opt.max_size ? Verdict::Fail : Verdict::Warn, frame, [&] {
-        return fmt("frame %llu: %zu octets, above the %s limit of %zu", (unsigned long long)frame, size,
-                   opt.max_size ? "given" : "default", limit);
-      });
-    else
-      s.tally[SEG003].see(Verdict::Pass, frame, [] { return std::string(); });
-  }
+  // SEG-003: size against MTU_CPM, which depends on the access layer: only the user can state it
+  if (!opt.max_size)
+    s.tally[SEG003].see(Verdict::Inconc, frame, [] {
+      return std::string(
+          "no --max-size given: MTU_CPM depends on the access layer (the 1100 octets TR 103 562 simulates with are no "
+          "limit); the station summary gives the largest message");
+    });
+  else if (size > *opt.max_size)
+    s.tally[SEG003].see(Verdict::Fail, frame, [&] {
+      return fmt("frame %llu: %zu octets, above the given MTU_CPM of %zu", (unsigned long long)frame, size,
+                 *opt.max_size);
+    });
+  else
+    s.tally[SEG003].see(Verdict::Pass, frame, [] { return std::string(); });
 }
 
 void Judge::Impl::segment_numbering(Station& s, const MessageFacts& f, std::uint64_t frame, bool same_event) {
@@ -61,9 +64,10 @@ void Judge::Impl::event_segments(Station& s) {
     for (std::int64_t i = 1; i <= std::min<std::int64_t>(ev.total, 64); ++i)
       if (!(ev.seen >> (i - 1) & 1)) missing += (missing.empty() ? "" : ", ") + std::to_string(i);
     if (!missing.empty())
-      at(SEG002, opt.lossy ? Verdict::Inconc : Verdict::Fail,
-         fmt("segment(s) %s of %lld missing (reference time %lld)", missing.c_str(), (long long)ev.total,
-             (long long)ev.reference));
+      at(SEG002, opt.lossy ? Verdict::Inconc : Verdict::Warn,
+         fmt("segment(s) %s of %lld missing (reference time %lld): not sent, or sent on another channel or dropped "
+             "by DCC",
+             missing.c_str(), (long long)ev.total, (long long)ev.reference));
     else
       at(SEG002, Verdict::Pass, "");
   }

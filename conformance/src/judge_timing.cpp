@@ -10,64 +10,106 @@ namespace cpm::conform {
 using namespace judging;
 using namespace limits;
 
-void Judge::Impl::event_timing(Station& s, const MessageFacts& f, std::uint64_t frame, double t_ms) {
+std::int64_t judging::reference_offset(int version, std::int64_t reference, double t_ms) {
+  capture::Timestamp ts{static_cast<std::int64_t>(std::floor(t_ms / 1000)), 0};
+  ts.nanoseconds = static_cast<std::uint32_t>((t_ms - static_cast<double>(ts.seconds) * 1000) * 1e6);
+  const std::int64_t its = capture::its_time_ms(ts);
+  if (version == 2) return reference - its;
+  std::int64_t offset = ((reference - its) % 65536 + 65536) % 65536;
+  return offset >= 32768 ? offset - 65536 : offset;
+}
+
+void Judge::Impl::event_timing(Station& s, const MessageFacts& f, std::uint64_t frame, double t_ms, const Event& now,
+                               std::span<const std::uint8_t> payload) {
   auto& sum = s.summary;
-  if (s.prev) {
-    const Event& p = *s.prev;
-    double interval = t_ms - p.t_ms;
-    auto at = [&](Tp tp, Verdict v, const std::string& what) {
-      s.tally[tp].see(v, frame, [&] { return fmt("frame %llu: %s", (unsigned long long)frame, what.c_str()); });
-    };
-    if (interval < 0) {
-      if (capture.notes.size() < 20)
-        capture.notes.push_back(
-            fmt("frame %llu: earlier than the frame before it of station %u (capture not in time order)",
-                (unsigned long long)frame, s.id));
-      at(TIM001, Verdict::Inconc, "capture not in time order");
-      at(TIM002, Verdict::Inconc, "capture not in time order");
-    } else {
-      s.interval_sum += interval;
-      ++s.intervals;
-      sum.interval_min_ms = std::min(sum.interval_min_ms.value_or(interval), interval);
-      sum.interval_max_ms = std::max(sum.interval_max_ms.value_or(interval), interval);
-      if (interval < static_cast<double>(rules::kGenCpmMin_ms - kJitter))
-        at(TIM001, Verdict::Fail,
-           fmt("%.1f ms after the previous CPM (frame %llu); T_GenCpmMin is %lld ms", interval,
-               (unsigned long long)p.frame, (long long)rules::kGenCpmMin_ms));
-      else
-        at(TIM001, Verdict::Pass, "");
-      if (interval > static_cast<double>(rules::kGenCpmMax_ms + kEventGranularity))
-        at(TIM002, opt.lossy ? Verdict::Inconc : Verdict::Fail,
-           fmt("%.1f ms after the previous CPM (frame %llu); T_GenCpmMax is %lld ms", interval,
-               (unsigned long long)p.frame, (long long)rules::kGenCpmMax_ms));
-      else
-        at(TIM002, Verdict::Pass, "");
-    }
-    // TIM-003: the reference time advances
-    if (s.version == 2) {
-      if (f.reference < p.reference)
-        at(TIM003, Verdict::Fail,
-           fmt("referenceTime %lld is earlier than %lld of the previous event (frame %llu)", (long long)f.reference,
-               (long long)p.reference, (unsigned long long)p.frame));
-      else if (f.reference == p.reference)
-        at(TIM003, Verdict::Warn,
-           fmt("referenceTime %lld repeats that of the previous event (frame %llu) without segmentation information",
-               (long long)f.reference, (unsigned long long)p.frame));
-      else
-        at(TIM003, Verdict::Pass, "");
-    } else {
-      std::int64_t step = ((f.reference - p.reference) % 65536 + 65536) % 65536;
-      if (step == 0)
-        at(TIM003, Verdict::Warn,
-           fmt("generationDeltaTime %lld repeats that of the previous event (frame %llu) without segment information",
-               (long long)f.reference, (unsigned long long)p.frame));
-      else if (step >= 32768 && interval < 32768)
-        at(TIM003, Verdict::Fail,
-           fmt("generationDeltaTime went back from %lld (frame %llu) to %lld", (long long)p.reference,
-               (unsigned long long)p.frame, (long long)f.reference));
-      else
-        at(TIM003, Verdict::Pass, "");
-    }
+  if (!s.prev) return;
+  const Event& p = *s.prev;
+  const double interval = t_ms - p.t_ms;
+  auto at = [&](Tp tp, Verdict v, const std::string& what) {
+    s.tally[tp].see(v, frame, [&] { return fmt("frame %llu: %s", (unsigned long long)frame, what.c_str()); });
+  };
+  const char* ref_name = s.version == 1 ? "generationDeltaTime" : "referenceTime";
+  // The interval between the two generation events on the sender's clock, when both reference
+  // times are on the TimestampIts clock (v1: the step mod 65 536).
+  std::optional<std::int64_t> ref_interval;
+  if (p.on_reference && now.on_reference)
+    ref_interval = s.version == 2 ? f.reference - p.reference : ((f.reference - p.reference) % 65536 + 65536) % 65536;
+  if (interval < 0) {
+    if (capture.notes.size() < 20)
+      capture.notes.push_back(
+          fmt("frame %llu: earlier than the frame before it of station %u (capture not in time order)",
+              (unsigned long long)frame, s.id));
+    at(TIM001, Verdict::Inconc, "capture not in time order");
+    at(TIM002, Verdict::Inconc, "capture not in time order");
+  } else {
+    s.interval_sum += interval;
+    ++s.intervals;
+    sum.interval_min_ms = std::min(sum.interval_min_ms.value_or(interval), interval);
+    sum.interval_max_ms = std::max(sum.interval_max_ms.value_or(interval), interval);
+    // TIM-001: T_GenCpmMin (an RSU's shorter minimum is not confirmed: between the two, WARN)
+    const auto min_ms = static_cast<double>(rules::kGenCpmMin_ms);
+    const auto rsu_min_ms = static_cast<double>(rules::kGenCpmMinRsu_ms);
+    const double floor_ms = s.rsu ? rsu_min_ms : min_ms;
+    if (ref_interval && static_cast<double>(*ref_interval) < floor_ms - static_cast<double>(kClockResolution))
+      at(TIM001, Verdict::Fail,
+         fmt("generated %lld ms after the previous CPM (frame %llu, %s); T_GenCpmMin is %lld ms%s",
+             (long long)*ref_interval, (unsigned long long)p.frame, ref_name,
+             (long long)(s.rsu ? rules::kGenCpmMinRsu_ms : rules::kGenCpmMin_ms),
+             s.rsu ? " for a roadside unit by the TS's restatements" : ""));
+    else if (ref_interval && static_cast<double>(*ref_interval) < min_ms - static_cast<double>(kClockResolution))
+      at(TIM001, Verdict::Warn,
+         fmt("a roadside unit generated %lld ms after the previous CPM (frame %llu, %s): below T_GenCpmMin = %lld ms, "
+             "above the %lld ms the TS's restatements allow roadside units",
+             (long long)*ref_interval, (unsigned long long)p.frame, ref_name, (long long)rules::kGenCpmMin_ms,
+             (long long)rules::kGenCpmMinRsu_ms));
+    else if (interval < min_ms - static_cast<double>(kJitter))
+      at(TIM001, Verdict::Warn,
+         ref_interval ? fmt("%.1f ms after the previous CPM (frame %llu) in capture time, but generated %lld ms after "
+                            "it (%s): DCC or queueing held the earlier frame",
+                            interval, (unsigned long long)p.frame, (long long)*ref_interval, ref_name)
+                      : fmt("%.1f ms after the previous CPM (frame %llu) in capture time; the %s is not on the "
+                            "TimestampIts clock (CPM%d-TIM-004), so only capture time shows it, and DCC or queueing "
+                            "can shorten a capture-time interval",
+                            interval, (unsigned long long)p.frame, ref_name, s.version));
+    else
+      at(TIM001, Verdict::Pass, "");
+    // TIM-002: T_GenCpmMax, with the T_GenCpm an event may wait
+    const double gap = ref_interval ? static_cast<double>(*ref_interval) : interval;
+    const double tol = ref_interval ? static_cast<double>(kJitter) : static_cast<double>(kQueueing);
+    const char* clock = ref_interval ? ref_name : "capture time";
+    if (gap > static_cast<double>(kLongestSilence) + tol)
+      at(TIM002, opt.lossy ? Verdict::Inconc : Verdict::Fail,
+         fmt("%.0f ms after the previous CPM (frame %llu, %s): longer than the %lld ms any T_GenCpm allows", gap,
+             (unsigned long long)p.frame, clock, (long long)kLongestSilence));
+    else if (gap > static_cast<double>(rules::kGenCpmMax_ms + kEventGranularity))
+      at(TIM002, opt.lossy ? Verdict::Inconc : Verdict::Warn,
+         fmt("%.0f ms after the previous CPM (frame %llu, %s): beyond T_GenCpmMax = %lld ms, within what a T_GenCpm "
+             "of up to %lld ms allows",
+             gap, (unsigned long long)p.frame, clock, (long long)rules::kGenCpmMax_ms,
+             (long long)rules::kGenCpmMax_ms));
+    else
+      at(TIM002, Verdict::Pass, "");
+  }
+  // TIM-003: the reference time advances; SEG-005: a second CPM of one event without segmentation information
+  std::int64_t step =
+      s.version == 2 ? f.reference - p.reference : ((f.reference - p.reference) % 65536 + 65536) % 65536;
+  const bool back = s.version == 2 ? step < 0 : step >= 32768 && interval < 32768;
+  if (step == 0) {
+    const bool repeat = std::equal(payload.begin(), payload.end(), p.first_payload.begin(), p.first_payload.end());
+    at(TIM003, Verdict::Warn,
+       fmt("%s %lld repeats that of the previous event (frame %llu) without segmentation information", ref_name,
+           (long long)f.reference, (unsigned long long)p.frame));
+    if (!repeat && !p.first_payload.empty())
+      at(SEG005, Verdict::Warn,
+         fmt("a CPM different from frame %llu with its %s %lld and no segmentation information: one generation event "
+             "in two CPMs without saying so",
+             (unsigned long long)p.frame, ref_name, (long long)f.reference));
+  } else if (back) {
+    at(TIM003, Verdict::Warn,
+       fmt("%s %lld is earlier than %lld of the previous event (frame %llu)", ref_name, (long long)f.reference,
+           (long long)p.reference, (unsigned long long)p.frame));
+  } else {
+    at(TIM003, Verdict::Pass, "");
   }
 }
 
@@ -75,14 +117,7 @@ void Judge::Impl::reference_time(Station& s, const MessageFacts& f, std::uint64_
   const auto& sum = s.summary;
   // TIM-004: reference time against capture time
   {
-    capture::Timestamp ts{static_cast<std::int64_t>(std::floor(t_ms / 1000)), 0};
-    ts.nanoseconds = static_cast<std::uint32_t>((t_ms - static_cast<double>(ts.seconds) * 1000) * 1e6);
-    std::int64_t its = capture::its_time_ms(ts);
-    std::int64_t offset = f.reference - its;
-    if (s.version == 1) {
-      offset = ((f.reference - its) % 65536 + 65536) % 65536;
-      if (offset >= 32768) offset -= 65536;
-    }
+    const std::int64_t offset = reference_offset(s.version, f.reference, t_ms);
     if (!s.first_offset) s.first_offset = offset;
     if (std::llabs(offset) > kTimeOffset) {
       s.tally[TIM004].see(Verdict::Warn, frame, [&] {

@@ -32,6 +32,23 @@ void Judge::Impl::transport(Station& s, const capture::ItsPacket& pkt, std::uint
     });
   else
     s.tally[TRN002].see(Verdict::Pass, frame, [] { return std::string(); });
+  // TRN-003: packet lifetime and traffic class
+  if (!pkt.gn)
+    s.tally[TRN003].see(Verdict::Inconc, frame, [&] {
+      return fmt("frame %llu: no GeoNetworking header in the capture", (unsigned long long)frame);
+    });
+  else if (pkt.gn->lifetime_ms() > static_cast<std::uint32_t>(rules::kPacketLifetime_ms))
+    s.tally[TRN003].see(Verdict::Warn, frame, [&] {
+      return fmt("frame %llu: GeoNetworking lifetime %u ms, above %lld ms (a CPM is stale after it)",
+                 (unsigned long long)frame, pkt.gn->lifetime_ms(), (long long)rules::kPacketLifetime_ms);
+    });
+  else if ((pkt.gn->traffic_class & 0x3f) != rules::kTrafficClassId)
+    s.tally[TRN003].see(Verdict::Warn, frame, [&] {
+      return fmt("frame %llu: traffic class %u, not DP%d", (unsigned long long)frame, pkt.gn->traffic_class & 0x3f,
+                 rules::kTrafficClassId);
+    });
+  else
+    s.tally[TRN003].see(Verdict::Pass, frame, [] { return std::string(); });
 }
 
 }  // namespace cpm::conform

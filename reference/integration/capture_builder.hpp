@@ -23,11 +23,18 @@ inline double unix_s(std::int64_t its) {
   return static_cast<double>(its) / 1000.0 + static_cast<double>(kItsEpochUnix - kLeapSeconds);
 }
 
+/// The radio frame of a roadside unit's CPM (the generation service plays one by default).
+inline capture::FrameSpec rsu_frame() {
+  capture::FrameSpec spec;
+  spec.source.station_type = 15;
+  return spec;
+}
+
 /// One transmitted CPM: capture time and the BTP payload, with its radio frame's headers.
 struct Tx {
   double time_s = 0;  ///< Unix time of capture
   Bytes payload;
-  capture::FrameSpec spec{};
+  capture::FrameSpec spec = rsu_frame();
   bool bare = false;  ///< LINKTYPE_USER0: the payload alone
 };
 

@@ -38,7 +38,7 @@ std::vector<ct::Tx> generated(double seconds) {
   for (int k = 0; k * 0.1 < seconds - 1e-9; ++k) {
     std::int64_t now = t0 + 100 * k;
     for (auto& b : g.generate(now, cpm::reference::test::scene(0.1 * k, 2)))
-      out.push_back({ct::unix_s(now) + 0.002, b, {}, false});
+      out.push_back({ct::unix_s(now) + 0.002, b, ct::rsu_frame(), false});
   }
   return out;
 }

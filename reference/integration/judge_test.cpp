@@ -32,7 +32,7 @@ std::vector<ct::Tx> generated(int version, double seconds, std::size_t max_size 
   for (int k = 0; k * 0.1 < seconds - 1e-9; ++k) {
     std::int64_t now = t0 + 100 * k;
     for (auto& b : g.generate(now, cpm::reference::test::scene(0.1 * k, version, extra)))
-      out.push_back({ct::unix_s(now) + 0.002, b, {}, false});
+      out.push_back({ct::unix_s(now) + 0.002, b, ct::rsu_frame(), false});
   }
   return out;
 }
@@ -318,11 +318,73 @@ TEST_P(Judge, Tim001TwoCpmsFortyMillisecondsApart) {
   EXPECT_EQ(verdict(ct::judge(txs, {.lossy = true}), v(), "TIM-001"), Verdict::Fail);  // no lost frame explains it
 }
 
+// Capture time alone proves nothing: DCC may hold a frame generated 100 ms before the next.
+TEST_P(Judge, Tim001ShortCaptureIntervalWithConformingReferenceTimesWarns) {
+  auto txs = base();
+  txs[10].time_s += 0.060;  // captured 40 ms before the next, generated 100 ms before it
+  expect("TIM-001", txs, Verdict::Warn);
+  auto e = evidence(ct::judge(txs), v(), "TIM-001");
+  EXPECT_NE(e.find("DCC"), std::string::npos) << e;
+  // a reference time on another clock: only the capture time is left, which cannot prove it
+  for (auto& tx : txs)
+    mutate(tx, [](Message& m) {
+      if (m.index() == 0)
+        std::get<0>(m).cpm.generationDeltaTime = (std::get<0>(m).cpm.generationDeltaTime + 20000) % 65536;
+      else
+        m2(m).payload.managementContainer.referenceTime -= 3'600'000;
+    });
+  e = evidence(ct::judge(txs), v(), "TIM-001");
+  EXPECT_EQ(verdict(ct::judge(txs), v(), "TIM-001"), Verdict::Warn) << e;
+  EXPECT_NE(e.find("not on the TimestampIts clock"), std::string::npos) << e;
+}
+
+// An RSU generating 60 ms apart: WARN (the 50 ms the restatements allow it are not confirmed);
+// a vehicle doing the same: FAIL.
+TEST_P(Judge, Tim001RoadsideUnitsMayGoBelowTheVehiclesMinimum) {
+  auto sixty = [&](bool as_vehicle) {
+    auto txs = base();  // an event moved earlier, to 60 ms after the one before
+    const auto shift = static_cast<std::int64_t>(std::llround((txs[11].time_s - txs[10].time_s) * 1000)) - 60;
+    txs[11].time_s -= static_cast<double>(shift) / 1000;
+    mutate(txs[11], [&](Message& m) {
+      if (m.index() == 0)
+        std::get<0>(m).cpm.generationDeltaTime = (std::get<0>(m).cpm.generationDeltaTime + 65536 - shift) % 65536;
+      else
+        m2(m).payload.managementContainer.referenceTime -= shift;
+    });
+    if (as_vehicle)
+      for (auto& tx : txs) {
+        tx.spec.source.station_type = 5;
+        mutate(tx, [](Message& m) {
+          if (m.index() == 0) {
+            p1(m).managementContainer.stationType = 5;
+            p1(m).stationDataContainer.reset();
+          } else {
+            std::erase_if(m2(m).payload.cpmContainers, [](auto& c) { return c.containerId == 2; });
+          }
+        });
+      }
+    return ct::judge(txs);
+  };
+  auto rsu = sixty(false), vehicle = sixty(true);
+  EXPECT_EQ(verdict(rsu, v(), "TIM-001"), Verdict::Warn) << evidence(rsu, v(), "TIM-001");
+  EXPECT_NE(evidence(rsu, v(), "TIM-001").find("roadside unit"), std::string::npos);
+  EXPECT_EQ(verdict(vehicle, v(), "TIM-001"), Verdict::Fail) << evidence(vehicle, v(), "TIM-001");
+}
+
 TEST_P(Judge, Tim002SilenceOfTwoAndAHalfSeconds) {
   auto txs = base(8);
   auto from = at(txs, 2.0), to = at(txs, 4.5);
   txs.erase(txs.begin() + static_cast<long>(from), txs.begin() + static_cast<long>(to));
   expect("TIM-002", txs, Verdict::Fail);
+  EXPECT_EQ(verdict(ct::judge(txs, {.lossy = true}), v(), "TIM-002"), Verdict::Inconc);
+}
+
+// 1.5 s: no configuration forbids it (an event every T_GenCpm = 1 s that produced no CPM).
+TEST_P(Judge, Tim002SilenceOfOneAndAHalfSecondsWarns) {
+  auto txs = base(8);
+  auto from = at(txs, 2.0), to = at(txs, 3.5);
+  txs.erase(txs.begin() + static_cast<long>(from), txs.begin() + static_cast<long>(to));
+  expect("TIM-002", txs, Verdict::Warn);
   EXPECT_EQ(verdict(ct::judge(txs, {.lossy = true}), v(), "TIM-002"), Verdict::Inconc);
 }
 
@@ -334,7 +396,7 @@ TEST_P(Judge, Tim003ReferenceTimeBackwardsOrRepeated) {
     else
       m2(m).payload.managementContainer.referenceTime -= 2000;
   });
-  expect("TIM-003", back, Verdict::Fail);
+  expect("TIM-003", back, Verdict::Warn);  // no clause makes it monotonic
   auto prev = msg(same[5]);
   mutate(same[6], [&](Message& m) {
     if (m.index() == 0)
@@ -379,8 +441,18 @@ TEST_P(Judge, Tim005SaturatedMeasurementTime) {
 TEST_P(Judge, Cad001FirstCpmWithoutSensorInformation) {
   auto txs = base();
   mutate(txs[0], [](Message& m) { drop_sensors(m); });
-  expect("CAD-001", txs, Verdict::Fail);
-  EXPECT_EQ(verdict(ct::judge(txs, {.lossy = true}), v(), "CAD-001"), Verdict::Inconc);
+  // the station may have started before the capture did
+  EXPECT_EQ(verdict(ct::judge(txs), v(), "CAD-001"), Verdict::Inconc) << evidence(ct::judge(txs), v(), "CAD-001");
+  // a capture that ran 3 s before the station's first frame saw it start
+  auto before = [&](std::vector<ct::Tx> t) {
+    auto other = t[0];
+    other.time_s -= 3.0;
+    other.payload[5] ^= 0x40;  // another station id
+    t.insert(t.begin(), other);
+    return t;
+  };
+  expect("CAD-001", before(txs), Verdict::Fail, {}, before(base()));
+  EXPECT_EQ(verdict(ct::judge(before(txs), {.lossy = true}), v(), "CAD-001"), Verdict::Inconc);
 }
 
 TEST_P(Judge, Cad002SensorInformationLateOrRedundant) {
@@ -518,10 +590,10 @@ TEST_P(Judge, Seg001And002And004Segments) {
     });
     expect("SEG-001", txs, Verdict::Fail, {}, clean);
   }
-  {  // SEG-002: a segment missing
+  {  // SEG-002: a segment missing (it may have gone out on another channel)
     auto txs = clean;
     txs.erase(txs.begin() + 1);
-    expect("SEG-002", txs, Verdict::Fail, {}, clean);
+    expect("SEG-002", txs, Verdict::Warn, {}, clean);
     EXPECT_EQ(verdict(ct::judge(txs, {.lossy = true}), v(), "SEG-002"), Verdict::Inconc);
   }
   {  // SEG-004: an object repeated in the next segment
@@ -549,10 +621,11 @@ TEST_P(Judge, Seg003MessageSize) {
   for (auto& t : txs) largest = std::max(largest, t.payload.size());
   EXPECT_EQ(verdict(ct::judge(txs, {.max_size = largest - 1}), v(), "SEG-003"), Verdict::Fail);
   EXPECT_EQ(verdict(ct::judge(txs, {.max_size = largest}), v(), "SEG-003"), Verdict::Pass);
-  // the default limit only warns
+  // no default: MTU_CPM is the access layer's (the TR's 1100 octets are a simulation parameter)
   auto big = generated(v(), 1, 60000, 60);
   ASSERT_GT(big[0].payload.size(), 1100u);
-  EXPECT_EQ(verdict(ct::judge(big), v(), "SEG-003"), Verdict::Warn);
+  EXPECT_EQ(verdict(ct::judge(big), v(), "SEG-003"), Verdict::Inconc);
+  EXPECT_NE(evidence(ct::judge(big), v(), "SEG-003").find("--max-size"), std::string::npos);
 }
 
 TEST_P(Judge, Trn001BtpPort) {

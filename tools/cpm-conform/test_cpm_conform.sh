@@ -32,17 +32,29 @@ done
 cmp -s "$("$dump" --format uper "$v2" >"$tmp/re.uper"; echo "$tmp/re.uper")" "$v2"
 check "the capture carries the other encoder's bytes" test $? = 0
 
-# A 2.5 s silence, two CPMs 40 ms apart: FAIL, exit 1.
+# A 2.5 s silence: FAIL, exit 1 (no T_GenCpm allows more than 2 s).
 capture "$tmp/silence.pcap" "$v2" $t0 $((t0 + 1)) $((t0 + 2)) $((t0 + 4)).5 $((t0 + 5)).5
 check "2.5 s silence: exit 1" test "$(status "$conform" "$tmp/silence.pcap")" = 1
 "$conform" "$tmp/silence.pcap" >"$tmp/silence.txt"
-check "2.5 s silence: CPM2-TIM-002 FAIL" grep -q "CPM2-TIM-002 *FAIL .*2500.0 ms" "$tmp/silence.txt"
+check "2.5 s silence: CPM2-TIM-002 FAIL" grep -q "CPM2-TIM-002 *FAIL .*2500 ms" "$tmp/silence.txt"
 check "--lossy: the silence is INCONC, exit 0" test "$(status "$conform" --lossy "$tmp/silence.pcap")" = 0
+# Two CPMs 40 ms apart: the vector's fixed generationDeltaTime is on no clock, so capture time is
+# all there is, and DCC can bunch frames: WARN, exit 0. With generationDeltaTime on the
+# TimestampIts clock (TAI ms since 2004 mod 65536) 40 ms apart: FAIL, exit 1, --lossy too.
 capture "$tmp/close.pcap" "$v1" $t0 $((t0 + 1)) $((t0 + 1)).04 $((t0 + 2))
-check "40 ms apart: exit 1" test "$(status "$conform" "$tmp/close.pcap")" = 1
+check "40 ms apart in capture time: exit 0" test "$(status "$conform" "$tmp/close.pcap")" = 0
 "$conform" "$tmp/close.pcap" >"$tmp/close.txt"
-check "40 ms apart: CPM1-TIM-001 FAIL" grep -q "CPM1-TIM-001 *FAIL .*40.0 ms" "$tmp/close.txt"
-check "--lossy does not excuse it" test "$(status "$conform" --lossy "$tmp/close.pcap")" = 1
+check "40 ms apart in capture time: CPM1-TIM-001 WARN naming DCC" grep -q "CPM1-TIM-001 *WARN .*40.0 ms.*DCC" "$tmp/close.txt"
+jer=$("$dump" --format jer "$v1")
+for t in 0 1000 1040 2000; do
+  gdt=$(( ((t0 - 1072915200 + 5) * 1000 + t) % 65536 ))
+  printf '{"time":%s,"cpm":%s}\n' "$((t0 + t / 1000)).$(printf %03d $((t % 1000)))" "${jer/\"generationDeltaTime\":12345/\"generationDeltaTime\":$gdt}"
+done >"$tmp/close.jsonl"
+"$craft" --from jer --format pcap --output "$tmp/close2.pcap" "$tmp/close.jsonl"
+check "generated 40 ms apart: exit 1" test "$(status "$conform" "$tmp/close2.pcap")" = 1
+"$conform" "$tmp/close2.pcap" >"$tmp/close2.txt"
+check "generated 40 ms apart: CPM1-TIM-001 FAIL" grep -q "CPM1-TIM-001 *FAIL .*generated 40 ms after" "$tmp/close2.txt"
+check "--lossy does not excuse it" test "$(status "$conform" --lossy "$tmp/close2.pcap")" = 1
 
 # A perceived object container listing more objects than numberOfPerceivedObjects.
 "$dump" --format jer "$v2" | sed 's/"numberOfPerceivedObjects":2/"numberOfPerceivedObjects":1/' >"$tmp/n.jer"

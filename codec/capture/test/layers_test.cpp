@@ -73,6 +73,8 @@ TEST(Ethernet, ItsFrameBuildsTheReferenceBytes) {
   spec.position_accurate = true;
   spec.speed = -100;
   spec.heading = 1800;
+  spec.lifetime_ms = 60'000;  // the reference frame's LT 0xf1 and traffic class 0, not a CPM's defaults
+  spec.traffic_class = 0;
   spec.payload = test::kPayload;
   EXPECT_EQ(its_frame(spec), test::kShbFrame);
 }

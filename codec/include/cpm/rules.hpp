@@ -14,7 +14,10 @@ namespace cpm::rules {
 // ------------------------------------------------- timings and thresholds --
 
 // Times in ms (as TimestampIts counts), distances m, speeds m/s, angles deg.
-inline constexpr std::int64_t kGenCpmMin_ms = 100;                  // TS 103 324 Annex F: T_GenCpmMin
+inline constexpr std::int64_t kGenCpmMin_ms = 100;  // TS 103 324 Annex F: T_GenCpmMin
+// Not confirmed in the TS's text: restatements of its Annex F let a roadside unit generate
+// down to this interval, so an RSU between it and T_GenCpmMin is no proven violation.
+inline constexpr std::int64_t kGenCpmMinRsu_ms = 50;
 inline constexpr std::int64_t kGenCpmMax_ms = 1000;                 // TS 103 324 Annex F: T_GenCpmMax
 inline constexpr std::int64_t kAddSensorInformation_ms = 1000;      // TS 103 324 Annex F: T_AddSensorInformation
 inline constexpr std::int64_t kTypeAPeriod_ms = kGenCpmMax_ms / 2;  // TS 103 324 clause 6.1.2.3: Type-A objects
@@ -29,6 +32,13 @@ inline constexpr double kMinSpeedForDirection_mps = 0.5;
 // objectAge saturates: TR 103 562 ObjectAge (0..1500); TS 102 894-2 PerceivedObject "Value 1500 ... more than 1.5s".
 inline constexpr std::int64_t kObjectAgeMax_ms = 1500;
 inline constexpr int kMaxPerceptionRegions = 8;  // TS 103 324 clause 6.1.2.4: MaxPerceptionRegions
+// TS 103 324 Annex F: ObjectPerceptionQualityThreshold. With ObjectInclusionConfig 1 an object
+// is a candidate only above it (Artery drops objectPerceptionQuality <= 3).
+inline constexpr std::int64_t kObjectPerceptionQualityThreshold = 3;
+// GeoNetworking parameters of a CPM as open stacks send them (TS 103 324 clause 5.3.3 by their
+// restatements): packet lifetime at most 1 s, traffic class DP2.
+inline constexpr std::int64_t kPacketLifetime_ms = 1000;
+inline constexpr int kTrafficClassId = 2;
 
 // ------------------------------------------------------------ class names --
 

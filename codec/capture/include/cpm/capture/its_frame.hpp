@@ -13,14 +13,15 @@ namespace cpm::capture {
 struct FrameSpec {
   /// Source GN address; its MID is also the Ethernet source address.
   GnAddress source{false, 5, 0, {0x02, 0x00, 0x00, 0x00, 0x00, 0x01}};
-  std::uint32_t gn_timestamp = 0;      ///< ms TAI mod 2^32, see its_timestamp_ms()
-  std::int32_t latitude = 0;           ///< 1/10 micro degree
-  std::int32_t longitude = 0;          ///< 1/10 micro degree
-  bool position_accurate = false;      ///< PAI
-  std::int16_t speed = 0;              ///< 0.01 m/s, -16384..16383
-  std::uint16_t heading = 0;           ///< 0.1 degree, 0..3600
-  std::uint32_t lifetime_ms = 60'000;  ///< rounded up to what LT can express
-  std::uint8_t traffic_class = 0;
+  std::uint32_t gn_timestamp = 0;  ///< ms TAI mod 2^32, see its_timestamp_ms()
+  std::int32_t latitude = 0;       ///< 1/10 micro degree
+  std::int32_t longitude = 0;      ///< 1/10 micro degree
+  bool position_accurate = false;  ///< PAI
+  std::int16_t speed = 0;          ///< 0.01 m/s, -16384..16383
+  std::uint16_t heading = 0;       ///< 0.1 degree, 0..3600
+  /// Rounded up to what LT can express; 1 s and DP2 are what open stacks send a CPM with.
+  std::uint32_t lifetime_ms = 1000;
+  std::uint8_t traffic_class = 2;
   std::uint16_t btp_port = 2009;    ///< BTP-B destination port (2009: CPM)
   std::uint16_t btp_port_info = 0;  ///< BTP-B destination port info
   std::array<std::uint8_t, 6> destination_mac{0xff, 0xff, 0xff, 0xff, 0xff, 0xff};
