@@ -662,6 +662,172 @@ TEST_P(Judge, Trn002GeoNetworkingPacketType) {
   EXPECT_NE(evidence(bad, v(), "TRN-002").find("TSB"), std::string::npos);
 }
 
+TEST_P(Judge, Fmt013MessageRateRange) {
+  if (v() == 1) GTEST_SKIP() << "v1 has no messageRateRange";
+  auto with_range = [](std::vector<ct::Tx> txs, std::int64_t min_hz, std::int64_t max_hz) {
+    for (auto& tx : txs)
+      mutate(tx, [&](Message& m) {
+        m2(m).payload.managementContainer.messageRateRange =
+            cpm::v2::MessageRateRange{.messageRateMin = {.mantissa = min_hz, .exponent = 0},
+                                      .messageRateMax = {.mantissa = max_hz, .exponent = 0}};
+      });
+    return txs;
+  };
+  EXPECT_EQ(verdict(ct::judge(base()), 2, "FMT-013"), Verdict::Inconc);  // nothing announced
+  auto clean = with_range(base(), 1, 10);
+  expect("FMT-013", with_range(base(), 20, 30), Verdict::Warn, {}, clean);  // the rate is below 20 Hz
+  EXPECT_NE(evidence(ct::judge(with_range(base(), 20, 30)), 2, "FMT-013").find("outside"), std::string::npos);
+  expect("FMT-013", with_range(base(), 10, 5), Verdict::Warn, {}, clean);  // no range
+  EXPECT_EQ(verdict(ct::judge(with_range(base(), 20, 30), {.lossy = true}), 2, "FMT-013"), Verdict::Inconc);
+}
+
+TEST_P(Judge, Fmt014StationTypeOfTheGeoNetworkingAddress) {
+  auto txs = base();
+  txs[4].spec.source.station_type = 5;  // a passenger car's address on a roadside unit's CPM
+  expect("FMT-014", txs, Verdict::Warn);
+  auto bare = base();
+  for (auto& t : bare) t.bare = true;
+  EXPECT_EQ(verdict(ct::judge(bare), v(), "FMT-014"), Verdict::Inconc);
+}
+
+TEST_P(Judge, Obj001V1SpeedsAreRelativeToTheSender) {
+  // A vehicle sender speeding up from 10 to 16 m/s with a car alongside at the same velocity: the
+  // car's relative speed stays 0, its ground speed changes, so each re-inclusion has a trigger.
+  cpm::reference::StationConfig c;
+  c.version = v();
+  c.kind = cpm::reference::StationKind::vehicle;
+  c.station_id = kStation;
+  c.latitude_deg = 48.137, c.longitude_deg = 11.575;
+  cpm::reference::GenerationService g(c);
+  const std::int64_t t0 = ct::its_ms(1767225600.0);
+  std::vector<ct::Tx> txs;
+  double x = 0;
+  for (int k = 0; k < 30; ++k) {
+    const double t = 0.1 * k, speed = 10 + 0.2 * k;
+    cpm::reference::EgoState ego{.east_m = x, .north_m = 0, .heading_deg = 90, .speed_mps = speed};
+    cpm::reference::PerceivedObject car;
+    car.id = 1, car.x_m = x + 3, car.y_m = 3.5, car.vx_mps = speed, car.age_s = t;
+    std::vector<cpm::reference::PerceivedObject> objs{car};
+    for (auto& b : g.generate(t0 + 100 * k, objs, &ego)) {
+      ct::Tx tx{ct::unix_s(t0 + 100 * k) + 0.002, b, ct::rsu_frame(), false};
+      tx.spec.source.station_type = 5;
+      txs.push_back(tx);
+    }
+    x += speed * 0.1;
+  }
+  ASSERT_GT(txs.size(), 10u);  // re-included as its ground speed changes
+  auto r = ct::judge(txs);
+  EXPECT_EQ(verdict(r, v(), "OBJ-001"), Verdict::Pass) << evidence(r, v(), "OBJ-001");
+  for (auto& l : r.verdicts) EXPECT_NE(l.verdict, Verdict::Fail) << l.id << ": " << l.evidence;
+}
+
+TEST_P(Judge, Obj004ExemptsObjectsBelowTheQualityThreshold) {
+  if (v() == 1) GTEST_SKIP() << "v1 has no objectPerceptionQuality";
+  auto txs = base(8);
+  auto i = at(txs, 5.0);
+  mutate(txs[i], [&](Message& m) {
+    for (auto& o : container<cpm::v2::PerceivedObjectContainer>(m)->perceivedObjects)
+      if (o.objectId == 5) o.objectAge = 800, o.objectPerceptionQuality = 2;
+  });
+  auto r = ct::judge(txs);
+  EXPECT_NE(verdict(r, 2, "OBJ-004"), Verdict::Warn) << evidence(r, 2, "OBJ-004");
+  EXPECT_EQ(verdict(r, 2, "OBJ-005"), Verdict::Warn) << evidence(r, 2, "OBJ-005");
+}
+
+TEST_P(Judge, Obj005ObjectPerceptionQuality) {
+  if (v() == 1) GTEST_SKIP() << "v1 has no objectPerceptionQuality";
+  auto quality = [](std::vector<ct::Tx> txs, std::int64_t q) {
+    for (auto& tx : txs)
+      mutate(tx, [&](Message& m) {
+        if (auto* poc = container<cpm::v2::PerceivedObjectContainer>(m))
+          for (auto& o : poc->perceivedObjects) o.objectPerceptionQuality = o.objectId == 2 ? q : 12;
+      });
+    return txs;
+  };
+  EXPECT_EQ(verdict(ct::judge(base()), 2, "OBJ-005"), Verdict::Inconc);  // no quality sent
+  expect("OBJ-005", quality(base(), 3), Verdict::Warn, {}, quality(base(), 4));
+}
+
+TEST_P(Judge, Obj006IdentifierMovesToAnotherObject) {
+  auto txs = base();
+  // from 2 s on, the passing car (1) and the parked car (2) swap identifiers
+  for (std::size_t i = at(txs, 2.0); i < txs.size(); ++i)
+    mutate(txs[i], [](Message& m) {
+      if (m.index() == 0) {
+        if (p1(m).perceivedObjectContainer)
+          for (auto& o : *p1(m).perceivedObjectContainer)
+            if (o.objectID == 1 || o.objectID == 2) o.objectID = 3 - o.objectID;
+      } else if (auto* poc = container<cpm::v2::PerceivedObjectContainer>(m)) {
+        for (auto& o : poc->perceivedObjects)
+          if (o.objectId == 1 || o.objectId == 2) o.objectId = 3 - *o.objectId;
+      }
+    });
+  expect("OBJ-006", txs, Verdict::Warn);
+  auto e = evidence(ct::judge(txs), v(), "OBJ-006");
+  EXPECT_NE(e.find("where object"), std::string::npos) << e;
+}
+
+TEST_P(Judge, Seg005SegmentationInformation) {
+  {  // totalMsgNo 1 on a whole CPM
+    auto txs = base();
+    mutate(txs[3], [](Message& m) {
+      if (m.index() == 0)
+        p1(m).managementContainer.perceivedObjectContainerSegmentInfo =
+            cpm::v1::PerceivedObjectContainerSegmentInfo{1, 1};
+      else
+        m2(m).payload.managementContainer.segmentationInfo = cpm::v2::MessageSegmentationInfo{1, 1};
+    });
+    expect("SEG-005", txs, Verdict::Warn);
+  }
+  {  // a second, different CPM of the same event without segmentation information
+    auto txs = base();
+    auto second = txs[3];
+    second.time_s += 0.005;
+    mutate(second, [](Message& m) { drop_object(m, ids(m).front()); });
+    txs.insert(txs.begin() + 4, second);
+    expect("SEG-005", txs, Verdict::Warn);
+    // the same CPM again is a repetition (CPMn-TIM-003), not an unmarked segment
+    auto again = base();
+    auto copy = again[3];
+    copy.time_s += 0.005;
+    again.insert(again.begin() + 4, copy);
+    EXPECT_EQ(verdict(ct::judge(again), v(), "SEG-005"), Verdict::Pass);
+    EXPECT_EQ(verdict(ct::judge(again), v(), "TIM-003"), Verdict::Warn);
+  }
+}
+
+TEST_P(Judge, Trn003LifetimeAndTrafficClass) {
+  auto txs = base();
+  txs[2].spec.lifetime_ms = 60'000;
+  expect("TRN-003", txs, Verdict::Warn);
+  EXPECT_NE(evidence(ct::judge(txs), v(), "TRN-003").find("lifetime"), std::string::npos);
+  auto tc = base();
+  tc[2].spec.traffic_class = 0;
+  expect("TRN-003", tc, Verdict::Warn);
+  EXPECT_NE(evidence(ct::judge(tc), v(), "TRN-003").find("traffic class"), std::string::npos);
+}
+
+// What ms-van3t's published capture shows, rebuilt: a referenceTime of TimestampIts mod 65 536
+// (40172 and the like), two CPMs 83 ms apart in capture time, and a first CPM in the capture without
+// sensor information. Its TimestampIts error is a finding; nothing the capture cannot prove FAILs.
+TEST_P(Judge, AnMsVan3tLikeCaptureGetsNoUnprovenFail) {
+  if (v() == 1) GTEST_SKIP() << "ms-van3t's capture is CPM v2";
+  auto txs = base();
+  txs.erase(txs.begin());  // the capture starts after the station did
+  mutate(txs[0], [](Message& m) { drop_sensors(m); });
+  txs[6].time_s = txs[7].time_s - 0.083;  // delayed to 83 ms before the next frame
+  for (auto& tx : txs)
+    mutate(tx, [](Message& m) {
+      auto& rt = m2(m).payload.managementContainer.referenceTime;
+      rt %= 65536;
+    });
+  auto r = ct::judge(txs);
+  EXPECT_FALSE(r.any_fail()) << ct::dump(r);
+  EXPECT_EQ(verdict(r, 2, "TIM-001"), Verdict::Warn) << evidence(r, 2, "TIM-001");
+  EXPECT_EQ(verdict(r, 2, "CAD-001"), Verdict::Inconc) << evidence(r, 2, "CAD-001");
+  EXPECT_EQ(verdict(r, 2, "TIM-004"), Verdict::Warn) << evidence(r, 2, "TIM-004");  // the real finding
+}
+
 TEST_P(Judge, OnlyAndReportFormats) {
   auto txs = base();
   auto r = ct::judge(txs, {.only = {"*-TIM-*"}});

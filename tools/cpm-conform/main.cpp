@@ -88,9 +88,10 @@ int main(int argc, char** argv) {
       ->type_name("PATTERN")
       ->allow_extra_args(false)
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
-  auto* max_opt = app.add_option("--max-size", max_size,
-                                 "MTU_CPM in octets: a larger CPM FAILs CPMn-SEG-003 (without it: WARN above 1100)")
-                      ->check(CLI::Range(1, 65535));
+  auto* max_opt =
+      app.add_option("--max-size", max_size,
+                     "MTU_CPM in octets (the access layer's): a larger CPM FAILs CPMn-SEG-003; without it, INCONC")
+          ->check(CLI::Range(1, 65535));
   app.add_flag("--list", list, "Print the catalogue of test purposes (text, json or markdown) and exit");
   app.add_option("CAPTURE", files, "pcap or pcapng files; - for standard input");
   try {
