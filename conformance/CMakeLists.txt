@@ -2,6 +2,7 @@
 # capture (cpm-conform, tools/cpm-conform, is its command line).
 cpm_add_library(conform EXPORT SOURCES
   src/catalogue.cpp
+  src/areas.cpp
   src/facts.cpp
   src/judge.cpp
   src/judge_format.cpp

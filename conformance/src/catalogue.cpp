@@ -284,6 +284,16 @@ const std::string kObj002V2Req = cat("A Type-B object is re-included once T_GenC
 const std::string kObj003V2Req =
     cat("When a Type-A object has not been included for T_GenCpmMax / 2 = ", rules::kTypeAPeriod_ms,
         " ms or more, all Type-A objects should be included; otherwise they are not re-included.");
+const std::string kFmt015V1Obs =
+    cat("Each addendum's area (circle, ellipse, rectangle, polygon; the orientation only in a roadside unit's "
+        "East/North frame, else the circles inscribed in and around the area) against the objects' positions in the "
+        "station's frame, ",
+        limits::kAreaMargin_m, " m from its edge; addenda with a freeSpaceConfidence of at least ",
+        limits::kFreeSpaceConfidence, " %.");
+const std::string kFmt015V2Obs =
+    cat("Each region's shape (circle, ellipse, rectangle, polygon) against the East/North positions of the message's "
+        "objects, ",
+        limits::kAreaMargin_m, " m from its edge (positions are of a reference point and carry errors).");
 const std::string kFmt013V2Obs =
     cat("messageRateMin and messageRateMax (mantissa x 10^exponent Hz) of each message; at the end, the station's "
         "generation events per second over the capture against the widest range announced, within ",
@@ -350,11 +360,11 @@ constexpr std::string_view kNotJudged =
     "| perception region triggers (TS 103 324 clause 6.1.2.4: changes of shape, confidence, shadowing) | the "
     "clause's thresholds were not at hand; CPM2-FMT-010 checks what regions say of the message's objects, "
     "CPM2-CAD-003 where they go in a segmented event |\n"
-    "| whether a perception region contains the objects it lists | shapes relative to sensors (radial) need the "
-    "sensor's pose; left for a later version |\n"
-    "| v1 free space addendum semantics (shadowingApplies, an addendum overriding the sensor's free space) | no "
-    "normative text was at hand; its ASN.1 constraints are CPM1-FMT-002, its sensor references CPM1-FMT-009, its "
-    "sensor information CPM1-FMT-011 |\n"
+    "| whether a radial perception region contains the objects it lists | a radial shape is relative to a "
+    "sensor, whose pose a capture does not give (CPM2-FMT-015 judges the other shapes) |\n"
+    "| v1 free space addendum semantics beyond CPM1-FMT-015 (shadowingApplies, an addendum overriding the sensors' "
+    "free space) | no normative text was at hand; its ASN.1 constraints are CPM1-FMT-002, its sensor references "
+    "CPM1-FMT-009, its sensor information CPM1-FMT-011 |\n"
     "| MTU_CPM | the access layer's; given with --max-size (CPMn-SEG-003) |\n"
     "| the preferred CPM channel, multi-channel operation | one capture shows one channel; hence CPMn-SEG-002 "
     "warns only |\n"
@@ -405,6 +415,13 @@ const std::array kCatalogue = {
                 "WARN: a mismatch, or stationType other than the address's (either is wrong; the message's own "
                 "contradiction is CPM1-FMT-004). INCONC: bare ITS PDUs, or station type 0. PASS otherwise.",
                 "no CPM frame"},
+    TestPurpose{"CPM1-FMT-015", 1, "format", "TR 103 562 clause 4.3.4 (free space addendum container)",
+                "A free space addendum's area is free: none of the objects the message carries lies in it.",
+                kFmt015V1Obs,
+                "WARN: an object inside a free space area (the area or the object is wrong; positions carry errors, "
+                "so never FAIL). INCONC: an area in latitude / longitude, or a freeSpaceConfidence below the limit. "
+                "PASS otherwise.",
+                "no free space addendum container"},
     TestPurpose{"CPM1-TIM-001", 1, "timing", "TR 103 562 clause 4.3.4.1 (T_GenCpmMin)", kTim001Req, kTim001Obs,
                 kTim001Ver, "a single generation event"},
     TestPurpose{"CPM1-TIM-002", 1, "timing", "TR 103 562 clause 4.3.4.1 (T_GenCpmMax)", kTim002Req, kTim002Obs,
@@ -529,6 +546,18 @@ const std::array kCatalogue = {
                 "The station type of each CPM frame's GeoNetworking source address against containerId 1 "
                 "(originating vehicle) and 2 (originating RSU).",
                 kFmt014Ver, "no CPM frame"},
+    TestPurpose{
+        "CPM2-FMT-015", 2, "format",
+        "TS 103 324 Annex A (PerceptionRegion perceivedObjectIds, "
+        "numberOfPerceivedObjects)",
+        "A perception region's perceivedObjectIds are \"the objects specified in the Perceived Object Container "
+        "that are contained in the perception region\", and numberOfPerceivedObjects is the number of perceived "
+        "objects in it.",
+        kFmt015V2Obs,
+        "WARN: a listed object outside the shape, an unlisted object inside it (when the region lists objects), "
+        "or fewer perceived objects than the message carries inside it. INCONC: a radial shape (relative to a "
+        "sensor), or a segmented event. PASS otherwise.",
+        "no perception region container"},
     TestPurpose{"CPM2-TIM-001", 2, "timing", "TS 103 324 clause 6.1.2.1 (T_GenCpmMin)", kTim001Req, kTim001Obs,
                 kTim001Ver, "a single generation event"},
     TestPurpose{"CPM2-TIM-002", 2, "timing", "TS 103 324 clause 6.1.2.1 (T_GenCpmMax)", kTim002Req, kTim002Obs,

@@ -36,6 +36,8 @@ void add_view(MessageFacts& f, const PerceptionView& v, bool rotate_by_heading, 
   for (auto& o : v.objects) {
     ObjectFacts of;
     if (o.id) of.id = *o.id;
+    if (o.x_m && o.y_m && !o.x_m->value_out_of_range && !o.y_m->value_out_of_range)
+      of.x_m = o.x_m->value, of.y_m = o.y_m->value;
     if (can_place && o.x_m && o.y_m && !o.x_m->value_out_of_range && !o.y_m->value_out_of_range) {
       auto [e, n] = rot(o.x_m->value, o.y_m->value);
       of.east_m = e, of.north_m = n;
@@ -89,10 +91,14 @@ MessageFacts facts_v1(const v1::CPM& m) {
     f.object_counts.emplace_back(p.numberOfPerceivedObjects, p.perceivedObjectContainer->size());
   if (p.freeSpaceAddendumContainer) {
     f.has_free_space = true;
-    for (auto& a : *p.freeSpaceAddendumContainer)
+    for (auto& a : *p.freeSpaceAddendumContainer) {
+      // a roadside unit's frame is East/North, a vehicle's its own
+      f.free_space.push_back({area_of(a.freeSpaceArea, p.stationDataContainer && p.stationDataContainer->index() == 1),
+                              a.freeSpaceConfidence});
       f.free_space_sensor_ids.push_back(a.sensorIDList
                                             ? std::vector<std::int64_t>(a.sensorIDList->begin(), a.sensorIDList->end())
                                             : std::vector<std::int64_t>{});
+    }
   }
   f.originating = f.station_data == 1 ? 1 : f.station_data == 2 ? 2 : 0;
   if (f.originating == 0 && f.station_type)
@@ -144,6 +150,8 @@ MessageFacts facts_v2(const v2::CollectivePerceptionMessage& m) {
         if (r.sensorIdList) rf.sensor_ids.assign(r.sensorIdList->begin(), r.sensorIdList->end());
         rf.number_of_objects = r.numberOfPerceivedObjects;
         if (r.perceivedObjectIds) rf.object_ids.assign(r.perceivedObjectIds->begin(), r.perceivedObjectIds->end());
+        rf.lists_objects = r.perceivedObjectIds.has_value();
+        rf.area = area_of(r.perceptionRegionShape);
         f.regions.push_back(std::move(rf));
       }
     } else if (auto* poc = std::get_if<v2::PerceivedObjectContainer>(&c.containerData)) {

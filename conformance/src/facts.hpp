@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "areas.hpp"
 #include "cpm/codec.hpp"
 
 namespace cpm::conform {
@@ -15,6 +16,7 @@ struct ObjectFacts {
   /// Position relative to the reference position, East / North (a v1 vehicle's
   /// frame is rotated by its heading).
   std::optional<double> east_m, north_m;
+  std::optional<double> x_m, y_m;  ///< as sent: the station's frame (v1 vehicle: x forward, y left)
   /// Ground speed and velocity direction (East = 0, CCW); a v1 vehicle's relative velocity has
   /// its own added (nullopt when the sender's speed or heading is unavailable).
   std::optional<double> speed_mps, direction_deg;
@@ -32,6 +34,13 @@ struct RegionFacts {
   std::vector<std::int64_t> sensor_ids;
   std::optional<std::int64_t> number_of_objects;
   std::vector<std::int64_t> object_ids;
+  bool lists_objects = false;  ///< perceivedObjectIds present
+  std::optional<Area> area;    ///< nullopt: a radial shape or an unknown alternative
+};
+
+struct FreeSpaceFacts {
+  std::optional<Area> area;
+  std::int64_t confidence = 0;  ///< freeSpaceConfidence: 0 unknown, 1..100 %, 101 unavailable
 };
 
 struct MessageFacts {
@@ -62,6 +71,7 @@ struct MessageFacts {
   int station_data = 0;  ///< 0 none, 1 originating vehicle, 2 originating RSU, 3 unknown alternative
   bool has_free_space = false;
   std::vector<std::vector<std::int64_t>> free_space_sensor_ids;
+  std::vector<FreeSpaceFacts> free_space;
 };
 
 MessageFacts facts_of(const Message& m);

@@ -204,6 +204,7 @@ void Judge::Impl::judge(Station& s, const MessageFacts& f, const DecodeResult& d
   }
 
   perception_regions(s, f, frame);
+  areas(s, f, frame);
   objects(s, f, frame);
   sum.objects += f.objects.size();
 }

@@ -41,6 +41,7 @@ enum Tp {
   FMT012,
   FMT013,
   FMT014,
+  FMT015,
   TIM001,
   TIM002,
   TIM003,
@@ -67,10 +68,10 @@ enum Tp {
 };
 // The judge's tallies by catalogue key (TestPurpose::key).
 inline constexpr std::array<std::string_view, kTpCount> kTpName = {
-    "FMT-001", "FMT-002", "FMT-003", "FMT-004", "FMT-005", "FMT-006", "FMT-007", "FMT-008", "FMT-009",
-    "FMT-010", "FMT-011", "FMT-012", "FMT-013", "FMT-014", "TIM-001", "TIM-002", "TIM-003", "TIM-004",
-    "TIM-005", "CAD-001", "CAD-002", "CAD-003", "OBJ-001", "OBJ-002", "OBJ-003", "OBJ-004", "OBJ-005",
-    "OBJ-006", "SEG-001", "SEG-002", "SEG-003", "SEG-004", "SEG-005", "TRN-001", "TRN-002", "TRN-003"};
+    "FMT-001", "FMT-002", "FMT-003", "FMT-004", "FMT-005", "FMT-006", "FMT-007", "FMT-008", "FMT-009", "FMT-010",
+    "FMT-011", "FMT-012", "FMT-013", "FMT-014", "FMT-015", "TIM-001", "TIM-002", "TIM-003", "TIM-004", "TIM-005",
+    "CAD-001", "CAD-002", "CAD-003", "OBJ-001", "OBJ-002", "OBJ-003", "OBJ-004", "OBJ-005", "OBJ-006", "SEG-001",
+    "SEG-002", "SEG-003", "SEG-004", "SEG-005", "TRN-001", "TRN-002", "TRN-003"};
 
 std::string fmt(const char* f, auto... a) {
   char buf[512];
@@ -245,6 +246,7 @@ struct Judge::Impl {
   void station_type(Station& s, const MessageFacts& f, const capture::ItsPacket& pkt, std::uint64_t frame);  // FMT-014
   void message_rate(Station& s, const MessageFacts& f, std::uint64_t frame);                                 // FMT-013
   void message_rate_at_end(Station& s);                                                                      // FMT-013
+  void areas(Station& s, const MessageFacts& f, std::uint64_t frame);                                        // FMT-015
 };
 
 }  // namespace cpm::conform

@@ -43,6 +43,12 @@ inline constexpr double kRateSlack = 0.2;
 inline constexpr double kIdJump_m = 5.0;
 inline constexpr double kMaxAcceleration_mps2 = 10.0;
 
+// An object is inside or outside an area (CPMn-FMT-015) only this far from its edge: positions
+// are of the object's reference point, with their errors, and objects have extent.
+inline constexpr double kAreaMargin_m = 2.0;
+// A free space addendum below this freeSpaceConfidence (percent) says too little to contradict.
+inline constexpr std::int64_t kFreeSpaceConfidence = 50;
+
 // Objects and events older than this are forgotten (memory stays bounded by live objects).
 inline constexpr std::int64_t kObjectMemory = 10'000;
 

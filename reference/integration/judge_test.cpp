@@ -828,6 +828,51 @@ TEST_P(Judge, AnMsVan3tLikeCaptureGetsNoUnprovenFail) {
   EXPECT_EQ(verdict(r, 2, "TIM-004"), Verdict::Warn) << evidence(r, 2, "TIM-004");  // the real finding
 }
 
+TEST_P(Judge, Fmt015ObjectsAndTheAreasTheMessageDescribes) {
+  auto txs = base(), clean = base();
+  if (v() == 1) {
+    // a free space addendum round the parked car (20, 10) says it is not there
+    auto free_space = [](ct::Tx& tx, std::int64_t x_cm, std::int64_t y_cm, std::int64_t radius_dm) {
+      mutate(tx, [&](Message& m) {
+        cpm::v1::FreeSpaceAddendum a;
+        a.freeSpaceConfidence = 90;
+        a.freeSpaceArea = cpm::v1::AreaCircular{
+            .nodeCenterPoint =
+                cpm::v1::OffsetPoint{.nodeOffsetPointxy = cpm::v1::NodeOffsetPointXY_node_XY6{x_cm, y_cm}},
+            .radius = radius_dm};
+        p1(m).freeSpaceAddendumContainer = std::vector<cpm::v1::FreeSpaceAddendum>{a};
+      });
+    };
+    free_space(clean[0], -6000, -3000, 100);  // 10 m round (-60, -30): nothing there
+    free_space(txs[0], 2000, 1000, 50);       // 5 m round the parked car
+  } else {
+    auto region = [](ct::Tx& tx, std::int64_t x_cm, std::int64_t y_cm, std::int64_t radius_dm,
+                     std::vector<std::int64_t> listed) {
+      mutate(tx, [&](Message& m) {
+        cpm::v2::PerceptionRegion r;
+        r.perceptionRegionConfidence = 90;
+        r.perceptionRegionShape = cpm::v2::CircularShape{
+            .shapeReferencePoint = cpm::v2::CartesianPosition3d{.xCoordinate = x_cm, .yCoordinate = y_cm},
+            .radius = radius_dm,
+            .height = std::nullopt};
+        r.perceivedObjectIds = listed;
+        cpm::v2::WrappedCpmContainer c;
+        c.containerId = 4;
+        c.containerData = cpm::v2::PerceptionRegionContainer{r};
+        m2(m).payload.cpmContainers.push_back(c);
+      });
+    };
+    region(clean[0], 2000, 1000, 50, {2});  // 5 m round the parked car, listing it
+    region(txs[0], 2000, 1000, 50, {1});    // listing the passing car, far from it
+    auto unlisted = base();
+    region(unlisted[0], 2000, 1000, 50, {});  // the parked car inside, not listed
+    auto r = ct::judge(unlisted);
+    EXPECT_EQ(verdict(r, 2, "FMT-015"), Verdict::Warn) << evidence(r, 2, "FMT-015");
+    EXPECT_NE(evidence(r, 2, "FMT-015").find("does not list object 2"), std::string::npos);
+  }
+  expect("FMT-015", txs, Verdict::Warn, {}, clean);
+}
+
 TEST_P(Judge, OnlyAndReportFormats) {
   auto txs = base();
   auto r = ct::judge(txs, {.only = {"*-TIM-*"}});
