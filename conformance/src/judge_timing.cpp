@@ -32,8 +32,14 @@ void Judge::Impl::event_timing(Station& s, const MessageFacts& f, std::uint64_t 
   // The interval between the two generation events on the sender's clock, when both reference
   // times are on the TimestampIts clock (v1: the step mod 65 536).
   std::optional<std::int64_t> ref_interval;
-  if (p.on_reference && now.on_reference)
-    ref_interval = s.version == 2 ? f.reference - p.reference : ((f.reference - p.reference) % 65536 + 65536) % 65536;
+  if (p.on_reference && now.on_reference) {
+    if (s.version == 2) {
+      ref_interval = f.reference - p.reference;
+    } else {  // generationDeltaTime wraps every 65.536 s: the step nearest the capture-time interval
+      const std::int64_t step = ((f.reference - p.reference) % 65536 + 65536) % 65536;
+      ref_interval = step + 65536 * std::llround((interval - static_cast<double>(step)) / 65536);
+    }
+  }
   if (interval < 0) {
     if (capture.notes.size() < 20)
       capture.notes.push_back(

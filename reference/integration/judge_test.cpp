@@ -379,6 +379,16 @@ TEST_P(Judge, Tim002SilenceOfTwoAndAHalfSeconds) {
   EXPECT_EQ(verdict(ct::judge(txs, {.lossy = true}), v(), "TIM-002"), Verdict::Inconc);
 }
 
+// generationDeltaTime wraps every 65.536 s: 65.6 s of silence is no 64 ms interval.
+TEST_P(Judge, Tim001AfterAWrapOfGenerationDeltaTime) {
+  auto txs = base(70);
+  auto from = at(txs, 2.0), to = at(txs, 2.0 + 65.6);
+  txs.erase(txs.begin() + static_cast<long>(from), txs.begin() + static_cast<long>(to));
+  auto r = ct::judge(txs);
+  EXPECT_EQ(verdict(r, v(), "TIM-001"), Verdict::Pass) << evidence(r, v(), "TIM-001");
+  EXPECT_EQ(verdict(r, v(), "TIM-002"), Verdict::Fail) << evidence(r, v(), "TIM-002");
+}
+
 // 1.5 s: no configuration forbids it (an event every T_GenCpm = 1 s that produced no CPM).
 TEST_P(Judge, Tim002SilenceOfOneAndAHalfSecondsWarns) {
   auto txs = base(8);
