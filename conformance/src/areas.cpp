@@ -77,6 +77,15 @@ std::optional<Area> area_of(const v2::Shape& shape) {
     if (o && de::v2::kAngle.regular(*o)) return from_north(*o);
     return std::nullopt;
   };
+  auto oriented = [&](Area::Kind kind, const std::optional<v2::CartesianPosition3d>& centre, std::int64_t a,
+                      std::int64_t b, const std::optional<std::int64_t>& orientation) {
+    Area ar;
+    ar.kind = kind;
+    std::tie(ar.cx, ar.cy) = point(centre);
+    ar.a = len.si_of(a), ar.b = len.si_of(b);
+    ar.axis_deg = axis(orientation);
+    return ar;
+  };
   return std::visit(
       [&](const auto& s) -> std::optional<Area> {
         using S = std::decay_t<decltype(s)>;
@@ -86,17 +95,10 @@ std::optional<Area> area_of(const v2::Shape& shape) {
           ar.a = ar.b = len.si_of(s.radius);
           return ar;
         } else if constexpr (std::is_same_v<S, v2::EllipticalShape>) {
-          ar.kind = Area::Kind::ellipse;
-          std::tie(ar.cx, ar.cy) = point(s.shapeReferencePoint);
-          ar.a = len.si_of(s.semiMajorAxisLength), ar.b = len.si_of(s.semiMinorAxisLength);
-          ar.axis_deg = axis(s.orientation);
-          return ar;
+          return oriented(Area::Kind::ellipse, s.shapeReferencePoint, s.semiMajorAxisLength, s.semiMinorAxisLength,
+                          s.orientation);
         } else if constexpr (std::is_same_v<S, v2::RectangularShape>) {
-          ar.kind = Area::Kind::rectangle;
-          std::tie(ar.cx, ar.cy) = point(s.centerPoint);
-          ar.a = len.si_of(s.semiLength), ar.b = len.si_of(s.semiBreadth);
-          ar.axis_deg = axis(s.orientation);
-          return ar;
+          return oriented(Area::Kind::rectangle, s.centerPoint, s.semiLength, s.semiBreadth, s.orientation);
         } else if constexpr (std::is_same_v<S, v2::PolygonalShape>) {
           ar.kind = Area::Kind::polygon;
           auto [rx, ry] = point(s.shapeReferencePoint);

@@ -230,8 +230,7 @@ const std::string kObj006Obs =
         limits::kMaxAcceleration_mps2, " m/s^2 of acceleration and ", limits::kIdJump_m, " m.");
 constexpr std::string_view kObj006Ver =
     "WARN: a jump beyond that (the evidence names an identifier last seen where it landed; a capture cannot prove "
-    "which "
-    "object is which). PASS otherwise; INCONC when no object with a speed is re-included.";
+    "which object is which). PASS otherwise; INCONC when no object with a speed is re-included.";
 constexpr std::string_view kSeg005Req =
     "Segmentation information is present exactly when the content of one generation event is sent in more than one "
     "CPM.";

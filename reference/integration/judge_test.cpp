@@ -115,6 +115,12 @@ std::size_t at(const std::vector<ct::Tx>& txs, double t) {
   return txs.size();
 }
 
+// The station silent from `from` to `to` seconds into the capture.
+std::vector<ct::Tx> silent(std::vector<ct::Tx> txs, double from, double to) {
+  txs.erase(txs.begin() + static_cast<long>(at(txs, from)), txs.begin() + static_cast<long>(at(txs, to)));
+  return txs;
+}
+
 }  // namespace
 
 class Judge : public ::testing::TestWithParam<int> {
@@ -373,8 +379,7 @@ TEST_P(Judge, Tim001RoadsideUnitsMayGoBelowTheVehiclesMinimum) {
 
 TEST_P(Judge, Tim002SilenceOfTwoAndAHalfSeconds) {
   auto txs = base(8);
-  auto from = at(txs, 2.0), to = at(txs, 4.5);
-  txs.erase(txs.begin() + static_cast<long>(from), txs.begin() + static_cast<long>(to));
+  txs = silent(txs, 2.0, 4.5);
   expect("TIM-002", txs, Verdict::Fail);
   EXPECT_EQ(verdict(ct::judge(txs, {.lossy = true}), v(), "TIM-002"), Verdict::Inconc);
 }
@@ -382,8 +387,7 @@ TEST_P(Judge, Tim002SilenceOfTwoAndAHalfSeconds) {
 // generationDeltaTime wraps every 65.536 s: 65.6 s of silence is no 64 ms interval.
 TEST_P(Judge, Tim001AfterAWrapOfGenerationDeltaTime) {
   auto txs = base(70);
-  auto from = at(txs, 2.0), to = at(txs, 2.0 + 65.6);
-  txs.erase(txs.begin() + static_cast<long>(from), txs.begin() + static_cast<long>(to));
+  txs = silent(txs, 2.0, 2.0 + 65.6);
   auto r = ct::judge(txs);
   EXPECT_EQ(verdict(r, v(), "TIM-001"), Verdict::Pass) << evidence(r, v(), "TIM-001");
   EXPECT_EQ(verdict(r, v(), "TIM-002"), Verdict::Fail) << evidence(r, v(), "TIM-002");
@@ -392,8 +396,7 @@ TEST_P(Judge, Tim001AfterAWrapOfGenerationDeltaTime) {
 // 1.5 s: no configuration forbids it (an event every T_GenCpm = 1 s that produced no CPM).
 TEST_P(Judge, Tim002SilenceOfOneAndAHalfSecondsWarns) {
   auto txs = base(8);
-  auto from = at(txs, 2.0), to = at(txs, 3.5);
-  txs.erase(txs.begin() + static_cast<long>(from), txs.begin() + static_cast<long>(to));
+  txs = silent(txs, 2.0, 3.5);
   expect("TIM-002", txs, Verdict::Warn);
   EXPECT_EQ(verdict(ct::judge(txs, {.lossy = true}), v(), "TIM-002"), Verdict::Inconc);
 }
