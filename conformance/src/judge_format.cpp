@@ -243,27 +243,31 @@ void Judge::Impl::station_type(Station& s, const MessageFacts& f, const capture:
   // FMT-014: the GeoNetworking address's station type against the message's originating station
   const int gn = pkt.gn ? pkt.gn->source.address.station_type : -1;
   if (f.originating == 2 || gn == 15) s.rsu = true;
-  auto at = [&](Verdict v, const std::string& what) {
-    s.tally[FMT014].see(v, frame, [&] { return fmt("frame %llu: %s", (unsigned long long)frame, what.c_str()); });
+  // the evidence is written for the first observation of each verdict only
+  auto at = [&](Verdict v, auto&& what) {
+    s.tally[FMT014].see(v, frame, [&] { return fmt("frame %llu: ", (unsigned long long)frame) + what(); });
   };
   const bool gn_vehicle = gn >= 1 && gn <= 10;
+  const char* what = s.version == 2 ? "container" : "CPM";
   if (gn < 0)
-    at(Verdict::Inconc, "a bare ITS PDU: no GeoNetworking address");
+    at(Verdict::Inconc, [] { return std::string("a bare ITS PDU: no GeoNetworking address"); });
   else if (gn == 0)
-    at(Verdict::Inconc, "the GeoNetworking address says station type 0 (unknown)");
+    at(Verdict::Inconc, [] { return std::string("the GeoNetworking address says station type 0 (unknown)"); });
   else if (gn == 15 && f.originating == 1)
-    at(Verdict::Warn, s.version == 2
-                          ? "an originating vehicle container from a GeoNetworking address of a roadside unit (15)"
-                          : "a vehicle CPM from a GeoNetworking address of a roadside unit (15)");
+    at(Verdict::Warn,
+       [&] { return fmt("an originating vehicle %s from a GeoNetworking address of a roadside unit (15)", what); });
   else if (gn_vehicle && f.originating == 2)
-    at(Verdict::Warn, fmt("an originating RSU %s from a GeoNetworking address of a vehicle (station type %d)",
-                          s.version == 2 ? "container" : "CPM", gn));
+    at(Verdict::Warn, [&] {
+      return fmt("an originating RSU %s from a GeoNetworking address of a vehicle (station type %d)", what, gn);
+    });
   else if (gn_vehicle && f.originating == 0)
-    at(Verdict::Warn, fmt("a vehicle (GeoNetworking station type %d) without an originating vehicle container", gn));
+    at(Verdict::Warn,
+       [&] { return fmt("a vehicle (GeoNetworking station type %d) without an originating vehicle container", gn); });
   else if (s.version == 1 && f.station_type && *f.station_type != gn)
-    at(Verdict::Warn, fmt("stationType %lld, but the GeoNetworking address says %d", (long long)*f.station_type, gn));
+    at(Verdict::Warn,
+       [&] { return fmt("stationType %lld, but the GeoNetworking address says %d", (long long)*f.station_type, gn); });
   else
-    at(Verdict::Pass, "");
+    at(Verdict::Pass, [] { return std::string(); });
 }
 
 void Judge::Impl::message_rate(Station& s, const MessageFacts& f, std::uint64_t frame) {

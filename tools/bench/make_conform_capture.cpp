@@ -40,19 +40,25 @@ int main(int argc, char** argv) {
     const double t = 0.1 * static_cast<double>(k);
     for (int s = 0; s < stations; ++s) {
       std::vector<cpm::reference::PerceivedObject> objs;
-      auto add = [&](std::int64_t id, double x, double y, double vx, double vy, const char* cls) {
+      auto add = [&](std::int64_t id, double x, double y, double vx, double vy, const char* cls, double age) {
         cpm::reference::PerceivedObject o;
-        o.id = id, o.x_m = x, o.y_m = y, o.vx_mps = vx, o.vy_mps = vy, o.class_name = cls, o.age_s = t;
+        o.id = id, o.x_m = x, o.y_m = y, o.vx_mps = vx, o.vy_mps = vy, o.class_name = cls, o.age_s = age;
         objs.push_back(o);
       };
-      const double lap = std::fmod(t, 40.0);  // the fast car crosses the 1800 m field every 40 s
-      add(1, -900 + 45 * lap, -3, 45, 0, "vehicle/passengerCar");
-      add(2, 20, 10, 0, 0, "vehicle/passengerCar");
-      add(3, 5, -20 + 1.4 * std::fmod(t, 30.0), 0, 1.4, version == 1 ? "person/pedestrian" : "vru/pedestrian");
-      for (int i = 0; i < 5; ++i) add(10 + i, -40 + 8.0 * i, 20, 0, 0, "vehicle/bus");
+      // A fast car crosses the 1800 m field every 40 s, each one a new object (identifier 20..219).
+      const double lap = std::fmod(t, 40.0);
+      add(20 + static_cast<std::int64_t>(t / 40.0) % 200, -900 + 45 * lap, -3, 45, 0, "vehicle/passengerCar", lap);
+      add(2, 20, 10, 0, 0, "vehicle/passengerCar", t);
+      {  // the pedestrian walks 42 m and back, every 60 s (a jump back would be another object: CPMn-OBJ-006)
+        const double leg = std::fmod(t, 60.0), back = leg >= 30.0 ? 1.0 : 0.0;
+        const double y = -20 + 1.4 * (back ? 60.0 - leg : leg);
+        add(3, 5, y, 0, back ? -1.4 : 1.4, version == 1 ? "person/pedestrian" : "vru/pedestrian", t);
+      }
+      for (int i = 0; i < 5; ++i) add(10 + i, -40 + 8.0 * i, 20, 0, 0, "vehicle/bus", t);
       const std::int64_t now = its0 + 100 * k + s;  // stations a millisecond apart
       for (auto& b : gens[static_cast<std::size_t>(s)].generate(now, objs)) {
         cpm::capture::FrameSpec spec;
+        spec.source.station_type = 15;  // roadside units
         spec.source.mid[5] = static_cast<std::uint8_t>(s);
         spec.payload = b;
         auto frame = cpm::capture::its_frame(spec);
