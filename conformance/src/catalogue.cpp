@@ -707,7 +707,7 @@ std::string catalogue_markdown() {
           limits::kDirectionSlack_deg, " deg | what the DEs' rounding (0.01 m, 0.01 m/s) can hide |\n") +
       cat("| velocity direction | ignored below ", rules::kMinSpeedForDirection_mps,
           " m/s | the direction of a near-zero velocity is noise |\n") +
-      cat("| identifier jump (OBJ-006) | speed x time + ", limits::kMaxAcceleration_mps2, " m/s^2 + ",
+      cat("| identifier jump (OBJ-006) | speed x t + (", limits::kMaxAcceleration_mps2, " m/s^2) t^2 / 2 + ",
           limits::kIdJump_m, " m | measurement noise and braking or accelerating road users |\n") +
       cat("| messageRateRange (FMT-013) | +- ", limits::kRateSlack * 100,
           " % | a rate measured over one capture is an estimate |\n") +
