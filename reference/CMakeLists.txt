@@ -1,6 +1,8 @@
 # generation (synthetic scenes) also feeds the conformance tests (integration/); the
-# pipeline's stages only with CPM_BUILD_REFERENCE.
+# pipeline's stages only with CPM_BUILD_REFERENCE. The scene is built always: its scenario
+# parser reads files a user gives, so the sanitizer build tests it.
 add_subdirectory(generation)
+add_subdirectory(scene)
 if(CPM_BUILD_TESTS)
   add_subdirectory(integration)
 endif()
