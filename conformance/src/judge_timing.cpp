@@ -10,13 +10,25 @@ namespace cpm::conform {
 using namespace judging;
 using namespace limits;
 
+namespace {
+
+// generationDeltaTime counts TimestampIts mod 65 536: a difference of two, in 0..65535, and the
+// same taken into -32 768..32 767.
+constexpr std::int64_t kWrap = 65536;
+std::int64_t wrapped(std::int64_t d) { return (d % kWrap + kWrap) % kWrap; }
+std::int64_t wrapped_signed(std::int64_t d) {
+  const std::int64_t w = wrapped(d);
+  return w >= kWrap / 2 ? w - kWrap : w;
+}
+
+}  // namespace
+
 std::int64_t judging::reference_offset(int version, std::int64_t reference, double t_ms) {
   capture::Timestamp ts{static_cast<std::int64_t>(std::floor(t_ms / 1000)), 0};
   ts.nanoseconds = static_cast<std::uint32_t>((t_ms - static_cast<double>(ts.seconds) * 1000) * 1e6);
   const std::int64_t its = capture::its_time_ms(ts);
   if (version == 2) return reference - its;
-  std::int64_t offset = ((reference - its) % 65536 + 65536) % 65536;
-  return offset >= 32768 ? offset - 65536 : offset;
+  return wrapped_signed(reference - its);
 }
 
 void Judge::Impl::event_timing(Station& s, const MessageFacts& f, std::uint64_t frame, double t_ms, const Event& now,
@@ -36,8 +48,8 @@ void Judge::Impl::event_timing(Station& s, const MessageFacts& f, std::uint64_t 
     if (s.version == 2) {
       ref_interval = f.reference - p.reference;
     } else {  // generationDeltaTime wraps every 65.536 s: the step nearest the capture-time interval
-      const std::int64_t step = ((f.reference - p.reference) % 65536 + 65536) % 65536;
-      ref_interval = step + 65536 * std::llround((interval - static_cast<double>(step)) / 65536);
+      const std::int64_t step = wrapped(f.reference - p.reference);
+      ref_interval = step + kWrap * std::llround((interval - static_cast<double>(step)) / kWrap);
     }
   }
   if (interval < 0) {
@@ -97,9 +109,8 @@ void Judge::Impl::event_timing(Station& s, const MessageFacts& f, std::uint64_t 
       at(TIM002, Verdict::Pass, "");
   }
   // TIM-003: the reference time advances; SEG-005: a second CPM of one event without segmentation information
-  std::int64_t step =
-      s.version == 2 ? f.reference - p.reference : ((f.reference - p.reference) % 65536 + 65536) % 65536;
-  const bool back = s.version == 2 ? step < 0 : step >= 32768 && interval < 32768;
+  std::int64_t step = s.version == 2 ? f.reference - p.reference : wrapped(f.reference - p.reference);
+  const bool back = s.version == 2 ? step < 0 : step >= kWrap / 2 && interval < kWrap / 2;
   if (step == 0) {
     const bool repeat = std::equal(payload.begin(), payload.end(), p.first_payload.begin(), p.first_payload.end());
     at(TIM003, Verdict::Warn,
@@ -131,8 +142,7 @@ void Judge::Impl::reference_time(Station& s, const MessageFacts& f, std::uint64_
         // Two clocks deployed stacks are known to use instead of TimestampIts.
         std::int64_t unix_offset = f.reference - static_cast<std::int64_t>(std::llround(t_ms));
         if (s.version == 1) {
-          unix_offset = ((unix_offset % 65536) + 65536) % 65536;
-          if (unix_offset >= 32768) unix_offset -= 65536;
+          unix_offset = wrapped_signed(unix_offset);
         }
         if (std::llabs(offset + 5000) <= kLeapSecondSlack)
           why = " (about -5 s: UTC used without the leap seconds TimestampIts counts)";
