@@ -1,0 +1,18 @@
+# cpm_irsu: the reference IRSU (README.md): the detector of the paper's Fig. 3 (ground removal,
+# Euclidean clustering in a nanoflann KD-tree, projection into the cameras, fusion of boxes with
+# clusters), the GM-PHD tracker per class, and CPM generation at 10 Hz.
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_path(NANOFLANN_INCLUDE_DIR nanoflann.hpp REQUIRED)  # libnanoflann-dev: header-only
+cpm_add_library(irsu SOURCES src/ground_removal.cpp src/clustering.cpp src/projection.cpp src/fusion.cpp
+                             src/detector.cpp)
+target_include_directories(cpm_irsu PRIVATE ${NANOFLANN_INCLUDE_DIR})
+target_link_libraries(cpm_irsu PUBLIC cpm_sensors cpm_tracking cpm_generation Eigen3::Eigen)
+
+if(CPM_BUILD_TESTS)
+  add_executable(cpm_irsu_tests test/ground_removal_test.cpp test/clustering_test.cpp test/projection_test.cpp
+                                test/fusion_test.cpp test/detector_test.cpp)
+  target_link_libraries(cpm_irsu_tests PRIVATE cpm_irsu GTest::gtest_main)
+  target_compile_options(cpm_irsu_tests PRIVATE -Wall -Wextra)
+  include(GoogleTest)
+  gtest_discover_tests(cpm_irsu_tests TEST_PREFIX "irsu." DISCOVERY_TIMEOUT 60)
+endif()

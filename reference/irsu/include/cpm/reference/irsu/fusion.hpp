@@ -1,0 +1,46 @@
+// Stage 4 of the IRSU detector: camera boxes fused with lidar clusters into detections with class,
+// 3-D position, covariance and dimensions.
+#pragma once
+#include <Eigen/Dense>
+#include <optional>
+#include <vector>
+
+#include "cpm/reference/irsu/clustering.hpp"
+#include "cpm/reference/sensors.hpp"
+
+namespace cpm::reference::irsu {
+
+struct Detection {
+  scene::Kind kind = scene::Kind::pedestrian;
+  double score = 0;
+  /// The road user's centre on the ground plane, IRSU frame (z: the cluster's middle height).
+  sensors::Vec3 position_m = sensors::Vec3::Zero();
+  Eigen::Matrix2d covariance_m2 = Eigen::Matrix2d::Identity();  ///< of (x, y)
+  sensors::Vec3 size_m = sensors::Vec3::Zero();                 ///< length, width, height seen
+  int points = 0;                                               ///< lidar returns in the cluster
+  int camera = -1;                                              ///< index of the camera whose box it is
+  int cluster = -1;                                             ///< index of its cluster
+  /// The road user most of the cluster's returns belong to (-1: none). Truth: metrics only.
+  int road_user = -1;
+};
+
+struct FusionModel {
+  /// A box takes the cluster with the most of its projected returns inside the box, if at least
+  /// this fraction of the cluster's in-view returns fall inside (else no detection).
+  double min_inside = 0.5;
+  /// The lidar sees the near side of a road user: the centre is this far behind the cluster's
+  /// centroid along the ray, per class (half the typical depth).
+  double pedestrian_depth_m = 0.25, cyclist_depth_m = 0.4, car_depth_m = 1.0;
+  /// Range-dependent noise: sigma = sigma0 + sigma_per_m * range, radially and tangentially,
+  /// added to the cluster's spread divided by the number of returns.
+  double sigma0_m = 0.05, sigma_per_m = 0.004;
+};
+
+/// The detections of one camera image: each box with the cluster it matches (a cluster matched
+/// by two boxes goes to the higher score). `pixels` are project(points, camera).
+std::vector<Detection> fuse(const std::vector<sensors::Box>& boxes, const std::vector<Cluster>& clusters,
+                            const std::vector<sensors::LidarPoint>& points,
+                            const std::vector<std::optional<sensors::Pixel>>& pixels, int camera_index,
+                            const sensors::Vec3& lidar_position_m, const FusionModel& model = {});
+
+}  // namespace cpm::reference::irsu
