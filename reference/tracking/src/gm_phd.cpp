@@ -119,8 +119,17 @@ double PhdUpdater::clutter_intensity(const Measurement& z) const {
 }
 
 UpdateResult PhdUpdater::update(const GmMixture& predicted, std::span<const Measurement> z) const {
-  // Per component, the terms shared by all measurements: predicted measurement, innovation
-  // covariance, gain, updated covariance (Joseph form, which stays symmetric positive definite).
+  return update(predicted, z, {});
+}
+
+UpdateResult PhdUpdater::update(const GmMixture& predicted, std::span<const Measurement> z,
+                                std::span<const MeasurementCovariance> r) const {
+  if (!r.empty() && r.size() != z.size())
+    throw std::invalid_argument("GM-PHD update: " + std::to_string(r.size()) + " covariances for " +
+                                std::to_string(z.size()) + " measurements");
+  // Per component, the terms shared by all measurements of one covariance: predicted
+  // measurement, innovation covariance, gain, updated covariance (Joseph form, which stays
+  // symmetric positive definite). With one R for all they are computed once.
   struct Terms {
     Measurement eta;
     Eigen::Matrix2d s_inv;
@@ -128,21 +137,23 @@ UpdateResult PhdUpdater::update(const GmMixture& predicted, std::span<const Meas
     Eigen::Matrix<double, 4, 2> k;
     TrackCovariance p;
   };
-  std::vector<Terms> terms;
-  terms.reserve(predicted.size());
   const TrackCovariance i4 = TrackCovariance::Identity();
-  for (const auto& c : predicted) {
-    Terms t;
-    t.eta = h_ * c.mean;
-    const Eigen::Matrix2d s = h_ * c.cov * h_.transpose() + r_;
-    t.s_inv = s.inverse();
-    t.norm = 1.0 / (kTwoPi * std::sqrt(s.determinant()));
-    t.k = c.cov * h_.transpose() * t.s_inv;
-    const TrackCovariance a = i4 - t.k * h_;
-    t.p = a * c.cov * a.transpose() + t.k * r_ * t.k.transpose();
-    t.p = (0.5 * (t.p + t.p.transpose())).eval();
-    terms.push_back(t);
-  }
+  std::vector<Terms> terms(predicted.size());
+  auto compute = [&](const Eigen::Matrix2d& rr) {
+    for (std::size_t j = 0; j < predicted.size(); ++j) {
+      const auto& c = predicted[j];
+      Terms& t = terms[j];
+      t.eta = h_ * c.mean;
+      const Eigen::Matrix2d s = h_ * c.cov * h_.transpose() + rr;
+      t.s_inv = s.inverse();
+      t.norm = 1.0 / (kTwoPi * std::sqrt(s.determinant()));
+      t.k = c.cov * h_.transpose() * t.s_inv;
+      const TrackCovariance a = i4 - t.k * h_;
+      t.p = a * c.cov * a.transpose() + t.k * rr * t.k.transpose();
+      t.p = (0.5 * (t.p + t.p.transpose())).eval();
+    }
+  };
+  if (r.empty()) compute(r_);
 
   UpdateResult out;
   out.mixture.reserve(predicted.size() * (1 + z.size()));
@@ -153,7 +164,9 @@ UpdateResult PhdUpdater::update(const GmMixture& predicted, std::span<const Meas
   }
   out.explained.reserve(z.size());
   std::vector<double> num(predicted.size());
-  for (const auto& zi : z) {
+  for (std::size_t i = 0; i < z.size(); ++i) {
+    const Measurement& zi = z[i];
+    if (!r.empty()) compute(r[i]);
     double sum = 0;
     for (std::size_t j = 0; j < predicted.size(); ++j) {
       const Measurement d = zi - terms[j].eta;
@@ -187,6 +200,14 @@ MeasurementDrivenBirth::MeasurementDrivenBirth(const BirthModel& model) : model_
 
 GmMixture MeasurementDrivenBirth::births(std::span<const Measurement> z, std::span<const double> explained,
                                          LabelBook& labels) const {
+  return births(z, explained, {}, labels);
+}
+
+GmMixture MeasurementDrivenBirth::births(std::span<const Measurement> z, std::span<const double> explained,
+                                         std::span<const MeasurementCovariance> r, LabelBook& labels) const {
+  if (!r.empty() && r.size() != z.size())
+    throw std::invalid_argument("GM-PHD birth: " + std::to_string(r.size()) + " covariances for " +
+                                std::to_string(z.size()) + " measurements");
   if (!explained.empty() && explained.size() != z.size())
     throw std::invalid_argument("GM-PHD birth: explained has " + std::to_string(explained.size()) + " values for " +
                                 std::to_string(z.size()) + " measurements");
@@ -208,6 +229,7 @@ GmMixture MeasurementDrivenBirth::births(std::span<const Measurement> z, std::sp
     c.weight = w;
     c.mean << z[i](0), z[i](1), 0, 0;
     c.cov = p;
+    if (!r.empty()) c.cov.topLeftCorner<2, 2>() = r[i];
     c.label = labels.fresh();
     out.push_back(c);
   }
@@ -444,13 +466,18 @@ void LabelBook::record(const std::vector<ExtractedState>& reported) {
 GmPhdFilter::GmPhdFilter(const GmPhdParameters& p)
     : p_((validate(p), p)), predictor_(p.motion), updater_(p.sensor), birth_(p.birth), labels_(p.labels) {}
 
-std::vector<TrackEstimate> GmPhdFilter::step(std::span<const Measurement> z) {
+std::vector<TrackEstimate> GmPhdFilter::step(std::span<const Measurement> z) { return step(z, {}); }
+
+std::vector<TrackEstimate> GmPhdFilter::step(std::span<const Measurement> z, std::span<const MeasurementCovariance> r) {
+  if (!r.empty() && r.size() != z.size())
+    throw std::invalid_argument("GM-PHD step: " + std::to_string(r.size()) + " covariances for " +
+                                std::to_string(z.size()) + " measurements");
   GmMixture predicted = predictor_.predict(posterior_);
   // Births come from the previous scan, at its time: the prediction moves them to this scan
   // (without p_S), and this scan's measurement then gives them a velocity.
-  for (const auto& b : birth_.births(previous_z_, previous_explained_, labels_))
+  for (const auto& b : birth_.births(previous_z_, previous_explained_, previous_r_, labels_))
     predicted.push_back(predictor_.predict(b, false));
-  UpdateResult updated = updater_.update(predicted, z);
+  UpdateResult updated = updater_.update(predicted, z, r);
   posterior_ = reduce(updated.mixture, p_.reduction);
   labels_.predict_lost(predictor_);
   labels_.resolve_duplicates(posterior_, p_.extraction_threshold);
@@ -459,11 +486,12 @@ std::vector<TrackEstimate> GmPhdFilter::step(std::span<const Measurement> z) {
       labels_.name_copies(LabelBook::drop_duplicate_labels(extract_states(posterior_, p_.extraction_threshold)));
   labels_.record(states);
   previous_z_.assign(z.begin(), z.end());
+  previous_r_.assign(r.begin(), r.end());
   previous_explained_ = std::move(updated.explained);
 
   std::vector<TrackEstimate> out;
   out.reserve(states.size());
-  for (const auto& s : states) out.push_back({s.label, s.state, s.weight});
+  for (const auto& s : states) out.push_back({s.label, s.state, s.weight, s.cov});
   std::sort(out.begin(), out.end(), [](const TrackEstimate& a, const TrackEstimate& b) { return a.label < b.label; });
   return out;
 }

@@ -11,17 +11,26 @@ MultiClassTracker::MultiClassTracker(const std::map<RoadUserClass, GmPhdParamete
 }
 
 std::vector<ClassifiedEstimate> MultiClassTracker::step(std::span<const ClassifiedMeasurement> z) {
-  std::map<RoadUserClass, std::vector<Measurement>> split;
+  struct Scan {
+    std::vector<Measurement> z;
+    std::vector<MeasurementCovariance> r;
+  };
+  std::map<RoadUserClass, Scan> split;
   for (const auto& [c, f] : filters_) split[c];
   for (const auto& m : z) {
     auto it = split.find(m.cls);
     if (it == split.end())
       throw std::invalid_argument("MultiClassTracker: no filter for class " + std::string(to_string(m.cls)));
-    it->second.push_back(m.z);
+    it->second.z.push_back(m.z);
+    if (!m.r.isZero()) it->second.r.push_back(m.r);
   }
+  for (const auto& [c, s] : split)
+    if (!s.r.empty() && s.r.size() != s.z.size())
+      throw std::invalid_argument("MultiClassTracker: " + std::string(to_string(c)) +
+                                  " measurements with and without their own covariance in one scan");
   std::vector<ClassifiedEstimate> out;
   for (auto& [c, f] : filters_)
-    for (const auto& e : f.step(split[c])) out.push_back({c, e});
+    for (const auto& e : f.step(split[c].z, split[c].r)) out.push_back({c, e});
   return out;
 }
 

@@ -107,6 +107,30 @@ TEST(Updater, KalmanUpdateMatchesHandComputedValues) {
   EXPECT_NEAR(r.explained[0], num / (0.01 + num), 1e-12);
 }
 
+TEST(Updater, AMeasurementsOwnCovarianceReplacesR) {
+  SensorModel s;
+  s.sigma_position = 100;  // R = 1e4 I: would make the update almost nothing
+  s.p_detection = 0.9;
+  s.clutter_density = 0.01;
+  PhdUpdater up(s);
+  TrackCovariance p;
+  p << 4, 0, 2, 0,  //
+      0, 4, 0, 2,   //
+      2, 0, 3, 0,   //
+      0, 2, 0, 3;
+  const auto pred = component(0.5, TrackState(0, 0, 1, -1), p, 11);
+  const std::vector<Measurement> z{Measurement(2, -4), Measurement(2, -4)};
+  // The first measurement's own R is 4 I: the hand example above; the second's 1e4 I.
+  const std::vector<MeasurementCovariance> r{4 * MeasurementCovariance::Identity(),
+                                             1e4 * MeasurementCovariance::Identity()};
+  auto u = up.update({pred}, z, r);
+  ASSERT_EQ(u.mixture.size(), 3u);
+  EXPECT_LT((u.mixture[1].mean - TrackState(1, -2, 1.5, -2)).norm(), 1e-12) << u.mixture[1].mean.transpose();
+  EXPECT_LT((u.mixture[2].mean - pred.mean).norm(), 0.01);  // barely moved by a vague measurement
+  EXPECT_GT(u.mixture[2].cov(0, 0), 3.99);
+  EXPECT_THROW(up.update({pred}, z, std::span(r).first(1)), std::invalid_argument);
+}
+
 TEST(Updater, DetectionWeightsOfAMeasurementAddUpToWhatIsExplained) {
   SensorModel s;  // the paper's: kappa = 12.5e-6
   PhdUpdater up(s);
@@ -173,6 +197,19 @@ TEST(Birth, OneComponentPerUnexplainedMeasurementAtItsPositionWithZeroVelocity) 
   EXPECT_LT((m[0].cov - diag(100, 100, 400, 400)).norm(), 1e-12);
   EXPECT_NE(m[0].label, m[1].label);
   EXPECT_NE(m[0].label, 0u);
+}
+
+TEST(Birth, AMeasurementsOwnCovarianceIsTheBirthsPositionCovariance) {
+  MeasurementDrivenBirth b(BirthModel{0.3, 10, 20});
+  LabelBook labels;
+  const std::vector<Measurement> z{Measurement(10, 20)};
+  MeasurementCovariance r;
+  r << 0.04, 0.01, 0.01, 0.09;
+  auto m = b.births(z, {}, std::vector<MeasurementCovariance>{r}, labels);
+  ASSERT_EQ(m.size(), 1u);
+  EXPECT_LT((m[0].cov.topLeftCorner<2, 2>() - r).norm(), 1e-15);
+  EXPECT_NEAR(m[0].cov(2, 2), 400, 1e-12);
+  EXPECT_EQ(m[0].cov(0, 2), 0.0);
 }
 
 TEST(Birth, TheShareIsNeverMoreThanTheUnexplainedPartOfTheRate) {

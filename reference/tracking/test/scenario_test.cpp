@@ -209,6 +209,31 @@ TEST(MultiClass, UnknownClassAndEmptyConfigurationThrow) {
   EXPECT_THROW(MultiClassTracker({}), std::invalid_argument);
 }
 
+TEST(MultiClass, OwnCovariancesReachTheFilterAndMayNotBeMixed) {
+  GmPhdParameters p;
+  p.sensor.sigma_position = 10;
+  p.sensor.clutter_density = 1e-7;
+  p.birth.sigma_position = 10;
+  MultiClassTracker tracker({{RoadUserClass::pedestrian, p}});
+  MultiClassTracker with_r_of_class({{RoadUserClass::pedestrian, p}});
+  // A detector that knows its error is 5 cm: the track's position covariance follows it, not
+  // the class's 10 m (what is left is the missed-detection term merged in).
+  const MeasurementCovariance r = 0.0025 * MeasurementCovariance::Identity();
+  std::vector<ClassifiedEstimate> e, e_class;
+  for (int k = 0; k < 5; ++k) {
+    e = tracker.step(std::vector<ClassifiedMeasurement>{{RoadUserClass::pedestrian, Measurement(10, 0), r}});
+    e_class = with_r_of_class.step(std::vector<ClassifiedMeasurement>{{RoadUserClass::pedestrian, Measurement(10, 0)}});
+  }
+  ASSERT_EQ(e.size(), 1u);
+  ASSERT_EQ(e_class.size(), 1u);
+  EXPECT_LT(e[0].estimate.cov(0, 0), 0.5);
+  EXPECT_GT(e[0].estimate.cov(0, 0), 0.0);
+  EXPECT_GT(e_class[0].estimate.cov(0, 0), 10.0);
+  EXPECT_THROW(tracker.step(std::vector<ClassifiedMeasurement>{{RoadUserClass::pedestrian, Measurement(10, 0), r},
+                                                               {RoadUserClass::pedestrian, Measurement(20, 0)}}),
+               std::invalid_argument);
+}
+
 TEST(MultiClass, ClassOfCpmViewNames) {
   EXPECT_EQ(road_user_class("vehicle/passengerCar"), RoadUserClass::vehicle);
   EXPECT_EQ(road_user_class("vru/pedestrian"), RoadUserClass::pedestrian);

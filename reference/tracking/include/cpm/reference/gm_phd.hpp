@@ -28,7 +28,10 @@ namespace cpm::reference {
 using TrackState = Eigen::Vector4d;  ///< [x, y, vx, vy]
 using TrackCovariance = Eigen::Matrix4d;
 using Measurement = Eigen::Vector2d;  ///< [x, y]
-using TrackLabel = std::uint64_t;     ///< 0 is never issued
+/// A measurement's own error covariance (m^2), when the sensor gives one per detection (a
+/// detector whose error grows with range); otherwise the SensorModel's R holds for all.
+using MeasurementCovariance = Eigen::Matrix2d;
+using TrackLabel = std::uint64_t;  ///< 0 is never issued
 
 /// An axis-aligned rectangle (m): the sensor's field of view and the support of the clutter.
 struct SurveillanceRegion {
@@ -139,6 +142,10 @@ class PhdUpdater {
   /// measurement the detection terms of every component, in the order of `predicted` (a term
   /// whose weight underflows to 0 is left out: it would only be pruned).
   UpdateResult update(const GmMixture& predicted, std::span<const Measurement> z) const;
+  /// The same with each measurement's own covariance `r[i]` in place of R (`r` empty: R for
+  /// all; else one per measurement, each symmetric positive definite).
+  UpdateResult update(const GmMixture& predicted, std::span<const Measurement> z,
+                      std::span<const MeasurementCovariance> r) const;
 
  private:
   Eigen::Matrix<double, 2, 4> h_;
@@ -159,6 +166,10 @@ class MeasurementDrivenBirth {
   /// each with a fresh label. `explained` is rho per measurement (UpdateResult::explained);
   /// empty means nothing was explained. Measurements with zero weight make no component.
   GmMixture births(std::span<const Measurement> z, std::span<const double> explained, LabelBook& labels) const;
+  /// The same with each measurement's own covariance as the birth's position covariance
+  /// (`r` empty: sigma_p^2 I).
+  GmMixture births(std::span<const Measurement> z, std::span<const double> explained,
+                   std::span<const MeasurementCovariance> r, LabelBook& labels) const;
 
  private:
   BirthModel model_;
@@ -256,7 +267,8 @@ class LabelBook {
 struct TrackEstimate {
   TrackLabel label = 0;
   TrackState state = TrackState::Zero();
-  double weight = 0;  ///< of the component it was extracted from
+  double weight = 0;                              ///< of the component it was extracted from
+  TrackCovariance cov = TrackCovariance::Zero();  ///< of that component
 };
 
 /// One GM-PHD filter: predict, birth, update, reduce, label, extract.
@@ -266,6 +278,8 @@ class GmPhdFilter {
   /// One scan: the measurements of this time step (any order). Returns the estimates,
   /// one per label, ordered by label.
   std::vector<TrackEstimate> step(std::span<const Measurement> z);
+  /// The same with each measurement's own covariance (`r` empty, or one per measurement).
+  std::vector<TrackEstimate> step(std::span<const Measurement> z, std::span<const MeasurementCovariance> r);
   const GmMixture& mixture() const { return posterior_; }
   const GmPhdParameters& parameters() const { return p_; }
   TrackLabel labels_issued() const { return labels_.issued(); }
@@ -278,6 +292,7 @@ class GmPhdFilter {
   LabelBook labels_;
   GmMixture posterior_;
   std::vector<Measurement> previous_z_;
+  std::vector<MeasurementCovariance> previous_r_;
   std::vector<double> previous_explained_;
 };
 

@@ -28,6 +28,9 @@ inline std::optional<RoadUserClass> road_user_class(std::string_view view_class_
 struct ClassifiedMeasurement {
   RoadUserClass cls = RoadUserClass::other;
   Measurement z = Measurement::Zero();
+  /// The measurement's own covariance; zero: its class's SensorModel R. A scan gives either
+  /// every measurement of a class its covariance or none.
+  MeasurementCovariance r = MeasurementCovariance::Zero();
 };
 
 struct ClassifiedEstimate {
@@ -42,7 +45,8 @@ class MultiClassTracker {
   explicit MultiClassTracker(const std::map<RoadUserClass, GmPhdParameters>& classes);
   /// One scan: each measurement goes to its class's filter only; every filter steps (one
   /// with no measurement this scan sees an empty scan). Throws std::invalid_argument for a
-  /// measurement of a class that has no filter. Estimates ordered by class, then label.
+  /// measurement of a class that has no filter, and for a
+  /// class whose measurements mix own covariances and none. Estimates ordered by class, then label.
   std::vector<ClassifiedEstimate> step(std::span<const ClassifiedMeasurement> z);
   /// Throws std::out_of_range for a class without a filter.
   const GmPhdFilter& filter(RoadUserClass c) const;
