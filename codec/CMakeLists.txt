@@ -24,9 +24,11 @@ target_link_libraries(cpm_codec PUBLIC nlohmann_json::nlohmann_json)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE GLOBAL)
 target_link_libraries(cpm_codec PRIVATE Eigen3::Eigen)
 
-# The libraries of this layer beside the codec: capture framing, the SI model, test support.
+# The libraries of this layer beside the codec: capture framing, the SI model, staged output
+# files, test support.
 add_subdirectory(capture)
 add_subdirectory(physical)
+add_subdirectory(output)
 add_subdirectory(testkit)
 
 if(CPM_BUILD_TESTS)

@@ -13,7 +13,7 @@ target_link_libraries(cpm_estimation PUBLIC Eigen3::Eigen cpm_codec ${Geographic
 find_package(nlohmann_json 3.10 REQUIRED)
 add_library(cpm_transform_study study/transform_study.cpp)
 target_include_directories(cpm_transform_study PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/study)
-target_link_libraries(cpm_transform_study PUBLIC cpm_estimation PRIVATE cpm_physical nlohmann_json::nlohmann_json)
+target_link_libraries(cpm_transform_study PUBLIC cpm_estimation PRIVATE cpm_physical cpm_output nlohmann_json::nlohmann_json)
 target_compile_options(cpm_transform_study PRIVATE -Wall -Wextra)
 
 if(CPM_BUILD_TESTS)

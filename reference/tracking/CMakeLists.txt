@@ -4,7 +4,7 @@
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 cpm_add_library(tracking SOURCES src/gm_phd.cpp src/multi_class.cpp src/ospa.cpp src/tracking_scenario.cpp
                                  src/track_study.cpp)
-target_link_libraries(cpm_tracking PUBLIC Eigen3::Eigen cpm_codec)  # cpm::rules: the road-user kinds
+target_link_libraries(cpm_tracking PUBLIC Eigen3::Eigen cpm_codec PRIVATE cpm_output)  # cpm::rules: the road-user kinds
 
 if(CPM_BUILD_TESTS)
   add_executable(cpm_tracking_tests test/gm_phd_test.cpp test/ospa_test.cpp test/scenario_test.cpp

@@ -15,6 +15,7 @@
 
 #include "cpm/codec.hpp"
 #include "cpm/confidence.hpp"
+#include "cpm/output/staged_directory.hpp"
 #include "cpm/physical.hpp"
 #include "cpm/reference/cpm_gaussians.hpp"
 
@@ -166,53 +167,7 @@ namespace {
 
 // ------------------------------------------------------------------ output files --
 
-/// Files are written under a temporary directory beside the output and renamed into place at the end.
-class Staging {
- public:
-  explicit Staging(std::filesystem::path dir) : dir_(std::move(dir)) {
-    std::error_code ec;
-    std::filesystem::create_directories(dir_, ec);
-    if (ec) throw std::runtime_error(dir_.string() + ": cannot create the output directory: " + ec.message());
-    tmp_ = dir_ / (".transform-study." + std::to_string(::getpid()));
-    std::filesystem::remove_all(tmp_, ec);
-    if (!std::filesystem::create_directory(tmp_, ec) || ec)
-      throw std::runtime_error(dir_.string() + ": cannot write into the output directory: " + ec.message());
-  }
-  ~Staging() {
-    std::error_code ec;
-    std::filesystem::remove_all(tmp_, ec);
-  }
-  std::filesystem::path path(const std::string& name) {
-    names_.push_back(name);
-    return tmp_ / name;
-  }
-  void write(const std::string& name, const std::string& text) {
-    const auto p = path(name);
-    errno = 0;
-    std::ofstream f(p, std::ios::binary);
-    f << text;
-    f.close();
-    const int err = errno;  // why, when the stream failed in a system call (a full disk, a file size limit)
-    if (!f)
-      throw std::runtime_error((dir_ / name).string() + ": write failed" +
-                               (err ? std::string(": ") + std::strerror(err) : ""));
-  }
-  const std::filesystem::path& tmp() const { return tmp_; }
-  std::vector<std::filesystem::path> commit() {
-    std::vector<std::filesystem::path> out;
-    for (const auto& n : names_) {
-      std::error_code ec;
-      std::filesystem::rename(tmp_ / n, dir_ / n, ec);
-      if (ec) throw std::runtime_error((dir_ / n).string() + ": cannot move into place: " + ec.message());
-      out.push_back(dir_ / n);
-    }
-    return out;
-  }
-
- private:
-  std::filesystem::path dir_, tmp_;
-  std::vector<std::string> names_;
-};
+using Staging = output::StagedDirectory;
 
 std::string csv(const std::vector<Row>& rows) {
   std::string out =
@@ -329,10 +284,10 @@ std::string setting_label(int test, const Setting& s) {
 }
 
 void run_gnuplot(const Options& o, Staging& st, const std::string& script) {
-  const std::string cmd = "cd '" + st.tmp().string() + "' && '" + o.gnuplot + "' '" + script + "' 2>gnuplot.log";
+  const std::string cmd = "cd '" + st.staging().string() + "' && '" + o.gnuplot + "' '" + script + "' 2>gnuplot.log";
   const int rc = std::system(cmd.c_str());
   if (rc != 0) {
-    std::ifstream log(st.tmp() / "gnuplot.log");
+    std::ifstream log(st.staging() / "gnuplot.log");
     std::stringstream ss;
     ss << log.rdbuf();
     throw std::runtime_error("gnuplot failed on " + script + " (exit " + std::to_string(rc) +
@@ -348,7 +303,7 @@ Outputs run(const Options& o, const std::filesystem::path& dir) {
   if (!(o.duration_s >= 0) || o.duration_s > 600) throw std::invalid_argument("--duration: 0 .. 600 s");
   if (o.monte_carlo_samples < 100) throw std::invalid_argument("--samples: at least 100");
   const auto sets = settings(o.test);
-  Staging st(dir);
+  Staging st(dir, "transform study");
 
   // The requested study, its other case (for "V2I less than V2V" and the figures) and the other test
   // (for "heading bloats more than position"), all through CPMs.

@@ -11,6 +11,7 @@
 #include <stdexcept>
 #include <system_error>
 
+#include "cpm/output/staged_directory.hpp"
 #include "cpm/reference/gm_phd.hpp"
 #include "cpm/reference/tracking_scenario.hpp"
 
@@ -34,67 +35,6 @@ std::string format(const char* fmt, auto... args) {
   return std::string(buf, static_cast<std::size_t>(std::max(0, std::min<int>(n, sizeof buf - 1))));
 }
 
-struct OutputFile {
-  std::string name;
-  std::string content;
-};
-
-// Creates `dir` and returns the directories it had to create, innermost first, so that a
-// failed run can take them away again.
-std::vector<fs::path> make_output_dir(const fs::path& dir) {
-  std::vector<fs::path> created;
-  std::error_code ec;
-  for (fs::path p = dir; !p.empty() && !fs::exists(p, ec); p = p.parent_path()) {
-    created.push_back(p);
-    if (p == p.parent_path()) break;
-  }
-  fs::create_directories(dir, ec);
-  if (ec || !fs::is_directory(dir)) {
-    const std::string why = ec ? ec.message() : "not a directory";
-    std::error_code ignore;
-    for (const auto& p : created) fs::remove(p, ignore);  // only empty directories go
-    throw std::runtime_error("track study: cannot create output directory " + dir.string() + ": " + why);
-  }
-  return created;
-}
-
-// Every file goes to a hidden temporary name beside its final one first; only when all three
-// are written are they renamed, so a failure leaves neither partial nor mixed-run files (and
-// the directories made for the run go too).
-void write_all(const fs::path& dir, const std::vector<fs::path>& created, const std::vector<OutputFile>& files) {
-  std::vector<fs::path> temps, finals;
-  auto cleanup = [&](std::size_t renamed) {
-    std::error_code ignore;
-    for (std::size_t i = 0; i < renamed; ++i) fs::remove(finals[i], ignore);
-    for (std::size_t i = renamed; i < temps.size(); ++i) fs::remove(temps[i], ignore);
-    for (const auto& p : created) fs::remove(p, ignore);
-  };
-  for (const auto& f : files) {
-    finals.push_back(dir / f.name);
-    temps.push_back(dir / ("." + f.name + ".tmp"));
-    errno = 0;
-    std::ofstream out(temps.back(), std::ios::binary | std::ios::trunc);
-    if (out) out.write(f.content.data(), static_cast<std::streamsize>(f.content.size()));
-    if (out) out.close();
-    if (!out) {
-      const int err = errno;  // why, when the stream failed in a system call (a full disk, a file size limit)
-      cleanup(0);
-      throw std::runtime_error("track study: cannot write " + temps.back().string() +
-                               (err ? std::string(": ") + std::strerror(err) : ""));
-    }
-  }
-  for (std::size_t i = 0; i < files.size(); ++i) {
-    std::error_code ec;
-    fs::rename(temps[i], finals[i], ec);
-    if (ec) {
-      const std::string msg =
-          "track study: cannot rename " + temps[i].string() + " to " + finals[i].string() + ": " + ec.message();
-      cleanup(i);
-      throw std::runtime_error(msg);
-    }
-  }
-}
-
 }  // namespace
 
 std::vector<std::string> track_study_scenarios() {
@@ -111,7 +51,7 @@ TrackStudySummary run_track_study(const TrackStudyOptions& options) {
     throw std::invalid_argument("track study: unknown scenario \"" + options.scenario + "\" (known: " + known + ")");
   }
   if (options.output.empty()) throw std::invalid_argument("track study: no output directory given");
-  const auto created = make_output_dir(options.output);  // before the run: fail fast
+  output::StagedDirectory out(options.output, "track study");  // before the run: fail fast
   const ScenarioRun run = simulate(it->second(), options.seed);
   GmPhdFilter filter(run.spec.filter);
   const OspaParameters op{100.0, 1.0};
@@ -152,7 +92,10 @@ TrackStudySummary run_track_study(const TrackStudyOptions& options) {
   s.mean_abs_cardinality_error = sum_abs / n;
   s.mean_cardinality_error = sum_signed / n;
   s.mean_truth_cardinality = sum_truth / n;
-  write_all(options.output, created, {{"truth.csv", truth_csv}, {"estimates.csv", est_csv}, {"ospa.csv", ospa_csv}});
+  out.write("truth.csv", truth_csv);
+  out.write("estimates.csv", est_csv);
+  out.write("ospa.csv", ospa_csv);
+  out.commit();
   return s;
 }
 
