@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <tuple>
 
 #include "cpm/reference/sensors.hpp"
 
@@ -152,6 +153,26 @@ TEST(Camera, DetectionRateIsNearPMaxCloseByAndHalfAtRange50) {
       s.road_users.push_back(kind == scene::Kind::pedestrian ? pedestrian(d, 0) : car(d, 0));
       ASSERT_NEAR(sensors::visible_fraction(s, 0, forward(), 0), 1, 1e-9);
       EXPECT_NEAR(detection_rate(s, forward(), model), expected, 0.06) << scene::to_string(kind) << " at " << d << " m";
+    }
+  }
+}
+
+// The tuning: the paper's detection ranges, about 20 m for pedestrians and 40 m for cars, are
+// where the default classifier's probability has fallen to half.
+TEST(Camera, DefaultClassifierHalvesAtThePapersRanges) {
+  sensors::ClassifierModel model;
+  model.false_positives_per_frame = 0;
+  for (auto [kind, before, after] :
+       {std::tuple{scene::Kind::pedestrian, 20.0, 22.0}, std::tuple{scene::Kind::car, 40.0, 44.0}}) {
+    const double half = model.of(kind).p_max / 2;
+    for (double d : {before, after}) {
+      scene::Scenario s;
+      s.road_users.push_back(kind == scene::Kind::pedestrian ? pedestrian(d, 0) : car(d, 0));
+      const double r = detection_rate(s, forward(), model);
+      if (d == before)
+        EXPECT_GT(r, half) << scene::to_string(kind) << " at " << d << " m";
+      else
+        EXPECT_LT(r, half) << scene::to_string(kind) << " at " << d << " m";
     }
   }
 }

@@ -84,22 +84,26 @@ struct CameraConfig {
 
 /// The simulated classifier (a YOLO-like detector's behaviour, not its internals): per class, the
 /// probability of a detection falls with distance as a logistic curve and with occlusion; boxes get
-/// pixel noise; false positives appear at random.
+/// pixel noise; false positives appear at random. A road user at ground distance d from the camera,
+/// with visible fraction f, is detected with probability
+///   p_max * logistic((range50_m - d) / range_scale_m) * (f < min_visible ? 0 : f).
 struct ClassModel {
-  double p_max = 0.97;        ///< detection probability close by, fully visible
-  double range50_m = 22;      ///< distance at which it has fallen to p_max / 2
-  double range_scale_m = 2;   ///< width of the fall
-  double min_visible = 0.3;   ///< below this visible fraction: never detected
-  double score_mean = 0.85;   ///< score of a true detection close by (it falls with distance)
+  double p_max = 0.97;       ///< detection probability close by, fully visible
+  double range50_m = 22;     ///< distance at which it has fallen to p_max / 2
+  double range_scale_m = 2;  ///< width of the fall
+  double min_visible = 0.3;  ///< below this visible fraction: never detected
+  double score_mean = 0.85;  ///< score of a true detection close by (it falls with distance)
 };
 
+/// The defaults put the half-probability distances at the paper's detection ranges (about 20 m
+/// for pedestrians, 40 m for cars); README.md has the curves.
 struct ClassifierModel {
-  ClassModel pedestrian{0.97, 22, 2.0, 0.3, 0.85};
+  ClassModel pedestrian{0.97, 21, 2.0, 0.3, 0.85};
   ClassModel cyclist{0.97, 30, 3.0, 0.3, 0.85};
-  ClassModel car{0.98, 44, 4.0, 0.25, 0.9};
-  double pixel_sigma = 3;                 ///< on each box edge
+  ClassModel car{0.98, 42, 4.0, 0.25, 0.9};
+  double pixel_sigma = 3;                   ///< on each box edge
   double false_positives_per_frame = 0.02;  ///< Poisson mean, per camera
-  double p_misclassified = 0.01;          ///< a true detection reported with another class
+  double p_misclassified = 0.01;            ///< a true detection reported with another class
   const ClassModel& of(scene::Kind k) const;
 };
 
