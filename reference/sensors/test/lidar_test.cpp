@@ -129,6 +129,27 @@ TEST(Lidar, RoofIsHitFromAbove) {
   EXPECT_GT(roof, 100);
 }
 
+TEST(Lidar, PitchTiltsTheBeamsDownAhead) {
+  sensors::LidarConfig config;
+  config.range_sigma_m = 0;
+  config.mount.pitch_deg = 10;  // ahead the lowest beam looks 25 deg down, behind 5 deg down
+  int found = 0;
+  for (const auto& p : scan(scene::Scenario{}, 1, config)) {
+    if (p.beam != 0) continue;
+    if (p.azimuth_deg == 0) {
+      EXPECT_NEAR(p.range_m, 2.0 / std::sin(25 * kDeg), 1e-9);
+      EXPECT_GT(p.position_m.x(), 0);
+      ++found;
+    }
+    if (std::abs(p.azimuth_deg - 180) < 1e-9) {
+      EXPECT_NEAR(p.range_m, 2.0 / std::sin(5 * kDeg), 1e-9);
+      EXPECT_LT(p.position_m.x(), 0);
+      ++found;
+    }
+  }
+  EXPECT_EQ(found, 2);
+}
+
 TEST(Lidar, SameSeedSameScanOtherSeedOther) {
   scene::Scenario s;
   s.road_users.push_back(pedestrian(8, 3));
