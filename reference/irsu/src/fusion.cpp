@@ -1,0 +1,117 @@
+#include "cpm/reference/irsu/fusion.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <unordered_map>
+
+namespace cpm::reference::irsu {
+
+namespace {
+
+double half_depth(scene::Kind kind, const FusionModel& m) {
+  switch (kind) {
+    case scene::Kind::pedestrian: return m.pedestrian_depth_m;
+    case scene::Kind::cyclist: return m.cyclist_depth_m;
+    case scene::Kind::car: return m.car_depth_m;
+  }
+  return 0;
+}
+
+/// The road user most returns belong to (ties: the smaller index), -1 when none.
+int majority_road_user(const Cluster& c, const std::vector<sensors::LidarPoint>& points) {
+  std::unordered_map<int, int> votes;
+  for (int i : c.members)
+    if (points[i].road_user >= 0) ++votes[points[i].road_user];
+  int best = -1, best_votes = 0;
+  for (const auto& [user, n] : votes)
+    if (n > best_votes || (n == best_votes && user < best)) best = user, best_votes = n;
+  return best;
+}
+
+Detection make_detection(const sensors::Box& box, const Cluster& c, int cluster_index,
+                         const std::vector<sensors::LidarPoint>& points, int camera_index, const sensors::Vec3& lidar,
+                         const FusionModel& model) {
+  Detection d;
+  d.kind = box.kind;
+  d.score = box.score;
+  d.camera = camera_index;
+  d.cluster = cluster_index;
+  d.points = static_cast<int>(c.members.size());
+  d.road_user = majority_road_user(c, points);
+  d.size_m = c.max - c.min;
+
+  // The horizontal ray from the lidar through the centroid: radial and tangential directions.
+  const Eigen::Vector2d centroid = c.centroid.head<2>();
+  const Eigen::Vector2d ray = centroid - lidar.head<2>();
+  const double range = ray.norm();
+  const Eigen::Vector2d radial = range > 1e-9 ? Eigen::Vector2d(ray / range) : Eigen::Vector2d::UnitX();
+  const Eigen::Vector2d tangential(-radial.y(), radial.x());
+  // The lidar sees the near side: the centre lies half a typical depth further along the ray.
+  const Eigen::Vector2d centre = centroid + half_depth(box.kind, model) * radial;
+  d.position_m = sensors::Vec3(centre.x(), centre.y(), 0.5 * (c.min.z() + c.max.z()));
+
+  // Uncertainty of the centroid: the members' spread over their number...
+  const int n = d.points;
+  Eigen::Matrix2d spread = Eigen::Matrix2d::Zero();
+  if (n >= 2) {
+    for (int i : c.members) {
+      const Eigen::Vector2d e = points[i].position_m.head<2>() - centroid;
+      spread += e * e.transpose();
+    }
+    spread /= (n - 1);
+  }
+  // ...plus the range-dependent error, in the ray's frame (the two sigmas are equal today; the
+  // rotation keeps the model right if they ever differ). The floor keeps it positive definite.
+  const double sigma = std::max(model.sigma0_m + model.sigma_per_m * range, 1e-3);
+  Eigen::Matrix2d r;
+  r.col(0) = radial;
+  r.col(1) = tangential;
+  const Eigen::Matrix2d noise = r * Eigen::Vector2d(sigma * sigma, sigma * sigma).asDiagonal() * r.transpose();
+  const Eigen::Matrix2d cov = spread / std::max(n, 1) + noise;
+  d.covariance_m2 = 0.5 * (cov + cov.transpose());
+  return d;
+}
+
+}  // namespace
+
+std::vector<Detection> fuse(const std::vector<sensors::Box>& boxes, const std::vector<Cluster>& clusters,
+                            const std::vector<sensors::LidarPoint>& points,
+                            const std::vector<std::optional<sensors::Pixel>>& pixels, int camera_index,
+                            const sensors::Vec3& lidar_position_m, const FusionModel& model) {
+  if (pixels.size() != points.size()) throw std::invalid_argument("fuse: one pixel per point expected");
+  std::vector<Detection> detections;
+  if (boxes.empty() || clusters.empty()) return detections;
+
+  // Each cluster's in-view pixels, gathered once for all the boxes.
+  std::vector<std::vector<sensors::Pixel>> seen(clusters.size());
+  for (size_t c = 0; c < clusters.size(); ++c)
+    for (int i : clusters[c].members)
+      if (pixels[i]) seen[c].push_back(*pixels[i]);
+
+  // Each box's cluster: the most returns inside, and enough of the cluster's in-view ones.
+  std::vector<int> pick(boxes.size(), -1);
+  for (size_t b = 0; b < boxes.size(); ++b) {
+    int best = -1, best_inside = 0;
+    for (size_t c = 0; c < clusters.size(); ++c) {
+      int inside = 0;
+      for (const auto& px : seen[c]) inside += boxes[b].contains(px);
+      if (inside > best_inside) best = static_cast<int>(c), best_inside = inside;
+    }
+    if (best >= 0 && best_inside >= model.min_inside * static_cast<double>(seen[best].size())) pick[b] = best;
+  }
+  // A cluster taken by several boxes goes to the highest score (ties: the first box).
+  std::vector<int> owner(clusters.size(), -1);
+  for (size_t b = 0; b < boxes.size(); ++b) {
+    if (pick[b] < 0) continue;
+    int& o = owner[pick[b]];
+    if (o < 0 || boxes[b].score > boxes[o].score) o = static_cast<int>(b);
+  }
+  for (size_t b = 0; b < boxes.size(); ++b)
+    if (pick[b] >= 0 && owner[pick[b]] == static_cast<int>(b))
+      detections.push_back(
+          make_detection(boxes[b], clusters[pick[b]], pick[b], points, camera_index, lidar_position_m, model));
+  return detections;
+}
+
+}  // namespace cpm::reference::irsu
