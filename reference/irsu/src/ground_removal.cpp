@@ -16,27 +16,25 @@ struct Plane {
 /// Least-squares plane through the points `take` accepts; nullopt with fewer than 3 of them.
 template <typename Take>
 std::optional<Plane> fit(const std::vector<sensors::LidarPoint>& points, Take take) {
-  // Centred sums, so that a ground far from the origin does not cost precision.
+  // One pass over the scan; sums relative to the first taken return, so that a ground far from
+  // the origin does not cost precision.
   int n = 0;
-  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
-  for (const auto& p : points)
-    if (take(p.position_m)) {
-      mean += p.position_m;
-      ++n;
-    }
+  Eigen::Vector3d ref = Eigen::Vector3d::Zero(), sum = Eigen::Vector3d::Zero();
+  double sxx = 0, sxy = 0, syy = 0, sxz = 0, syz = 0;
+  for (const auto& p : points) {
+    if (!take(p.position_m)) continue;
+    if (n++ == 0) ref = p.position_m;
+    const Eigen::Vector3d d = p.position_m - ref;
+    sum += d;
+    sxx += d.x() * d.x(), sxy += d.x() * d.y(), syy += d.y() * d.y();
+    sxz += d.x() * d.z(), syz += d.y() * d.z();
+  }
   if (n < 3) return std::nullopt;
-  mean /= n;
-  Eigen::Matrix2d a = Eigen::Matrix2d::Zero();
-  Eigen::Vector2d r = Eigen::Vector2d::Zero();
-  for (const auto& p : points)
-    if (take(p.position_m)) {
-      const Eigen::Vector3d d = p.position_m - mean;
-      a(0, 0) += d.x() * d.x();
-      a(0, 1) += d.x() * d.y();
-      a(1, 1) += d.y() * d.y();
-      r += Eigen::Vector2d(d.x(), d.y()) * d.z();
-    }
-  a(1, 0) = a(0, 1);
+  const Eigen::Vector3d m = sum / n;
+  // Centred second moments, and the normal equations of z - mz = a (x - mx) + b (y - my).
+  Eigen::Matrix2d a;
+  a << sxx / n - m.x() * m.x(), sxy / n - m.x() * m.y(), sxy / n - m.x() * m.y(), syy / n - m.y() * m.y();
+  const Eigen::Vector2d r(sxz / n - m.x() * m.z(), syz / n - m.y() * m.z());
   Plane plane;
   // Collinear (or coincident) returns do not fix a tilt: take the level plane through their mean.
   const double det = a.determinant(), scale = a.trace();
@@ -45,6 +43,7 @@ std::optional<Plane> fit(const std::vector<sensors::LidarPoint>& points, Take ta
     plane.a = ab.x();
     plane.b = ab.y();
   }
+  const Eigen::Vector3d mean = ref + m;
   plane.c = mean.z() - plane.a * mean.x() - plane.b * mean.y();
   return plane;
 }
@@ -63,6 +62,7 @@ std::vector<sensors::LidarPoint> remove_ground(const std::vector<sensors::LidarP
       plane = *second;
   }
   std::vector<sensors::LidarPoint> kept;
+  kept.reserve(points.size() / 4);
   for (const auto& p : points)
     if (plane.height_above(p.position_m) > model.threshold_m) kept.push_back(p);
   return kept;

@@ -100,5 +100,45 @@ TEST(Clustering, OrderIsBySmallestMemberWhateverTheInputOrder) {
   }
 }
 
+/// The connected components of "closer than r", by brute force over all pairs.
+std::vector<std::vector<int>> components(const std::vector<sensors::LidarPoint>& points, double r) {
+  const int n = static_cast<int>(points.size());
+  std::vector<int> label(n, -1);
+  std::vector<std::vector<int>> out;
+  for (int s = 0; s < n; ++s) {
+    if (label[s] >= 0) continue;
+    std::vector<int> queue{s};
+    label[s] = static_cast<int>(out.size());
+    for (size_t h = 0; h < queue.size(); ++h)
+      for (int j = 0; j < n; ++j)
+        if (label[j] < 0 && (points[queue[h]].position_m - points[j].position_m).squaredNorm() < r * r) {
+          label[j] = label[s];
+          queue.push_back(j);
+        }
+    std::sort(queue.begin(), queue.end());
+    out.push_back(queue);
+  }
+  return out;
+}
+
+TEST(Clustering, SameComponentsAsAllPairs) {
+  // Random clouds from sparse to dense, with dense surfaces (a lidar's near side) among them.
+  std::mt19937_64 rng(7);
+  for (int trial = 0; trial < 12; ++trial) {
+    const double extent = 2.0 + trial;  // the same number of returns in a growing box
+    std::uniform_real_distribution<double> u(-extent, extent);
+    std::vector<sensors::LidarPoint> points;
+    for (int i = 0; i < 600; ++i) points.push_back(point({u(rng), u(rng), 0.5 * u(rng)}));
+    for (int i = 0; i < 400; ++i) points.push_back(point({extent * 0.3, 0.005 * i, 0.5 + (i % 7) * 0.2}));
+    std::shuffle(points.begin(), points.end(), rng);
+    ClusterModel model;
+    model.min_points = 1;
+    const auto clusters = cluster(points, model);
+    const auto expected = components(points, model.radius_m);
+    ASSERT_EQ(clusters.size(), expected.size()) << "trial " << trial;
+    for (size_t c = 0; c < clusters.size(); ++c) EXPECT_EQ(clusters[c].members, expected[c]);
+  }
+}
+
 }  // namespace
 }  // namespace cpm::reference::irsu

@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <random>
+
 #include "synthetic.hpp"
 
 namespace cpm::reference::irsu {
@@ -53,6 +56,31 @@ TEST(Projection, OnePixelPerPointInTheirOrder) {
     }
   }
   EXPECT_TRUE(project({}, camera).empty());
+}
+
+TEST(Projection, AllAroundTheSameAsTheCamerasOwnProjection) {
+  // Returns all around and at all heights: those project() drops early must be out of view.
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> angle(-M_PI, M_PI), range(0.5, 60), height(-1, 8);
+  std::vector<sensors::LidarPoint> points;
+  for (int i = 0; i < 5000; ++i) {
+    const double a = angle(rng), r = range(rng);
+    points.push_back(point({r * std::cos(a), r * std::sin(a), height(rng)}));
+  }
+  for (const auto& camera : {left_camera(), sensors::CameraConfig{}}) {
+    const auto pixels = project(points, camera);
+    ASSERT_EQ(pixels.size(), points.size());
+    int in_view = 0;
+    for (size_t i = 0; i < points.size(); ++i) {
+      const auto own = camera.project(points[i].position_m);
+      ASSERT_EQ(own.has_value(), pixels[i].has_value()) << i;
+      if (own) {
+        EXPECT_EQ(*own, *pixels[i]);
+        ++in_view;
+      }
+    }
+    EXPECT_GT(in_view, 100);
+  }
 }
 
 }  // namespace
