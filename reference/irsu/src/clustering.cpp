@@ -77,7 +77,8 @@ std::vector<Cluster> cluster(const std::vector<sensors::LidarPoint>& points, con
     if (group[i] >= 0) continue;
     const int g = static_cast<int>(leaders.size());
     leaders.push_back(i);
-    members.emplace_back();
+    members.push_back({i});
+    group[i] = g;  // even when the search would not return it (radius 0)
     tree.radiusSearch(cloud.at(i), r2 / 4, found, unsorted);
     for (const auto& [j, d2] : found)
       if (group[j] < 0) group[j] = g, members[g].push_back(j);

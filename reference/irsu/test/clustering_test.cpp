@@ -70,6 +70,11 @@ TEST(Clustering, MinAndMaxPointsDropClusters) {
   model.min_points = 2;
   EXPECT_EQ(cluster(points, model).size(), 2u);  // the pair and the 8
   EXPECT_TRUE(cluster({}).empty());
+  // Radius 0: every return alone.
+  model.radius_m = 0;
+  model.min_points = 1;
+  model.max_points = 1;
+  EXPECT_EQ(cluster(points, model).size(), points.size());
 }
 
 TEST(Clustering, OrderIsBySmallestMemberWhateverTheInputOrder) {
