@@ -71,24 +71,30 @@ TEST(Detector, TwoRoadUsersInDifferentCameras) {
   auto road_users = walker;
   append(road_users, car);
   const auto scan = scan_with(road_users);
-  const auto walker_box = test::box_around(walker, rig.cameras[0], scene::Kind::pedestrian, 0.9);
-  const auto car_box = test::box_around(car, rig.cameras[1], scene::Kind::car, 0.95);
+  // The camera turned left (positive yaw) and the one turned right, whatever their order in the rig.
+  const int l = rig.cameras[0].mount.yaw_deg > rig.cameras[1].mount.yaw_deg ? 0 : 1, r = 1 - l;
+  const auto walker_box = test::box_around(walker, rig.cameras[l], scene::Kind::pedestrian, 0.9);
+  const auto car_box = test::box_around(car, rig.cameras[r], scene::Kind::car, 0.95);
   ASSERT_TRUE(walker_box && car_box);
-  ASSERT_FALSE(test::box_around(car, rig.cameras[0], scene::Kind::car, 0.95));  // out of the left view
+  ASSERT_FALSE(test::box_around(car, rig.cameras[l], scene::Kind::car, 0.95));  // out of the left view
 
-  const auto out = detect(scan, {{*walker_box}, {*car_box}}, rig);
+  std::vector<std::vector<sensors::Box>> boxes(2);
+  boxes[l] = {*walker_box};
+  boxes[r] = {*car_box};
+  const auto out = detect(scan, boxes, rig);
   ASSERT_EQ(out.clusters.size(), 2u);
   ASSERT_EQ(out.detections.size(), 2u);
   // Ordered by cluster; the car's centre is car_depth_m behind its near side.
   EXPECT_EQ(out.detections[0].road_user, 0);
-  EXPECT_EQ(out.detections[0].camera, 0);
+  EXPECT_EQ(out.detections[0].camera, l);
   EXPECT_EQ(out.detections[1].road_user, 1);
-  EXPECT_EQ(out.detections[1].camera, 1);
+  EXPECT_EQ(out.detections[1].camera, r);
   EXPECT_EQ(out.detections[1].kind, scene::Kind::car);
   EXPECT_LT((out.detections[1].position_m.head<2>() - Eigen::Vector2d(14, -6)).norm(), 0.3);
 
   // One camera's boxes: its road user only. No boxes: no detections (the clusters are still there).
-  const auto left_only = detect(scan, {{*walker_box}, {}}, rig);
+  boxes[r].clear();
+  const auto left_only = detect(scan, boxes, rig);
   ASSERT_EQ(left_only.detections.size(), 1u);
   EXPECT_EQ(left_only.detections[0].road_user, 0);
   const auto none = detect(scan, {}, rig);
