@@ -1,5 +1,6 @@
-# cpm_output: output files that appear together or not at all (the studies and runs of reference/).
-cpm_add_library(output SOURCES src/staged_directory.cpp)
+# cpm_output: output files that appear together or not at all, and the figures gnuplot draws among
+# them (the studies and runs of reference/).
+cpm_add_library(output SOURCES src/staged_directory.cpp src/gnuplot.cpp)
 
 if(CPM_BUILD_TESTS)
   add_executable(cpm_output_tests test/staged_directory_test.cpp)

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "cli.hpp"
 #include "cpm/capture/capture_reader.hpp"
 #include "cpm/conform/catalogue.hpp"
 #include "cpm/conform/judge.hpp"
@@ -60,6 +61,7 @@ int main(int argc, char** argv) {
       "but not certain, or redundancy could be reduced; INCONC where the capture cannot tell.\n"
       "Exit status: 0 no FAIL; 1 at least one FAIL; 2 usage or I/O error (nothing is judged).",
       "cpm-conform"};
+  one_line_usage_errors(app);
   std::string format = "text", version = "auto";
   bool lossy = false, list = false;
   std::vector<std::string> only, files;

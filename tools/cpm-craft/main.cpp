@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "cli.hpp"
 #include "cpm/capture/capture_reader.hpp"
 #include "cpm/capture/its_frame.hpp"
 #include "cpm/capture/its_packet.hpp"
@@ -463,6 +464,7 @@ int main(int argc, char** argv) {
       "Exit status: 0 written; 1 an input is not a valid CPM, or a translation loses a field without\n"
       "--lossy (nothing written); 2 usage or I/O error.",
       "cpm-craft"};
+  one_line_usage_errors(app);
   Options o;
   app.add_option("--from", o.from, "Input kind: jer, physical or cpm")
       ->required()

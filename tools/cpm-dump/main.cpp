@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "cli.hpp"
 #include "cpm/capture/capture_reader.hpp"
 #include "cpm/capture/its_packet.hpp"
 #include "cpm/codec.hpp"
@@ -345,6 +346,7 @@ int main(int argc, char** argv) {
       "or a capture is damaged (the error, with frame and field path, on stderr; the rest is still\n"
       "printed); 2 usage or I/O error.",
       "cpm-dump"};
+  one_line_usage_errors(app);
   Options o;
   app.add_option(
          "--format", o.format,

@@ -1,6 +1,7 @@
 find_package(CLI11 REQUIRED)
 add_executable(cpm-reference main.cpp)
-target_link_libraries(cpm-reference PRIVATE cpm_transform_study cpm_tracking cpm_tools_common CLI11::CLI11)
+target_link_libraries(cpm-reference PRIVATE cpm_transform_study cpm_tracking cpm_irsu cpm_scene cpm_tools_common
+                                            CLI11::CLI11)
 target_compile_options(cpm-reference PRIVATE -Wall -Wextra)
 install(TARGETS cpm-reference)
 if(CPM_BUILD_TESTS)
@@ -17,10 +18,15 @@ if(CPM_BUILD_TESTS)
   add_test(NAME cpm_reference_track_study
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_track_study.sh $<TARGET_FILE:cpm-reference>
                    ${CMAKE_CURRENT_SOURCE_DIR}/check_ospa.py)
+  # The reference IRSU on the car-park scenarios (reference/irsu/README.md).
+  add_test(NAME cpm_reference_irsu
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_irsu.sh $<TARGET_FILE:cpm-reference> $<TARGET_FILE:cpm-conform>
+                   $<TARGET_FILE:cpm-dump> ${CMAKE_CURRENT_SOURCE_DIR}/check_irsu.py
+                   ${PROJECT_SOURCE_DIR}/reference/scene/scenarios)
   # End-to-end scenarios: run once, not again in the sanitizer stage (scripts/test.sh).
   set_tests_properties(cpm_reference_transform_study_1_v2i_2 cpm_reference_transform_study_1_v2v_1
                        cpm_reference_transform_study_2_v2i_1 cpm_reference_transform_study_2_v2v_2
-                       cpm_reference_track_study PROPERTIES LABELS scenario)
+                       cpm_reference_track_study cpm_reference_irsu PROPERTIES LABELS scenario)
   # --output DIRs that cannot be, stdout full or closed: exit 2 with a one-line error, no partial output.
   add_test(NAME cpm_reference_faults
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_reference_faults.sh $<TARGET_FILE:cpm-reference>)

@@ -6,6 +6,9 @@
 #include <exception>
 #include <string>
 
+#include "cli.hpp"
+#include "cpm/reference/irsu/run.hpp"
+#include "cpm/reference/scene.hpp"
 #include "cpm/reference/track_study.hpp"
 #include "io.hpp"
 #include "transform_study.hpp"
@@ -23,6 +26,7 @@ int main(int argc, char** argv) {
       "The studies of the reference cooperative-perception pipeline built on the CPM codec.\n"
       "Exit status: 0 done; 2 usage error, or a study that could not complete (it then leaves no output files).",
       "cpm-reference"};
+  one_line_usage_errors(app);
   app.require_subcommand(1);
 
   auto* ts = app.add_subcommand(
@@ -79,6 +83,31 @@ int main(int argc, char** argv) {
       ->required()
       ->type_name("DIR");
 
+  auto* ir = app.add_subcommand(
+      "irsu",
+      "The reference IRSU on a scenario file (reference/scene/README.md): a 16-beam lidar and two cameras 45 deg\n"
+      "apart simulated against the scene, the camera-lidar detector, a GM-PHD tracker per class and CPMs at 10 Hz.\n"
+      "Writes into DIR cpm.pcap (the broadcast: Ethernet + GeoNetworking + BTP-B), truth.csv (t,id,class,x,y),\n"
+      "detections.csv, tracks.csv (t,label,class,x,y,cov_xx,cov_xy,cov_yy), metrics.json (position RMSE against\n"
+      "1 Hz ground truth per distance band, NEES, detection range, labels per road user) and the figures\n"
+      "fig-camera.png, fig-birdseye.png, fig-error-vs-distance.png with their gnuplot sources; x East, y North in\n"
+      "metres from the IRSU (reference/irsu/README.md). A scenario file that is not valid: exit 2, naming the member.");
+  std::string scenario_file, irsu_output, irsu_gnuplot = "gnuplot";
+  int irsu_version = 2;
+  bool irsu_no_figures = false;
+  ir->add_option("--scenario", scenario_file,
+                 "The scenario file (JSON), e.g. reference/scene/scenarios/carpark-figure-eight.json")
+      ->required()
+      ->type_name("FILE");
+  ir->add_option("--cpm-version", irsu_version, "1: TR 103 562 CPMs, 2: TS 103 324 CPMs")
+      ->check(CLI::IsMember({1, 2}))
+      ->capture_default_str();
+  ir->add_option("--output", irsu_output, "Directory for the outputs (created if missing)")
+      ->required()
+      ->type_name("DIR");
+  ir->add_flag("--no-figures", irsu_no_figures, "Do not draw the figures (no gnuplot needed)");
+  ir->add_option("--gnuplot", irsu_gnuplot, "The gnuplot program")->capture_default_str();
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -93,6 +122,26 @@ int main(int argc, char** argv) {
       std::fprintf(stderr, "cpm-reference transform-study: test %d, %s, CPM v%d: %zu rows\n", o.test,
                    study_case.c_str(), o.cpm_version, out.rows);
       for (const auto& f : out.files) std::printf("%s\n", f.string().c_str());
+    } else if (*ir) {
+      std::string err;
+      const auto text = read_all(scenario_file, err);
+      if (!text) throw std::runtime_error(scenario_file + ": " + err);
+      const auto parsed = cpm::reference::scene::parse(*text);
+      if (!parsed) throw std::runtime_error(scenario_file + ": " + parsed.error->to_string());
+      namespace irsu = cpm::reference::irsu;
+      irsu::RunOptions ro;
+      ro.cpm_version = irsu_version;
+      ro.output = irsu_output;
+      ro.figures = !irsu_no_figures;
+      ro.gnuplot = irsu_gnuplot;
+      const auto r = irsu::run(*parsed.scenario, ro);
+      const auto& m = r.metrics;
+      std::fprintf(stderr,
+                   "cpm-reference irsu: %s, CPM v%d: %zu steps, %d CPMs; position RMSE %.3f m over %d samples "
+                   "(%d missed), mean NEES %.2f\n",
+                   parsed.scenario->name.c_str(), irsu_version, r.steps, m.cpms, m.rmse_m, m.samples - m.missed,
+                   m.missed, m.mean_nees);
+      for (const auto& f : r.files) std::printf("%s\n", f.string().c_str());
     } else if (*tr) {
       to.output = track_output;
       const auto s = cpm::reference::run_track_study(to);

@@ -15,6 +15,7 @@
 
 #include "cpm/codec.hpp"
 #include "cpm/confidence.hpp"
+#include "cpm/output/gnuplot.hpp"
 #include "cpm/output/staged_directory.hpp"
 #include "cpm/physical.hpp"
 #include "cpm/reference/cpm_gaussians.hpp"
@@ -284,15 +285,7 @@ std::string setting_label(int test, const Setting& s) {
 }
 
 void run_gnuplot(const Options& o, Staging& st, const std::string& script) {
-  const std::string cmd = "cd '" + st.staging().string() + "' && '" + o.gnuplot + "' '" + script + "' 2>gnuplot.log";
-  const int rc = std::system(cmd.c_str());
-  if (rc != 0) {
-    std::ifstream log(st.staging() / "gnuplot.log");
-    std::stringstream ss;
-    ss << log.rdbuf();
-    throw std::runtime_error("gnuplot failed on " + script + " (exit " + std::to_string(rc) +
-                             "; install gnuplot-nox or pass --no-figures): " + ss.str());
-  }
+  output::run_gnuplot(st, o.gnuplot, script);
 }
 
 }  // namespace

@@ -73,6 +73,30 @@ Detection make_detection(const sensors::Box& box, const Cluster& c, int cluster_
   return d;
 }
 
+/// Intersection over the smaller box's area: 1 when one box holds the other.
+double overlap(const sensors::Box& a, const sensors::Box& b) {
+  const double w = std::min(a.u_max, b.u_max) - std::max(a.u_min, b.u_min);
+  const double h = std::min(a.v_max, b.v_max) - std::max(a.v_min, b.v_min);
+  if (w <= 0 || h <= 0) return 0;
+  const double area_a = (a.u_max - a.u_min) * (a.v_max - a.v_min), area_b = (b.u_max - b.u_min) * (b.v_max - b.v_min);
+  const double smaller = std::min(area_a, area_b);
+  return smaller > 0 ? w * h / smaller : 1;
+}
+
+/// Centroid and bounds of a part of a cluster.
+void finish(Cluster& c, const std::vector<sensors::LidarPoint>& points) {
+  std::sort(c.members.begin(), c.members.end());
+  c.centroid.setZero();
+  c.min = c.max = points[c.members.front()].position_m;
+  for (int i : c.members) {
+    const auto& p = points[i].position_m;
+    c.centroid += p;
+    c.min = c.min.cwiseMin(p);
+    c.max = c.max.cwiseMax(p);
+  }
+  c.centroid /= static_cast<double>(c.members.size());
+}
+
 }  // namespace
 
 std::vector<Detection> fuse(const std::vector<sensors::Box>& boxes, const std::vector<Cluster>& clusters,
@@ -89,8 +113,8 @@ std::vector<Detection> fuse(const std::vector<sensors::Box>& boxes, const std::v
     for (int i : clusters[c].members)
       if (pixels[i]) seen[c].push_back(*pixels[i]);
 
-  // Each box's cluster: the most returns inside, and enough of the cluster's in-view ones.
-  std::vector<int> pick(boxes.size(), -1);
+  // Each box's cluster: the one with the most returns inside.
+  std::vector<int> pick(boxes.size(), -1), inside_of(boxes.size(), 0);
   for (size_t b = 0; b < boxes.size(); ++b) {
     int best = -1, best_inside = 0;
     for (size_t c = 0; c < clusters.size(); ++c) {
@@ -98,19 +122,62 @@ std::vector<Detection> fuse(const std::vector<sensors::Box>& boxes, const std::v
       for (const auto& px : seen[c]) inside += boxes[b].contains(px);
       if (inside > best_inside) best = static_cast<int>(c), best_inside = inside;
     }
-    if (best >= 0 && best_inside >= model.min_inside * static_cast<double>(seen[best].size())) pick[b] = best;
+    pick[b] = best;
+    inside_of[b] = best_inside;
   }
-  // A cluster taken by several boxes goes to the highest score (ties: the first box).
-  std::vector<int> owner(clusters.size(), -1);
-  for (size_t b = 0; b < boxes.size(); ++b) {
-    if (pick[b] < 0) continue;
-    int& o = owner[pick[b]];
-    if (o < 0 || boxes[b].score > boxes[o].score) o = static_cast<int>(b);
+  for (size_t c = 0; c < clusters.size(); ++c) {
+    std::vector<int> takers;
+    for (size_t b = 0; b < boxes.size(); ++b)
+      if (pick[b] == static_cast<int>(c)) takers.push_back(static_cast<int>(b));
+    if (takers.empty()) continue;
+    // Boxes of different road users on one cluster (two pedestrians side by side closer than
+    // the clustering radius): the cluster is split between them by where its returns fall in
+    // the image. Boxes that overlap much are one road user boxed twice: the highest score wins.
+    std::vector<int> apart;
+    for (int b : takers) {
+      bool distinct = true;
+      for (int a : apart) distinct = distinct && overlap(boxes[a], boxes[b]) < model.max_split_overlap;
+      if (distinct) {
+        apart.push_back(b);
+      } else {
+        for (int& a : apart)
+          if (overlap(boxes[a], boxes[b]) >= model.max_split_overlap && boxes[b].score > boxes[a].score) a = b;
+      }
+    }
+    const auto& cl = clusters[c];
+    if (apart.size() == 1) {
+      const int b = apart[0];
+      if (inside_of[b] >= model.min_inside * static_cast<double>(seen[c].size()))
+        detections.push_back(
+            make_detection(boxes[b], cl, static_cast<int>(c), points, camera_index, lidar_position_m, model));
+      continue;
+    }
+    // Each return to the box it falls in, nearest box centre (in u) when in none or several.
+    std::vector<Cluster> parts(apart.size());
+    for (int i : cl.members) {
+      if (!pixels[i]) continue;
+      int only = -1, count = 0;
+      for (size_t k = 0; k < apart.size(); ++k)
+        if (boxes[apart[k]].contains(*pixels[i])) only = static_cast<int>(k), ++count;
+      if (count != 1) {
+        double best = 1e300;
+        for (size_t k = 0; k < apart.size(); ++k) {
+          const double du = std::abs(pixels[i]->x() - 0.5 * (boxes[apart[k]].u_min + boxes[apart[k]].u_max));
+          if (du < best) best = du, only = static_cast<int>(k);
+        }
+      }
+      parts[only].members.push_back(i);
+    }
+    for (size_t k = 0; k < apart.size(); ++k) {
+      if (static_cast<int>(parts[k].members.size()) < model.min_split_points) continue;
+      finish(parts[k], points);
+      detections.push_back(make_detection(boxes[apart[k]], parts[k], static_cast<int>(c), points, camera_index,
+                                          lidar_position_m, model));
+    }
   }
-  for (size_t b = 0; b < boxes.size(); ++b)
-    if (pick[b] >= 0 && owner[pick[b]] == static_cast<int>(b))
-      detections.push_back(
-          make_detection(boxes[b], clusters[pick[b]], pick[b], points, camera_index, lidar_position_m, model));
+  // Ordered by cluster (a split cluster's parts in the order of their boxes).
+  std::stable_sort(detections.begin(), detections.end(),
+                   [](const Detection& a, const Detection& b) { return a.cluster < b.cluster; });
   return detections;
 }
 

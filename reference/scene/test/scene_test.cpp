@@ -123,6 +123,15 @@ TEST(Scenario, TheCarParkScenariosOfTheRepoParse) {
   // a road user is absent before its start
   EXPECT_FALSE(b.scenario->road_users[2].at(3.9).present);
   EXPECT_TRUE(b.scenario->road_users[2].at(4.1).present);
+  // the detection-range scenario: both road users come in from beyond the paper's ranges
+  auto c = sc::parse(read(CPM_SCENARIOS_DIR "/carpark-detection-range.json"));
+  ASSERT_TRUE(c) << c.error->to_string();
+  ASSERT_EQ(c.scenario->road_users.size(), 2u);
+  const auto p0 = c.scenario->road_users[0].at(0), c0 = c.scenario->road_users[1].at(0);
+  EXPECT_GT(std::hypot(p0.position_m.x, p0.position_m.y), 30);
+  EXPECT_GT(std::hypot(c0.position_m.x, c0.position_m.y), 60);
+  const auto p1 = c.scenario->road_users[0].at(25);
+  EXPECT_LT(std::hypot(p1.position_m.x, p1.position_m.y), 10);
 }
 
 TEST(Scenario, TheSameTextGivesTheSameScene) {

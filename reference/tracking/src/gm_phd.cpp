@@ -461,6 +461,13 @@ void LabelBook::record(const std::vector<ExtractedState>& reported) {
   }
 }
 
+std::vector<ExtractedState> LabelBook::lost(int max_age) const {
+  std::vector<ExtractedState> out;
+  for (const auto& [label, l] : last_)
+    if (l.age >= 1 && l.age <= max_age) out.push_back({label, l.mean, 0.0, 0, l.cov});
+  return out;
+}
+
 // ---------------------------------------------------------------- filter
 
 GmPhdFilter::GmPhdFilter(const GmPhdParameters& p)
@@ -493,6 +500,12 @@ std::vector<TrackEstimate> GmPhdFilter::step(std::span<const Measurement> z, std
   out.reserve(states.size());
   for (const auto& s : states) out.push_back({s.label, s.state, s.weight, s.cov});
   std::sort(out.begin(), out.end(), [](const TrackEstimate& a, const TrackEstimate& b) { return a.label < b.label; });
+  return out;
+}
+
+std::vector<TrackEstimate> GmPhdFilter::coasting(int max_steps) const {
+  std::vector<TrackEstimate> out;
+  for (const auto& s : labels_.lost(max_steps)) out.push_back({s.label, s.state, 0.0, s.cov});
   return out;
 }
 

@@ -34,6 +34,13 @@ std::vector<ClassifiedEstimate> MultiClassTracker::step(std::span<const Classifi
   return out;
 }
 
+std::vector<ClassifiedEstimate> MultiClassTracker::coasting(int max_steps) const {
+  std::vector<ClassifiedEstimate> out;
+  for (const auto& [c, f] : filters_)
+    for (const auto& e : f.coasting(max_steps)) out.push_back({c, e});
+  return out;
+}
+
 const GmPhdFilter& MultiClassTracker::filter(RoadUserClass c) const {
   auto it = filters_.find(c);
   if (it == filters_.end())

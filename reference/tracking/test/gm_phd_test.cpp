@@ -402,6 +402,34 @@ TEST(Filter, TracksOneTargetWithOneLabel) {
   EXPECT_NEAR(expected_count(f.mixture()), 1.0, 0.05);
 }
 
+TEST(Filter, ALostTrackCoastsOnItsPredictionForTheStepsAsked) {
+  GmPhdParameters p;
+  p.sensor.clutter_density = 1e-9;
+  p.sensor.p_detection = 0.95;
+  GmPhdFilter f(p);
+  TrackLabel label = 0;
+  for (int k = 0; k < 10; ++k) {
+    auto e = f.step(std::vector<Measurement>{Measurement(10.0 * k, 0)});
+    EXPECT_TRUE(f.coasting(3).empty()) << "k " << k;  // reported every step: nothing lost
+    if (!e.empty()) label = e[0].label;
+  }
+  ASSERT_NE(label, 0u);
+  // Detections stop: the track is lost at once (weight 0.05), and coasts at 10 m/s.
+  for (int k = 10; k < 15; ++k) {
+    EXPECT_TRUE(f.step(std::vector<Measurement>{}).empty());
+    const auto c = f.coasting(3);
+    if (k - 9 > 3) {
+      EXPECT_TRUE(c.empty()) << "k " << k;
+      continue;
+    }
+    ASSERT_EQ(c.size(), 1u) << "k " << k;
+    EXPECT_EQ(c[0].label, label);
+    EXPECT_NEAR(c[0].state(0), 10.0 * k, 1.0) << "k " << k;
+    EXPECT_EQ(c[0].weight, 0.0);
+    EXPECT_GT(c[0].cov(0, 0), 0.0);
+  }
+}
+
 TEST(Filter, NoMeasurementsNoTracks) {
   GmPhdFilter f;
   for (int k = 0; k < 5; ++k) EXPECT_TRUE(f.step({}).empty());

@@ -245,6 +245,9 @@ class LabelBook {
   std::vector<ExtractedState> name_copies(std::vector<ExtractedState> states);
   /// Notes what this step reported (after name_copies): the last reports of lost labels.
   void record(const std::vector<ExtractedState>& reported);
+  /// After record(): the labels reported 1 .. `max_age` steps ago but not now, each with its
+  /// last report predicted to now (weight 0), ordered by label.
+  std::vector<ExtractedState> lost(int max_age) const;
 
  private:
   struct Last {
@@ -281,6 +284,9 @@ class GmPhdFilter {
   /// The same with each measurement's own covariance (`r` empty, or one per measurement).
   std::vector<TrackEstimate> step(std::span<const Measurement> z, std::span<const MeasurementCovariance> r);
   const GmMixture& mixture() const { return posterior_; }
+  /// After a step: the tracks lost 1 .. `max_steps` steps ago, predicted to now (LabelBook::lost):
+  /// what a tracker reports while it coasts through missed detections. Weight 0.
+  std::vector<TrackEstimate> coasting(int max_steps) const;
   const GmPhdParameters& parameters() const { return p_; }
   TrackLabel labels_issued() const { return labels_.issued(); }
 

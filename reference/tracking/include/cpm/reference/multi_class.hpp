@@ -48,6 +48,9 @@ class MultiClassTracker {
   /// measurement of a class that has no filter, and for a
   /// class whose measurements mix own covariances and none. Estimates ordered by class, then label.
   std::vector<ClassifiedEstimate> step(std::span<const ClassifiedMeasurement> z);
+  /// After a step: every filter's tracks lost 1 .. `max_steps` steps ago, predicted to now
+  /// (GmPhdFilter::coasting), ordered by class, then label.
+  std::vector<ClassifiedEstimate> coasting(int max_steps) const;
   /// Throws std::out_of_range for a class without a filter.
   const GmPhdFilter& filter(RoadUserClass c) const;
 

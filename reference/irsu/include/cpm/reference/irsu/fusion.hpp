@@ -34,10 +34,16 @@ struct FusionModel {
   /// Range-dependent noise: sigma = sigma0 + sigma_per_m * range, radially and tangentially,
   /// added to the cluster's spread divided by the number of returns.
   double sigma0_m = 0.05, sigma_per_m = 0.004;
+  /// Boxes that overlap less than this (intersection over the smaller box) are different road
+  /// users: a cluster both take is split between them (two pedestrians side by side closer than
+  /// the clustering radius). Each part needs min_split_points returns.
+  double max_split_overlap = 0.5;
+  int min_split_points = 5;
 };
 
-/// The detections of one camera image: each box with the cluster it matches (a cluster matched
-/// by two boxes goes to the higher score). `pixels` are project(points, camera).
+/// The detections of one camera image, ordered by cluster: each box with the cluster it matches;
+/// a cluster matched by boxes that overlap (one road user boxed twice) goes to the higher score,
+/// one matched by separate boxes is split between them. `pixels` are project(points, camera).
 std::vector<Detection> fuse(const std::vector<sensors::Box>& boxes, const std::vector<Cluster>& clusters,
                             const std::vector<sensors::LidarPoint>& points,
                             const std::vector<std::optional<sensors::Pixel>>& pixels, int camera_index,

@@ -15,6 +15,7 @@ struct GroundModel {
 };
 
 /// The returns that are not ground, in their order.
-std::vector<sensors::LidarPoint> remove_ground(const std::vector<sensors::LidarPoint>& points, const GroundModel& model = {});
+std::vector<sensors::LidarPoint> remove_ground(const std::vector<sensors::LidarPoint>& points,
+                                               const GroundModel& model = {});
 
 }  // namespace cpm::reference::irsu
