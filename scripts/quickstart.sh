@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # First quick-start command: install the Debian packages, build, and decode the
 # bundled example CPMs with cpm-dump, judge a generated RSU capture with cpm-conform, and run
-# the paper's transformation study with cpm-reference.
+# the paper's transformation study and the reference IRSU's car-park run with cpm-reference.
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
 "$here/scripts/install-deps.sh"
@@ -20,6 +20,11 @@ examples=("$here"/examples/*.uper)
 "$here/build/tools/cpm-conform/cpm-conform" "$here/build/rsu-30s.pcap"
 # The paper's transformation study (test 1, V2I beside V2V) through real CPMs: ellipses.csv, summary.json, figures.
 "$here/build/tools/cpm-reference/cpm-reference" transform-study --test 1 --case v2i --output "$here/build/transform-study" >/dev/null
+# The reference IRSU on the paper's car-park test: lidar + cameras, detector, tracker, CPMs at 10 Hz.
+"$here/build/tools/cpm-reference/cpm-reference" irsu --scenario "$here/reference/scene/scenarios/carpark-figure-eight.json" \
+  --output "$here/build/irsu-carpark" >/dev/null
+"$here/build/tools/cpm-conform/cpm-conform" "$here/build/irsu-carpark/cpm.pcap" >/dev/null
 echo "quickstart: ${#examples[@]} example CPMs decoded, written to build/examples.pcap (open it in Wireshark) and read back;"
 echo "quickstart: build/rsu-30s.pcap judged by cpm-conform (exit 0: no FAIL)"
 echo "quickstart: build/transform-study/ holds the transformation study (ellipses.csv, summary.json, fig-*.png)"
+echo "quickstart: build/irsu-carpark/ holds the reference IRSU's run (cpm.pcap, passed by cpm-conform; tracks.csv, metrics.json, fig-*.png)"

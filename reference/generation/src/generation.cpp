@@ -90,7 +90,8 @@ Message GenerationService::build(std::int64_t now_ms, bool with_sensors,
     } else {
       c.originating_rsu = physical::OriginatingRsu{.intersection_id = 1};
     }
-    c.reference_position.covariance_m2 = {{0.01, 0.0, 0.0, 0.01}};
+    const double var = cfg_.sigma_position_m * cfg_.sigma_position_m;
+    c.reference_position.covariance_m2 = {{var, 0.0, 0.0, var}};
     if (with_sensors)
       for (std::size_t i = 0; i < cfg_.sensors.size(); ++i) {
         const auto& s = cfg_.sensors[i];

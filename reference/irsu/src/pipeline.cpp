@@ -68,6 +68,7 @@ StationConfig station(const IrsuOptions& o) {
   c.station_id = o.station_id;
   c.latitude_deg = o.latitude_deg;
   c.longitude_deg = o.longitude_deg;
+  c.sigma_position_m = o.sigma_position_m;
   c.sensors = {Sensor{1, "lidar", o.rig.lidar.max_range_m}};
   for (std::size_t i = 0; i < o.rig.cameras.size(); ++i)
     c.sensors.push_back(Sensor{static_cast<int>(i) + 2, "monovideo", o.rig.classifier.car.range50_m});

@@ -209,5 +209,31 @@ TEST(Fusion, TwoBoxesOnOneClusterGoToTheHigherScore) {
   }
 }
 
+TEST(Fusion, ClusterOfTwoPedestriansSideBySideIsSplitBetweenTheirBoxes) {
+  // Two pedestrians 0.8 m apart across the ray: their near sides are 0.3 m apart, one cluster.
+  const auto left = near_side({12, 0.4}, 0.5, 0.5, 0.3, 1.7, 1);
+  const auto right = near_side({12, -0.4}, 0.5, 0.5, 0.3, 1.7, 2);
+  auto points = left;
+  append(points, right);
+  const Scene s = make(points);
+  ASSERT_EQ(s.clusters.size(), 1u);
+  const auto box_left = test::box_around(left, camera(), scene::Kind::pedestrian, 0.8, 2);
+  const auto box_right = test::box_around(right, camera(), scene::Kind::pedestrian, 0.7, 2);
+  const auto d = fuse(boxes_of({box_left, box_right}), s.clusters, s.points, s.pixels, 0, lidar);
+  ASSERT_EQ(d.size(), 2u);
+  for (const auto& x : d) {
+    const Eigen::Vector2d truth = x.road_user == 1 ? Eigen::Vector2d(12, 0.4) : Eigen::Vector2d(12, -0.4);
+    EXPECT_LT((x.position_m.head<2>() - truth).norm(), 0.1) << x.road_user << " " << x.position_m.transpose();
+    EXPECT_EQ(x.cluster, 0);
+    EXPECT_LT(x.points, static_cast<int>(points.size()));
+  }
+  EXPECT_NE(d[0].road_user, d[1].road_user);
+  // One pedestrian boxed twice (the boxes overlap): one detection, the higher score's.
+  const auto again = test::box_around(left, camera(), scene::Kind::cyclist, 0.9, 4);
+  const auto one = fuse(boxes_of({box_left, again}), s.clusters, s.points, s.pixels, 0, lidar);
+  ASSERT_EQ(one.size(), 1u);
+  EXPECT_EQ(one[0].kind, scene::Kind::cyclist);
+}
+
 }  // namespace
 }  // namespace cpm::reference::irsu

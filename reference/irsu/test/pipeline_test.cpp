@@ -64,6 +64,9 @@ TEST_P(Pipeline, AWalkerAt12MetresIsTrackedAndBroadcast) {
     ASSERT_TRUE(d) << d.error->to_string();
     EXPECT_EQ(static_cast<int>(d.message->index()) + 1, GetParam());
     const auto v = cpm::view(*d.message);
+    // The surveyed position, 5 mm per axis: the smallest ellipse the DE has (1 cm).
+    ASSERT_TRUE(v.reference_position.semi_major_m);
+    EXPECT_LE(*v.reference_position.semi_major_m, 0.02);
     if (near.empty()) continue;
     // The CPM carries the walker where its track is, to the DE's resolution (1 cm).
     for (const auto& obj : v.objects)

@@ -75,6 +75,9 @@ struct StationConfig {
   /// position is converted from it on a local flat Earth (WGS84 equatorial radius), good
   /// for a few kilometres.
   double latitude_deg = 0, longitude_deg = 0;
+  /// The reference position's standard deviation per axis (m): an RSU's survey, a vehicle's
+  /// localisation. The CPM carries it as its 95 % ellipse, rounded up to the DE's resolution.
+  double sigma_position_m = 0.1;
   std::vector<Sensor> sensors{Sensor{}};
   /// MTU_CPM: the largest UPER message; larger content is segmented.
   std::size_t max_size = 1100;
