@@ -57,6 +57,21 @@ double squared_distance(const double* a, const double* b) {
 //  2. links: two groups are in one component if some pair of their members is closer than r;
 //     such groups have leaders closer than 2r (a second KD-tree, over the leaders), and leaders
 //     closer than r link them at once.
+Cluster make_cluster(std::vector<int> members, const std::vector<sensors::LidarPoint>& points) {
+  Cluster c;
+  c.members = std::move(members);
+  std::sort(c.members.begin(), c.members.end());
+  c.min = c.max = points[c.members.front()].position_m;
+  for (int i : c.members) {
+    const auto& p = points[i].position_m;
+    c.centroid += p;
+    c.min = c.min.cwiseMin(p);
+    c.max = c.max.cwiseMax(p);
+  }
+  c.centroid /= static_cast<double>(c.members.size());
+  return c;
+}
+
 std::vector<Cluster> cluster(const std::vector<sensors::LidarPoint>& points, const ClusterModel& model) {
   std::vector<Cluster> clusters;
   const int n = static_cast<int>(points.size());
@@ -132,17 +147,7 @@ std::vector<Cluster> cluster(const std::vector<sensors::LidarPoint>& points, con
   for (auto& m : components) {
     const int size = static_cast<int>(m.size());
     if (size < model.min_points || size > model.max_points) continue;
-    Cluster c;
-    c.members = std::move(m);
-    c.min = c.max = points[c.members.front()].position_m;
-    for (int i : c.members) {
-      const auto& p = points[i].position_m;
-      c.centroid += p;
-      c.min = c.min.cwiseMin(p);
-      c.max = c.max.cwiseMax(p);
-    }
-    c.centroid /= size;
-    clusters.push_back(std::move(c));
+    clusters.push_back(make_cluster(std::move(m), points));
   }
   return clusters;
 }

@@ -83,20 +83,6 @@ double overlap(const sensors::Box& a, const sensors::Box& b) {
   return smaller > 0 ? w * h / smaller : 1;
 }
 
-/// Centroid and bounds of a part of a cluster.
-void finish(Cluster& c, const std::vector<sensors::LidarPoint>& points) {
-  std::sort(c.members.begin(), c.members.end());
-  c.centroid.setZero();
-  c.min = c.max = points[c.members.front()].position_m;
-  for (int i : c.members) {
-    const auto& p = points[i].position_m;
-    c.centroid += p;
-    c.min = c.min.cwiseMin(p);
-    c.max = c.max.cwiseMax(p);
-  }
-  c.centroid /= static_cast<double>(c.members.size());
-}
-
 }  // namespace
 
 std::vector<Detection> fuse(const std::vector<sensors::Box>& boxes, const std::vector<Cluster>& clusters,
@@ -153,7 +139,7 @@ std::vector<Detection> fuse(const std::vector<sensors::Box>& boxes, const std::v
       continue;
     }
     // Each return to the box it falls in, nearest box centre (in u) when in none or several.
-    std::vector<Cluster> parts(apart.size());
+    std::vector<std::vector<int>> parts(apart.size());
     for (int i : cl.members) {
       if (!pixels[i]) continue;
       int only = -1, count = 0;
@@ -166,13 +152,12 @@ std::vector<Detection> fuse(const std::vector<sensors::Box>& boxes, const std::v
           if (du < best) best = du, only = static_cast<int>(k);
         }
       }
-      parts[only].members.push_back(i);
+      parts[only].push_back(i);
     }
     for (size_t k = 0; k < apart.size(); ++k) {
-      if (static_cast<int>(parts[k].members.size()) < model.min_split_points) continue;
-      finish(parts[k], points);
-      detections.push_back(make_detection(boxes[apart[k]], parts[k], static_cast<int>(c), points, camera_index,
-                                          lidar_position_m, model));
+      if (static_cast<int>(parts[k].size()) < model.min_split_points) continue;
+      detections.push_back(make_detection(boxes[apart[k]], make_cluster(std::move(parts[k]), points),
+                                          static_cast<int>(c), points, camera_index, lidar_position_m, model));
     }
   }
   // Ordered by cluster (a split cluster's parts in the order of their boxes).

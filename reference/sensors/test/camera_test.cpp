@@ -5,6 +5,7 @@
 #include <tuple>
 
 #include "cpm/reference/sensors.hpp"
+#include "road_users.hpp"
 
 namespace {
 
@@ -12,19 +13,9 @@ using namespace cpm::reference;
 using sensors::CameraConfig;
 using sensors::Vec3;
 
-constexpr double kDeg = std::numbers::pi / 180;
-
-scene::RoadUser road_user(scene::Kind kind, double x, double y, double heading_deg, double l, double w, double h) {
-  scene::RoadUser ru;
-  ru.kind = kind;
-  ru.length_m = l;
-  ru.width_m = w;
-  ru.height_m = h;
-  const double a = heading_deg * kDeg;
-  ru.trajectory = scene::Trajectory({{{x, y}, 1}, {{x + 100 * std::cos(a), y + 100 * std::sin(a)}, 1}}, false);
-  return ru;
-}
-scene::RoadUser pedestrian(double x, double y) { return road_user(scene::Kind::pedestrian, x, y, 90, 0.5, 0.6, 1.75); }
+using sensors::test::kDeg;
+using sensors::test::road_user;
+scene::RoadUser pedestrian(double x, double y) { return sensors::test::pedestrian(x, y, 90); }
 scene::RoadUser car(double x, double y) { return road_user(scene::Kind::car, x, y, 90, 4.5, 1.8, 1.5); }
 
 // A camera facing +x, 5 deg down, as the rig's but not turned.

@@ -4,6 +4,7 @@
 #include <numbers>
 
 #include "cpm/reference/sensors.hpp"
+#include "road_users.hpp"
 
 namespace {
 
@@ -11,20 +12,9 @@ using namespace cpm::reference;
 using sensors::LidarPoint;
 using sensors::Surface;
 
-constexpr double kDeg = std::numbers::pi / 180;
-
-// A road user standing (at t = 0) at (x, y), heading `heading_deg`.
-scene::RoadUser road_user(scene::Kind kind, double x, double y, double heading_deg, double l, double w, double h) {
-  scene::RoadUser ru;
-  ru.kind = kind;
-  ru.length_m = l;
-  ru.width_m = w;
-  ru.height_m = h;
-  const double a = heading_deg * kDeg;
-  ru.trajectory = scene::Trajectory({{{x, y}, 1}, {{x + 100 * std::cos(a), y + 100 * std::sin(a)}, 1}}, false);
-  return ru;
-}
-scene::RoadUser pedestrian(double x, double y) { return road_user(scene::Kind::pedestrian, x, y, 0, 0.5, 0.6, 1.75); }
+using sensors::test::kDeg;
+using sensors::test::pedestrian;
+using sensors::test::road_user;
 scene::RoadUser car(double x, double y, double heading_deg) {
   return road_user(scene::Kind::car, x, y, heading_deg, 4.5, 1.8, 1.5);
 }

@@ -19,6 +19,10 @@ struct Cluster {
   sensors::Vec3 min = sensors::Vec3::Zero(), max = sensors::Vec3::Zero();  ///< axis-aligned bounds
 };
 
+/// A cluster of `members` (indices into `points`; sorted here), with its centroid and bounds.
+/// `members` must not be empty.
+Cluster make_cluster(std::vector<int> members, const std::vector<sensors::LidarPoint>& points);
+
 /// The clusters of `points`, each of min_points .. max_points members, ordered by their smallest
 /// member index (so the result does not depend on the KD-tree's internals).
 std::vector<Cluster> cluster(const std::vector<sensors::LidarPoint>& points, const ClusterModel& model = {});
