@@ -69,19 +69,27 @@ TEST(Predictor, RejectsBadParameters) {
 
 // ---------------------------------------------------------------- updater
 
-TEST(Updater, KalmanUpdateMatchesHandComputedValues) {
+// The hand example's sensor (p_D 0.9, kappa 0.01) with R = sigma^2 I, and its predicted component:
+// position variance 4, velocity variance 3, position-velocity covariance 2, per axis.
+SensorModel hand_sensor(double sigma) {
   SensorModel s;
-  s.sigma_position = 2;  // R = 4 I
+  s.sigma_position = sigma;
   s.p_detection = 0.9;
   s.clutter_density = 0.01;
-  PhdUpdater up(s);
-  // Position variance 4, velocity variance 3, position-velocity covariance 2, per axis.
+  return s;
+}
+GmComponent hand_component() {
   TrackCovariance p;
   p << 4, 0, 2, 0,  //
       0, 4, 0, 2,   //
       2, 0, 3, 0,   //
       0, 2, 0, 3;
-  const auto pred = component(0.5, TrackState(0, 0, 1, -1), p, 11);
+  return component(0.5, TrackState(0, 0, 1, -1), p, 11);
+}
+
+TEST(Updater, KalmanUpdateMatchesHandComputedValues) {
+  PhdUpdater up(hand_sensor(2));  // R = 4 I
+  const auto pred = hand_component();
   const std::vector<Measurement> z{Measurement(2, -4)};
   auto r = up.update({pred}, z);
   ASSERT_EQ(r.mixture.size(), 2u);
@@ -108,17 +116,8 @@ TEST(Updater, KalmanUpdateMatchesHandComputedValues) {
 }
 
 TEST(Updater, AMeasurementsOwnCovarianceReplacesR) {
-  SensorModel s;
-  s.sigma_position = 100;  // R = 1e4 I: would make the update almost nothing
-  s.p_detection = 0.9;
-  s.clutter_density = 0.01;
-  PhdUpdater up(s);
-  TrackCovariance p;
-  p << 4, 0, 2, 0,  //
-      0, 4, 0, 2,   //
-      2, 0, 3, 0,   //
-      0, 2, 0, 3;
-  const auto pred = component(0.5, TrackState(0, 0, 1, -1), p, 11);
+  PhdUpdater up(hand_sensor(100));  // R = 1e4 I: would make the update almost nothing
+  const auto pred = hand_component();
   const std::vector<Measurement> z{Measurement(2, -4), Measurement(2, -4)};
   // The first measurement's own R is 4 I: the hand example above; the second's 1e4 I.
   const std::vector<MeasurementCovariance> r{4 * MeasurementCovariance::Identity(),
