@@ -9,11 +9,16 @@ namespace cpm::reference::irsu {
 
 namespace {
 
-double half_depth(scene::Kind kind, const FusionModel& m) {
+/// How far the centre lies behind the centroid of the returns, along the ray; `across_m` is the
+/// returns' extent across the ray (FusionModel says why a car's depends on it).
+double half_depth(scene::Kind kind, double across_m, const FusionModel& m) {
   switch (kind) {
     case scene::Kind::pedestrian: return m.pedestrian_depth_m;
     case scene::Kind::cyclist: return m.cyclist_depth_m;
-    case scene::Kind::car: return m.car_depth_m;
+    case scene::Kind::car: {
+      const double side = std::clamp((across_m - m.car_width_m) / (m.car_length_m - m.car_width_m), 0.0, 1.0);
+      return 0.5 * ((1 - side) * m.car_length_m + side * m.car_width_m);
+    }
   }
   return 0;
 }
@@ -47,8 +52,14 @@ Detection make_detection(const sensors::Box& box, const Cluster& c, int cluster_
   const double range = ray.norm();
   const Eigen::Vector2d radial = range > 1e-9 ? Eigen::Vector2d(ray / range) : Eigen::Vector2d::UnitX();
   const Eigen::Vector2d tangential(-radial.y(), radial.x());
-  // The lidar sees the near side: the centre lies half a typical depth further along the ray.
-  const Eigen::Vector2d centre = centroid + half_depth(box.kind, model) * radial;
+  // The lidar sees the near side: the centre lies half a depth further along the ray.
+  double across_min = 0, across_max = 0;
+  for (int i : c.members) {
+    const double t = (points[i].position_m.head<2>() - centroid).dot(tangential);
+    across_min = std::min(across_min, t);
+    across_max = std::max(across_max, t);
+  }
+  const Eigen::Vector2d centre = centroid + half_depth(box.kind, across_max - across_min, model) * radial;
   d.position_m = sensors::Vec3(centre.x(), centre.y(), 0.5 * (c.min.z() + c.max.z()));
 
   // Uncertainty of the centroid: the members' spread over their number...
@@ -67,7 +78,9 @@ Detection make_detection(const sensors::Box& box, const Cluster& c, int cluster_
   Eigen::Matrix2d r;
   r.col(0) = radial;
   r.col(1) = tangential;
-  const Eigen::Matrix2d noise = r * Eigen::Vector2d(sigma * sigma, sigma * sigma).asDiagonal() * r.transpose();
+  const double depth_var = box.kind == scene::Kind::car ? model.car_depth_sigma_m * model.car_depth_sigma_m : 0.0;
+  const Eigen::Matrix2d noise =
+      r * Eigen::Vector2d(sigma * sigma + depth_var, sigma * sigma).asDiagonal() * r.transpose();
   const Eigen::Matrix2d cov = spread / std::max(n, 1) + noise;
   d.covariance_m2 = 0.5 * (cov + cov.transpose());
   return d;

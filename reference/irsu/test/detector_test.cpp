@@ -67,7 +67,7 @@ TEST(Detector, ARoadUserInTheOverlapIsDetectedOnce) {
 TEST(Detector, TwoRoadUsersInDifferentCameras) {
   const auto rig = sensors::default_rig();
   const auto walker = near_side({9, 4}, 0.5, 0.5, 0.2, 1.7, 0);  // left of x: the left camera
-  const auto car = near_side({14, -6}, 1.8, 2.0, 0.2, 1.5, 1);   // right of x: the right camera
+  const auto car = near_side({14, -6}, 1.8, 4.5, 0.2, 1.5, 1);   // right of x: the right camera, head-on
   auto road_users = walker;
   append(road_users, car);
   const auto scan = scan_with(road_users);
@@ -84,7 +84,7 @@ TEST(Detector, TwoRoadUsersInDifferentCameras) {
   const auto out = detect(scan, boxes, rig);
   ASSERT_EQ(out.clusters.size(), 2u);
   ASSERT_EQ(out.detections.size(), 2u);
-  // Ordered by cluster; the car's centre is car_depth_m behind its near side.
+  // Ordered by cluster; the car seen head-on: its centre is half a length behind its front.
   EXPECT_EQ(out.detections[0].road_user, 0);
   EXPECT_EQ(out.detections[0].camera, l);
   EXPECT_EQ(out.detections[1].road_user, 1);

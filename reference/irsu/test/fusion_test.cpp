@@ -119,15 +119,35 @@ TEST(Fusion, TheCentreIsHalfADepthBehindTheNearSide) {
   EXPECT_NEAR(d[0].position_m.y(), centre.y(), 1e-9);
   EXPECT_NEAR(d[0].position_m.z(), 1.0, 1e-9);  // the cluster's middle height
 
-  // The same returns boxed as a car: the centre moves car_depth_m from the centroid.
+  // The same returns boxed as a car: 0.5 m across the ray, narrower than a car's front, so a car
+  // seen head-on: its centre is half a length behind.
   auto car_box = *box;
   car_box.kind = scene::Kind::car;
   const auto c = fuse({car_box}, s.clusters, s.points, s.pixels, 0, lidar);
   ASSERT_EQ(c.size(), 1u);
   const Eigen::Vector2d centroid = s.clusters[0].centroid.head<2>();
   const Eigen::Vector2d shift = c[0].position_m.head<2>() - centroid;
-  EXPECT_NEAR(shift.norm(), FusionModel{}.car_depth_m, 1e-9);
+  EXPECT_NEAR(shift.norm(), FusionModel{}.car_length_m / 2, 1e-9);
   EXPECT_NEAR(shift.normalized().dot(centroid.normalized()), 1, 1e-12);  // away from the lidar
+}
+
+TEST(Fusion, ACarsDepthFollowsTheFaceTheLidarSees) {
+  const FusionModel model;
+  const Eigen::Vector2d centre(20, 0);
+  // Head-on: the front, 1.8 m across, 2.25 m before the centre; from the side: 4.5 m across, 0.9 m.
+  for (const auto& [across, depth] : {std::pair{1.8, 4.5}, std::pair{4.5, 1.8}}) {
+    const auto car = near_side(centre, across, depth, 0.3, 1.4);
+    const Scene s = make(car);
+    ASSERT_EQ(s.clusters.size(), 1u);
+    const auto box = test::box_around(car, camera(), scene::Kind::car, 0.9);
+    ASSERT_TRUE(box);
+    const auto d = fuse({*box}, s.clusters, s.points, s.pixels, 0, lidar, model);
+    ASSERT_EQ(d.size(), 1u);
+    EXPECT_LT((d[0].position_m.head<2>() - centre).norm(), 0.06) << across << " across";
+    // The depth's own uncertainty is radial: along x here.
+    EXPECT_GT(d[0].covariance_m2(0, 0),
+              d[0].covariance_m2(1, 1) + 0.8 * model.car_depth_sigma_m * model.car_depth_sigma_m);
+  }
 }
 
 TEST(Fusion, CovarianceIsSpreadOverCountPlusRangeNoise) {

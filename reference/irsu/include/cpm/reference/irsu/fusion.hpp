@@ -28,12 +28,17 @@ struct FusionModel {
   /// A box takes the cluster with the most of its projected returns inside the box, if at least
   /// this fraction of the cluster's in-view returns fall inside (else no detection).
   double min_inside = 0.5;
-  /// The lidar sees the near side of a road user: the centre is this far behind the cluster's
-  /// centroid along the ray, per class (half the typical depth).
-  double pedestrian_depth_m = 0.25, cyclist_depth_m = 0.4, car_depth_m = 1.0;
+  /// The lidar sees the near side of a road user: the centre is half its depth behind the
+  /// cluster's centroid along the ray. A pedestrian's and a cyclist's is taken as fixed.
+  double pedestrian_depth_m = 0.25, cyclist_depth_m = 0.4;
+  /// A car's depth along the ray depends on which face the lidar sees, which the returns' extent
+  /// across the ray tells: about the width for a car seen head-on (its depth is then the
+  /// length), about the length seen from the side. The half-depth goes linearly from length / 2
+  /// to width / 2 between the two extents; its error (`car_depth_sigma_m`) is added radially.
+  double car_length_m = 4.5, car_width_m = 1.8, car_depth_sigma_m = 0.3;
   /// Range-dependent noise: sigma = sigma0 + sigma_per_m * range, radially and tangentially,
   /// added to the cluster's spread divided by the number of returns.
-  double sigma0_m = 0.05, sigma_per_m = 0.004;
+  double sigma0_m = 0.03, sigma_per_m = 0.004;
   /// Boxes that overlap less than this (intersection over the smaller box) are different road
   /// users: a cluster both take is split between them (two pedestrians side by side closer than
   /// the clustering radius). Each part needs min_split_points returns.
