@@ -204,6 +204,7 @@ RunSummary run(const scene::Scenario& scenario, const RunOptions& options) {
     ge << "set terminal pngcairo size 900,500 font 'sans,10'\nset output 'fig-error-vs-distance.png'\n"
        << "set datafile separator ','\nset grid\nset xlabel 'distance from the IRSU (m)'\nset ylabel 'position error "
           "(m)'\n"
+       << "set yrange [0:0.5<*]\n"  // the paper's 0.4 m line inside the plot
        << "set title \"" << scenario.name << ": track error at the 1 Hz ground-truth samples (RMSE "
        << format("%.3f", m.rmse_m) << " m)\"\n"
        << "plot 'fig-error-vs-distance.dat' using 1:2 with points pt 7 ps 0.6 title 'samples', 0.4 lw 2 title "
