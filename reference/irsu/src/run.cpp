@@ -47,14 +47,15 @@ capture::Bytes frame(const SentCpm& c, const IrsuOptions& o) {
   return capture::its_frame(spec);
 }
 
-nlohmann::json to_json(const Metrics& m, const scene::Scenario& sc, const IrsuOptions& o, std::size_t steps) {
+nlohmann::json to_json(const Metrics& m, const MetricsOptions& mo, const scene::Scenario& sc, const IrsuOptions& o,
+                       std::size_t steps) {
   nlohmann::json j;
   j["scenario"] = sc.name;
   j["seed"] = sc.seed;
   j["cpm_version"] = o.cpm_version;
   j["steps"] = steps;
   j["step_s"] = o.step_s;
-  j["ground_truth"] = {{"rate_hz", 1.0}, {"rtk_sigma_m", 0.014}, {"gate_m", 1.5}};
+  j["ground_truth"] = {{"rate_hz", 1.0 / mo.sample_period_s}, {"rtk_sigma_m", mo.rtk_sigma_m}, {"gate_m", mo.gate_m}};
   j["position_rmse_m"] = m.rmse_m;
   j["mean_nees"] = m.mean_nees;
   j["samples"] = m.samples;
@@ -163,7 +164,7 @@ RunSummary run(const scene::Scenario& scenario, const RunOptions& options) {
   st.write("truth.csv", truth);
   st.write("detections.csv", detections);
   st.write("tracks.csv", tracks);
-  st.write("metrics.json", to_json(m, scenario, io, steps).dump(2) + "\n");
+  st.write("metrics.json", to_json(m, mo, scenario, io, steps).dump(2) + "\n");
 
   if (options.figures) {
     // Bird's-eye view: buildings, the cameras' fields of view, truth lines, tracks by label.
