@@ -546,6 +546,18 @@ cpm::v2::Shape gen_shape_v2() {
   }
 }
 
+/// The shape with its centre lowered so that v1, which raises it by half the height, can still
+/// hold it (TEST AnAreaTheTargetCannotHoldLeavesItsSensorOutWithTheReason drops the others).
+cpm::v2::Shape fit_v1_half_height(cpm::v2::Shape shape) {
+  auto fit = [](auto& s, auto& centre) {
+    if (s.height && centre && centre->zCoordinate)
+      centre->zCoordinate = std::min(*centre->zCoordinate, 32767 - *s.height * 5);
+  };
+  if (auto* e = std::get_if<cpm::v2::EllipticalShape>(&shape)) fit(*e, e->shapeReferencePoint);
+  if (auto* r = std::get_if<cpm::v2::RectangularShape>(&shape)) fit(*r, r->centerPoint);
+  return shape;
+}
+
 /// A message of the model's values, of an RSU or of a vehicle heading East (its frame is then
 /// East/North, so the rotation changes no covariance).
 template <class C>
@@ -711,7 +723,7 @@ RC_GTEST_PROP(TranslateProperties, V2ShapesTrailersAndMapPositionsSurviveV1, ())
     cpm::v2::SensorInformation s;
     s.sensorId = 10 + k;
     s.sensorType = 1;
-    s.perceptionRegionShape = gen_shape_v2();
+    s.perceptionRegionShape = fit_v1_half_height(gen_shape_v2());
     s.shadowingApplies = true;
     si->push_back(s);
   }
@@ -848,6 +860,22 @@ TEST(Translate, AnAreaTheTargetCannotHoldLeavesItsSensorOutWithTheReason) {
                                         "v2's CartesianCoordinate range (its outOfRange code)"),
             std::string::npos)
       << losses_text(r2.losses);
+}
+
+TEST(Translate, AV2AreaV1CannotRaiseByHalfItsHeightIsLeftOut) {
+  // v1 keeps half the height about a centre raised by it: 300 m + 50 m is beyond its +-327.68 m.
+  auto m = base_v2(false);
+  for (auto& c : m.payload.cpmContainers)
+    if (auto* si = std::get_if<cpm::v2::SensorInformationContainer>(&c.containerData))
+      si->push_back(
+          {9, 2, cpm::v2::RectangularShape{cpm::v2::CartesianPosition3d{0, 0, 30000}, 50, 50, {}, 1000}, {}, true});
+  auto r = translate(m, {.to_version = 1, .timestamp_ms = kTime});
+  ASSERT_TRUE(r.message);
+  EXPECT_NE(losses_text(r.losses).find("containerData[1]: dropped: left out of CPM v1: the area's centre, raised by "
+                                       "half its height, is beyond CPM v1's Offset-B16 (+-327.68 m)"),
+            std::string::npos)
+      << losses_text(r.losses);
+  EXPECT_EQ(cpm::view(*r.message).sensors.size(), 1u);
 }
 
 TEST(Translate, AV1LanePositionWithoutALaneIsReported) {
