@@ -32,6 +32,8 @@ class Grid {
   void set(int i, int j, std::uint8_t cost) {
     if (inside(i, j)) cells_[index(i, j)] = cost;
   }
+  /// Every cell to `cost` (a cost map refilled at 10 Hz keeps its storage).
+  void fill(std::uint8_t cost) { cells_.assign(cells_.size(), cost); }
   /// The cost of the cell holding the point (x, y) of the grid frame.
   std::uint8_t cost_at(double x, double y) const;
   const std::vector<std::uint8_t>& cells() const { return cells_; }
