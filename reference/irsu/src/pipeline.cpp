@@ -1,6 +1,7 @@
 #include "cpm/reference/irsu/pipeline.hpp"
 
 #include <cmath>
+#include <numbers>
 #include <stdexcept>
 #include <string>
 
@@ -87,20 +88,45 @@ Irsu::Irsu(scene::Scenario scenario, IrsuOptions options)
 
 bool Irsu::done() const { return static_cast<double>(k_) * options_.step_s > scenario_.duration_s + 1e-9; }
 
-Step Irsu::step() {
+Step Irsu::step(const std::vector<Actor>& actors) {
   Step s;
   s.t_s = static_cast<double>(k_) * options_.step_s;
-  for (std::size_t i = 0; i < scenario_.road_users.size(); ++i) {
-    const auto& u = scenario_.road_users[i];
+  // The sensors see a scene of trajectories: an actor becomes a road user that starts now where
+  // it is, heading its way (its path's first segment is all the sensors look at).
+  const scene::Scenario* world = &scenario_;
+  scene::Scenario with_actors;
+  if (!actors.empty()) {
+    with_actors = scenario_;
+    for (const auto& a : actors) {
+      scene::RoadUser u;
+      u.name = "actor";
+      u.kind = a.kind;
+      u.length_m = a.length_m, u.width_m = a.width_m, u.height_m = a.height_m;
+      u.start_s = s.t_s;
+      const double h = a.heading_deg * std::numbers::pi / 180;
+      const scene::Vec2 p{a.position_m.x(), a.position_m.y()};
+      const double v = std::max(a.speed_mps, 1e-3);
+      u.trajectory = scene::Trajectory({{p, v}, {{p.x + std::cos(h), p.y + std::sin(h)}, v}}, false);
+      with_actors.road_users.push_back(std::move(u));
+    }
+    world = &with_actors;
+  }
+  for (std::size_t i = 0; i < world->road_users.size(); ++i) {
+    const auto& u = world->road_users[i];
     const auto st = u.at(s.t_s);
     if (!st.present) continue;
-    s.truth.push_back(
-        {static_cast<int>(i), u.kind, {st.position_m.x, st.position_m.y}, {st.velocity_mps.x, st.velocity_mps.y}});
+    Eigen::Vector2d v(st.velocity_mps.x, st.velocity_mps.y);
+    if (i >= scenario_.road_users.size()) {  // the actor's own speed, not the placeholder's
+      const auto& a = actors[i - scenario_.road_users.size()];
+      v = a.speed_mps * Eigen::Vector2d(std::cos(a.heading_deg * std::numbers::pi / 180),
+                                        std::sin(a.heading_deg * std::numbers::pi / 180));
+    }
+    s.truth.push_back({static_cast<int>(i), u.kind, {st.position_m.x, st.position_m.y}, v});
   }
 
-  s.scan = sensors::scan(scenario_, s.t_s, options_.rig.lidar, rng_);
+  s.scan = sensors::scan(*world, s.t_s, options_.rig.lidar, rng_);
   for (const auto& cam : options_.rig.cameras)
-    s.boxes.push_back(sensors::detect(scenario_, s.t_s, cam, options_.rig.classifier, rng_));
+    s.boxes.push_back(sensors::detect(*world, s.t_s, cam, options_.rig.classifier, rng_));
   s.detector = detect(s.scan, s.boxes, options_.rig, options_.detector);
 
   std::vector<ClassifiedMeasurement> z;

@@ -135,3 +135,29 @@ TEST(PipelineOptions, AVersionOtherThanOneOrTwoIsRefused) {
   o.step_s = 0;
   EXPECT_THROW({ Irsu irsu(walker(10, 1), o); }, std::invalid_argument);
 }
+
+TEST(Pipeline, AnActorOutsideTheScenarioIsSensedTrackedAndInTheTruth) {
+  // The CAV: a car driven by its own planner, 16 m east of the IRSU going north at 2 m/s.
+  Irsu irsu(walker(-12, 4), {});
+  Actor cav;
+  cav.position_m = {16, -6};
+  cav.heading_deg = 90;
+  cav.speed_mps = 2;
+  int tracked = 0;
+  while (!irsu.done()) {
+    const Step s = irsu.step({cav});
+    ASSERT_EQ(s.truth.size(), 2u);
+    EXPECT_EQ(s.truth[1].road_user, 1);
+    EXPECT_EQ(s.truth[1].kind, scene::Kind::car);
+    EXPECT_NEAR((s.truth[1].position_m - cav.position_m).norm(), 0, 1e-9);
+    EXPECT_NEAR(s.truth[1].velocity_mps.y(), 2, 1e-9);
+    for (const auto& t : s.tracks)
+      if (t.kind == scene::Kind::car && (t.state.head<2>() - cav.position_m).norm() < 1.0) ++tracked;
+    cav.position_m.y() += 0.2;
+  }
+  EXPECT_GE(tracked, 30);  // of 41 steps: tracked from its first second on
+  // Without the actor the scene holds no car.
+  Irsu alone(walker(-12, 4), {});
+  while (!alone.done())
+    for (const auto& t : alone.step().tracks) EXPECT_NE(t.kind, scene::Kind::car);
+}

@@ -86,6 +86,16 @@ struct Step {
   std::vector<SentCpm> cpms;
 };
 
+/// A road user whose motion the scenario does not hold, e.g. the CAV, driven by its own
+/// planner: where it is at this step. The IRSU senses it as it senses the scenario's.
+struct Actor {
+  scene::Kind kind = scene::Kind::car;
+  double length_m = 4.5, width_m = 1.8, height_m = 1.5;
+  Eigen::Vector2d position_m = Eigen::Vector2d::Zero();  ///< its footprint's centre
+  double heading_deg = 0;                                ///< from the x axis, counter-clockwise
+  double speed_mps = 0;
+};
+
 class Irsu {
  public:
   /// Throws std::invalid_argument for options that cannot run (a version other than 1 or 2, a
@@ -93,8 +103,9 @@ class Irsu {
   Irsu(scene::Scenario scenario, IrsuOptions options = {});
   /// Whether the scenario's duration has been stepped through.
   bool done() const;
-  /// The next 100 ms step (the first at t = 0).
-  Step step();
+  /// The next 100 ms step (the first at t = 0), with `actors` in the scene besides the
+  /// scenario's road users (their TruthState::road_user: scenario's count + their index).
+  Step step(const std::vector<Actor>& actors = {});
   const scene::Scenario& scenario() const { return scenario_; }
   const IrsuOptions& options() const { return options_; }
 
