@@ -34,11 +34,12 @@ struct HybridAStarOptions {
 
 struct Plan {
   bool found = false;
-  std::vector<Pose2> path;  ///< start .. goal, about one cell apart; empty when not found
+  std::vector<Pose2> path;      ///< start .. goal, about one cell apart; empty when not found
   std::vector<bool> reversing;  ///< per pose: driven backwards to reach it
   int expansions = 0;
   double length_m = 0;
-  std::string failure;  ///< when not found: "start is in collision", "goal is in collision", "no path within 100000 expansions", ...
+  std::string
+      failure;  ///< when not found: "start is in collision", "goal is in collision", "no path within 100000 expansions", ...
 };
 
 class HybridAStar {
