@@ -4,7 +4,7 @@
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_path(NANOFLANN_INCLUDE_DIR nanoflann.hpp REQUIRED)  # libnanoflann-dev: header-only
 cpm_add_library(irsu SOURCES src/ground_removal.cpp src/clustering.cpp src/projection.cpp src/fusion.cpp
-                             src/detector.cpp src/pipeline.cpp src/metrics.cpp src/run.cpp)
+                             src/detector.cpp src/pipeline.cpp src/metrics.cpp src/radio.cpp src/run.cpp)
 target_include_directories(cpm_irsu PRIVATE ${NANOFLANN_INCLUDE_DIR})
 find_package(nlohmann_json 3.10 REQUIRED)
 target_link_libraries(cpm_irsu PRIVATE cpm_output nlohmann_json::nlohmann_json)  # run.cpp: the files of a run

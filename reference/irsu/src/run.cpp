@@ -6,10 +6,10 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "cpm/capture/its_frame.hpp"
 #include "cpm/capture/pcap_writer.hpp"
 #include "cpm/output/gnuplot.hpp"
 #include "cpm/output/staged_directory.hpp"
+#include "cpm/reference/irsu/radio.hpp"
 
 namespace cpm::reference::irsu {
 
@@ -22,30 +22,6 @@ std::string format(const char* fmt, auto... args) {
 }
 
 const char* kind_name(scene::Kind k) { return scene::to_string(k).data(); }
-
-capture::Timestamp timestamp(double unix_s) {
-  capture::Timestamp t;
-  t.seconds = static_cast<std::int64_t>(std::floor(unix_s));
-  auto ns = std::llround((unix_s - std::floor(unix_s)) * 1e9);
-  if (ns >= 1'000'000'000) t.seconds += 1, ns -= 1'000'000'000;
-  t.nanoseconds = static_cast<std::uint32_t>(ns);
-  return t;
-}
-
-/// The radio frame of a CPM the IRSU sends: GN single-hop broadcast from a roadside unit at its
-/// surveyed position.
-capture::Bytes frame(const SentCpm& c, const IrsuOptions& o) {
-  capture::FrameSpec spec;
-  spec.source.station_type = 15;
-  for (int i = 0; i < 4; ++i) spec.source.mid[2 + i] = static_cast<std::uint8_t>(o.station_id >> (8 * (3 - i)));
-  spec.source.mid[0] = 0x02;  // locally administered
-  spec.gn_timestamp = static_cast<std::uint32_t>(c.reference_its_ms & 0xffffffff);
-  spec.latitude = static_cast<std::int32_t>(std::llround(o.latitude_deg * 1e7));
-  spec.longitude = static_cast<std::int32_t>(std::llround(o.longitude_deg * 1e7));
-  spec.position_accurate = true;
-  spec.payload = c.uper;
-  return capture::its_frame(spec);
-}
 
 nlohmann::json to_json(const Metrics& m, const MetricsOptions& mo, const scene::Scenario& sc, const IrsuOptions& o,
                        std::size_t steps) {
@@ -146,9 +122,9 @@ RunSummary run(const scene::Scenario& scenario, const RunOptions& options) {
                        kind_name(t.kind), t.state(0), t.state(1), t.position_covariance(0, 0),
                        t.position_covariance(0, 1), t.position_covariance(1, 1));
     for (const auto& c : s.cpms) {
-      const auto f = frame(c, io);
+      const auto f = radio_frame(c, io);
       if (f.empty()) throw std::runtime_error("irsu: a CPM too large for one frame");
-      if (auto w = writer.write(timestamp(c.capture_unix_s), f); !w)
+      if (auto w = writer.write(capture_timestamp(c.capture_unix_s), f); !w)
         throw std::runtime_error("irsu: cpm.pcap: " + w.error);
     }
     if (!shown && s.t_s >= scenario.duration_s / 2) {

@@ -1,0 +1,209 @@
+// The CAV's perception from the IRSU's CPMs, end to end: accuracy in the global frame, the
+// CAV's localisation in the covariance, its own footprint, coasting without CPMs.
+#include "cpm/reference/cav/perception.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+
+#include "chain.hpp"
+#include "scenarios.hpp"
+
+using namespace cpm::reference;
+using namespace cpm::reference::cav;
+using namespace cpm::reference::cav::test;
+
+namespace {
+
+scene::Scenario figure_eight(double seconds) {
+  auto sc = bundled("carpark-figure-eight");
+  sc.duration_s = seconds;
+  return sc;
+}
+
+/// Mean of the walker's track position covariance trace over steps in [from, to).
+double mean_trace(const std::vector<ChainStep>& run, double from, double to) {
+  double sum = 0;
+  int n = 0;
+  for (const auto& s : run) {
+    if (s.t_s < from - 1e-9 || s.t_s >= to - 1e-9 || s.truth.empty()) continue;
+    if (const Track* t = nearest(s.perception, RoadUserClass::pedestrian, s.truth[0].position_m, 1.5)) {
+      sum += t->cov.topLeftCorner<2, 2>().trace();
+      ++n;
+    }
+  }
+  EXPECT_GT(n, 0);
+  return sum / std::max(1, n);
+}
+
+}  // namespace
+
+class WalkerTrack : public ::testing::TestWithParam<int> {};
+
+// The figure-eight's walker, 20 s, CPM v1 and v2: one pedestrian track at the truth.
+TEST_P(WalkerTrack, LandsAtTheTruthInTheGlobalFrame) {
+  ChainOptions o;
+  o.cpm_version = GetParam();
+  const auto run = run_chain(figure_eight(20), o);
+  double sum2 = 0;
+  int n = 0, steps = 0, with_false = 0;
+  std::set<std::uint64_t> labels;
+  for (const auto& s : run) {
+    if (s.t_s < 2.0) continue;  // the IRSU confirms, then broadcasts, then the CAV's filter births
+    ++steps;
+    const Track* t = nearest(s.perception, RoadUserClass::pedestrian, s.truth[0].position_m, 1.5);
+    if (t) {
+      sum2 += (t->state.head<2>() - s.truth[0].position_m).squaredNorm();
+      ++n;
+      labels.insert(t->label);
+    }
+    if (s.perception.tracks.size() > (t ? 1u : 0u)) ++with_false;
+  }
+  const double rmse = std::sqrt(sum2 / std::max(1, n));
+  std::printf("v%d: walker tracked %d of %d steps, RMSE %.3f m, %zu label(s), %d steps with another track\n",
+              GetParam(), n, steps, rmse, labels.size(), with_false);
+  RecordProperty("rmse_mm", static_cast<int>(rmse * 1000));
+  EXPECT_GE(n, steps * 95 / 100);
+  EXPECT_LT(rmse, 0.3);
+  EXPECT_LE(labels.size(), 2u);
+  EXPECT_LE(with_false, steps / 20);
+}
+
+INSTANTIATE_TEST_SUITE_P(Versions, WalkerTrack, ::testing::Values(1, 2),
+                         [](const auto& i) { return "v" + std::to_string(i.param); });
+
+// The same run (same seeds) with a good and a poor localisation: the poor one's pose
+// uncertainty (rotated over the 15 m to the walker by its heading sigma) is in the track.
+TEST(Perception, AWorseLocalisationGivesALargerCovariance) {
+  ChainOptions good, poor;
+  good.localisation.correction_period_s = poor.localisation.correction_period_s = 1.0;
+  poor.localisation.sigma_corrected_m = 0.5;
+  poor.localisation.sigma_corrected_heading_deg = 2.0;
+  const auto a = run_chain(figure_eight(8), good), b = run_chain(figure_eight(8), poor);
+  const double ta = mean_trace(a, 3, 8), tb = mean_trace(b, 3, 8);
+  std::printf("walker track position variance (trace): %.4f m^2 good, %.4f m^2 poor localisation\n", ta, tb);
+  EXPECT_GT(tb, 2 * ta);
+}
+
+// No correction for 10 s with a fast-growing error, then one: the measurements' covariance
+// drops at once, the track's within a second.
+TEST(Perception, ACorrectionShrinksTheCovariance) {
+  ChainOptions o;
+  o.localisation.correction_period_s = 0;
+  o.localisation.correction_times_s = {10.0};
+  o.localisation.position_random_walk_m_per_sqrt_s = 0.3;
+  o.localisation.heading_random_walk_deg_per_sqrt_s = 1.0;
+  const auto run = run_chain(figure_eight(12), o);
+  auto measurement_trace = [&](double t) {
+    for (const auto& s : run)
+      if (std::abs(s.t_s - t) < 1e-6)
+        for (const auto& m : s.perception.measurements)
+          if (m.cls == RoadUserClass::pedestrian) return m.cov.trace();
+    return -1.0;
+  };
+  // The last step before the correction and the first after it that carry the walker.
+  double before = -1, after = -1;
+  for (int k = 99; k > 80 && before < 0; --k) before = measurement_trace(k * 0.1);
+  for (int k = 100; k < 110 && after < 0; ++k) after = measurement_trace(k * 0.1);
+  ASSERT_GT(before, 0);
+  ASSERT_GT(after, 0);
+  const double track_before = mean_trace(run, 9.5, 10.0), track_after = mean_trace(run, 11.0, 12.0);
+  std::printf("measurement variance %.4f -> %.4f m^2, track %.4f -> %.4f m^2 at the correction\n", before, after,
+              track_before, track_after);
+  EXPECT_LT(after, before / 3);
+  EXPECT_LT(track_after, track_before / 2);
+}
+
+namespace {
+
+/// A hand-made RSU reception at the local origin: objects East/North of it.
+Reception rsu_reception(double its_s, std::vector<std::pair<Eigen::Vector2d, RoadUserClass>> objects) {
+  Reception r;
+  r.version = 2;
+  r.station_id = 7;
+  r.station = cpm::OriginatingStation::rsu;
+  r.sensing = make_pose(0, 0, 0, 0.01, 0.001);
+  r.reference_time_s = its_s;
+  int id = 1;
+  for (const auto& [p, cls] : objects) {
+    ReceivedObject o;
+    o.id = id++;
+    o.cls = cls;
+    o.classified = true;
+    o.pose = make_pose(p.x(), p.y(), 0, 0.1, 180);
+    o.velocity_known = true;
+    o.velocity_cov = Eigen::Matrix2d::Identity() * 0.01;
+    r.objects.push_back(o);
+  }
+  return r;
+}
+
+}  // namespace
+
+// The IRSU reports the CAV (a car at the CAV's position) and its driver beside it (a
+// pedestrian within the margin); both are dropped, the walker 10 m ahead is tracked.
+TEST(Perception, ObjectsOnTheCavItselfAreRemoved) {
+  const PerceptionOptions po;
+  Perception p(po);
+  const Pose cav = make_pose(20, 5, 90, 0.1, 0.5);  // facing north
+  for (int k = 0; k < 20; ++k) {
+    const double t = k * 0.1;
+    const auto r = rsu_reception(po.its_time_at_zero_s + t, {{{20.1, 5.2}, RoadUserClass::vehicle},
+                                                             {{21.2, 4.0}, RoadUserClass::pedestrian},
+                                                             {{20, 15}, RoadUserClass::pedestrian}});
+    const auto s = p.step(t, std::span(&r, 1), cav, Footprint{4.5, 1.8, 0});
+    ASSERT_EQ(s.measurements.size(), 3u);
+    EXPECT_TRUE(s.measurements[0].own);
+    EXPECT_TRUE(s.measurements[1].own);  // 1.2 m to the right: inside the 0.9 m half-width + 0.5 m
+    EXPECT_FALSE(s.measurements[2].own);
+    // The walker ahead is 10 m forward in the CAV's frame (x forward).
+    EXPECT_NEAR(s.measurements[2].in_cav_frame.x(), 10, 0.05);
+    EXPECT_NEAR(s.measurements[2].in_cav_frame.y(), 0, 0.05);
+    if (k < 3) continue;
+    ASSERT_EQ(s.tracks.size(), 1u) << "t " << t;
+    EXPECT_EQ(s.tracks[0].cls, RoadUserClass::pedestrian);
+    EXPECT_NEAR(s.tracks[0].state(1), 15, 0.1);
+  }
+}
+
+// Tracks coast on their prediction without CPMs, then die; labels stay unique over classes.
+TEST(Perception, WithoutReceptionsTracksCoastThenDie) {
+  const PerceptionOptions po;
+  Perception p(po);
+  const Pose cav = make_pose(0, 0, 0, 0.1, 0.5);
+  int k = 0;
+  for (; k < 10; ++k) {
+    const double t = k * 0.1;
+    auto r = rsu_reception(po.its_time_at_zero_s + t,
+                           {{{10 + 1.0 * t, 0}, RoadUserClass::pedestrian}, {{0, 10}, RoadUserClass::vehicle}});
+    r.objects[0].velocity_mps << 1.0, 0;
+    const auto s = p.step(t, std::span(&r, 1), cav);
+    if (k >= 3) {
+      ASSERT_EQ(s.tracks.size(), 2u);
+      EXPECT_NE(s.tracks[0].label, s.tracks[1].label);  // both filters' first label is 1
+    }
+  }
+  int coasting = 0, last_with_tracks = 0;
+  double last_x = 0;
+  for (; k < 40; ++k) {
+    const auto s = p.step(k * 0.1, {}, cav);
+    for (const auto& t : s.tracks) {
+      if (t.coasted) ++coasting;
+      if (t.cls == RoadUserClass::pedestrian) last_x = t.state(0);
+    }
+    if (!s.tracks.empty()) last_with_tracks = k;
+  }
+  std::printf("coasting reports %d, last track at step %d, walker predicted to x %.2f\n", coasting, last_with_tracks,
+              last_x);
+  EXPECT_GT(coasting, 10);
+  EXPECT_LT(last_with_tracks, 30);  // dead within 2 s
+  EXPECT_GT(last_x, 11.2);          // predicted on along its velocity
+}
+
+TEST(Perception, RefusesAStepThatIsNotTheFiltersPeriod) {
+  PerceptionOptions po;
+  po.step_s = 0.05;
+  EXPECT_THROW(Perception{po}, std::invalid_argument);
+}
