@@ -2,8 +2,9 @@
 # a Lanelet2 map, the CAV), and the closed loop of IRSU, V2X link, CAV perception, cost map, hybrid
 # A* and control.
 find_package(nlohmann_json 3.10 REQUIRED)
-cpm_add_library(scenario SOURCES src/definition.cpp)
-target_link_libraries(cpm_scenario PUBLIC cpm_scene cpm_map PRIVATE nlohmann_json::nlohmann_json)
+cpm_add_library(scenario SOURCES src/definition.cpp src/runner.cpp src/run.cpp)
+target_link_libraries(cpm_scenario PUBLIC cpm_scene cpm_map cpm_cav cpm_control nlohmann_json::nlohmann_json
+                           PRIVATE cpm_costmap cpm_planning cpm_irsu cpm_output)
 
 if(CPM_BUILD_TESTS)
   add_executable(cpm_scenario_tests test/definition_test.cpp)

@@ -1,7 +1,9 @@
 find_package(CLI11 REQUIRED)
 add_executable(cpm-reference main.cpp)
-target_link_libraries(cpm-reference PRIVATE cpm_transform_study cpm_tracking cpm_irsu cpm_scene cpm_tools_common
-                                            CLI11::CLI11)
+target_link_libraries(cpm-reference PRIVATE cpm_transform_study cpm_tracking cpm_irsu cpm_scene cpm_scenario
+                                            cpm_tools_common CLI11::CLI11)
+# The bundled CAV scenarios (`cpm-reference scenario --list`).
+target_compile_definitions(cpm-reference PRIVATE CPM_CAV_SCENARIOS_DIR="${PROJECT_SOURCE_DIR}/reference/scenario/scenarios")
 target_compile_options(cpm-reference PRIVATE -Wall -Wextra)
 install(TARGETS cpm-reference)
 if(CPM_BUILD_TESTS)

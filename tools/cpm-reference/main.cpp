@@ -8,6 +8,7 @@
 
 #include "cli.hpp"
 #include "cpm/reference/irsu/run.hpp"
+#include "cpm/reference/scenario/run.hpp"
 #include "cpm/reference/scene.hpp"
 #include "cpm/reference/track_study.hpp"
 #include "io.hpp"
@@ -108,8 +109,29 @@ int main(int argc, char** argv) {
   ir->add_flag("--no-figures", irsu_no_figures, "Do not draw the figures (no gnuplot needed)");
   ir->add_option("--gnuplot", irsu_gnuplot, "The gnuplot program")->capture_default_str();
 
+  auto* sc = app.add_subcommand(
+      "scenario",
+      "A reference CAV scenario (reference/scenario/README.md): the IRSU senses the scene and broadcasts CPMs,\n"
+      "the CAV receives them over an emulated V2X link, tracks and predicts the road users, and plans (cost map,\n"
+      "hybrid A*) and drives. NAME is a bundled scenario (--list) or a scenario file. Writes into DIR\n"
+      "trajectories.csv (t,actor,x,y,heading_deg,speed), cav_tracks.csv (t,label,class,x,y,cov_xx,cov_xy,cov_yy),\n"
+      "scene.json, metrics.json, cpm.pcap and the figures fig-birdseye.png, fig-costmap.png, fig-speed.png; x East,\n"
+      "y North in metres from the IRSU. A scenario that is not valid: exit 2, naming the member.");
+  std::string scenario_name, scenario_output, scenario_gnuplot = "gnuplot";
+  std::uint64_t scenario_seed = 0;
+  bool scenario_list = false, scenario_no_figures = false;
+  sc->add_option("NAME", scenario_name, "A bundled scenario's name, or a scenario file (.json)");
+  sc->add_flag("--list", scenario_list, "List the bundled scenarios and exit");
+  sc->add_option("--seed", scenario_seed, "Added to every noise's seed: another draw, the same scenario")
+      ->capture_default_str();
+  sc->add_option("--output", scenario_output, "Directory for the outputs (created if missing)")->type_name("DIR");
+  sc->add_flag("--no-figures", scenario_no_figures, "Do not draw the figures (no gnuplot needed)");
+  sc->add_option("--gnuplot", scenario_gnuplot, "The gnuplot program")->capture_default_str();
+
   try {
     app.parse(argc, argv);
+    if (*sc && !scenario_list && (scenario_name.empty() || scenario_output.empty()))
+      throw CLI::RequiredError(scenario_name.empty() ? "NAME" : "--output");
   } catch (const CLI::ParseError& e) {
     int rc = app.exit(e);
     return rc == 0 ? kOk : kUsage;
@@ -141,6 +163,34 @@ int main(int argc, char** argv) {
                    "(%d missed), mean NEES %.2f\n",
                    parsed.scenario->name.c_str(), irsu_version, r.steps, m.cpms, m.rmse_m, m.samples - m.missed,
                    m.missed, m.mean_nees);
+      for (const auto& f : r.files) std::printf("%s\n", f.string().c_str());
+    } else if (*sc) {
+      namespace scn = cpm::reference::scenario;
+      if (scenario_list) {
+        std::string list;
+        for (const auto& b : scn::bundled(CPM_CAV_SCENARIOS_DIR)) list += b.name + "  " + b.summary + "\n";
+        std::string err;
+        if (!write_stdout(list, err)) throw std::runtime_error(err.empty() ? "standard output" : err);
+        return kOk;
+      }
+      // A name without a folder or an extension is a bundled scenario.
+      const bool bundled_name = scenario_name.find('/') == std::string::npos &&
+                                std::filesystem::path(scenario_name).extension() != ".json";
+      const std::string file =
+          bundled_name ? std::string(CPM_CAV_SCENARIOS_DIR) + "/" + scenario_name + ".json" : scenario_name;
+      if (bundled_name && !std::filesystem::exists(file))
+        throw std::runtime_error("scenario \"" + scenario_name + "\" is not bundled (--list names them)");
+      auto parsed = scn::load(file);
+      if (!parsed) throw std::runtime_error((bundled_name ? scenario_name : file) + ": " + parsed.error->to_string());
+      scn::RunOptions ro;
+      ro.seed = scenario_seed;
+      ro.output = scenario_output;
+      ro.figures = !scenario_no_figures;
+      ro.gnuplot = scenario_gnuplot;
+      const auto r = scn::run(*parsed.definition, ro);
+      std::fprintf(stderr, "cpm-reference scenario: %s, seed %llu: %zu steps, %zu CPMs on the air\n",
+                   parsed.definition->name.c_str(), static_cast<unsigned long long>(scenario_seed), r.steps,
+                   r.metrics["v2x"]["cpms_on_air"].get<std::size_t>());
       for (const auto& f : r.files) std::printf("%s\n", f.string().c_str());
     } else if (*tr) {
       to.output = track_output;

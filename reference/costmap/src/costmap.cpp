@@ -157,10 +157,14 @@ void LocalCostmap::update(const Pose2& cav, const std::vector<Obstacle>& obstacl
   grid_.fill(Grid::kLethal);
   auto on_route = [&](const map::Lanelet& l) { return std::find(route_.begin(), route_.end(), l.id) != route_.end(); };
   // Off-route lanes first, so that the route wins where two lanelets share cells.
-  for (int pass = 0; pass < 2; ++pass)
-    for (const auto& l : map_.lanelets)
-      if (!l.crosswalk && on_route(l) == (pass == 1))
-        fill_polygon(l.outline(), pass == 1 ? 0 : options_.off_route_cost);
+  for (const auto& l : map_.lanelets)
+    if (!l.crosswalk && !on_route(l)) fill_polygon(l.outline(), options_.off_route_cost);
+  for (const auto& l : map_.lanelets)
+    if (!l.crosswalk && on_route(l)) {
+      fill_polygon(l.outline(), options_.lane_edge_cost);
+      fill_polygon(l.strip(0.6), options_.lane_edge_cost / 2);
+      fill_polygon(l.strip(0.3), 0);
+    }
   for (const auto& l : map_.lanelets) {
     if (l.crosswalk) continue;
     for (const auto* b : {&l.left, &l.right})

@@ -41,13 +41,16 @@ TEST(LocalCostmap, RoadLanesAndBordersFromTheMap) {
   c.update({20, -1.75, 0}, {});
   EXPECT_EQ(c.grid().width(), 300);
   EXPECT_EQ(c.grid().height(), 100);
-  EXPECT_EQ(at(c, 20, -1.75), 0);  // the route's lane
+  EXPECT_EQ(at(c, 20, -1.75), 0);  // the route's lane, on its centreline
   EXPECT_EQ(at(c, 60, -1.75), 0);
   EXPECT_EQ(at(c, 20, 1.75), 120);            // the opposite lane: passable at a cost
   EXPECT_EQ(at(c, 20, 0.1), 120);             // a dashed line is no wall
   EXPECT_EQ(at(c, 20, 6), Grid::kLethal);     // off the road
   EXPECT_EQ(at(c, 20, -2.5), Grid::kLethal);  // within 1.17 m of the road border
-  EXPECT_EQ(at(c, 20, -2.1), 0);              // 1.4 m from it
+  EXPECT_EQ(at(c, 20, -2.1), 0);              // 1.4 m from it, 20 % of the half width off the centre
+  EXPECT_EQ(at(c, 20, -1.75 + 0.45), 0);      // within 30 % of the centreline
+  EXPECT_EQ(at(c, 20, -1.75 + 0.7), 25);      // 40 %
+  EXPECT_EQ(at(c, 20, -0.5), 50);             // 70 % of the way to the dashed line
   EXPECT_EQ(at(c, 12, -1.75), 0);             // behind the CAV, inside the window
 }
 

@@ -98,6 +98,20 @@ Polyline Lanelet::centreline(double step_m) const {
   return out;
 }
 
+Polyline Lanelet::strip(double fraction, double step_m) const {
+  const double ll = length(left.points), lr = length(right.points);
+  const int n = std::max(2, static_cast<int>(std::ceil(std::max(ll, lr) / std::max(step_m, 1e-3))) + 1);
+  Polyline l, r;
+  for (int i = 0; i < n; ++i) {
+    const double f = static_cast<double>(i) / (n - 1);
+    const Point a = along(left.points, f * ll), b = along(right.points, f * lr), c = 0.5 * (a + b);
+    l.push_back(c + fraction * (a - c));
+    r.push_back(c + fraction * (b - c));
+  }
+  l.insert(l.end(), r.rbegin(), r.rend());
+  return l;
+}
+
 Polyline Lanelet::outline() const {
   Polyline out = left.points;
   out.insert(out.end(), right.points.rbegin(), right.points.rend());

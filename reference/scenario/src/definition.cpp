@@ -118,11 +118,13 @@ Cav cav(const json& j, const Definition& d) {
   if (j.contains("localisation")) {
     const json& l = j["localisation"];
     const std::string pl = "cav.localisation";
-    only(l, pl, {"sigma_corrected_m", "sigma_heading_deg", "growth_m_per_s", "corrections_s"});
+    only(l, pl,
+         {"sigma_corrected_m", "sigma_heading_deg", "random_walk_m_per_sqrt_s", "correction_period_s", "corrections_s"});
     auto& o = c.localisation;
     o.sigma_corrected_m = optional_number(l, pl, "sigma_corrected_m", o.sigma_corrected_m, 0, 100);
     o.sigma_heading_deg = optional_number(l, pl, "sigma_heading_deg", o.sigma_heading_deg, 0, 90);
-    o.growth_m_per_s = optional_number(l, pl, "growth_m_per_s", o.growth_m_per_s, 0, 100);
+    o.random_walk_m_per_sqrt_s = optional_number(l, pl, "random_walk_m_per_sqrt_s", o.random_walk_m_per_sqrt_s, 0, 100);
+    o.correction_period_s = optional_number(l, pl, "correction_period_s", o.correction_period_s, 0, 86400);
     if (l.contains("corrections_s")) {
       const json& t = l["corrections_s"];
       if (!t.is_array()) fail("cav.localisation.corrections_s", "must be a list of times in seconds");

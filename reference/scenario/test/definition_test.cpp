@@ -90,8 +90,8 @@ TEST(Definition, FaultsNameTheMember) {
   EXPECT_EQ(fault(with("/map", "\"nowhere.osm\"")), "scenario: map: cannot read \"nowhere.osm\"");
   EXPECT_EQ(fault(with("/cav/manual_road_user", "\"runner\"")),
             "scenario: cav.manual_road_user: \"runner\" is not a car");
-  EXPECT_EQ(fault(with("/cav/localisation/growth_m_per_s", "-1")),
-            "scenario: cav.localisation.growth_m_per_s: must be >= 0 and <= 100");
+  EXPECT_EQ(fault(with("/cav/localisation/random_walk_m_per_sqrt_s", "-1")),
+            "scenario: cav.localisation.random_walk_m_per_sqrt_s: must be >= 0 and <= 100");
   EXPECT_EQ(fault(with("/cpm_version", "3")), "scenario: cpm_version: must be 1 or 2");
   EXPECT_EQ(fault(with("/cav/goal_m", "")), "scenario: cav.goal_m: missing");
   const auto bad_map =

@@ -24,6 +24,10 @@ struct CostmapOptions {
   double inflation_radius_m = 1.17;
   /// Lanes of the map off the CAV's route (the opposite lane): passable, at this cost.
   std::uint8_t off_route_cost = 120;
+  /// In the route's lanes, a cost rising toward the bounds: free within 30 % of the half width of
+  /// the centreline, `lane_edge_cost / 2` to 60 %, `lane_edge_cost` beyond. It draws a CAV that
+  /// passed something back onto the centreline instead of leaving it wherever the lane is free.
+  std::uint8_t lane_edge_cost = 50;
   /// Road users: their ellipse at this probability (2-D chi-square), then `clearance_m` more
   /// (lethal), then a cost falling from `near_cost` to 0 over `soft_m`.
   double confidence = 0.95;

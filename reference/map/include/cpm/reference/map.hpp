@@ -46,6 +46,9 @@ struct Lanelet {
   Polyline centreline(double step_m = 1.0) const;
   /// The area between the bounds: left as it goes, right back.
   Polyline outline() const;
+  /// The strip about the centreline reaching `fraction` of the way to each bound (1: outline()'s
+  /// area, resampled as centreline(step_m) is).
+  Polyline strip(double fraction, double step_m = 1.0) const;
   bool contains(const Point& p) const;
 };
 

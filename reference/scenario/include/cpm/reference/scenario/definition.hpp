@@ -22,12 +22,13 @@ struct V2x {
   double loss_probability = 0;
 };
 
-/// The CAV's localisation error model (reference/cav): its standard deviation right after a
-/// correction, how fast it grows between corrections, and when corrections come.
+/// The CAV's localisation error model (reference/cav/localisation.hpp): its standard deviation
+/// right after a correction, its random walk between corrections, and when corrections come.
 struct Localisation {
   double sigma_corrected_m = 0.1;
   double sigma_heading_deg = 0.5;
-  double growth_m_per_s = 0.05;
+  double random_walk_m_per_sqrt_s = 0.1;
+  double correction_period_s = 10;  ///< 0: only at `corrections_s`
   std::vector<double> corrections_s;
 };
 
