@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <ctime>
 #include <vector>
 
 #include "cpm/reference/planning/hybrid_astar.hpp"
@@ -44,6 +45,13 @@ Grid road() {
 
 Pose2 start_of(int k) { return {5 + 0.05 * k, kOwnLane + 0.1 * std::sin(0.3 * k), 0.02 * std::cos(0.7 * k)}; }
 
+// The wall clock counts the other jobs of a shared machine too; this thread's CPU time does not.
+double thread_cpu_ms() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return t.tv_sec * 1e3 + t.tv_nsec * 1e-6;
+}
+
 double percentile(std::vector<double> v, double q) {
   std::sort(v.begin(), v.end());
   return v[static_cast<std::size_t>(std::min<double>(v.size() - 1, std::ceil(q * v.size()) - 1))];
@@ -53,24 +61,27 @@ void replans(int n) {
   const Grid g = road();
   HybridAStar planner;
   planner.plan(g, start_of(0), kGoal);  // warm: the buffers
-  std::vector<double> ms, expansions;
+  std::vector<double> ms, cpu_ms, expansions;
   int failed = 0;
   double length = 0;
   for (int k = 0; k < n; ++k) {
+    const double c0 = thread_cpu_ms();
     const auto t0 = std::chrono::steady_clock::now();
     const Plan p = planner.plan(g, start_of(k), kGoal);
     const auto t1 = std::chrono::steady_clock::now();
+    cpu_ms.push_back(thread_cpu_ms() - c0);
     ms.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
     expansions.push_back(p.expansions);
     failed += !p.found;
     length += p.length_m;
   }
-  std::printf(
-      "replans %d (failed %d): median %.2f ms, p95 %.2f ms, max %.2f ms; expansions median %.0f, p95 %.0f, "
-      "max %.0f; mean length %.1f m\n",
-      n, failed, percentile(ms, 0.5), percentile(ms, 0.95), *std::max_element(ms.begin(), ms.end()),
-      percentile(expansions, 0.5), percentile(expansions, 0.95),
-      *std::max_element(expansions.begin(), expansions.end()), length / n);
+  std::printf("replans %d (failed %d), mean length %.1f m\n", n, failed, length / n);
+  std::printf("  wall ms:    median %.2f, p95 %.2f, max %.2f\n", percentile(ms, 0.5), percentile(ms, 0.95),
+              *std::max_element(ms.begin(), ms.end()));
+  std::printf("  cpu ms:     median %.2f, p95 %.2f, max %.2f\n", percentile(cpu_ms, 0.5), percentile(cpu_ms, 0.95),
+              *std::max_element(cpu_ms.begin(), cpu_ms.end()));
+  std::printf("  expansions: median %.0f, p95 %.0f, max %.0f\n", percentile(expansions, 0.5),
+              percentile(expansions, 0.95), *std::max_element(expansions.begin(), expansions.end()));
 }
 
 void BM_Replan(benchmark::State& state) {

@@ -82,7 +82,6 @@ struct HybridAStar::Impl {
   ob::ReedsSheppStateSpace reeds_shepp;
   ob::State* from;
   ob::State* to;
-  ob::State* at;
 
   // Per grid shape (width, height, resolution): the primitives and the state arrays.
   int width = 0, height = 0;
@@ -112,13 +111,11 @@ struct HybridAStar::Impl {
     ob::StateSpace& s = space();
     from = s.allocState();
     to = s.allocState();
-    at = s.allocState();
   }
   ~Impl() {
     ob::StateSpace& s = space();
     s.freeState(from);
     s.freeState(to);
-    s.freeState(at);
   }
   Impl(const Impl&) = delete;
   Impl& operator=(const Impl&) = delete;
@@ -129,10 +126,6 @@ struct HybridAStar::Impl {
     auto* se2 = s->as<ob::SE2StateSpace::StateType>();
     se2->setXY(p.x, p.y);
     se2->setYaw(p.yaw);
-  }
-  static Pose2 get(const ob::State* s) {
-    const auto* se2 = s->as<ob::SE2StateSpace::StateType>();
-    return {se2->getX(), se2->getY(), se2->getYaw()};
   }
 
   /// How many checks a motion of this length and curvature needs: the farthest circle travels
@@ -261,54 +254,72 @@ struct HybridAStar::Impl {
 
   /// The analytic curve from `a` to the goal into `curve` (without `a`, ending exactly on the
   /// goal), when every sample fits and none is costlier than the curve's two ends: the search
-  /// would otherwise take any free shortcut through a costly band.
+  /// would otherwise take any free shortcut through a costly band. OMPL gives the curve's words
+  /// (segment types and lengths); the samples are walked along them here, because OMPL's own
+  /// interpolate() allocates a state per call.
   bool analytic(const Grid& grid, const Pose2& a, const Pose2& goal, std::uint8_t goal_cost) {
     curve.clear();
     curve_reversing.clear();
     set(from, a);
     set(to, goal);
     const std::uint8_t limit = std::max(footprint_cost(grid, o.footprint, a), goal_cost);
-    double length;            // m
-    double segments[5] = {};  // signed, in turning radii
-    int nsegments;
-    ob::DubinsStateSpace::DubinsPath dp;
-    ob::ReedsSheppStateSpace::ReedsSheppPath rp;
+    const double rho = o.turning_radius_m, k = 1 / rho;
+    struct Segment {
+      double curvature, length;  // 1/m, m (< 0 backwards)
+    };
+    Segment segments[5];
+    int count = 0;
     if (o.reverse) {
-      rp = reeds_shepp.reedsShepp(from, to);
-      length = rp.length() * o.turning_radius_m;
-      nsegments = 5;
-      std::copy(rp.length_, rp.length_ + 5, segments);
+      const auto path = reeds_shepp.reedsShepp(from, to);
+      for (int q = 0; q < 5; ++q) {
+        const auto type = path.type_[q];
+        if (type == ob::ReedsSheppStateSpace::RS_NOP || path.length_[q] == 0) continue;
+        segments[count++] = {type == ob::ReedsSheppStateSpace::RS_LEFT    ? k
+                             : type == ob::ReedsSheppStateSpace::RS_RIGHT ? -k
+                                                                          : 0.0,
+                             path.length_[q] * rho};
+      }
     } else {
-      dp = dubins.dubins(from, to);
-      length = dp.length() * o.turning_radius_m;
-      nsegments = 3;
-      std::copy(dp.length_, dp.length_ + 3, segments);
+      const auto path = dubins.dubins(from, to);
+      for (int q = 0; q < 3; ++q) {
+        if (path.length_[q] == 0) continue;
+        const auto type = path.type_[q];
+        segments[count++] = {type == ob::DubinsStateSpace::DUBINS_LEFT    ? k
+                             : type == ob::DubinsStateSpace::DUBINS_RIGHT ? -k
+                                                                          : 0.0,
+                             path.length_[q] * rho};
+      }
     }
-    const int n = checks_for(length, 1 / o.turning_radius_m);
-    const double total = length / o.turning_radius_m;
-    for (int s = 1; s <= n; ++s) {
-      const double t = static_cast<double>(s) / n;
-      Pose2 p = goal;
-      if (s < n) {
-        bool first = false;  // the path is given: OMPL interpolates along it
-        if (o.reverse)
-          reeds_shepp.interpolate(from, to, t, first, rp, at);
-        else
-          dubins.interpolate(from, to, t, first, dp, at);
-        p = get(at);
+    double length = 0;
+    for (int q = 0; q < count; ++q) length += std::abs(segments[q].length);
+    const int n = checks_for(length, k);
+    // Walk the segments: `base` is the pose where segment q begins, `begin` its arc length.
+    Pose2 base = a;
+    int q = 0;
+    double begin = 0;
+    for (int sample = 1; sample <= n; ++sample) {
+      const double along = length * sample / n;
+      while (q + 1 < count && along > begin + std::abs(segments[q].length)) {
+        base = advance(base, segments[q].curvature, segments[q].length);
+        begin += std::abs(segments[q].length);
+        ++q;
       }
+      const bool backwards = count > 0 && segments[q].length < 0;
+      const Pose2 p =
+          sample == n ? goal : advance(base, segments[q].curvature, backwards ? begin - along : along - begin);
       if (footprint_cost(grid, o.footprint, p) > limit) return false;
-      // Which segment the sample is on: its sign is the direction (Dubins: always forward).
-      double along = t * total, sign = 1;
-      for (int k = 0; k < nsegments; ++k) {
-        sign = segments[k] < 0 ? -1 : 1;
-        along -= std::abs(segments[k]);
-        if (along <= 1e-9) break;
-      }
       curve.push_back(p);
-      curve_reversing.push_back(sign < 0);
+      curve_reversing.push_back(backwards);
     }
     return true;
+  }
+
+  /// The pose after a signed arc length on a circle of this curvature (0: a straight line).
+  static Pose2 advance(const Pose2& p, double curvature, double s) {
+    if (curvature == 0) return {p.x + s * std::cos(p.yaw), p.y + s * std::sin(p.yaw), p.yaw};
+    const double yaw = p.yaw + curvature * s;
+    return {p.x + (std::sin(yaw) - std::sin(p.yaw)) / curvature, p.y - (std::cos(yaw) - std::cos(p.yaw)) / curvature,
+            wrap_angle(yaw)};
   }
 
   Pose2 apply(const Node& n, const Pose2& body, double c, double s) const {
@@ -319,8 +330,13 @@ struct HybridAStar::Impl {
   void build(Plan& plan, int last, bool with_curve) {
     chain.clear();
     for (int k = last; k >= 0; k = nodes[k].parent) chain.push_back(k);
+    // Sized once: the path is the call's only allocation once the buffers are warm.
+    std::size_t size = 1 + (with_curve ? curve.size() : 0);
+    for (std::size_t k = 0; k + 1 < chain.size(); ++k) size += primitives[nodes[chain[k]].primitive].samples;
     plan.path.clear();
     plan.reversing.clear();
+    plan.path.reserve(size);
+    plan.reversing.reserve(size);
     const Node& start = nodes[chain.back()];
     plan.path.push_back({start.x, start.y, start.yaw});
     plan.reversing.push_back(false);

@@ -1,4 +1,6 @@
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #include "cpm/reference/planning/hybrid_astar.hpp"
@@ -6,6 +8,12 @@
 
 namespace cpm::reference::planning {
 namespace {
+
+// The descent ends when a pass moves no point by more than kConverged_m (far below a cell), or
+// when kStalledPasses passes in a row do not shrink the largest move: the cost term is a step at
+// every cell border, so points next to one chatter there instead of settling.
+constexpr double kConverged_m = 1e-5;
+constexpr int kStalledPasses = 10;
 
 double dot_heading(double dx, double dy, double yaw) { return dx * std::cos(yaw) + dy * std::sin(yaw); }
 
@@ -43,8 +51,10 @@ std::vector<Pose2> smooth(const std::vector<Pose2>& path, const Grid& grid, cons
 
   const double r = grid.resolution();
   const double push = o.cost_weight * r / (2 * 252.0);  // m per unit of cost difference across two cells
+  double least = std::numeric_limits<double>::infinity();
+  int stalled = 0;
   for (int it = 0; it < o.iterations; ++it) {
-    double moved = 0;
+    double moved = 0;  // the largest move of this pass
     for (std::size_t i = 1; i + 1 < n; ++i) {
       if (pinned[i]) continue;
       const Pose2 old = out[i];
@@ -71,9 +81,15 @@ std::vector<Pose2> smooth(const std::vector<Pose2>& path, const Grid& grid, cons
         out[i] = old;
         continue;
       }
-      moved += std::abs(dx) + std::abs(dy);
+      moved = std::max(moved, std::abs(dx) + std::abs(dy));
     }
-    if (moved < 1e-9 * static_cast<double>(n)) break;
+    if (moved < kConverged_m) break;
+    if (moved < 0.99 * least) {
+      least = moved;
+      stalled = 0;
+    } else if (++stalled == kStalledPasses) {
+      break;
+    }
   }
   for (std::size_t i = 1; i + 1 < n; ++i) out[i].yaw = pose_at(i).yaw;
   return out;

@@ -4,8 +4,29 @@
 #include <rapidcheck/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <limits>
+#include <new>
 #include <stdexcept>
+
+// Counts operator new (the planner allocates through std::vector only) while g_counting is set,
+// for the replanning-allocates-nothing test; the whole test binary uses it.
+namespace {
+long g_allocations = 0;
+bool g_counting = false;
+// Out of line: inlined, GCC would see new paired with free and warn (-Wmismatched-new-delete).
+[[gnu::noinline]] void counted_free(void* p) noexcept { std::free(p); }
+}  // namespace
+void* operator new(std::size_t n) {
+  if (g_counting) ++g_allocations;
+  if (void* p = std::malloc(n ? n : 1)) return p;
+  throw std::bad_alloc();
+}
+void* operator new[](std::size_t n) { return operator new(n); }
+void operator delete(void* p) noexcept { counted_free(p); }
+void operator delete(void* p, std::size_t) noexcept { counted_free(p); }
+void operator delete[](void* p) noexcept { counted_free(p); }
+void operator delete[](void* p, std::size_t) noexcept { counted_free(p); }
 
 namespace {
 
@@ -203,6 +224,22 @@ TEST(HybridAStar, ReplanningGivesTheSamePath) {
       EXPECT_EQ(other->path[k].yaw, a.path[k].yaw);
     }
   }
+}
+
+TEST(HybridAStar, WarmReplanningAllocatesOnlyThePath) {
+  Grid g = road();
+  fill(g, 20, 7, 24, 13, Grid::kLethal);
+  HybridAStar planner;
+  const Pose2 start{5, 10, 0}, goal{45, 10, 0};
+  const Plan cold = planner.plan(g, start, goal);
+  g_allocations = 0;
+  g_counting = true;
+  const Plan warm = planner.plan(g, start, goal);
+  g_counting = false;
+  ASSERT_TRUE(warm.found);
+  EXPECT_GT(warm.expansions, 100);
+  EXPECT_EQ(warm.path.size(), cold.path.size());
+  EXPECT_EQ(g_allocations, 2);  // the path and its reversing flags
 }
 
 TEST(HybridAStar, BuffersFollowTheGridBetweenCalls) {
