@@ -6,13 +6,15 @@
 # libompl.so carries those dependencies itself, so only it is linked.
 find_package(ompl REQUIRED)
 find_library(CPM_OMPL_LIBRARY NAMES ompl PATHS ${OMPL_LIBRARY_DIRS} NO_DEFAULT_PATH REQUIRED)
-cpm_add_library(planning SOURCES src/grid.cpp src/hybrid_astar.cpp src/smoother.cpp)
+cpm_add_library(planning SOURCES src/grid.cpp src/dubins.cpp src/hybrid_astar.cpp src/smoother.cpp)
 # OMPL stays private: the public headers do not include it. SYSTEM: its headers' own warnings.
 target_include_directories(cpm_planning SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
 target_link_libraries(cpm_planning PRIVATE ${CPM_OMPL_LIBRARY})
 
 if(CPM_BUILD_TESTS)
-  add_executable(cpm_planning_tests test/grid_test.cpp test/hybrid_astar_test.cpp test/smoother_test.cpp)
+  add_executable(cpm_planning_tests test/grid_test.cpp test/dubins_test.cpp test/hybrid_astar_test.cpp
+                                  test/smoother_test.cpp)
+  target_include_directories(cpm_planning_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)  # dubins.hpp
   target_link_libraries(cpm_planning_tests PRIVATE cpm_planning GTest::gtest_main rapidcheck rapidcheck_gtest)
   target_compile_options(cpm_planning_tests PRIVATE -Wall -Wextra)
   include(GoogleTest)

@@ -1,7 +1,8 @@
 // Replanning against the 10 Hz budget (docs/benchmarks.md): a 60 m x 20 m grid at 0.2 m, 72
 // headings, a straight two-lane road with a pedestrian in the own lane that takes a lane change
 // into the (costly) opposite lane. First 200 replans from starts along the lane, timed one by one
-// (median, p95, expansions), then Google Benchmark's per-call figures.
+// (median, p95, expansions), forward only and with reversing, then Google Benchmark's per-call
+// figures.
 // Usage: cpm_planning_bench [--replans N] [benchmark options]
 #include <benchmark/benchmark.h>
 
@@ -57,9 +58,11 @@ double percentile(std::vector<double> v, double q) {
   return v[static_cast<std::size_t>(std::min<double>(v.size() - 1, std::ceil(q * v.size()) - 1))];
 }
 
-void replans(int n) {
+void replans(int n, bool reverse) {
   const Grid g = road();
-  HybridAStar planner;
+  cpm::reference::planning::HybridAStarOptions o;
+  o.reverse = reverse;
+  HybridAStar planner(o);
   planner.plan(g, start_of(0), kGoal);  // warm: the buffers
   std::vector<double> ms, cpu_ms, expansions;
   int failed = 0;
@@ -75,7 +78,8 @@ void replans(int n) {
     failed += !p.found;
     length += p.length_m;
   }
-  std::printf("replans %d (failed %d), mean length %.1f m\n", n, failed, length / n);
+  std::printf("replans %d, %s (failed %d), mean length %.1f m\n", n, reverse ? "Reeds-Shepp" : "forward", failed,
+              length / n);
   std::printf("  wall ms:    median %.2f, p95 %.2f, max %.2f\n", percentile(ms, 0.5), percentile(ms, 0.95),
               *std::max_element(ms.begin(), ms.end()));
   std::printf("  cpu ms:     median %.2f, p95 %.2f, max %.2f\n", percentile(cpu_ms, 0.5), percentile(cpu_ms, 0.95),
@@ -121,7 +125,8 @@ int main(int argc, char** argv) {
     for (int i = 1; i + 2 < argc; ++i) argv[i] = argv[i + 2];
     argc -= 2;
   }
-  if (n > 0) replans(n);
+  if (n > 0)
+    for (bool reverse : {false, true}) replans(n, reverse);
   benchmark::Initialize(&argc, argv);
   benchmark::RunSpecifiedBenchmarks();
   return 0;

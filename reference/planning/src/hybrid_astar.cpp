@@ -1,6 +1,5 @@
 #include "cpm/reference/planning/hybrid_astar.hpp"
 
-#include <ompl/base/spaces/DubinsStateSpace.h>
 #include <ompl/base/spaces/ReedsSheppStateSpace.h>
 
 #include <algorithm>
@@ -10,12 +9,14 @@
 #include <stdexcept>
 #include <string>
 
+#include "dubins.hpp"
 #include "footprint_cost.hpp"
 
 namespace cpm::reference::planning {
 namespace {
 
 namespace ob = ompl::base;
+using detail::advance;
 using detail::footprint_cost;
 using detail::wrap_angle;
 
@@ -77,8 +78,7 @@ struct HybridAStar::Impl {
   double bin_width;
   double reach;  // the farthest circle from the rear axle, m
 
-  // The analytic curves; OMPL's lengths are in turning radii.
-  ob::DubinsStateSpace dubins;
+  // Reeds-Shepp curves (with `reverse`); OMPL's lengths are in turning radii. Dubins: dubins.hpp.
   ob::ReedsSheppStateSpace reeds_shepp;
   ob::State* from;
   ob::State* to;
@@ -102,25 +102,18 @@ struct HybridAStar::Impl {
   std::vector<bool> curve_reversing;
 
   explicit Impl(HybridAStarOptions options)
-      : o(std::move(options)),
-        bin_width(2 * M_PI / o.headings),
-        dubins(o.turning_radius_m),
-        reeds_shepp(o.turning_radius_m) {
+      : o(std::move(options)), bin_width(2 * M_PI / o.headings), reeds_shepp(o.turning_radius_m) {
     reach = 0;
     for (double d : o.footprint.circle_offsets_m) reach = std::max(reach, std::abs(d));
-    ob::StateSpace& s = space();
-    from = s.allocState();
-    to = s.allocState();
+    from = reeds_shepp.allocState();
+    to = reeds_shepp.allocState();
   }
   ~Impl() {
-    ob::StateSpace& s = space();
-    s.freeState(from);
-    s.freeState(to);
+    reeds_shepp.freeState(from);
+    reeds_shepp.freeState(to);
   }
   Impl(const Impl&) = delete;
   Impl& operator=(const Impl&) = delete;
-
-  ob::StateSpace& space() { return o.reverse ? static_cast<ob::StateSpace&>(reeds_shepp) : dubins; }
 
   static void set(ob::State* s, const Pose2& p) {
     auto* se2 = s->as<ob::SE2StateSpace::StateType>();
@@ -238,9 +231,10 @@ struct HybridAStar::Impl {
   }
 
   double curve_length(const Pose2& a, const Pose2& b) {
+    if (!o.reverse) return detail::dubins(a, b, o.turning_radius_m).length;
     set(from, a);
     set(to, b);
-    return space().distance(from, to);
+    return reeds_shepp.distance(from, to);
   }
 
   /// The larger of the curve's length and the Dijkstra distance; infinite from a cell the goal
@@ -249,77 +243,69 @@ struct HybridAStar::Impl {
     const int cell = cell_of(p.x, p.y);
     const float d = cell < 0 ? kInfF : distance[cell];
     if (d == kInfF) return kInf;
-    return std::max(static_cast<double>(d), curve_length(p, goal));
+    const double forward = detail::dubins(p, goal, o.turning_radius_m).length;
+    if (!o.reverse) return std::max(static_cast<double>(d), forward);
+    // Reeds-Shepp is some 14 times the instructions of Dubins, and never longer (a Dubins curve
+    // is one of its candidates): when the Dubins length is within the Dijkstra's, so is it.
+    if (forward <= d) return d;
+    set(from, p);
+    set(to, goal);
+    return std::max(static_cast<double>(d), reeds_shepp.distance(from, to));
   }
 
   /// The analytic curve from `a` to the goal into `curve` (without `a`, ending exactly on the
   /// goal), when every sample fits and none is costlier than the curve's two ends: the search
-  /// would otherwise take any free shortcut through a costly band. OMPL gives the curve's words
-  /// (segment types and lengths); the samples are walked along them here, because OMPL's own
-  /// interpolate() allocates a state per call.
+  /// would otherwise take any free shortcut through a costly band. OMPL gives a Reeds-Shepp
+  /// curve's words (segment types and lengths); the samples are walked along them here, because
+  /// OMPL's own interpolate() allocates a state per call.
   bool analytic(const Grid& grid, const Pose2& a, const Pose2& goal, std::uint8_t goal_cost) {
     curve.clear();
     curve_reversing.clear();
-    set(from, a);
-    set(to, goal);
     const std::uint8_t limit = std::max(footprint_cost(grid, o.footprint, a), goal_cost);
     const double rho = o.turning_radius_m, k = 1 / rho;
-    struct Segment {
-      double curvature, length;  // 1/m, m (< 0 backwards)
-    };
-    Segment segments[5];
-    int count = 0;
+    detail::Curve c;
     if (o.reverse) {
+      set(from, a);
+      set(to, goal);
       const auto path = reeds_shepp.reedsShepp(from, to);
       for (int q = 0; q < 5; ++q) {
         const auto type = path.type_[q];
         if (type == ob::ReedsSheppStateSpace::RS_NOP || path.length_[q] == 0) continue;
-        segments[count++] = {type == ob::ReedsSheppStateSpace::RS_LEFT    ? k
-                             : type == ob::ReedsSheppStateSpace::RS_RIGHT ? -k
-                                                                          : 0.0,
-                             path.length_[q] * rho};
+        c.segments[c.count++] = {type == ob::ReedsSheppStateSpace::RS_LEFT    ? k
+                                 : type == ob::ReedsSheppStateSpace::RS_RIGHT ? -k
+                                                                              : 0.0,
+                                 path.length_[q] * rho};
+        c.length += std::abs(path.length_[q]) * rho;
       }
     } else {
-      const auto path = dubins.dubins(from, to);
-      for (int q = 0; q < 3; ++q) {
-        if (path.length_[q] == 0) continue;
-        const auto type = path.type_[q];
-        segments[count++] = {type == ob::DubinsStateSpace::DUBINS_LEFT    ? k
-                             : type == ob::DubinsStateSpace::DUBINS_RIGHT ? -k
-                                                                          : 0.0,
-                             path.length_[q] * rho};
-      }
+      c = detail::dubins(a, goal, rho);
     }
-    double length = 0;
-    for (int q = 0; q < count; ++q) length += std::abs(segments[q].length);
-    const int n = checks_for(length, k);
+    // Where the words lead, walked exactly: a curve that misses the goal (rounding in a
+    // degenerate case) is refused rather than bent onto it.
+    Pose2 end = a;
+    for (int q = 0; q < c.count; ++q) end = advance(end, c.segments[q].curvature, c.segments[q].length);
+    if (std::hypot(end.x - goal.x, end.y - goal.y) > 1e-6 || std::abs(wrap_angle(end.yaw - goal.yaw)) > 1e-6)
+      return false;
+    const int n = checks_for(c.length, k);
     // Walk the segments: `base` is the pose where segment q begins, `begin` its arc length.
     Pose2 base = a;
     int q = 0;
     double begin = 0;
     for (int sample = 1; sample <= n; ++sample) {
-      const double along = length * sample / n;
-      while (q + 1 < count && along > begin + std::abs(segments[q].length)) {
-        base = advance(base, segments[q].curvature, segments[q].length);
-        begin += std::abs(segments[q].length);
+      const double along = c.length * sample / n;
+      while (q + 1 < c.count && along > begin + std::abs(c.segments[q].length)) {
+        base = advance(base, c.segments[q].curvature, c.segments[q].length);
+        begin += std::abs(c.segments[q].length);
         ++q;
       }
-      const bool backwards = count > 0 && segments[q].length < 0;
+      const bool backwards = c.count > 0 && c.segments[q].length < 0;
       const Pose2 p =
-          sample == n ? goal : advance(base, segments[q].curvature, backwards ? begin - along : along - begin);
+          sample == n ? goal : advance(base, c.segments[q].curvature, backwards ? begin - along : along - begin);
       if (footprint_cost(grid, o.footprint, p) > limit) return false;
       curve.push_back(p);
       curve_reversing.push_back(backwards);
     }
     return true;
-  }
-
-  /// The pose after a signed arc length on a circle of this curvature (0: a straight line).
-  static Pose2 advance(const Pose2& p, double curvature, double s) {
-    if (curvature == 0) return {p.x + s * std::cos(p.yaw), p.y + s * std::sin(p.yaw), p.yaw};
-    const double yaw = p.yaw + curvature * s;
-    return {p.x + (std::sin(yaw) - std::sin(p.yaw)) / curvature, p.y - (std::cos(yaw) - std::cos(p.yaw)) / curvature,
-            wrap_angle(yaw)};
   }
 
   Pose2 apply(const Node& n, const Pose2& body, double c, double s) const {

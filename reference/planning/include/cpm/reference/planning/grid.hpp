@@ -14,8 +14,8 @@ struct Pose2 {
 };
 
 /// Cell (i, j) covers [i r, (i + 1) r) x [j r, (j + 1) r). Costs: 0 free, up to 252 ever more
-/// costly (e.g. the opposite lane), kLethal: the CAV's footprint circles may not have their
-/// centre there (the cost map has bloated every obstacle by the circles' radius).
+/// costly (e.g. the opposite lane), kLethal (and 255, unknown): the CAV's footprint circles may
+/// not have their centre there (the cost map has bloated every obstacle by the circles' radius).
 class Grid {
  public:
   static constexpr std::uint8_t kLethal = 254;
@@ -47,7 +47,7 @@ class Grid {
 struct Footprint {
   std::vector<double> circle_offsets_m{-0.25, 1.25, 2.75};  ///< from the rear axle, forward: a 4.5 m car
   double circle_radius_m = 1.17;  ///< covers a 1.5 m x 1.8 m third of it; the cost map bloats by it
-  /// Whether every circle centre of a pose is on a non-lethal cell.
+  /// Whether every circle centre of a pose is on a non-lethal cell (cost < kLethal).
   bool fits(const Grid& grid, const Pose2& pose) const;
 };
 

@@ -17,18 +17,23 @@ namespace cpm::reference::planning {
 struct HybridAStarOptions {
   int headings = 72;              ///< heading bins (5 degrees)
   double turning_radius_m = 5.0;  ///< the CAV's minimum, at its rear axle
-  /// Arc length of one primitive; 0: just over a cell's diagonal, so a primitive leaves its cell.
+  /// Arc length of one primitive, at least (0: just over a cell's diagonal, so that a primitive
+  /// leaves its cell). Rounded up so that an arc turns a whole number of heading bins: a shorter
+  /// turn could end in the straight primitive's state and lose to it (5 m, 72 bins: 0.436 m).
   double step_m = 0;
-  bool reverse = false;  ///< false: forward only, Dubins curves; true: Reeds-Shepp, reversing costs more
-  double reverse_penalty = 2.0;
+  bool reverse = false;               ///< false: forward only, Dubins curves; true: Reeds-Shepp, reversing costs more
+  double reverse_penalty = 2.0;       ///< length factor of a reversed primitive
   double turn_penalty = 1.05;         ///< length factor of a curved primitive
   double turn_change_penalty = 0.05;  ///< added per metre when the curvature changes
-  /// Metres added per metre travelled over a cell of cost c: cost_weight * c / 252.
+  /// Metres added per metre travelled over a cell of cost c: cost_weight * c / 252; c is the
+  /// costliest cell under the footprint's circle centres.
   double cost_weight = 2.0;
   /// An analytic expansion every this many expansions (and at every one within 10 m of the goal).
+  /// A curve is taken when every sample fits and none is costlier than the curve's two ends.
   int analytic_every = 10;
   int max_expansions = 100000;
-  double goal_tolerance_m = 0.5;  ///< how far the path's end may be from the goal (analytic curves end on it)
+  /// How far the path's end may be from the goal (its heading: within one bin); analytic curves end on it.
+  double goal_tolerance_m = 0.5;
   Footprint footprint;
 };
 
@@ -38,8 +43,9 @@ struct Plan {
   std::vector<bool> reversing;  ///< per pose: driven backwards to reach it
   int expansions = 0;
   double length_m = 0;
-  std::string
-      failure;  ///< when not found: "start is in collision", "goal is in collision", "no path within 100000 expansions", ...
+  /// When not found: "start is outside the grid", "goal is outside the grid", "start is in collision",
+  /// "goal is in collision", "no path within 100000 expansions", "the goal cannot be reached".
+  std::string failure;
 };
 
 class HybridAStar {
@@ -68,8 +74,10 @@ struct SmoothingOptions {
 };
 
 /// The path smoothed (gradient descent on smoothness, closeness to the original and cell cost),
-/// headings recomputed from the points; ends unchanged. A point whose move would put the footprint
-/// on a lethal cell keeps its place, so a collision free path stays collision free.
+/// headings recomputed from the points (turned round where the path is driven backwards); ends
+/// and cusps unchanged. A point whose move would put the footprint on a lethal cell keeps its
+/// place, so a collision free path stays collision free. Stops early once the points settle.
+/// Throws std::invalid_argument for negative or non-finite weights or iterations < 0.
 std::vector<Pose2> smooth(const std::vector<Pose2>& path, const Grid& grid, const Footprint& footprint,
                           const SmoothingOptions& options = {});
 
