@@ -14,7 +14,7 @@ packages=(
   libeigen3-dev                    # eigen-decomposition of covariances (confidence ellipses)
   libnanoflann-dev                 # KD-tree radius search: the reference IRSU's lidar clustering
   libpugixml-dev                   # XML: the Lanelet2 maps (OSM format) of the reference CAV
-  libompl-dev                      # Dubins / Reeds-Shepp curves: the reference CAV's hybrid A* planner
+  libompl-dev                      # Reeds-Shepp curves: the reference CAV's hybrid A* planner
   tshark                           # Wireshark's dissector: agreement tests (CPM v1 in Debian 12's 4.0)
   python3 xz-utils ca-certificates # test scripts; unpacking Debian 13's tshark 4.4 for the v2 agreement test
   clang-14 libclang-rt-14-dev      # libFuzzer and the sanitizer runtimes (fuzz/)

@@ -1,5 +1,5 @@
 # cpm_planning: the reference CAV's planning core (README.md): a hybrid A* over a cost grid with
-# Dubins / Reeds-Shepp analytic expansions (OMPL), and a path smoother. Only a grid in and a path
+# Dubins (in-house, src/dubins.hpp says why) / Reeds-Shepp (OMPL) analytic expansions, and a path smoother. Only a grid in and a path
 # out, so it is tested without the cost map or a simulation.
 # Debian's libompl-dev gives variables, no target. Its OMPL_LIBRARIES also names the Boost
 # development links (libboost_serialization.so, ...), which libompl-dev does not install;

@@ -1,6 +1,6 @@
 // Hybrid A* (Dolgov et al. 2008; the shape of nav2's Smac hybrid planner): a search over
 // (cell, heading bin) with motion primitives of a kinematic bicycle at its minimum turning
-// radius, an analytic expansion by a Dubins (forward only) or Reeds-Shepp curve from OMPL that
+// radius, an analytic expansion by a Dubins (forward only) or Reeds-Shepp curve (OMPL's) that
 // ends the search when the curve is collision free, and the larger of two heuristics: the curve's
 // length without obstacles and a 2-D Dijkstra distance from the goal over the grid's free cells.
 // Then a smoother. Free of any simulation: a grid in, a path out.
