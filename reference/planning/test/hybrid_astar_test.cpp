@@ -135,6 +135,16 @@ TEST(HybridAStar, DetoursAroundAnObstacleInTheLane) {
   EXPECT_GT(plan.expansions, 1);  // the first analytic curve, straight through it, was refused
 }
 
+TEST(HybridAStar, StartOnTheGoalIsAOnePosePath) {
+  const Grid g = road();
+  HybridAStar planner;
+  const Plan plan = planner.plan(g, {20, 10, 0.3}, {20.1, 10, 0.3});
+  expect_valid(plan, g, {20, 10, 0.3}, {20.1, 10, 0.3}, planner.options());
+  EXPECT_EQ(plan.path.size(), 1u);
+  EXPECT_EQ(plan.expansions, 1);
+  EXPECT_EQ(plan.length_m, 0);
+}
+
 TEST(HybridAStar, AWallAcrossTheGridHasNoPath) {
   Grid g = road();
   fill(g, 25, 0, 26, 20, Grid::kLethal);
