@@ -29,7 +29,7 @@ void check(bool ok, const std::string& what) {
 }
 
 void validate(const HybridAStarOptions& o) {
-  // Written as !(x > a) so that NaN fails too.
+  // NaN fails every comparison, so each check rejects it as well.
   check(o.headings >= 4, "headings must be >= 4");
   check(o.turning_radius_m > 0 && std::isfinite(o.turning_radius_m), "turning_radius_m must be > 0");
   check(o.step_m >= 0 && std::isfinite(o.step_m), "step_m must be >= 0 (0: just over a cell's diagonal)");
