@@ -1,6 +1,5 @@
 #include "cpm/reference/planning/hybrid_astar.hpp"
 
-#include <ompl/base/spaces/DubinsStateSpace.h>
 #include <ompl/base/spaces/ReedsSheppStateSpace.h>
 
 #include <algorithm>
@@ -10,12 +9,14 @@
 #include <stdexcept>
 #include <string>
 
+#include "dubins.hpp"
 #include "footprint_cost.hpp"
 
 namespace cpm::reference::planning {
 namespace {
 
 namespace ob = ompl::base;
+using detail::advance;
 using detail::footprint_cost;
 using detail::wrap_angle;
 
@@ -28,7 +29,7 @@ void check(bool ok, const std::string& what) {
 }
 
 void validate(const HybridAStarOptions& o) {
-  // Written as !(x > a) so that NaN fails too.
+  // NaN fails every comparison, so each check rejects it as well.
   check(o.headings >= 4, "headings must be >= 4");
   check(o.turning_radius_m > 0 && std::isfinite(o.turning_radius_m), "turning_radius_m must be > 0");
   check(o.step_m >= 0 && std::isfinite(o.step_m), "step_m must be >= 0 (0: just over a cell's diagonal)");
@@ -77,12 +78,10 @@ struct HybridAStar::Impl {
   double bin_width;
   double reach;  // the farthest circle from the rear axle, m
 
-  // The analytic curves; OMPL's lengths are in turning radii.
-  ob::DubinsStateSpace dubins;
+  // Reeds-Shepp curves (with `reverse`); OMPL's lengths are in turning radii. Dubins: dubins.hpp.
   ob::ReedsSheppStateSpace reeds_shepp;
   ob::State* from;
   ob::State* to;
-  ob::State* at;
 
   // Per grid shape (width, height, resolution): the primitives and the state arrays.
   int width = 0, height = 0;
@@ -103,36 +102,23 @@ struct HybridAStar::Impl {
   std::vector<bool> curve_reversing;
 
   explicit Impl(HybridAStarOptions options)
-      : o(std::move(options)),
-        bin_width(2 * M_PI / o.headings),
-        dubins(o.turning_radius_m),
-        reeds_shepp(o.turning_radius_m) {
+      : o(std::move(options)), bin_width(2 * M_PI / o.headings), reeds_shepp(o.turning_radius_m) {
     reach = 0;
     for (double d : o.footprint.circle_offsets_m) reach = std::max(reach, std::abs(d));
-    ob::StateSpace& s = space();
-    from = s.allocState();
-    to = s.allocState();
-    at = s.allocState();
+    from = reeds_shepp.allocState();
+    to = reeds_shepp.allocState();
   }
   ~Impl() {
-    ob::StateSpace& s = space();
-    s.freeState(from);
-    s.freeState(to);
-    s.freeState(at);
+    reeds_shepp.freeState(from);
+    reeds_shepp.freeState(to);
   }
   Impl(const Impl&) = delete;
   Impl& operator=(const Impl&) = delete;
-
-  ob::StateSpace& space() { return o.reverse ? static_cast<ob::StateSpace&>(reeds_shepp) : dubins; }
 
   static void set(ob::State* s, const Pose2& p) {
     auto* se2 = s->as<ob::SE2StateSpace::StateType>();
     se2->setXY(p.x, p.y);
     se2->setYaw(p.yaw);
-  }
-  static Pose2 get(const ob::State* s) {
-    const auto* se2 = s->as<ob::SE2StateSpace::StateType>();
-    return {se2->getX(), se2->getY(), se2->getYaw()};
   }
 
   /// How many checks a motion of this length and curvature needs: the farthest circle travels
@@ -245,9 +231,10 @@ struct HybridAStar::Impl {
   }
 
   double curve_length(const Pose2& a, const Pose2& b) {
+    if (!o.reverse) return detail::dubins(a, b, o.turning_radius_m).length;
     set(from, a);
     set(to, b);
-    return space().distance(from, to);
+    return reeds_shepp.distance(from, to);
   }
 
   /// The larger of the curve's length and the Dijkstra distance; infinite from a cell the goal
@@ -256,57 +243,67 @@ struct HybridAStar::Impl {
     const int cell = cell_of(p.x, p.y);
     const float d = cell < 0 ? kInfF : distance[cell];
     if (d == kInfF) return kInf;
-    return std::max(static_cast<double>(d), curve_length(p, goal));
+    const double forward = detail::dubins(p, goal, o.turning_radius_m).length;
+    if (!o.reverse) return std::max(static_cast<double>(d), forward);
+    // Reeds-Shepp is some 14 times the instructions of Dubins, and never longer (a Dubins curve
+    // is one of its candidates): when the Dubins length is within the Dijkstra's, so is it.
+    if (forward <= d) return d;
+    set(from, p);
+    set(to, goal);
+    return std::max(static_cast<double>(d), reeds_shepp.distance(from, to));
   }
 
   /// The analytic curve from `a` to the goal into `curve` (without `a`, ending exactly on the
   /// goal), when every sample fits and none is costlier than the curve's two ends: the search
-  /// would otherwise take any free shortcut through a costly band.
+  /// would otherwise take any free shortcut through a costly band. OMPL gives a Reeds-Shepp
+  /// curve's words (segment types and lengths); the samples are walked along them here, because
+  /// OMPL's own interpolate() allocates a state per call.
   bool analytic(const Grid& grid, const Pose2& a, const Pose2& goal, std::uint8_t goal_cost) {
     curve.clear();
     curve_reversing.clear();
-    set(from, a);
-    set(to, goal);
     const std::uint8_t limit = std::max(footprint_cost(grid, o.footprint, a), goal_cost);
-    double length;            // m
-    double segments[5] = {};  // signed, in turning radii
-    int nsegments;
-    ob::DubinsStateSpace::DubinsPath dp;
-    ob::ReedsSheppStateSpace::ReedsSheppPath rp;
+    const double rho = o.turning_radius_m, k = 1 / rho;
+    detail::Curve c;
     if (o.reverse) {
-      rp = reeds_shepp.reedsShepp(from, to);
-      length = rp.length() * o.turning_radius_m;
-      nsegments = 5;
-      std::copy(rp.length_, rp.length_ + 5, segments);
+      set(from, a);
+      set(to, goal);
+      const auto path = reeds_shepp.reedsShepp(from, to);
+      for (int q = 0; q < 5; ++q) {
+        const auto type = path.type_[q];
+        if (type == ob::ReedsSheppStateSpace::RS_NOP || path.length_[q] == 0) continue;
+        c.segments[c.count++] = {type == ob::ReedsSheppStateSpace::RS_LEFT    ? k
+                                 : type == ob::ReedsSheppStateSpace::RS_RIGHT ? -k
+                                                                              : 0.0,
+                                 path.length_[q] * rho};
+        c.length += std::abs(path.length_[q]) * rho;
+      }
     } else {
-      dp = dubins.dubins(from, to);
-      length = dp.length() * o.turning_radius_m;
-      nsegments = 3;
-      std::copy(dp.length_, dp.length_ + 3, segments);
+      c = detail::dubins(a, goal, rho);
     }
-    const int n = checks_for(length, 1 / o.turning_radius_m);
-    const double total = length / o.turning_radius_m;
-    for (int s = 1; s <= n; ++s) {
-      const double t = static_cast<double>(s) / n;
-      Pose2 p = goal;
-      if (s < n) {
-        bool first = false;  // the path is given: OMPL interpolates along it
-        if (o.reverse)
-          reeds_shepp.interpolate(from, to, t, first, rp, at);
-        else
-          dubins.interpolate(from, to, t, first, dp, at);
-        p = get(at);
+    // Where the words lead, walked exactly: a curve that misses the goal (rounding in a
+    // degenerate case) is refused rather than bent onto it.
+    Pose2 end = a;
+    for (int q = 0; q < c.count; ++q) end = advance(end, c.segments[q].curvature, c.segments[q].length);
+    if (std::hypot(end.x - goal.x, end.y - goal.y) > 1e-6 || std::abs(wrap_angle(end.yaw - goal.yaw)) > 1e-6)
+      return false;
+    const int n = checks_for(c.length, k);
+    // Walk the segments: `base` is the pose where segment q begins, `begin` its arc length.
+    Pose2 base = a;
+    int q = 0;
+    double begin = 0;
+    for (int sample = 1; sample <= n; ++sample) {
+      const double along = c.length * sample / n;
+      while (q + 1 < c.count && along > begin + std::abs(c.segments[q].length)) {
+        base = advance(base, c.segments[q].curvature, c.segments[q].length);
+        begin += std::abs(c.segments[q].length);
+        ++q;
       }
+      const bool backwards = c.count > 0 && c.segments[q].length < 0;
+      const Pose2 p =
+          sample == n ? goal : advance(base, c.segments[q].curvature, backwards ? begin - along : along - begin);
       if (footprint_cost(grid, o.footprint, p) > limit) return false;
-      // Which segment the sample is on: its sign is the direction (Dubins: always forward).
-      double along = t * total, sign = 1;
-      for (int k = 0; k < nsegments; ++k) {
-        sign = segments[k] < 0 ? -1 : 1;
-        along -= std::abs(segments[k]);
-        if (along <= 1e-9) break;
-      }
       curve.push_back(p);
-      curve_reversing.push_back(sign < 0);
+      curve_reversing.push_back(backwards);
     }
     return true;
   }
@@ -319,8 +316,13 @@ struct HybridAStar::Impl {
   void build(Plan& plan, int last, bool with_curve) {
     chain.clear();
     for (int k = last; k >= 0; k = nodes[k].parent) chain.push_back(k);
+    // Sized once: the path is the call's only allocation once the buffers are warm.
+    std::size_t size = 1 + (with_curve ? curve.size() : 0);
+    for (std::size_t k = 0; k + 1 < chain.size(); ++k) size += primitives[nodes[chain[k]].primitive].samples;
     plan.path.clear();
     plan.reversing.clear();
+    plan.path.reserve(size);
+    plan.reversing.reserve(size);
     const Node& start = nodes[chain.back()];
     plan.path.push_back({start.x, start.y, start.yaw});
     plan.reversing.push_back(false);
