@@ -17,11 +17,8 @@ std::map<RoadUserClass, GmPhdParameters> default_cav_tracking(const Surveillance
   classes[RoadUserClass::other] = other;
   for (auto& [cls, p] : classes) {
     p.sensor.region = region;
+    // A CPM's false objects are the sender's confirmed false tracks: rare.
     p.sensor.clutter_density = 0.01 / region.area();
-    p.sensor.p_detection = 0.9;
-    // 0.1^10: a component missed for 1 s (a CPM omits a walker for up to 0.5 s) is still there
-    // for the next report to update, so the track keeps its component and label.
-    p.reduction.prune_threshold = 1e-10;
   }
   return classes;
 }
@@ -69,14 +66,9 @@ PerceptionStep Perception::step(double t_s, std::span<const Reception> reception
   out.t_s = t_s;
   const double now_its = options_.its_time_at_zero_s + t_s;
 
-  // The latest report of each (station, object); objects without an id are all kept.
-  struct Candidate {
-    const Reception* r;
-    const ReceivedObject* o;
-    double measured_its;
-  };
-  std::map<std::pair<std::uint32_t, long>, Candidate> latest;
-  long anonymous = -1;
+  // The latest report of each (station, object id) replaces the one held; an object without an
+  // id is used in this step only.
+  std::vector<Held> anonymous;
   for (const auto& r : receptions) {
     const double gen = generation_time_its_s(r, now_its);
     if (now_its - gen > options_.max_age_s || gen - now_its > options_.step_s) {
@@ -85,31 +77,50 @@ PerceptionStep Perception::step(double t_s, std::span<const Reception> reception
     }
     ++out.receptions_used;
     for (const auto& o : r.objects) {
-      const double measured = gen + o.measurement_time_offset_s;
-      const std::pair<std::uint32_t, long> key{r.station_id, o.id ? static_cast<long>(*o.id) : anonymous--};
-      auto [it, fresh] = latest.try_emplace(key, Candidate{&r, &o, measured});
-      if (!fresh && measured >= it->second.measured_its) it->second = {&r, &o, measured};
+      Held h{o, r.sensing, r.station_id, gen + o.measurement_time_offset_s, 0};
+      if (!o.id) {
+        anonymous.push_back(std::move(h));
+        continue;
+      }
+      auto [it, fresh] = held_.try_emplace({r.station_id, *o.id}, h);
+      if (!fresh && h.measured_its >= it->second.measured_its) it->second = std::move(h);
     }
   }
+  std::vector<Held*> used;
+  for (auto it = held_.begin(); it != held_.end();) {
+    if (now_its - it->second.measured_its > options_.hold_s) {
+      it = held_.erase(it);
+    } else {
+      used.push_back(&it->second);
+      ++it;
+    }
+  }
+  for (auto& h : anonymous) used.push_back(&h);
 
   const Eigen::Matrix2d to_global = rotation(cav.mean(2));
   const double half_l = footprint.length_m / 2 + options_.footprint_margin_m;
   const double half_w = footprint.width_m / 2 + options_.footprint_margin_m;
   std::vector<ClassifiedMeasurement> z;
   const Pose exact_origin;  // zero mean and covariance
-  for (const auto& [key, c] : latest) {
+  for (Held* c : used) {
     // To the step's time along the CPM's velocity; its uncertainty grows the position's.
-    Pose object = c.o->pose;
-    if (c.o->velocity_known) {
-      const double dt = now_its - c.measured_its;
-      object.mean.head<2>() += c.o->velocity_mps * dt;
-      object.cov.topLeftCorner<2, 2>() += c.o->velocity_cov * dt * dt;
+    Pose object = c->object.pose;
+    const double dt = now_its - c->measured_its;
+    if (c->object.velocity_known) {
+      object.mean.head<2>() += c->object.velocity_mps * dt;
+      object.cov.topLeftCorner<2, 2>() += c->object.velocity_cov * dt * dt;
     }
-    const Pose in_cav = transform_unscented(cav, c.r->sensing, object, options_.ut);
+    // The k-th use of one report (k >= 2) counts k (k - 1) times its covariance: all uses
+    // together then carry less than twice the report's information (1 + sum 1/(k (k - 1)) < 2).
+    ++c->uses;
+    if (c->uses > 1) object.cov.topLeftCorner<2, 2>() *= c->uses * (c->uses - 1.0);
+    const Pose in_cav = transform_unscented(cav, c->sensing, object, options_.ut);
     PerceivedMeasurement m;
-    m.station_id = c.r->station_id;
-    m.object_id = c.o->id;
-    m.cls = c.o->cls;
+    m.station_id = c->station_id;
+    m.object_id = c->object.id;
+    m.cls = c->object.cls;
+    m.report_age_s = dt;
+    m.uses = c->uses;
     m.in_cav_frame = in_cav.mean.head<2>();
     m.position = to_global * m.in_cav_frame + cav.mean.head<2>();
     m.cov = to_global * in_cav.cov.topLeftCorner<2, 2>() * to_global.transpose();
@@ -123,7 +134,7 @@ PerceptionStep Perception::step(double t_s, std::span<const Reception> reception
       } else {
         // The same object from an exactly known receiver at the local frame's origin: the
         // sensing station's and the CPM's uncertainty only.
-        const Pose g = transform_unscented(exact_origin, c.r->sensing, object, options_.ut);
+        const Pose g = transform_unscented(exact_origin, c->sensing, object, options_.ut);
         Eigen::Matrix2d r = g.cov.topLeftCorner<2, 2>();
         m.tracker_cov = 0.5 * (r + r.transpose());
         z.push_back({m.cls, g.mean.head<2>(), m.tracker_cov});

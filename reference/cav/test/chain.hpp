@@ -1,6 +1,7 @@
 // The CAV's chain for the tests: the IRSU's CPMs over the V2X link, received, and perceived
 // by a CAV at a given (parked) pose with the localisation error model.
 #pragma once
+#include <functional>
 #include <vector>
 
 #include "cpm/reference/cav/link.hpp"
@@ -14,6 +15,9 @@ namespace cpm::reference::cav::test {
 struct ChainOptions {
   int cpm_version = 2;
   Eigen::Vector3d cav_truth{25, -10, 1.5707963267948966};  ///< parked east of the carpark, facing north
+  /// When set, the CAV's true pose over time (e.g. a road user of the scene), else `cav_truth`.
+  std::function<Eigen::Vector3d(double)> cav_truth_at;
+  PerceptionOptions perception;
   LocalisationOptions localisation;
   LinkOptions link;
   Footprint footprint;
@@ -22,6 +26,7 @@ struct ChainOptions {
 struct ChainStep {
   double t_s = 0;
   std::vector<irsu::TruthState> truth;
+  Eigen::Vector3d cav_truth = Eigen::Vector3d::Zero();
   Pose cav;  ///< the estimate
   PerceptionStep perception;
 };
@@ -34,7 +39,7 @@ inline std::vector<ChainStep> run_chain(const scene::Scenario& sc, const ChainOp
   Localisation loc(o.localisation);
   // The CAV's map frame: here the IRSU's surveyed position, so that it is the scene frame.
   const LocalFrame local(io.latitude_deg, io.longitude_deg);
-  Perception perception;
+  Perception perception(o.perception);
   std::vector<ChainStep> out;
   while (!irsu.done()) {
     irsu::Step s = irsu.step();
@@ -48,7 +53,8 @@ inline std::vector<ChainStep> run_chain(const scene::Scenario& sc, const ChainOp
     ChainStep c;
     c.t_s = s.t_s;
     c.truth = std::move(s.truth);
-    c.cav = loc.estimate(s.t_s, o.cav_truth);
+    c.cav_truth = o.cav_truth_at ? o.cav_truth_at(s.t_s) : o.cav_truth;
+    c.cav = loc.estimate(s.t_s, c.cav_truth);
     c.perception = perception.step(s.t_s, rx, c.cav, o.footprint);
     out.push_back(std::move(c));
   }

@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <set>
 #include <stdexcept>
 
 #include "chain.hpp"
@@ -38,41 +39,78 @@ double mean_trace(const std::vector<ChainStep>& run, double from, double to) {
   return sum / std::max(1, n);
 }
 
+/// The walker's track against the truth from 2 s on (the IRSU confirms, then broadcasts, then
+/// the CAV's filter births).
+struct WalkerScore {
+  int steps = 0, tracked = 0, with_other = 0;
+  double rmse = 0;
+  std::set<std::uint64_t> labels;
+};
+
+WalkerScore score(const std::vector<ChainStep>& run) {
+  WalkerScore w;
+  double sum2 = 0;
+  for (const auto& s : run) {
+    if (s.t_s < 2.0) continue;
+    ++w.steps;
+    const Track* t = nearest(s.perception, RoadUserClass::pedestrian, s.truth[0].position_m, 1.5);
+    if (t) {
+      sum2 += (t->state.head<2>() - s.truth[0].position_m).squaredNorm();
+      ++w.tracked;
+      w.labels.insert(t->label);
+    }
+    if (s.perception.tracks.size() > (t ? 1u : 0u)) ++w.with_other;
+  }
+  w.rmse = std::sqrt(sum2 / std::max(1, w.tracked));
+  return w;
+}
+
 }  // namespace
 
 class WalkerTrack : public ::testing::TestWithParam<int> {};
 
-// The figure-eight's walker, 20 s, CPM v1 and v2: one pedestrian track at the truth.
+// The figure-eight's walker over the whole 60 s, CPM v1 and v2: one pedestrian track at the truth.
 TEST_P(WalkerTrack, LandsAtTheTruthInTheGlobalFrame) {
   ChainOptions o;
   o.cpm_version = GetParam();
-  const auto run = run_chain(figure_eight(20), o);
-  double sum2 = 0;
-  int n = 0, steps = 0, with_false = 0;
-  std::set<std::uint64_t> labels;
-  for (const auto& s : run) {
-    if (s.t_s < 2.0) continue;  // the IRSU confirms, then broadcasts, then the CAV's filter births
-    ++steps;
-    const Track* t = nearest(s.perception, RoadUserClass::pedestrian, s.truth[0].position_m, 1.5);
-    if (t) {
-      sum2 += (t->state.head<2>() - s.truth[0].position_m).squaredNorm();
-      ++n;
-      labels.insert(t->label);
-    }
-    if (s.perception.tracks.size() > (t ? 1u : 0u)) ++with_false;
-  }
-  const double rmse = std::sqrt(sum2 / std::max(1, n));
+  const WalkerScore w = score(run_chain(figure_eight(60), o));
   std::printf("v%d: walker tracked %d of %d steps, RMSE %.3f m, %zu label(s), %d steps with another track\n",
-              GetParam(), n, steps, rmse, labels.size(), with_false);
-  RecordProperty("rmse_mm", static_cast<int>(rmse * 1000));
-  EXPECT_GE(n, steps * 95 / 100);
-  EXPECT_LT(rmse, 0.3);
-  EXPECT_LE(labels.size(), 2u);
-  EXPECT_LE(with_false, steps / 20);
+              GetParam(), w.tracked, w.steps, w.rmse, w.labels.size(), w.with_other);
+  RecordProperty("rmse_mm", static_cast<int>(w.rmse * 1000));
+  EXPECT_GE(w.tracked, w.steps * 98 / 100);
+  EXPECT_LT(w.rmse, 0.3);
+  EXPECT_LE(w.labels.size(), 2u);
+  EXPECT_LE(w.with_other, w.steps / 50);
 }
 
 INSTANTIATE_TEST_SUITE_P(Versions, WalkerTrack, ::testing::Values(1, 2),
                          [](const auto& i) { return "v" + std::to_string(i.param); });
+
+// A third of the frames lost: the held reports (1 s) and coasting bridge most gaps; two lost
+// CPMs with the walker in a row (1.5 s) lose it for a few steps, under the same label.
+TEST(Perception, TheWalkerIsKeptThroughLostFrames) {
+  ChainOptions o;
+  o.link.loss_probability = 0.3;
+  o.link.seed = 9;
+  const WalkerScore w = score(run_chain(figure_eight(30), o));
+  std::printf("30%% loss: walker tracked %d of %d steps, RMSE %.3f m, %zu label(s)\n", w.tracked, w.steps, w.rmse,
+              w.labels.size());
+  EXPECT_GE(w.tracked, w.steps * 85 / 100);
+  EXPECT_LT(w.rmse, 0.4);
+  EXPECT_LE(w.labels.size(), 2u);
+}
+
+// The alternative PerceptionOptions::pose_in_measurements documents: the CAV's pose error as
+// measurement noise makes the filter lag the walker.
+TEST(Perception, ThePoseErrorAsMeasurementNoiseLags) {
+  ChainOptions o;
+  const WalkerScore a = score(run_chain(figure_eight(30), o));
+  o.perception.pose_in_measurements = true;
+  const WalkerScore b = score(run_chain(figure_eight(30), o));
+  std::printf("walker RMSE %.3f m (pose uncertainty added to the tracks), %.3f m (in the measurements)\n", a.rmse,
+              b.rmse);
+  EXPECT_GT(b.rmse, 1.5 * a.rmse);
+}
 
 // The same run (same seeds) with a good and a poor localisation: the poor one's pose
 // uncertainty (rotated over the 15 m to the walker by its heading sigma) is in the track.
@@ -168,7 +206,8 @@ TEST(Perception, ObjectsOnTheCavItselfAreRemoved) {
   }
 }
 
-// Tracks coast on their prediction without CPMs, then die; labels stay unique over classes.
+// Without CPMs tracks are fed their last reports for a while, coast on their prediction, then
+// die; labels stay unique over classes.
 TEST(Perception, WithoutReceptionsTracksCoastThenDie) {
   const PerceptionOptions po;
   Perception p(po);
@@ -197,13 +236,53 @@ TEST(Perception, WithoutReceptionsTracksCoastThenDie) {
   }
   std::printf("coasting reports %d, last track at step %d, walker predicted to x %.2f\n", coasting, last_with_tracks,
               last_x);
-  EXPECT_GT(coasting, 10);
-  EXPECT_LT(last_with_tracks, 30);  // dead within 2 s
-  EXPECT_GT(last_x, 11.2);          // predicted on along its velocity
+  // The held reports feed the filter for hold_s (1 s) more, then both tracks coast, then die.
+  EXPECT_EQ(coasting, 2 * po.coast_steps);
+  EXPECT_EQ(last_with_tracks, 9 + static_cast<int>(std::lround(po.hold_s / po.step_s)) + po.coast_steps);
+  EXPECT_GT(last_x, 11.2);  // predicted on along its velocity
 }
 
 TEST(Perception, RefusesAStepThatIsNotTheFiltersPeriod) {
   PerceptionOptions po;
   po.step_s = 0.05;
   EXPECT_THROW(Perception{po}, std::invalid_argument);
+}
+
+// The CAV is the car of carpark-two-pedestrians-car, driving north past the IRSU at 5 m/s: the
+// IRSU tracks it and broadcasts it; the CAV drops itself and tracks the two pedestrians.
+TEST(Perception, TheCavDropsItselfFromTheIrsusCpms) {
+  const auto sc = bundled("carpark-two-pedestrians-car");
+  const auto& car = sc.road_users[2];
+  ASSERT_EQ(car.kind, scene::Kind::car);
+  ChainOptions o;
+  o.footprint = {car.length_m, car.width_m, 0};
+  o.cav_truth_at = [&](double t) {
+    const auto st = car.at(t);
+    if (!st.present) return Eigen::Vector3d(30, -40, std::numbers::pi / 2);  // waiting at its start
+    return Eigen::Vector3d(st.position_m.x, st.position_m.y, st.heading_deg * std::numbers::pi / 180);
+  };
+  const auto run = run_chain(sc, o);
+  int own = 0, vehicle_kept = 0, near_self = 0, pedestrians_tracked = 0, pedestrian_steps = 0;
+  for (const auto& s : run) {
+    for (const auto& m : s.perception.measurements) {
+      if (m.own) ++own;
+      if (!m.own && m.cls == RoadUserClass::vehicle) ++vehicle_kept;
+    }
+    for (const auto& t : s.perception.tracks)
+      if ((t.state.head<2>() - s.cav_truth.head<2>()).norm() < 4) ++near_self;
+    if (s.t_s < 3) continue;
+    for (const auto& u : s.truth) {
+      if (u.kind != scene::Kind::pedestrian) continue;
+      ++pedestrian_steps;
+      if (nearest(s.perception, RoadUserClass::pedestrian, u.position_m, 1.0)) ++pedestrians_tracked;
+    }
+  }
+  std::printf(
+      "own measurements dropped %d, vehicle measurements kept %d, tracks near the CAV %d, pedestrians "
+      "tracked %d of %d\n",
+      own, vehicle_kept, near_self, pedestrians_tracked, pedestrian_steps);
+  EXPECT_GE(own, 10);  // the IRSU did report the car (about every 0.8 s)
+  EXPECT_EQ(vehicle_kept, 0);
+  EXPECT_EQ(near_self, 0);
+  EXPECT_GE(pedestrians_tracked, pedestrian_steps * 9 / 10);
 }

@@ -1,7 +1,7 @@
 // The CAV's perception from CPMs: each 100 ms step, the objects of the CPMs received since the
-// last step are
-//  1. moved to the step's time along their CPM velocity (the CPM is up to one generation period
-//     plus the link's latency old: 0.17 m for a walker);
+// last step (and those held, see below) are
+//  1. moved to the step's time along their CPM velocity (a report is at least the link's latency
+//     old, and one generation period more: 0.17 m for a walker);
 //  2. transformed into the CAV's frame with the unscented transform over [CAV estimate, sensing
 //     station pose, object] (object_transform.hpp), then into the CAV's believed global frame
 //     by the estimate's mean (the covariance rotated): that covariance holds the CAV's own pose
@@ -11,9 +11,12 @@
 //  4. fed to one GM-PHD filter per class with their own covariances (measurement-driven birth);
 //  5. reported with the CAV's pose uncertainty added to each track's covariance (see
 //     PerceptionOptions::pose_in_measurements for why there and not in the measurements).
-// A CPM does not carry every object every time (a walker at least every 0.5 s), so the filter
-// keeps a track through misses: p_D 0.9 and a prune threshold of 1e-10 keep a missed component
-// for 10 steps, and the step reports a lost track on its prediction (coasting) meanwhile.
+// A CPM does not carry every object every time (a walker at least every 0.5 s, a car about every
+// 0.8 s; a lost frame doubles that), and a GM-PHD filter would count each step without it as a
+// missed detection (p_D 0.9: one miss takes a track below extraction). So the last report of each
+// (station, objectId) is held for `hold_s` and fed every step, moved along its CPM velocity; its
+// k-th use (k >= 2) counts k (k - 1) times its covariance, so that all uses of one report carry
+// less than twice its information.
 #pragma once
 #include <Eigen/Dense>
 #include <cstdint>
@@ -37,9 +40,8 @@ struct Footprint {
 };
 
 /// The GM-PHD parameters per class (all five, so that any CPM class has a filter) at 10 Hz over
-/// `region` of the local frame: the IRSU's motion models (irsu::default_tracking), p_D 0.9 and
-/// prune 1e-10 (see above), clutter 0.01 per scan over the region (a CPM's clutter is the IRSU's
-/// confirmed tracks only), label memory 2 s.
+/// `region` of the local frame: the IRSU's (irsu::default_tracking: motion models, p_D 0.9, label
+/// memory 2 s) with clutter 0.01 per scan over the region.
 std::map<RoadUserClass, GmPhdParameters> default_cav_tracking(const SurveillanceRegion& region = {-200, 200, -200,
                                                                                                   200});
 
@@ -58,10 +60,15 @@ struct PerceptionOptions {
   /// uncertainty, and the CAV's pose uncertainty is added to each reported track (linearised
   /// over the pose). true: the measurements carry it too, as `PerceivedMeasurement::cov` does.
   /// That pose error is common to every object of a step and correlated over seconds, so as
-  /// measurement noise the filter would average it away: it lags (0.6 m RMSE against 0.1 m on
-  /// the figure-eight, perception_test) and claims too small a relative uncertainty.
+  /// measurement noise the filter would average it away: it lags (walker RMSE 0.44 m against
+  /// 0.21 m on 30 s of the figure-eight, perception_test) and claims too small a relative
+  /// uncertainty.
   bool pose_in_measurements = false;
-  int coast_steps = 10;  ///< a lost track is reported on its prediction this many steps
+  /// How long the last report of an object is fed (see above): two of a walker's inclusion
+  /// periods. 1.5 s bridges two lost CPMs but extrapolates a turning walker too far (30 % loss:
+  /// tracked 97 % of the time, RMSE 0.42 m, against 90 % and 0.34 m).
+  double hold_s = 1.0;
+  int coast_steps = 5;  ///< a lost track is reported on its prediction this many steps
   UtParameters ut;
   PerceptionOptions();
 };
@@ -77,6 +84,8 @@ struct PerceivedMeasurement {
   Eigen::Matrix2d tracker_cov = Eigen::Matrix2d::Zero();
   Eigen::Vector2d in_cav_frame = Eigen::Vector2d::Zero();  ///< x forward, y left
   bool own = false;                                        ///< inside the footprint + margin: dropped
+  double report_age_s = 0;                                 ///< the step's time minus the report's measurement time
+  int uses = 0;                                            ///< of the report, this one included (see above)
 };
 
 struct PerceptionStep {
@@ -93,7 +102,7 @@ class Perception {
   explicit Perception(PerceptionOptions options = {});
   /// One step at scene time `t_s` (steps `step_s` apart): `receptions` are those delivered since
   /// the last step, `cav` the CAV's pose estimate (localisation.hpp) at `t_s`. Of an object that
-  /// several receptions of a station carry, the latest is used.
+  /// several receptions of a station carry, the latest report is used (and held).
   PerceptionStep step(double t_s, std::span<const Reception> receptions, const Pose& cav,
                       const Footprint& footprint = {});
   const PerceptionOptions& options() const { return options_; }
@@ -102,6 +111,14 @@ class Perception {
   PerceptionOptions options_;
   MultiClassTracker tracker_;
   std::map<std::pair<RoadUserClass, TrackLabel>, std::uint64_t> labels_;
+  struct Held {
+    ReceivedObject object;
+    Pose sensing;
+    std::uint32_t station_id = 0;
+    double measured_its = 0;
+    int uses = 0;
+  };
+  std::map<std::pair<std::uint32_t, int>, Held> held_;
 };
 
 }  // namespace cpm::reference::cav
