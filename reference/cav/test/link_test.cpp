@@ -3,10 +3,16 @@
 
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <stdexcept>
 
 #include "cpm/capture/its_packet.hpp"
 #include "cpm/reference/irsu/radio.hpp"
+#include "cpm/reference/irsu/run.hpp"
+#include "scenarios.hpp"
 
 using namespace cpm::reference;
 using namespace cpm::reference::cav;
@@ -100,4 +106,29 @@ TEST(Link, AnIrsuCpmGoesOnTheAirAsTheIrsuFramesIt) {
   ASSERT_EQ(pcap.size(), 24u + 16u + d[0].frame.size());
   EXPECT_EQ(pcap[0], 0x4d);
   EXPECT_EQ(pcap[3], 0xa1);
+}
+
+// What the link records on the air is the run's cpm.pcap, byte for byte, lost frames included.
+TEST(Link, TheFramesOnTheAirAreTheRunsCapture) {
+  auto sc = test::bundled("carpark-figure-eight");
+  sc.duration_s = 5;
+  const auto dir = std::filesystem::temp_directory_path() / ("cav-link-test-" + std::to_string(::getpid()));
+  irsu::RunOptions ro;
+  ro.output = dir;
+  ro.figures = false;
+  irsu::run(sc, ro);
+  std::ifstream f(dir / "cpm.pcap", std::ios::binary);
+  const Bytes run_pcap((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+  std::filesystem::remove_all(dir);
+
+  const irsu::IrsuOptions io;
+  irsu::Irsu irsu(sc, io);
+  V2xLink link({.loss_probability = 0.5});
+  while (!irsu.done()) {
+    const auto s = irsu.step();
+    for (const auto& c : s.cpms) link.send(c, io, s.t_s + 0.002);
+  }
+  EXPECT_GT(link.lost(), 0u);
+  EXPECT_GT(link.on_air().size(), 10u);
+  EXPECT_EQ(link.pcap(), run_pcap);
 }
