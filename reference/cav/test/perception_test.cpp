@@ -286,3 +286,27 @@ TEST(Perception, TheCavDropsItselfFromTheIrsusCpms) {
   EXPECT_EQ(near_self, 0);
   EXPECT_GE(pedestrians_tracked, pedestrian_steps * 9 / 10);
 }
+
+// One report, then none: it is fed for hold_s, moved along its velocity, its k-th use with
+// k (k - 1) times its object covariance; then it is gone.
+TEST(Perception, AHeldReportIsFedWithAGrowingCovariance) {
+  const PerceptionOptions po;
+  Perception p(po);
+  const Pose cav = make_pose(0, 0, 0, 1e-3, 1e-3);
+  auto r = rsu_reception(po.its_time_at_zero_s, {{{10, 0}, RoadUserClass::pedestrian}});
+  r.objects[0].velocity_mps << 1.0, 0;
+  r.objects[0].velocity_cov.setZero();
+  EXPECT_NEAR(p.step(0, std::span(&r, 1), cav).measurements.at(0).tracker_cov(0, 0), 0.01 + 1e-4, 1e-6);
+  int k = 1;
+  for (; k <= 10; ++k) {
+    const auto s = p.step(k * 0.1, {}, cav);
+    ASSERT_EQ(s.measurements.size(), 1u) << "step " << k;
+    const auto& m = s.measurements[0];
+    EXPECT_EQ(m.uses, k + 1);
+    EXPECT_NEAR(m.report_age_s, k * 0.1, 1e-6);
+    EXPECT_NEAR(m.position.x(), 10 + k * 0.1, 1e-3);
+    // The object's 0.1 m inflated; the RSU's 0.01 m, which the transform adds, is not.
+    EXPECT_NEAR(m.tracker_cov(0, 0), 0.01 * (k + 1) * k + 1e-4, 1e-6);
+  }
+  EXPECT_TRUE(p.step(k * 0.1, {}, cav).measurements.empty());  // older than hold_s
+}

@@ -15,8 +15,8 @@
 // 0.8 s; a lost frame doubles that), and a GM-PHD filter would count each step without it as a
 // missed detection (p_D 0.9: one miss takes a track below extraction). So the last report of each
 // (station, objectId) is held for `hold_s` and fed every step, moved along its CPM velocity; its
-// k-th use (k >= 2) counts k (k - 1) times its covariance, so that all uses of one report carry
-// less than twice its information.
+// k-th use (k >= 2) counts k (k - 1) times its object covariance, so that all uses of one report
+// carry less than twice its information.
 #pragma once
 #include <Eigen/Dense>
 #include <cstdint>
@@ -79,7 +79,8 @@ struct PerceivedMeasurement {
   std::optional<int> object_id;
   RoadUserClass cls = RoadUserClass::other;
   Eigen::Vector2d position = Eigen::Vector2d::Zero();  ///< believed global frame, at the step's time
-  Eigen::Matrix2d cov = Eigen::Matrix2d::Zero();       ///< with the CAV's pose uncertainty
+  /// With the CAV's pose uncertainty (and a held report's inflation, see above).
+  Eigen::Matrix2d cov = Eigen::Matrix2d::Zero();
   /// What the tracker got (without it unless pose_in_measurements); zero when dropped.
   Eigen::Matrix2d tracker_cov = Eigen::Matrix2d::Zero();
   Eigen::Vector2d in_cav_frame = Eigen::Vector2d::Zero();  ///< x forward, y left
@@ -90,7 +91,8 @@ struct PerceivedMeasurement {
 
 struct PerceptionStep {
   double t_s = 0;
-  std::vector<Track> tracks;  ///< detected this step first (by label), then coasting ones
+  /// Updated this step first (by class, then the filter's label), then coasting ones.
+  std::vector<Track> tracks;
   std::vector<PerceivedMeasurement> measurements;
   std::size_t receptions_used = 0, receptions_stale = 0;
 };
