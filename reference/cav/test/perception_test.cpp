@@ -310,3 +310,31 @@ TEST(Perception, AHeldReportIsFedWithAGrowingCovariance) {
   }
   EXPECT_TRUE(p.step(k * 0.1, {}, cav).measurements.empty());  // older than hold_s
 }
+
+// The walker as the CAV must place it in its believed frame, R(theta_hat) R(theta)^T (p - t) +
+// t_hat, against the track: the track's position covariance covers that error.
+TEST(Perception, TheTrackCovarianceCoversTheRelativeError) {
+  ChainOptions o;
+  o.localisation.sigma_corrected_m = 0.3;
+  o.localisation.sigma_corrected_heading_deg = 1.5;
+  const auto run = run_chain(figure_eight(60), o);
+  double sum = 0;
+  int n = 0;
+  for (const auto& s : run) {
+    if (s.t_s < 2.0) continue;
+    const Eigen::Vector2d d = s.truth[0].position_m - s.cav_truth.head<2>();
+    const double a = s.cav.mean(2) - s.cav_truth(2);
+    const Eigen::Vector2d rel = Eigen::Rotation2Dd(a) * d + s.cav.mean.head<2>();
+    const Track* t = nearest(s.perception, RoadUserClass::pedestrian, rel, 2.0);
+    if (!t) continue;
+    const Eigen::Vector2d e = t->state.head<2>() - rel;
+    sum += e.dot(t->cov.topLeftCorner<2, 2>().ldlt().solve(e));
+    ++n;
+  }
+  const double nees = sum / std::max(1, n);
+  std::printf("walker relative to the CAV's belief: mean NEES %.2f over %d steps (2 dof)\n", nees, n);
+  RecordProperty("mean_nees_x100", static_cast<int>(nees * 100));
+  EXPECT_GT(n, 500);
+  EXPECT_LT(nees, 4.0);
+  EXPECT_GT(nees, 0.5);
+}
