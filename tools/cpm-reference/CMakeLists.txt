@@ -25,10 +25,15 @@ if(CPM_BUILD_TESTS)
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_irsu.sh $<TARGET_FILE:cpm-reference> $<TARGET_FILE:cpm-conform>
                    $<TARGET_FILE:cpm-dump> ${CMAKE_CURRENT_SOURCE_DIR}/check_irsu.py
                    ${PROJECT_SOURCE_DIR}/reference/scene/scenarios)
+  # The reference CAV's scenarios (reference/scenario/README.md).
+  add_test(NAME cpm_reference_scenario
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_scenario.sh $<TARGET_FILE:cpm-reference> $<TARGET_FILE:cpm-conform>
+                   $<TARGET_FILE:cpm-dump> ${CMAKE_CURRENT_SOURCE_DIR}/check_scenario.py
+                   ${PROJECT_SOURCE_DIR}/reference/scenario/scenarios)
   # End-to-end scenarios: run once, not again in the sanitizer stage (scripts/test.sh).
   set_tests_properties(cpm_reference_transform_study_1_v2i_2 cpm_reference_transform_study_1_v2v_1
                        cpm_reference_transform_study_2_v2i_1 cpm_reference_transform_study_2_v2v_2
-                       cpm_reference_track_study cpm_reference_irsu PROPERTIES LABELS scenario)
+                       cpm_reference_track_study cpm_reference_irsu cpm_reference_scenario PROPERTIES LABELS scenario)
   # --output DIRs that cannot be, stdout full or closed: exit 2 with a one-line error, no partial output.
   add_test(NAME cpm_reference_faults
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_reference_faults.sh $<TARGET_FILE:cpm-reference>)

@@ -174,8 +174,8 @@ int main(int argc, char** argv) {
         return kOk;
       }
       // A name without a folder or an extension is a bundled scenario.
-      const bool bundled_name = scenario_name.find('/') == std::string::npos &&
-                                std::filesystem::path(scenario_name).extension() != ".json";
+      const bool bundled_name =
+          scenario_name.find('/') == std::string::npos && std::filesystem::path(scenario_name).extension() != ".json";
       const std::string file =
           bundled_name ? std::string(CPM_CAV_SCENARIOS_DIR) + "/" + scenario_name + ".json" : scenario_name;
       if (bundled_name && !std::filesystem::exists(file))

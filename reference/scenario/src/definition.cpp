@@ -118,8 +118,9 @@ Cav cav(const json& j, const Definition& d) {
   if (j.contains("localisation")) {
     const json& l = j["localisation"];
     const std::string pl = "cav.localisation";
-    only(l, pl,
-         {"sigma_corrected_m", "sigma_heading_deg", "random_walk_m_per_sqrt_s", "correction_period_s", "corrections_s"});
+    only(
+        l, pl,
+        {"sigma_corrected_m", "sigma_heading_deg", "random_walk_m_per_sqrt_s", "correction_period_s", "corrections_s"});
     auto& o = c.localisation;
     o.sigma_corrected_m = optional_number(l, pl, "sigma_corrected_m", o.sigma_corrected_m, 0, 100);
     o.sigma_heading_deg = optional_number(l, pl, "sigma_heading_deg", o.sigma_heading_deg, 0, 90);

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <map>
 #include <numbers>
 #include <sstream>
@@ -25,10 +26,14 @@ std::string format(const char* fmt, auto... args) {
 
 const char* class_name(RoadUserClass c) { return to_string(c).data(); }  // string literals
 
-nlohmann::json xy(const Eigen::Vector2d& p) { return {std::round(p.x() * 1000) / 1000, std::round(p.y() * 1000) / 1000}; }
+nlohmann::json xy(const Eigen::Vector2d& p) {
+  return {std::round(p.x() * 1000) / 1000, std::round(p.y() * 1000) / 1000};
+}
 
 bool segments_cross(scene::Vec2 a, scene::Vec2 b, scene::Vec2 c, scene::Vec2 d) {
-  auto cross = [](scene::Vec2 o, scene::Vec2 p, scene::Vec2 q) { return (p.x - o.x) * (q.y - o.y) - (p.y - o.y) * (q.x - o.x); };
+  auto cross = [](scene::Vec2 o, scene::Vec2 p, scene::Vec2 q) {
+    return (p.x - o.x) * (q.y - o.y) - (p.y - o.y) * (q.x - o.x);
+  };
   const double d1 = cross(c, d, a), d2 = cross(c, d, b), d3 = cross(a, b, c), d4 = cross(a, b, d);
   return ((d1 > 0) != (d2 > 0)) && ((d3 > 0) != (d4 > 0));
 }
@@ -41,8 +46,7 @@ double percentile(std::vector<double> v, double q) {
 
 }  // namespace
 
-double footprint_distance(double cx, double cy, double heading_deg, double length, double width, double px,
-                          double py) {
+double footprint_distance(double cx, double cy, double heading_deg, double length, double width, double px, double py) {
   const double h = heading_deg * kDeg, dx = px - cx, dy = py - cy;
   const double lx = std::cos(h) * dx + std::sin(h) * dy, ly = -std::sin(h) * dx + std::cos(h) * dy;
   const double ox = std::max(0.0, std::abs(lx) - length / 2), oy = std::max(0.0, std::abs(ly) - width / 2);
@@ -78,6 +82,7 @@ RunSummary run(const Definition& def, const RunOptions& options) {
   std::map<std::string, Seen> seen;
   std::vector<double> planning_ms;
   int planned = 0, replans = 0, reception_errors = 0;
+  std::map<std::string, int> failures;
   double sigma_max = 0, max_speed = 0;
   std::vector<std::pair<double, double>> stops;  // [start, end] of the CAV at rest
   std::vector<nlohmann::json> sigma_series;
@@ -88,7 +93,8 @@ RunSummary run(const Definition& def, const RunOptions& options) {
     ++steps;
     const auto& cav = r.actors.front();
     for (const auto& a : r.actors)
-      trajectories += format("%.1f,%s,%.3f,%.3f,%.2f,%.3f\n", r.t_s, a.actor.c_str(), a.x, a.y, a.heading_deg, a.speed_mps);
+      trajectories +=
+          format("%.1f,%s,%.3f,%.3f,%.2f,%.3f\n", r.t_s, a.actor.c_str(), a.x, a.y, a.heading_deg, a.speed_mps);
     cav_line += format("%.3f,%.3f\n", cav.x, cav.y);
     for (std::size_t i = 1; i < r.actors.size(); ++i) {
       users_points += format("%.3f,%.3f\n", r.actors[i].x, r.actors[i].y);
@@ -101,8 +107,8 @@ RunSummary run(const Definition& def, const RunOptions& options) {
     for (std::size_t i = 1; i < r.actors.size(); ++i) {
       const auto& a = r.actors[i];
       auto& s = seen[a.actor];
-      s.min_distance_m = std::min(s.min_distance_m, footprint_distance(cav.x, cav.y, cav.heading_deg, vp.length_m,
-                                                                       vp.width_m, a.x, a.y));
+      s.min_distance_m = std::min(s.min_distance_m,
+                                  footprint_distance(cav.x, cav.y, cav.heading_deg, vp.length_m, vp.width_m, a.x, a.y));
       if (s.first_sight_s < 0 && !blocked(def.scene.buildings, {cav.x, cav.y}, {a.x, a.y})) s.first_sight_s = r.t_s;
       if (s.first_track_s < 0)
         for (const auto& t : r.tracks)
@@ -113,6 +119,9 @@ RunSummary run(const Definition& def, const RunOptions& options) {
           }
     }
     if (r.planning_ms > 0) planning_ms.push_back(r.planning_ms), ++replans, planned += r.planned ? 1 : 0;
+    if (!r.plan_failure.empty()) ++failures[r.plan_failure];
+    if (std::getenv("CPM_SCENARIO_TRACE") && !r.plan_failure.empty())
+      std::fprintf(stderr, "t %.1f: %s; stop %s\n", r.t_s, r.plan_failure.c_str(), r.stop_reason.c_str());
     reception_errors += r.reception_errors;
     sigma_max = std::max(sigma_max, r.sigma_position_m);
     max_speed = std::max(max_speed, cav.speed_mps);
@@ -120,16 +129,16 @@ RunSummary run(const Definition& def, const RunOptions& options) {
       if (stops.empty() || stops.back().second < r.t_s - 0.15) stops.push_back({r.t_s, r.t_s});
       stops.back().second = r.t_s;
     }
-    speeds += format("%.1f,%.3f,%s,%d\n", r.t_s, cav.speed_mps,
-                     r.stop_at_m ? format("%.2f", *r.stop_at_m).c_str() : "", r.planned ? 1 : 0);
+    speeds += format("%.1f,%.3f,%s,%d\n", r.t_s, cav.speed_mps, r.stop_at_m ? format("%.2f", *r.stop_at_m).c_str() : "",
+                     r.planned ? 1 : 0);
     if (!r.path.empty() && std::lround(r.t_s * 10) % 10 == 0)
       for (const auto& q : r.path) paths += format("%.1f,%.3f,%.3f\n", r.t_s, q.x, q.y);
     // The figure's moment: the first step that stops for something, else the middle.
     // (By hand: the first step with a track, which the driver may not see yet.)
     const bool manual = !def.cav.manual_road_user.empty();
     if (manual ? !have_shown && !r.tracks.empty()
-               : !r.path.empty() && (!have_shown || (shown.stop_reason.empty() && !r.stop_reason.empty() &&
-                                                     r.stop_reason != "goal")))
+               : !r.path.empty() &&
+                     (!have_shown || (shown.stop_reason.empty() && !r.stop_reason.empty() && r.stop_reason != "goal")))
       shown = r, have_shown = true;
   }
 
@@ -146,7 +155,8 @@ RunSummary run(const Definition& def, const RunOptions& options) {
     for (const auto& p : l.crosswalk ? l.outline() : l.centreline(1.0)) line.push_back(xy(p));
     scene_json[l.crosswalk ? "crosswalks" : "lane_centrelines"].push_back(line);
   }
-  for (const auto& s : def.map.stop_lines) scene_json["stop_lines"].push_back({xy(s.points.front()), xy(s.points.back())});
+  for (const auto& s : def.map.stop_lines)
+    scene_json["stop_lines"].push_back({xy(s.points.front()), xy(s.points.back())});
   scene_json["cav"] = {{"length", vp.length_m}, {"width", vp.width_m}};
   scene_json["irsu"] = {0.0, 0.0};
 
@@ -168,11 +178,13 @@ RunSummary run(const Definition& def, const RunOptions& options) {
     m["planning"] = {{"replans", replans},
                      {"found", planned},
                      {"wall_ms_median", percentile(planning_ms, 0.5)},
-                     {"wall_ms_p95", percentile(planning_ms, 0.95)}};
+                     {"wall_ms_p95", percentile(planning_ms, 0.95)},
+                     {"failures", failures}};
   for (const auto& [name, s] : seen) {
     nlohmann::json u;
     u["first_track_s"] = s.first_track_s >= 0 ? nlohmann::json(s.first_track_s) : nlohmann::json(nullptr);
-    u["first_track_distance_m"] = s.first_track_s >= 0 ? nlohmann::json(s.first_track_distance_m) : nlohmann::json(nullptr);
+    u["first_track_distance_m"] =
+        s.first_track_s >= 0 ? nlohmann::json(s.first_track_distance_m) : nlohmann::json(nullptr);
     u["first_line_of_sight_s"] = s.first_sight_s >= 0 ? nlohmann::json(s.first_sight_s) : nlohmann::json(nullptr);
     u["min_footprint_distance_m"] = s.min_distance_m;
     m["road_users"][name] = u;
@@ -282,10 +294,11 @@ RunSummary run(const Definition& def, const RunOptions& options) {
          << "set palette defined (0 'white', 120 'light-blue', 200 'orange', 254 'black')\nset cbrange [0:254]\n"
          << "set title \"" << title << ": the last step's cost map (254 lethal) and path\" noenhanced\n"
          << "plot 'fig-costmap.csv' using 1:2:3 with points pt 5 ps 0.35 lc palette notitle, \\\n"
-         << "     'fig-paths.csv' every ::1 using 2:3 with points pt 7 ps 0.1 lc rgb 'dark-green' title 'paths (1 Hz)'\n";
+         << "     'fig-paths.csv' every ::1 using 2:3 with points pt 7 ps 0.1 lc rgb 'dark-green' title 'paths (1 "
+            "Hz)'\n";
       st.write("fig-costmap.gp", cp.str());
       st.path("fig-costmap.png");
-    output::run_gnuplot(st, options.gnuplot, "fig-costmap.gp");
+      output::run_gnuplot(st, options.gnuplot, "fig-costmap.gp");
     }
   }
   RunSummary out;

@@ -254,6 +254,7 @@ struct Runner::Impl {
     }
     r.planning_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     r.planned = plan.found;
+    r.plan_failure = plan.found ? "" : plan.failure.empty() ? "no free goal" : plan.failure;
     std::optional<double> stop;
     if (plan.found) {
       for (const auto& q : planning::smooth(plan.path, grid, fp)) r.path.push_back(costmap->to_world(q));
@@ -342,8 +343,8 @@ StepRecord Runner::step() {
 
   std::vector<irsu::Actor> actors;
   if (!m.manual)
-    actors.push_back({scene::Kind::car, m.vehicle.length_m, m.vehicle.width_m, 1.5, {cav.x, cav.y}, cav.heading_deg,
-                      cav.speed_mps});
+    actors.push_back(
+        {scene::Kind::car, m.vehicle.length_m, m.vehicle.width_m, 1.5, {cav.x, cav.y}, cav.heading_deg, cav.speed_mps});
   const auto sensed = m.irsu.step(actors);
   for (const auto& c : sensed.cpms) m.link.send(c, m.irsu.options(), r.t_s);
   std::vector<cav::Reception> receptions;

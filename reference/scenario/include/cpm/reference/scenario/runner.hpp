@@ -44,11 +44,12 @@ struct StepRecord {
   std::vector<cav::Track> tracks;  ///< the CAV's, in the global frame
   double sigma_position_m = 0;     ///< the CAV's localisation, as it claims
   // Planning (autonomous CAVs only):
-  bool planned = false;                  ///< hybrid A* found a path this step
-  std::vector<planning::Pose2> path;     ///< the path followed, world frame, rear axle
-  std::optional<double> stop_at_m;       ///< along the path: where the CAV's rear axle must rest
-  std::string stop_reason;               ///< "crossing occupied", "path blocked"
-  double planning_ms = 0;                ///< wall time of the planner (for information only)
+  bool planned = false;               ///< hybrid A* found a path this step
+  std::string plan_failure;           ///< why not (Plan::failure, or "no free goal")
+  std::vector<planning::Pose2> path;  ///< the path followed, world frame, rear axle
+  std::optional<double> stop_at_m;    ///< along the path: where the CAV's rear axle must rest
+  std::string stop_reason;            ///< "crossing occupied", "path blocked"
+  double planning_ms = 0;             ///< wall time of the planner (for information only)
   int receptions = 0, reception_errors = 0;
 };
 
