@@ -12,9 +12,10 @@ scene.json alone (the issue's checks; metrics.json is not read):
   crossing pedestrian (they are on its right, walking away, as it passes); keeps its lane (its
   centre within 0.4 m of its lane's centreline) while passing the pedestrian walking along the
   opposite lane; and is back in its lane (within 0.5 m) 40 m after the crossing pedestrian.
-- lab-crossing: the CAV comes to rest with its front before the stop line before the runner
-  leaves the crossing, is never on the crossing while the runner is, starts again and goes on
-  past the crossing at no more than the map's lower speed (--after-limit-kmh).
+- lab-crossing: the CAV comes to rest with its front before the stop line (at most 3 s before the
+  runner steps on the crossing, or later, and before it passes the crossing), is never on the
+  crossing while the runner is, starts again and goes on past the crossing at no more than the
+  map's lower speed (--after-limit-kmh).
 - lab-crossing-no-v2x: the CAV does not stop before it has passed the crossing.
 
 Prints one line per check; exit 0 when all pass, 1 when one fails, 2 on bad input.
@@ -181,8 +182,10 @@ def lab_crossing(rows, tracks, scene, a, check, v2x):
         check(passed is not None and not stopped, f"does not stop before passing the crossing (passed at t "
               f"{passed and passed / 10}, {len(stopped)} steps at rest before)")
         return
-    check(any(k <= on[-1] for k in rest),
-          f"at rest before the stop line while the runner is on the crossing (front {min(front[k] for k in rest) if rest else 0:.2f} m < {line_y:.2f})")
+    passed = next((k for k in ks if front[k] > max(p[1] for p in walk)), len(ks) * 10)
+    waited = [k for k in rest if on[0] - 30 <= k < passed]
+    check(len(waited) > 0, f"at rest before the stop line (front {max((front[k] for k in waited), default=0):.2f} m "
+          f"< {line_y:.2f}) from at most 3 s before the runner steps on the crossing until it goes on")
     inside_when_occupied = [k for k in on if polygons_overlap(corners(rows[k]["cav"], scene), walk)]
     check(not inside_when_occupied, "never on the crossing while the runner is")
     after = [k for k in ks if k > on[-1] and front[k] > max(p[1] for p in walk) + 5]

@@ -120,8 +120,10 @@ RunSummary run(const Definition& def, const RunOptions& options) {
     }
     if (r.planning_ms > 0) planning_ms.push_back(r.planning_ms), ++replans, planned += r.planned ? 1 : 0;
     if (!r.plan_failure.empty()) ++failures[r.plan_failure];
-    if (std::getenv("CPM_SCENARIO_TRACE") && !r.plan_failure.empty())
-      std::fprintf(stderr, "t %.1f: %s; stop %s\n", r.t_s, r.plan_failure.c_str(), r.stop_reason.c_str());
+    if (std::getenv("CPM_SCENARIO_TRACE") && (!r.plan_failure.empty() || r.stop_at_m))
+      std::fprintf(stderr, "t %.1f: plan %s; stop %s at %.2f m; %zu tracks\n", r.t_s,
+                   r.plan_failure.empty() ? "found" : r.plan_failure.c_str(), r.stop_reason.c_str(),
+                   r.stop_at_m.value_or(-1), r.tracks.size());
     reception_errors += r.reception_errors;
     sigma_max = std::max(sigma_max, r.sigma_position_m);
     max_speed = std::max(max_speed, cav.speed_mps);

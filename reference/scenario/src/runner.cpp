@@ -137,13 +137,22 @@ struct Runner::Impl {
     return o;
   }
 
+  static cav::PerceptionOptions perception_options() {
+    cav::PerceptionOptions o;
+    // The IRSU measures a car's visible side, up to its half width off its centre: the CAV's own
+    // report lands up to about 1.5 m from its footprint's centre line.
+    o.footprint_margin_m = 1.0;
+    return o;
+  }
+
   Impl(Definition d, RunnerOptions o)
       : def(std::move(d)),
         opt(o),
         frame(def.origin_latitude_deg, def.origin_longitude_deg),
         irsu(seeded(def.scene, o.seed), irsu_options(def)),
         link(link_options(def, o.seed)),
-        localisation(localisation_options(def, o.seed)) {
+        localisation(localisation_options(def, o.seed)),
+        perception(perception_options()) {
     vehicle.length_m = def.cav.length_m;
     vehicle.width_m = def.cav.width_m;
     manual = !def.cav.manual_road_user.empty();
@@ -218,6 +227,10 @@ struct Runner::Impl {
         return distance_to_polygon(c.outline, x.head<2>()) <= semi + opt.crossing_margin_m;
       };
       if (touches(t.state, t.cov)) return true;
+      // A track born a step ago has no velocity yet: its prediction would cover every direction
+      // and close a crossing it is walking away from.
+      if (t.cov.bottomRightCorner<2, 2>().trace() > 2 * opt.max_velocity_sigma_mps * opt.max_velocity_sigma_mps)
+        continue;
       for (const auto& p : cav::predict(t, opt.horizon_s, kStep))
         if (touches(p.state, p.cov)) return true;
     }

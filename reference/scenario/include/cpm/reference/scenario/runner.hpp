@@ -30,6 +30,9 @@ struct RunnerOptions {
   double crossing_margin_m = 0.5;
   double stop_margin_m = 0.5;  ///< between the CAV's front and the stop line at rest
   double clear_hold_s = 1.0;   ///< a crossing counts as clear once it has been for this long
+  /// A track whose velocity is less certain than this (per axis) is not predicted onto a
+  /// crossing: its current position counts only.
+  double max_velocity_sigma_mps = 1.0;
 };
 
 /// A road user's or the CAV's true state (the CAV's: the footprint centre).
