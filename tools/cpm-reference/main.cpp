@@ -1,6 +1,7 @@
 // cpm-reference: the studies of the reference cooperative-perception pipeline
 // (docs/estimation.md, docs/tracking.md). Exit status: 0 done; 2 usage error or
 // a study that could not complete (nothing is written then).
+#include <malloc.h>
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <exception>
@@ -22,6 +23,12 @@ namespace study = cpm::reference::study;
 }  // namespace
 
 int main(int argc, char** argv) {
+  // The simulations allocate and free point clouds of megabytes every 100 ms step. Above glibc's
+  // mmap threshold each goes back to the kernel and its pages fault in anew on the next step,
+  // which in a virtual machine cost more than the simulation (urban-corner: 1.04 s against
+  // 0.27 s, docs/benchmarks.md). Kept in the heap instead.
+  mallopt(M_MMAP_THRESHOLD, 256 << 20);
+  mallopt(M_TRIM_THRESHOLD, 256 << 20);
   ignore_output_signals();
   CLI::App app{
       "The studies of the reference cooperative-perception pipeline built on the CPM codec.\n"
@@ -119,7 +126,7 @@ int main(int argc, char** argv) {
       "y North in metres from the IRSU. A scenario that is not valid: exit 2, naming the member.");
   std::string scenario_name, scenario_output, scenario_gnuplot = "gnuplot";
   std::uint64_t scenario_seed = 0;
-  bool scenario_list = false, scenario_no_figures = false;
+  bool scenario_list = false, scenario_no_figures = false, scenario_trace = false;
   sc->add_option("NAME", scenario_name, "A bundled scenario's name, or a scenario file (.json)");
   sc->add_flag("--list", scenario_list, "List the bundled scenarios and exit");
   sc->add_option("--seed", scenario_seed, "Added to every noise's seed: another draw, the same scenario")
@@ -127,6 +134,7 @@ int main(int argc, char** argv) {
   sc->add_option("--output", scenario_output, "Directory for the outputs (created if missing)")->type_name("DIR");
   sc->add_flag("--no-figures", scenario_no_figures, "Do not draw the figures (no gnuplot needed)");
   sc->add_option("--gnuplot", scenario_gnuplot, "The gnuplot program")->capture_default_str();
+  sc->add_flag("--trace", scenario_trace, "Each step the planner fails or the CAV has a stop point: why, on stderr");
 
   try {
     app.parse(argc, argv);
@@ -187,6 +195,7 @@ int main(int argc, char** argv) {
       ro.output = scenario_output;
       ro.figures = !scenario_no_figures;
       ro.gnuplot = scenario_gnuplot;
+      ro.trace = scenario_trace;
       const auto r = scn::run(*parsed.definition, ro);
       std::fprintf(stderr, "cpm-reference scenario: %s, seed %llu: %zu steps, %zu CPMs on the air\n",
                    parsed.definition->name.c_str(), static_cast<unsigned long long>(scenario_seed), r.steps,

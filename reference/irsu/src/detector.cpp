@@ -7,10 +7,12 @@
 namespace cpm::reference::irsu {
 
 DetectorOutput detect(const std::vector<sensors::LidarPoint>& scan, const std::vector<std::vector<sensors::Box>>& boxes,
-                      const sensors::Rig& rig, const DetectorModel& model) {
+                      const sensors::Rig& rig, const DetectorModel& model, const Background& background) {
   if (boxes.size() > rig.cameras.size()) throw std::invalid_argument("detect: more box lists than cameras");
   DetectorOutput out;
   out.objects = remove_ground(scan, model.ground);
+  if (!background.empty())
+    std::erase_if(out.objects, [&](const sensors::LidarPoint& p) { return background.is_static(p); });
   out.clusters = cluster(out.objects, model.clustering);
 
   // Per cluster, the best detection over the cameras: the views overlap, and a road user in the

@@ -84,7 +84,14 @@ Irsu::Irsu(scene::Scenario scenario, IrsuOptions options)
       options_(std::move(options)),
       rng_(scenario_.seed),
       tracker_(options_.tracking),
-      generation_(station(options_)) {}
+      generation_(station(options_)) {
+  // The set-up scan: the scene without its road users, with its own noise draw (the run's stays
+  // what it was).
+  scene::Scenario empty = scenario_;
+  empty.road_users.clear();
+  sensors::Rng rng(scenario_.seed ^ 0x5eedba5eULL);
+  background_ = Background(sensors::scan(empty, 0, options_.rig.lidar, rng), options_.rig.lidar);
+}
 
 bool Irsu::done() const { return static_cast<double>(k_) * options_.step_s > scenario_.duration_s + 1e-9; }
 
@@ -127,7 +134,7 @@ Step Irsu::step(const std::vector<Actor>& actors) {
   s.scan = sensors::scan(*world, s.t_s, options_.rig.lidar, rng_);
   for (const auto& cam : options_.rig.cameras)
     s.boxes.push_back(sensors::detect(*world, s.t_s, cam, options_.rig.classifier, rng_));
-  s.detector = detect(s.scan, s.boxes, options_.rig, options_.detector);
+  s.detector = detect(s.scan, s.boxes, options_.rig, options_.detector, background_);
 
   std::vector<ClassifiedMeasurement> z;
   z.reserve(s.detector.detections.size());

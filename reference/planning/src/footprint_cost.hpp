@@ -10,14 +10,18 @@
 
 namespace cpm::reference::planning::detail {
 
-inline std::uint8_t footprint_cost(const Grid& grid, const Footprint& fp, const Pose2& pose) {
-  const double c = std::cos(pose.yaw), s = std::sin(pose.yaw);
+/// With the cosine and sine of the pose's yaw already known.
+inline std::uint8_t footprint_cost(const Grid& grid, const Footprint& fp, const Pose2& pose, double c, double s) {
   std::uint8_t worst = 0;
   for (double d : fp.circle_offsets_m) {
     worst = std::max(worst, grid.cost_at(pose.x + d * c, pose.y + d * s));
     if (worst >= Grid::kLethal) break;
   }
   return worst;
+}
+
+inline std::uint8_t footprint_cost(const Grid& grid, const Footprint& fp, const Pose2& pose) {
+  return footprint_cost(grid, fp, pose, std::cos(pose.yaw), std::sin(pose.yaw));
 }
 
 /// The angle in [-pi, pi).

@@ -88,7 +88,8 @@ struct HybridAStar::Impl {
   double resolution = 0, step = 0;
   std::vector<Primitive> primitives;
   std::vector<Pose2> samples;
-  std::vector<std::uint32_t> stamp;  // == generation: slot holds this call's node of the state
+  std::vector<double> sample_cos, sample_sin;  // of each sample's yaw: a successor's heading by sum
+  std::vector<std::uint32_t> stamp;            // == generation: slot holds this call's node of the state
   std::vector<int> slot;
   std::uint32_t generation = 0;
 
@@ -141,6 +142,8 @@ struct HybridAStar::Impl {
       step = bin_arc * std::ceil(least / bin_arc - 1e-9);
       primitives.clear();
       samples.clear();
+      sample_cos.clear();
+      sample_sin.clear();
       const double k = 1 / o.turning_radius_m;
       for (bool reverse : {false, true}) {
         if (reverse && !o.reverse) break;
@@ -155,6 +158,8 @@ struct HybridAStar::Impl {
               samples.push_back({s, 0, 0});
             else
               samples.push_back({std::sin(th) / curvature, (1 - std::cos(th)) / curvature, th});
+            sample_cos.push_back(std::cos(samples.back().yaw));
+            sample_sin.push_back(std::sin(samples.back().yaw));
           }
           primitives.push_back(p);
         }
@@ -353,6 +358,18 @@ struct HybridAStar::Impl {
     std::push_heap(open.begin(), open.end(), worse);
   }
 
+  /// The plan of the first expansion alone: the analytic curve from the start, when it is free.
+  /// It needs no heuristic, so the 2-D Dijkstra (a fifth of a replan) is not run for it: on an
+  /// open road most replans end here.
+  bool direct(Plan& plan, const Grid& grid, const Pose2& start, const Pose2& goal) {
+    if (!analytic(grid, start, goal, footprint_cost(grid, o.footprint, goal))) return false;
+    nodes.clear();
+    nodes.push_back({start.x, start.y, wrap_angle(start.yaw), 0.0, -1, -1, false});
+    plan.expansions = 1;
+    build(plan, 0, true);
+    return true;
+  }
+
   Plan search(const Grid& grid, const Pose2& start, const Pose2& goal) {
     Plan plan;
     nodes.clear();
@@ -397,8 +414,11 @@ struct HybridAStar::Impl {
         std::uint8_t worst = 0;
         Pose2 end;
         for (int q = 0; q < p.samples; ++q) {
-          end = apply(n, samples[p.first_sample + q], c, s);
-          worst = std::max(worst, footprint_cost(grid, o.footprint, end));
+          const int i = p.first_sample + q;
+          end = apply(n, samples[i], c, s);
+          // cos and sin of the end's heading as sums of the node's and the sample's: no libm call.
+          worst = std::max(worst, footprint_cost(grid, o.footprint, end, c * sample_cos[i] - s * sample_sin[i],
+                                                 s * sample_cos[i] + c * sample_sin[i]));
           if (worst >= Grid::kLethal) break;
         }
         // The rear axle may be off the grid with every circle on it (a footprint all ahead of it).
@@ -454,6 +474,7 @@ Plan HybridAStar::plan(const Grid& grid, const Pose2& start, const Pose2& goal) 
   else if (!fp.fits(grid, goal))
     plan.failure = "goal is in collision";
   if (!plan.failure.empty()) return plan;
+  if (m.direct(plan, grid, start, goal)) return plan;
   m.dijkstra(grid, goal);
   return m.search(grid, start, goal);
 }

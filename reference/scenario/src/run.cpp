@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <map>
 #include <numbers>
 #include <sstream>
@@ -120,7 +119,7 @@ RunSummary run(const Definition& def, const RunOptions& options) {
     }
     if (r.planning_ms > 0) planning_ms.push_back(r.planning_ms), ++replans, planned += r.planned ? 1 : 0;
     if (!r.plan_failure.empty()) ++failures[r.plan_failure];
-    if (std::getenv("CPM_SCENARIO_TRACE") && (!r.plan_failure.empty() || r.stop_at_m))
+    if (options.trace && (!r.plan_failure.empty() || r.stop_at_m))
       std::fprintf(stderr, "t %.1f: plan %s; stop %s at %.2f m; %zu tracks\n", r.t_s,
                    r.plan_failure.empty() ? "found" : r.plan_failure.c_str(), r.stop_reason.c_str(),
                    r.stop_at_m.value_or(-1), r.tracks.size());

@@ -4,6 +4,7 @@
 #pragma once
 #include <vector>
 
+#include "cpm/reference/irsu/background.hpp"
 #include "cpm/reference/irsu/clustering.hpp"
 #include "cpm/reference/irsu/fusion.hpp"
 #include "cpm/reference/irsu/ground_removal.hpp"
@@ -25,7 +26,8 @@ struct DetectorOutput {
 };
 
 /// `boxes[i]` are the boxes of `rig.cameras[i]`.
+/// `background`: returns of the static scene are dropped with the ground (background.hpp).
 DetectorOutput detect(const std::vector<sensors::LidarPoint>& scan, const std::vector<std::vector<sensors::Box>>& boxes,
-                      const sensors::Rig& rig, const DetectorModel& model = {});
+                      const sensors::Rig& rig, const DetectorModel& model = {}, const Background& background = {});
 
 }  // namespace cpm::reference::irsu

@@ -116,6 +116,7 @@ class Irsu {
   MultiClassTracker tracker_;
   GenerationService generation_;
   std::int64_t k_ = 0;
+  Background background_;  ///< of the scenario's buildings, scanned once at set-up
   std::map<std::pair<RoadUserClass, TrackLabel>, std::uint64_t> labels_;
   struct Seen {
     double first_s = 0;

@@ -15,6 +15,8 @@ struct RunOptions {
   std::filesystem::path output;
   bool figures = true;
   std::string gnuplot = "gnuplot";
+  /// Each step the planner failed or the CAV had a stop point: why, on stderr.
+  bool trace = false;
 };
 
 struct RunSummary {
