@@ -24,7 +24,11 @@ examples=("$here"/examples/*.uper)
 "$here/build/tools/cpm-reference/cpm-reference" irsu --scenario "$here/reference/scene/scenarios/carpark-figure-eight.json" \
   --output "$here/build/irsu-carpark" >/dev/null
 "$here/build/tools/cpm-conform/cpm-conform" "$here/build/irsu-carpark/cpm.pcap" >/dev/null
+# The reference CAV stops before a crossing for a runner the IRSU's CPMs show it.
+"$here/build/tools/cpm-reference/cpm-reference" scenario lab-crossing --output "$here/build/lab-crossing" >/dev/null
+"$here/build/tools/cpm-conform/cpm-conform" "$here/build/lab-crossing/cpm.pcap" >/dev/null
 echo "quickstart: ${#examples[@]} example CPMs decoded, written to build/examples.pcap (open it in Wireshark) and read back;"
 echo "quickstart: build/rsu-30s.pcap judged by cpm-conform (exit 0: no FAIL)"
 echo "quickstart: build/transform-study/ holds the transformation study (ellipses.csv, summary.json, fig-*.png)"
 echo "quickstart: build/irsu-carpark/ holds the reference IRSU's run (cpm.pcap, passed by cpm-conform; tracks.csv, metrics.json, fig-*.png)"
+echo "quickstart: build/lab-crossing/ holds the reference CAV's lab-crossing (trajectories.csv, cav_tracks.csv, metrics.json, fig-*.png)"
