@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "cpm/capture/pcap_writer.hpp"
+#include "cpm/output/format.hpp"
 #include "cpm/output/gnuplot.hpp"
 #include "cpm/output/staged_directory.hpp"
 #include "cpm/reference/irsu/radio.hpp"
@@ -15,11 +16,7 @@ namespace cpm::reference::irsu {
 
 namespace {
 
-std::string format(const char* fmt, auto... args) {
-  char buf[256];
-  const int n = std::snprintf(buf, sizeof buf, fmt, args...);
-  return std::string(buf, static_cast<std::size_t>(std::max(0, std::min<int>(n, sizeof buf - 1))));
-}
+using output::format;
 
 const char* kind_name(scene::Kind k) { return scene::to_string(k).data(); }
 

@@ -118,8 +118,7 @@ Polyline Lanelet::outline() const {
   return out;
 }
 
-bool Lanelet::contains(const Point& p) const {
-  const auto poly = outline();
+bool inside(const Polyline& poly, const Point& p) {
   bool in = false;
   for (std::size_t i = 0, j = poly.size() - 1; i < poly.size(); j = i++)
     if ((poly[i].y() > p.y()) != (poly[j].y() > p.y()) &&
@@ -127,6 +126,8 @@ bool Lanelet::contains(const Point& p) const {
       in = !in;
   return in;
 }
+
+bool Lanelet::contains(const Point& p) const { return inside(outline(), p); }
 
 std::vector<const Lanelet*> Map::at(const Point& p) const {
   std::vector<const Lanelet*> out;

@@ -5,10 +5,9 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
-#include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "cpm/diagnostic.hpp"
+#include "cpm/reference/json_fields.hpp"
 
 namespace cpm::reference::scenario {
 
@@ -18,36 +17,7 @@ namespace {
 
 using nlohmann::json;
 
-struct Fault {
-  Error error;
-};
-
-[[noreturn]] void fail(const std::string& path, const std::string& message) { throw Fault{{path, message}}; }
-
-void only(const json& j, const std::string& path, std::initializer_list<std::string_view> names) {
-  if (!j.is_object()) fail(path, "must be an object");
-  for (auto& [k, v] : j.items())
-    if (std::find(names.begin(), names.end(), k) == names.end()) fail(path_member(path, k), "unknown member");
-}
-
-const json& member(const json& j, const std::string& path, const char* name) {
-  auto it = j.find(name);
-  if (it == j.end()) fail(path_member(path, name), "missing");
-  return *it;
-}
-
-std::string shortest(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%g", v);
-  return buf;
-}
-
-double number(const json& j, const std::string& path, double min, double max) {
-  if (!j.is_number()) fail(path, "must be a number");
-  const double v = j.get<double>();
-  if (!std::isfinite(v) || v < min || v > max) fail(path, "must be >= " + shortest(min) + " and <= " + shortest(max));
-  return v;
-}
+using namespace json_fields;
 
 double optional_number(const json& j, const std::string& path, const char* name, double fallback, double min,
                        double max) {
@@ -142,12 +112,8 @@ Parsed parse(std::string_view json_text,
              const std::function<std::optional<std::string>(const std::string&)>& read_map) {
   Parsed out;
   json j;
-  try {
-    j = json::parse(json_text.begin(), json_text.end());
-  } catch (const json::parse_error& e) {
-    std::string what = e.what();
-    if (auto pos = what.find("] "); pos != std::string::npos) what = what.substr(pos + 2);
-    out.error = Error{"", "not JSON: " + what};
+  if (auto fault = json_fields::parse_document(json_text, j)) {
+    out.error = Error{"", *fault};
     return out;
   }
   try {
@@ -180,7 +146,7 @@ Parsed parse(std::string_view json_text,
     d.cav = cav(member(j, "", "cav"), d);
     out.definition = std::move(d);
   } catch (const Fault& f) {
-    out.error = f.error;
+    out.error = Error{f.path, f.message};
   }
   return out;
 }

@@ -8,6 +8,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "cpm/output/format.hpp"
 #include "cpm/output/gnuplot.hpp"
 #include "cpm/output/staged_directory.hpp"
 
@@ -17,11 +18,7 @@ namespace {
 
 constexpr double kDeg = std::numbers::pi / 180;
 
-std::string format(const char* fmt, auto... args) {
-  char buf[256];
-  const int n = std::snprintf(buf, sizeof buf, fmt, args...);
-  return std::string(buf, static_cast<std::size_t>(std::max(0, std::min<int>(n, sizeof buf - 1))));
-}
+using output::format;
 
 const char* class_name(RoadUserClass c) { return to_string(c).data(); }  // string literals
 

@@ -58,14 +58,7 @@ struct Line {
   }
 };
 
-bool inside(const std::vector<Eigen::Vector2d>& poly, const Eigen::Vector2d& q) {
-  bool in = false;
-  for (std::size_t i = 0, j = poly.size() - 1; i < poly.size(); j = i++)
-    if ((poly[i].y() > q.y()) != (poly[j].y() > q.y()) &&
-        q.x() < (poly[j].x() - poly[i].x()) * (q.y() - poly[i].y()) / (poly[j].y() - poly[i].y()) + poly[i].x())
-      in = !in;
-  return in;
-}
+using map::inside;
 
 double distance_to_polygon(const std::vector<Eigen::Vector2d>& poly, const Eigen::Vector2d& q) {
   if (inside(poly, q)) return 0;

@@ -3,10 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <nlohmann/json.hpp>
 #include <numbers>
 
-#include "cpm/diagnostic.hpp"
+#include "cpm/reference/json_fields.hpp"
 
 namespace cpm::reference::scene {
 
@@ -77,43 +76,7 @@ namespace {
 
 using nlohmann::json;
 
-struct Fault {
-  Error error;
-};
-
-[[noreturn]] void fail(const std::string& path, const std::string& message) { throw Fault{{path, message}}; }
-
-// The members an object may have: any other is a fault.
-void only(const json& j, const std::string& path, std::initializer_list<std::string_view> names) {
-  if (!j.is_object()) fail(path, "must be an object");
-  for (auto& [k, v] : j.items())
-    if (std::find(names.begin(), names.end(), k) == names.end()) fail(path_member(path, k), "unknown member");
-}
-
-const json& member(const json& j, const std::string& path, const char* name) {
-  auto it = j.find(name);
-  if (it == j.end()) fail(path_member(path, name), "missing");
-  return *it;
-}
-
-std::string shortest(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%g", v);
-  return buf;
-}
-
-double number(const json& j, const std::string& path, double min, double max, bool min_open = false) {
-  if (!j.is_number()) fail(path, "must be a number");
-  const double v = j.get<double>();
-  if (!std::isfinite(v) || v < min || v > max || (min_open && v == min))
-    fail(path, "must be " + std::string(min_open ? "> " : ">= ") + shortest(min) + " and <= " + shortest(max));
-  return v;
-}
-
-Vec2 point(const json& j, const std::string& path) {
-  if (!j.is_array() || j.size() != 2) fail(path, "must be [x, y] in metres");
-  return {number(j[0], path_element(path, 0), -1e5, 1e5), number(j[1], path_element(path, 1), -1e5, 1e5)};
-}
+using namespace json_fields;
 
 constexpr double kMaxSpeed_mps = 70;  // beyond any road user
 
@@ -208,18 +171,14 @@ Scenario scenario(const json& j) {
 Parsed parse(std::string_view text) {
   Parsed out;
   json j;
-  try {
-    j = json::parse(text.begin(), text.end());
-  } catch (const json::parse_error& e) {
-    std::string what = e.what();
-    if (auto pos = what.find("] "); pos != std::string::npos) what = what.substr(pos + 2);
-    out.error = Error{"", "not JSON: " + what};
+  if (auto fault = json_fields::parse_document(text, j)) {
+    out.error = Error{"", *fault};
     return out;
   }
   try {
     out.scenario = scenario(j);
   } catch (const Fault& f) {
-    out.error = f.error;
+    out.error = Error{f.path, f.message};
   }
   return out;
 }

@@ -11,6 +11,7 @@
 #include <stdexcept>
 #include <system_error>
 
+#include "cpm/output/format.hpp"
 #include "cpm/output/staged_directory.hpp"
 #include "cpm/reference/gm_phd.hpp"
 #include "cpm/reference/tracking_scenario.hpp"
@@ -29,11 +30,7 @@ const std::map<std::string, std::function<ScenarioSpec()>>& scenarios() {
   return m;
 }
 
-std::string format(const char* fmt, auto... args) {
-  char buf[160];
-  const int n = std::snprintf(buf, sizeof buf, fmt, args...);
-  return std::string(buf, static_cast<std::size_t>(std::max(0, std::min<int>(n, sizeof buf - 1))));
-}
+using output::format;
 
 }  // namespace
 

@@ -52,6 +52,9 @@ struct Lanelet {
   bool contains(const Point& p) const;
 };
 
+/// Whether `p` is inside the simple polygon `polygon` (even-odd rule).
+bool inside(const Polyline& polygon, const Point& p);
+
 struct StopLine {
   std::int64_t id = 0;  ///< the OSM way (type stop_line)
   Polyline points;
