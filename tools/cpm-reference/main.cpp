@@ -27,7 +27,9 @@ int main(int argc, char** argv) {
   // mmap threshold each goes back to the kernel and its pages fault in anew on the next step,
   // which in a virtual machine cost more than the simulation (urban-corner: 1.04 s against
   // 0.27 s, docs/benchmarks.md). Kept in the heap instead.
-  mallopt(M_MMAP_THRESHOLD, 256 << 20);
+  // (A block of 8 MB or more, such as the planner's state arrays, still gets its own pages: the
+  // kernel maps them lazily, zeroed.)
+  mallopt(M_MMAP_THRESHOLD, 8 << 20);
   mallopt(M_TRIM_THRESHOLD, 256 << 20);
   ignore_output_signals();
   CLI::App app{

@@ -5,7 +5,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstdlib>
 #include <limits>
+#include <new>
 #include <stdexcept>
 #include <string>
 
@@ -89,8 +91,15 @@ struct HybridAStar::Impl {
   std::vector<Primitive> primitives;
   std::vector<Pose2> samples;
   std::vector<double> sample_cos, sample_sin;  // of each sample's yaw: a successor's heading by sum
-  std::vector<std::uint32_t> stamp;            // == generation: slot holds this call's node of the state
-  std::vector<int> slot;
+  // One entry per state (2.2 M on a 300 x 100 grid with 72 headings), of which a search touches
+  // a few thousand: zeroed pages from calloc (mapped lazily by the kernel for a block this size)
+  // and an uninitialised slot array, so that the first call does not fault in 17 MB.
+  struct Free {
+    void operator()(void* p) const { std::free(p); }
+  };
+  std::unique_ptr<std::uint32_t[], Free> stamp;  // == generation: slot holds this call's node of the state
+  std::unique_ptr<int[], Free> slot;
+  std::size_t states = 0;
   std::uint32_t generation = 0;
 
   // Per call, cleared but never shrunk.
@@ -171,13 +180,15 @@ struct HybridAStar::Impl {
       const std::size_t states = static_cast<std::size_t>(width) * height * o.headings;
       if (states > static_cast<std::size_t>(std::numeric_limits<int>::max()))
         throw std::invalid_argument("hybrid A*: the grid has too many cells for the state space");
-      stamp.assign(states, 0);
-      slot.resize(states);
+      this->states = states;
+      stamp.reset(static_cast<std::uint32_t*>(std::calloc(states, sizeof(std::uint32_t))));
+      slot.reset(static_cast<int*>(std::malloc(states * sizeof(int))));
+      if (!stamp || !slot) throw std::bad_alloc();
       generation = 0;
       distance.resize(static_cast<std::size_t>(width) * height);
     }
     if (++generation == 0) {  // wrapped: old stamps could match again
-      std::fill(stamp.begin(), stamp.end(), 0);
+      std::fill(stamp.get(), stamp.get() + states, 0u);
       generation = 1;
     }
   }
