@@ -192,6 +192,9 @@ struct Runner::Impl {
     costmap::CostmapOptions co;
     planning::HybridAStarOptions po;
     po.turning_radius_m = vehicle.turning_radius_m() * 1.1;  // some steering left for the controller
+    // Replans that search mostly find a free curve within a few expansions: trying it every 5
+    // rather than 10 ends them sooner (docs/benchmarks.md).
+    po.analytic_every = 5;
     const double third = vehicle.length_m / 3;
     po.footprint.circle_offsets_m = {vehicle.centre_offset_m() - third, vehicle.centre_offset_m(),
                                      vehicle.centre_offset_m() + third};
