@@ -315,6 +315,20 @@ DecodeResult decode(std::span<const std::uint8_t> bytes, const DecodeOptions& op
   return r;
 }
 
+DecodeStatus decode(std::span<const std::uint8_t> bytes, Message& into, const DecodeOptions& options) {
+  DecodeResult r = decode(bytes, options);
+  DecodeStatus st{std::move(r.error), std::move(r.warnings), r.cpm_containers_length, r.cdd, r.cdd_ambiguous};
+  if (r.message) into = std::move(*r.message);
+  return st;
+}
+
+EncodeStatus encode(const Message& message, Bytes& out, const EncodeOptions& options) {
+  EncodeResult r = encode(message, options);
+  out.clear();
+  if (r.bytes) out = std::move(*r.bytes);
+  return EncodeStatus{std::move(r.error), std::move(r.warnings)};
+}
+
 LenientResult decode_lenient(std::span<const std::uint8_t> bytes, const DecodeOptions& options) {
   LenientResult out;
   DecodeOptions opt = options;

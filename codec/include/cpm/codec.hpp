@@ -107,6 +107,24 @@ struct EncodeResult {
 /// warnings (errors with `strict`).
 DecodeResult decode(std::span<const std::uint8_t> bytes, const DecodeOptions& options = {});
 
+/// What the reusing decode() says of one CPM (the message is the caller's).
+struct DecodeStatus {
+  std::optional<Diagnostic> error;
+  Diagnostics warnings;
+  std::optional<CpmContainersLength> cpm_containers_length;
+  std::optional<CddReading> cdd;
+  bool cdd_ambiguous = false;
+  explicit operator bool() const { return !error.has_value(); }
+};
+
+/// decode() into a message that already exists, reusing its storage: the
+/// SEQUENCE OFs, strings and optional members keep their capacity, so decoding
+/// a stream of messages of similar shape makes no heap allocation per call once
+/// the first ones have sized it. On success `into` holds the message (what it
+/// held before does not matter); on error it holds some valid but unspecified
+/// message.
+DecodeStatus decode(std::span<const std::uint8_t> bytes, Message& into, const DecodeOptions& options = {});
+
 /// What decode_lenient() read of a CPM that may break its constraints.
 struct LenientResult {
   /// What was read: the whole message, or (with `stopped`) what was read before
@@ -140,6 +158,17 @@ LenientResult decode_lenient(std::span<const std::uint8_t> bytes, const DecodeOp
 
 /// Validates, then encodes. Never returns bytes that decode() would reject.
 EncodeResult encode(const Message& message, const EncodeOptions& options = {});
+
+/// What the reusing encode() says (the bytes are the caller's).
+struct EncodeStatus {
+  std::optional<Diagnostic> error;
+  Diagnostics warnings;
+  explicit operator bool() const { return !error.has_value(); }
+};
+
+/// encode() into a buffer that already exists, reusing its capacity: `out` is
+/// replaced by the encoding (emptied on error). In steady state no heap allocation.
+EncodeStatus encode(const Message& message, Bytes& out, const EncodeOptions& options = {});
 
 /// The standard's semantic rules (warnings) and the WITH COMPONENTS rules that
 /// PER cannot see (errors), without encoding; for v2 those of the given dialect,
