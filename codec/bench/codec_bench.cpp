@@ -141,6 +141,42 @@ void BM_Decode(benchmark::State& state) {
   report(state, objects, wire.size(), a1 - a0, b1 - b0);
 }
 
+// The reusing API: one message / one buffer for all the calls (the steady state of a
+// tool reading a stream): no heap allocation per call once the first call has sized them.
+template <int Version>
+void BM_EncodeReuse(benchmark::State& state) {
+  auto objects = static_cast<std::size_t>(state.range(0));
+  const cpm::Message message = cpm::testkit::bench::make_message(Version, objects);
+  const cpm::Bytes wire = checked_wire(message);
+  cpm::Bytes out;
+  if (!cpm::encode(message, out) || out != wire) std::abort();
+  std::uint64_t a0 = g_allocs.load(), b0 = g_alloc_bytes.load();
+  for (auto _ : state) {
+    cpm::EncodeStatus r = cpm::encode(message, out);
+    benchmark::DoNotOptimize(r);
+    benchmark::DoNotOptimize(out.data());
+  }
+  std::uint64_t a1 = g_allocs.load(), b1 = g_alloc_bytes.load();
+  report(state, objects, wire.size(), a1 - a0, b1 - b0);
+}
+
+template <int Version>
+void BM_DecodeReuse(benchmark::State& state) {
+  auto objects = static_cast<std::size_t>(state.range(0));
+  const cpm::Message message = cpm::testkit::bench::make_message(Version, objects);
+  const cpm::Bytes wire = checked_wire(message);
+  cpm::Message into;
+  if (!cpm::decode(wire, into) || !(into == message)) std::abort();
+  std::uint64_t a0 = g_allocs.load(), b0 = g_alloc_bytes.load();
+  for (auto _ : state) {
+    cpm::DecodeStatus r = cpm::decode(wire, into);
+    benchmark::DoNotOptimize(r);
+    benchmark::DoNotOptimize(into);
+  }
+  std::uint64_t a1 = g_allocs.load(), b1 = g_alloc_bytes.load();
+  report(state, objects, wire.size(), a1 - a0, b1 - b0);
+}
+
 // v2 with the CDD dialect given: the baseline the default (auto) decode is held to.
 void BM_DecodeV2GivenDialect(benchmark::State& state) {
   auto objects = static_cast<std::size_t>(state.range(0));
@@ -169,6 +205,10 @@ BENCHMARK_TEMPLATE(BM_Encode, 2)->Apply(object_counts);
 BENCHMARK_TEMPLATE(BM_Decode, 1)->Apply(object_counts);
 BENCHMARK_TEMPLATE(BM_Decode, 2)->Apply(object_counts);
 BENCHMARK(BM_DecodeV2GivenDialect)->Apply(object_counts);
+BENCHMARK_TEMPLATE(BM_EncodeReuse, 1)->Apply(object_counts);
+BENCHMARK_TEMPLATE(BM_EncodeReuse, 2)->Apply(object_counts);
+BENCHMARK_TEMPLATE(BM_DecodeReuse, 1)->Apply(object_counts);
+BENCHMARK_TEMPLATE(BM_DecodeReuse, 2)->Apply(object_counts);
 
 BENCHMARK_MAIN();
 
@@ -190,13 +230,24 @@ extern "C" __attribute__((noinline)) std::size_t cpm_bench_decode_given_call(con
   return r.message ? 1 : 0;
 }
 
+extern "C" __attribute__((noinline)) std::size_t cpm_bench_encode_reuse_call(const cpm::Message* m, cpm::Bytes* out) {
+  cpm::EncodeStatus r = cpm::encode(*m, *out);
+  return r ? out->size() : 0;
+}
+extern "C" __attribute__((noinline)) std::size_t cpm_bench_decode_reuse_call(const cpm::Bytes* wire,
+                                                                             cpm::Message* into) {
+  cpm::DecodeStatus r = cpm::decode(*wire, *into);
+  return r ? 1 : 0;
+}
+
 namespace {
 [[noreturn]] void usage() {
   std::fprintf(stderr,
-               "usage: cpm_codec_callgrind encode|decode|decode-given 1|2 OBJECTS N\n"
+               "usage: cpm_codec_callgrind encode|decode|decode-given|encode-reuse|decode-reuse 1|2 OBJECTS N\n"
                "  prepares the RSU scenario message with OBJECTS perceived objects (CPM v1 or v2),\n"
                "  then runs exactly one encode or one decode of it N times (decode-given: with\n"
-               "  the CDD dialect given, 2.1.1, instead of detected).\n");
+               "  the CDD dialect given, 2.1.1, instead of detected; *-reuse: into one buffer /\n"
+               "  message for all the calls, sized by one call before them).\n");
   std::exit(2);
 }
 }  // namespace
@@ -206,7 +257,9 @@ int main(int argc, char** argv) {
   std::string op = argv[1];
   std::string ver = argv[2];
   if (!ver.empty() && (ver[0] == 'v' || ver[0] == 'V')) ver.erase(0, 1);  // accept "v2" as well as "2"
-  if ((op != "encode" && op != "decode" && op != "decode-given") || (ver != "1" && ver != "2")) usage();
+  if ((op != "encode" && op != "decode" && op != "decode-given" && op != "encode-reuse" && op != "decode-reuse") ||
+      (ver != "1" && ver != "2"))
+    usage();
   char* end = nullptr;
   unsigned long objects = std::strtoul(argv[3], &end, 10);
   if (*end != '\0') usage();
@@ -224,7 +277,15 @@ int main(int argc, char** argv) {
   }
 
   volatile std::size_t sink = 0;
-  if (op == "encode") {
+  cpm::Bytes out;
+  cpm::Message into;
+  if (op == "encode-reuse") {
+    cpm_bench_encode_reuse_call(&message, &out);
+    for (unsigned long i = 0; i < n; ++i) sink = sink + cpm_bench_encode_reuse_call(&message, &out);
+  } else if (op == "decode-reuse") {
+    cpm_bench_decode_reuse_call(&wire, &into);
+    for (unsigned long i = 0; i < n; ++i) sink = sink + cpm_bench_decode_reuse_call(&wire, &into);
+  } else if (op == "encode") {
     for (unsigned long i = 0; i < n; ++i) sink = sink + cpm_bench_encode_call(&message);
   } else if (op == "decode") {
     for (unsigned long i = 0; i < n; ++i) sink = sink + cpm_bench_decode_call(&wire);

@@ -69,15 +69,16 @@ int version_of(const Message& m) { return m.index() == 0 ? 1 : 2; }
 
 namespace {
 
+// One reading of the input; the message it reads into is the caller's (with `error`,
+// it holds what was read before the error, which lenient reading shows).
 struct Attempt {
-  std::optional<Message> message;
-  // Lenient reading: what was read when `error` stopped it, and the violations.
-  std::optional<Message> partial;
+  bool complete = false;  // the message was read whole, within its rules
+  // Lenient reading: the violations.
   Diagnostics violations;
   std::size_t reach = 0;  // bit where a lenient reading ended (npos: at the end of the input)
   std::optional<Diagnostic> error;
   Diagnostics warnings;
-  Diagnostics findings;            // validate()'s, of the reading in `message`
+  Diagnostics findings;            // validate()'s, of the message read
   bool breaks_cdd4_rules = false;  // a CDD 3.1 reading breaks a rule that only 4.x has
   bool cdd_sensitive = false;      // a value was read whose bits the other dialect reads otherwise
   CddReading cdd = CddReading::Either;
@@ -87,13 +88,12 @@ struct Attempt {
 // `trace` (auto dialect, the CDD 3.1 reading): records what the 4.x probe needs (uper::CddTrace).
 template <class T, class F>
 Attempt decode_pdu(std::span<const std::uint8_t> bytes, const DecodeOptions& opt, bool ext_bit, bool cdd4,
-                   F&& decode_fn, bool lenient = false, uper::CddTrace* trace = nullptr) {
+                   F&& decode_fn, T& msg, bool lenient = false, uper::CddTrace* trace = nullptr) {
   Attempt a;
   uper::Path path;
   path.cdd4 = cdd4;
   uper::DecodeState s;
-  s.data = bytes.data();
-  s.nbits = bytes.size() * 8;
+  s.input(bytes.data(), bytes.size());
   s.path = &path;
   s.warnings = &a.warnings;
   s.cpm_containers_ext_bit = ext_bit;
@@ -101,7 +101,6 @@ Attempt decode_pdu(std::span<const std::uint8_t> bytes, const DecodeOptions& opt
   s.cdd_sensitive = &a.cdd_sensitive;
   s.max_elements = opt.max_elements;
   if (lenient) s.violations = &a.violations;
-  T msg{};
   if (trace) {
     s.trace = trace;
     s.trace_opens = true;
@@ -121,21 +120,21 @@ Attempt decode_pdu(std::span<const std::uint8_t> bytes, const DecodeOptions& opt
     } else if (rest > 0 && s.bits(static_cast<unsigned>(rest)) != 0) {
       s.warn(Code::NonCanonical, "non-zero padding bits after the end of the PDU");
     }
-    a.message = std::move(msg);
+    a.complete = true;
   } catch (uper::CodecFailure& f) {
     a.error = std::move(f.diag);
     a.reach = a.error->bit_offset;
-    if (lenient)
-      a.partial = std::move(msg);
-    else
-      a.warnings.clear();
+    if (!lenient) a.warnings.clear();
   }
-  if (a.message && lenient) {
-    // The WITH COMPONENTS rules broken are violations too; the rest are warnings.
-    if (auto* m2 = std::get_if<v2::CollectivePerceptionMessage>(&*a.message))
-      detail::validate_v2(*m2, a.findings, cdd4);
+  auto validate_read = [&](bool* breaks_cdd4_rules) {
+    if constexpr (std::is_same_v<T, v2::CollectivePerceptionMessage>)
+      detail::validate_v2(msg, a.findings, cdd4, breaks_cdd4_rules);
     else
-      a.findings = validate(*a.message);
+      (void)breaks_cdd4_rules, detail::validate_v1(msg, a.findings);
+  };
+  if (a.complete && lenient) {
+    // The WITH COMPONENTS rules broken are violations too; the rest are warnings.
+    validate_read(nullptr);
     for (auto& d : a.findings) {
       if (d.severity == Severity::Error) {
         d.rule = "WITH COMPONENTS";
@@ -145,18 +144,15 @@ Attempt decode_pdu(std::span<const std::uint8_t> bytes, const DecodeOptions& opt
       }
     }
     a.findings.clear();
-  } else if (a.message) {
+  } else if (a.complete) {
     // A reading that breaks a rule PER cannot see (WITH COMPONENTS) is no complete reading:
     // that matters when choosing between dialects.
-    if (auto* m2 = std::get_if<v2::CollectivePerceptionMessage>(&*a.message))
-      detail::validate_v2(*m2, a.findings, cdd4, &a.breaks_cdd4_rules);
-    else
-      a.findings = validate(*a.message);
+    validate_read(&a.breaks_cdd4_rules);
     auto bad =
         std::find_if(a.findings.begin(), a.findings.end(), [](auto& d) { return d.severity == Severity::Error; });
     if (bad != a.findings.end()) {
       a.error = *bad;
-      a.message.reset();
+      a.complete = false;
       a.warnings.clear();
       a.findings.clear();
     }
@@ -169,41 +165,45 @@ bool got_further(const Attempt& b, const Attempt& a) {
          b.error->bit_offset > a.error->bit_offset;
 }
 
-// One cpmContainers form, in the given dialect or both (auto).
+// One cpmContainers form, in the given dialect or both (auto), read into `into`.
 template <class Run>
-Attempt decode_v2_dialects(const DecodeOptions& options, Run&& run) {
+Attempt decode_v2_dialects(const DecodeOptions& options, v2::CollectivePerceptionMessage& into, Run&& run) {
   if (options.cdd) {
     bool cdd4 = *options.cdd == Cdd::V2_4_1;
-    Attempt a = run(cdd4, nullptr);
+    Attempt a = run(cdd4, nullptr, into);
     a.cdd = cdd4 ? CddReading::Cdd4 : CddReading::Cdd3;
     return a;
   }
   // CDD 3.1 first: it is what the TS imports. Until a dialect-dependent value
   // is read the bits mean the same in both, so a message without one (or one
-  // that fails before reaching one) is decoded once.
-  uper::CddTrace trace;
-  Attempt a3 = run(false, &trace);
+  // that fails before reaching one) is decoded once. (One trace per thread,
+  // reused: its lists keep their capacity.)
+  static thread_local uper::CddTrace trace;
+  trace.clear();
+  Attempt a3 = run(false, &trace, into);
   if (!a3.cdd_sensitive) {
-    if (a3.message && a3.breaks_cdd4_rules) a3.cdd = CddReading::Cdd3;  // e.g. one vertical opening angle
+    if (a3.complete && a3.breaks_cdd4_rules) a3.cdd = CddReading::Cdd3;  // e.g. one vertical opening angle
     return a3;
   }
   // A complete 3.1 reading whose sensitive values were all read inside cpmContainers:
   // the 4.x reading differs only in those containers, so first check, cheaply, whether
   // it decodes there (uper::probe_cdd4). If not, the 3.1 reading is the one, as below.
-  if (a3.message && trace.reads_in_opens == trace.sensitive_reads && !uper::probe_cdd4(trace)) {
+  if (a3.complete && trace.reads_in_opens == trace.sensitive_reads && !uper::probe_cdd4(trace)) {
     a3.cdd = CddReading::Cdd3;
     return a3;
   }
-  Attempt a4 = run(true, nullptr);
-  if (!a4.message) {
-    if (a3.message || !got_further(a4, a3)) {
+  v2::CollectivePerceptionMessage other{};
+  Attempt a4 = run(true, nullptr, other);
+  if (!a4.complete) {
+    if (a3.complete || !got_further(a4, a3)) {
       a3.cdd = CddReading::Cdd3;
       return a3;
     }
     a4.cdd = CddReading::Cdd4;
     return a4;
   }
-  if (!a3.message) {
+  if (!a3.complete) {
+    into = std::move(other);
     a4.cdd = CddReading::Cdd4;
     return a4;
   }
@@ -213,12 +213,15 @@ Attempt decode_v2_dialects(const DecodeOptions& options, Run&& run) {
     return std::none_of(a.warnings.begin(), a.warnings.end(), [](auto& w) { return w.code == Code::NonCanonical; });
   };
   if (canonical(a3) != canonical(a4)) {
-    Attempt& w = canonical(a3) ? a3 : a4;
-    w.cdd = canonical(a3) ? CddReading::Cdd3 : CddReading::Cdd4;
-    return std::move(w);
+    if (canonical(a3)) {
+      a3.cdd = CddReading::Cdd3;
+      return a3;
+    }
+    into = std::move(other);
+    a4.cdd = CddReading::Cdd4;
+    return a4;
   }
-  auto diff = detail::first_difference_v2(std::get<v2::CollectivePerceptionMessage>(*a3.message),
-                                          std::get<v2::CollectivePerceptionMessage>(*a4.message));
+  auto diff = detail::first_difference_v2(into, other);
   if (!diff) return a3;  // the same values in both: Either
   a3.cdd = CddReading::Cdd3;
   a3.cdd_ambiguous = true;
@@ -247,8 +250,8 @@ Diagnostics validate(const Message& message, Cdd cdd) {
   return out;
 }
 
-DecodeResult decode(std::span<const std::uint8_t> bytes, const DecodeOptions& options) {
-  DecodeResult r;
+DecodeStatus decode(std::span<const std::uint8_t> bytes, Message& into, const DecodeOptions& options) {
+  DecodeStatus r;
   if (bytes.empty()) {
     r.error = message_error(Code::Truncated, "header.protocolVersion", "empty input");
     return r;
@@ -256,25 +259,29 @@ DecodeResult decode(std::span<const std::uint8_t> bytes, const DecodeOptions& op
   Attempt a;
   int version = bytes[0];  // protocolVersion is the first 8 bits in both versions
   if (version == 1) {
-    a = decode_pdu<v1::CPM>(bytes, options, false, false, [](auto& s, v1::CPM& m) { detail::decode_v1(s, m); });
+    auto& m = into.index() == 0 ? std::get<0>(into) : into.emplace<0>();
+    a = decode_pdu(
+        bytes, options, false, false, [](auto& s, v1::CPM& m) { detail::decode_v1(s, m); }, m);
   } else if (version == 2) {
+    auto& m = into.index() == 1 ? std::get<1>(into) : into.emplace<1>();
     auto run = [&](CpmContainersLength f) {
-      return decode_v2_dialects(options, [&](bool cdd4, uper::CddTrace* trace) {
-        return decode_pdu<v2::CollectivePerceptionMessage>(
-            bytes, options, f == CpmContainersLength::WithExtensionBit, cdd4,
-            [](auto& s, v2::CollectivePerceptionMessage& m) { detail::decode_v2(s, m); }, false, trace);
-      });
+      return decode_v2_dialects(
+          options, m, [&](bool cdd4, uper::CddTrace* trace, v2::CollectivePerceptionMessage& target) {
+            return decode_pdu(
+                bytes, options, f == CpmContainersLength::WithExtensionBit, cdd4,
+                [](auto& s, v2::CollectivePerceptionMessage& m) { detail::decode_v2(s, m); }, target, false, trace);
+          });
     };
     if (options.cpm_containers_length) {
       a = run(*options.cpm_containers_length);
-      if (a.message) r.cpm_containers_length = options.cpm_containers_length;
+      if (a.complete) r.cpm_containers_length = options.cpm_containers_length;
     } else {
       a = run(CpmContainersLength::WithoutExtensionBit);
-      if (a.message) {
+      if (a.complete) {
         r.cpm_containers_length = CpmContainersLength::WithoutExtensionBit;
       } else {
         Attempt b = run(CpmContainersLength::WithExtensionBit);
-        if (b.message) {
+        if (b.complete) {
           a = std::move(b);
           r.cpm_containers_length = CpmContainersLength::WithExtensionBit;
         } else if (got_further(b, a)) {
@@ -289,7 +296,7 @@ DecodeResult decode(std::span<const std::uint8_t> bytes, const DecodeOptions& op
     r.error->bit_offset = 0;
     return r;
   }
-  if (!a.message) {
+  if (!a.complete) {
     r.error = std::move(a.error);
     r.cpm_containers_length.reset();
     return r;
@@ -311,22 +318,20 @@ DecodeResult decode(std::span<const std::uint8_t> bytes, const DecodeOptions& op
     r.cdd = a.cdd;
     r.cdd_ambiguous = a.cdd_ambiguous;
   }
-  r.message = std::move(a.message);
   return r;
 }
 
-DecodeStatus decode(std::span<const std::uint8_t> bytes, Message& into, const DecodeOptions& options) {
-  DecodeResult r = decode(bytes, options);
-  DecodeStatus st{std::move(r.error), std::move(r.warnings), r.cpm_containers_length, r.cdd, r.cdd_ambiguous};
-  if (r.message) into = std::move(*r.message);
-  return st;
-}
-
-EncodeStatus encode(const Message& message, Bytes& out, const EncodeOptions& options) {
-  EncodeResult r = encode(message, options);
-  out.clear();
-  if (r.bytes) out = std::move(*r.bytes);
-  return EncodeStatus{std::move(r.error), std::move(r.warnings)};
+DecodeResult decode(std::span<const std::uint8_t> bytes, const DecodeOptions& options) {
+  Message m;
+  DecodeStatus st = decode(bytes, m, options);
+  DecodeResult r;
+  r.error = std::move(st.error);
+  r.warnings = std::move(st.warnings);
+  r.cpm_containers_length = st.cpm_containers_length;
+  r.cdd = st.cdd;
+  r.cdd_ambiguous = st.cdd_ambiguous;
+  if (!r.error) r.message = std::move(m);
+  return r;
 }
 
 LenientResult decode_lenient(std::span<const std::uint8_t> bytes, const DecodeOptions& options) {
@@ -347,14 +352,16 @@ LenientResult decode_lenient(std::span<const std::uint8_t> bytes, const DecodeOp
   }
   struct Reading {
     Attempt a;
+    Message m;
     std::optional<CpmContainersLength> form;
     std::optional<CddReading> cdd;
   };
   std::vector<Reading> readings;
   if (bytes[0] == 1) {
-    readings.push_back({decode_pdu<v1::CPM>(
-                            bytes, opt, false, false, [](auto& s, v1::CPM& m) { detail::decode_v1(s, m); }, true),
-                        std::nullopt, std::nullopt});
+    v1::CPM m{};
+    Attempt a = decode_pdu(
+        bytes, opt, false, false, [](auto& s, v1::CPM& m) { detail::decode_v1(s, m); }, m, true);
+    readings.push_back({std::move(a), std::move(m), std::nullopt, std::nullopt});
   } else {
     std::vector<CpmContainersLength> forms{CpmContainersLength::WithoutExtensionBit,
                                            CpmContainersLength::WithExtensionBit};
@@ -364,15 +371,16 @@ LenientResult decode_lenient(std::span<const std::uint8_t> bytes, const DecodeOp
     for (auto f : forms)
       for (auto c : dialects) {
         const bool cdd4 = c == Cdd::V2_4_1;
-        Attempt a = decode_pdu<v2::CollectivePerceptionMessage>(
+        v2::CollectivePerceptionMessage m{};
+        Attempt a = decode_pdu(
             bytes, opt, f == CpmContainersLength::WithExtensionBit, cdd4,
-            [](auto& s, v2::CollectivePerceptionMessage& m) { detail::decode_v2(s, m); }, true);
+            [](auto& s, v2::CollectivePerceptionMessage& m) { detail::decode_v2(s, m); }, m, true);
         // A reading with no value that the dialects read otherwise is the same in both.
         if (!opt.cdd && cdd4 && !a.cdd_sensitive) continue;
         CddReading reading = !a.cdd_sensitive && !opt.cdd ? CddReading::Either
                              : cdd4                       ? CddReading::Cdd4
                                                           : CddReading::Cdd3;
-        readings.push_back({std::move(a), f, reading});
+        readings.push_back({std::move(a), std::move(m), f, reading});
       }
   }
   // The reading that gets furthest (to the end of the input: complete and no octets
@@ -383,8 +391,8 @@ LenientResult decode_lenient(std::span<const std::uint8_t> bytes, const DecodeOp
       best = &x;
   }
   Attempt& a = best->a;
-  out.message = a.message ? std::move(a.message) : std::move(a.partial);
-  if (!a.message) out.stopped = std::move(a.error);
+  out.message = std::move(best->m);
+  if (!a.complete) out.stopped = std::move(a.error);
   out.violations = std::move(a.violations);
   out.warnings = std::move(a.warnings);
   out.cpm_containers_length = best->form;
@@ -392,21 +400,10 @@ LenientResult decode_lenient(std::span<const std::uint8_t> bytes, const DecodeOp
   return out;
 }
 
-EncodeResult encode(const Message& message, const EncodeOptions& options) {
-  EncodeResult r;
-  if (!detail::apply_findings(r, validate(message, options.cdd), options.strict)) {
-    r.warnings.clear();
-    return r;
-  }
-  EncodeResult e = detail::encode_unvalidated(message, options, false);
-  if (!e) r.warnings.clear();
-  r.bytes = std::move(e.bytes);
-  r.error = std::move(e.error);
-  return r;
-}
-
-EncodeResult detail::encode_unvalidated(const Message& message, const EncodeOptions& options, bool unchecked) {
-  EncodeResult r;
+namespace {
+// PER encoding into `out` (its capacity reused), without validate().
+std::optional<Diagnostic> encode_into(const Message& message, const EncodeOptions& options, bool unchecked,
+                                      Bytes& out) {
   uper::Path path;
   uper::EncodeState s;
   s.path = &path;
@@ -414,17 +411,56 @@ EncodeResult detail::encode_unvalidated(const Message& message, const EncodeOpti
   s.cpm_containers_ext_bit = options.cpm_containers_length == CpmContainersLength::WithExtensionBit;
   s.cdd4 = options.cdd == Cdd::V2_4_1 && version_of(message) == 2;
   path.cdd4 = s.cdd4;
-  s.out.reserve(256);
+  s.out.swap(out);
+  s.begin();
   try {
     if (auto* m1 = std::get_if<v1::CPM>(&message))
       detail::encode_v1(s, *m1);
     else
       detail::encode_v2(s, std::get<v2::CollectivePerceptionMessage>(message));
   } catch (uper::CodecFailure& f) {
-    r.error = std::move(f.diag);
+    s.out.clear();
+    s.out.swap(out);
+    return std::move(f.diag);
+  }
+  s.finish();
+  s.out.swap(out);
+  return std::nullopt;
+}
+}  // namespace
+
+EncodeStatus encode(const Message& message, Bytes& out, const EncodeOptions& options) {
+  EncodeStatus r;
+  Diagnostics findings;
+  if (auto* m1 = std::get_if<v1::CPM>(&message))
+    detail::validate_v1(*m1, findings);
+  else
+    detail::validate_v2(std::get<v2::CollectivePerceptionMessage>(message), findings, options.cdd == Cdd::V2_4_1);
+  if (!detail::apply_findings(r, std::move(findings), options.strict)) {
+    r.warnings.clear();
+    out.clear();
     return r;
   }
-  r.bytes = s.complete();
+  r.error = encode_into(message, options, false, out);
+  if (r.error) r.warnings.clear();
+  return r;
+}
+
+EncodeResult encode(const Message& message, const EncodeOptions& options) {
+  Bytes out;
+  EncodeStatus st = encode(message, out, options);
+  EncodeResult r;
+  r.error = std::move(st.error);
+  r.warnings = std::move(st.warnings);
+  if (!r.error) r.bytes = std::move(out);
+  return r;
+}
+
+EncodeResult detail::encode_unvalidated(const Message& message, const EncodeOptions& options, bool unchecked) {
+  EncodeResult r;
+  Bytes out;
+  r.error = encode_into(message, options, unchecked, out);
+  if (!r.error) r.bytes = std::move(out);
   return r;
 }
 

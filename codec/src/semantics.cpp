@@ -2,8 +2,7 @@
 // non-PER-visible constraints (asn1c does not check them, ASN1C-NOTES point 7).
 // Warnings: the standards' textual rules that the bytes can still carry; a
 // conformance tool must report them rather than refuse the message.
-#include <map>
-#include <set>
+#include <array>
 #include <type_traits>
 
 #include "cpm/v1/schema.hpp"
@@ -27,22 +26,67 @@ struct Sink {
   static std::string join(const uper::Path& p, const std::string& field) { return path_join(p.str(), field); }
 };
 
+// Ids below 65536 (every id these rules check: object ids are 16-bit, sensor and
+// container ids 8-bit) are marked in a bitset, cleared afterwards bit by bit; a repeat
+// (rare) then looks for the first element with its id. Other ids are compared pairwise.
+class IdSet {
+ public:
+  static constexpr std::int64_t kIds = 65536;
+  bool insert(std::int64_t id) {  // false: already there
+    auto& word = bits_[static_cast<std::size_t>(id) >> 6];
+    const std::uint64_t bit = std::uint64_t{1} << (id & 63);
+    const bool fresh = (word & bit) == 0;
+    word |= bit;
+    return fresh;
+  }
+  void erase(std::int64_t id) { bits_[static_cast<std::size_t>(id) >> 6] &= ~(std::uint64_t{1} << (id & 63)); }
+
+ private:
+  std::array<std::uint64_t, kIds / 64> bits_{};
+};
+
 template <class List, class IdOf>
 void unique_ids(Sink& sink, const uper::Path& p, const List& list, const char* field, IdOf id_of) {
-  std::map<std::int64_t, std::size_t> seen;
+  static thread_local IdSet seen;  // (all clear between calls, even when a warning throws)
+  struct Clear {
+    const List& list;
+    IdOf& id_of;
+    ~Clear() {
+      for (std::size_t i = 0; i < list.size(); ++i)
+        if (auto id = id_of(list[i]); id && *id >= 0 && *id < IdSet::kIds) seen.erase(*id);
+    }
+  } clear{list, id_of};
+  auto first_with = [&](std::int64_t id) {
+    std::size_t k = 0;
+    while (id_of(list[k]) != std::optional<std::int64_t>(id)) ++k;
+    return k;
+  };
   for (std::size_t i = 0; i < list.size(); ++i) {
     auto id = id_of(list[i]);
     if (!id) continue;
-    auto [it, fresh] = seen.emplace(*id, i);
+    bool fresh;
+    if (*id >= 0 && *id < IdSet::kIds) {
+      fresh = seen.insert(*id);
+    } else {
+      std::size_t k = first_with(*id);
+      fresh = k == i;
+    }
     if (!fresh)
-      sink.warn(
-          p, path_member(path_element("", i), field),
-          std::string(field) + " " + std::to_string(*id) + " repeats that of element " + std::to_string(it->second));
+      sink.warn(p, path_member(path_element("", i), field),
+                std::string(field) + " " + std::to_string(*id) + " repeats that of element " +
+                    std::to_string(first_with(*id)));
   }
 }
 
 struct V1Rules {
   Sink sink;
+  // The types node() checks (walk.hpp enters only the values that hold one).
+  template <class D>
+  static constexpr bool visits() {
+    namespace s = v1::schema;
+    return std::is_same_v<D, s::OffsetPoint> || std::is_same_v<D, s::CpmParameters> ||
+           std::is_same_v<D, s::PerceivedObjectContainerSegmentInfo>;
+  }
   template <class D>
   void node(const typename D::value_type& v, const uper::Path& p) {
     namespace s = v1::schema;
@@ -82,6 +126,17 @@ struct V2Rules {
   Sink sink;
   bool cdd4;
   bool* breaks_cdd4_rules;  // (CDD 3.1) the message breaks a rule only 4.x has
+  // The types node() checks (walk.hpp enters only the values that hold one).
+  template <class D>
+  static constexpr bool visits() {
+    namespace s = v2::schema;
+    using T = typename D::value_type;
+    return std::is_same_v<T, v2::RadialShape> || std::is_same_v<T, v2::RadialShapeDetails> ||
+           std::is_same_v<D, s::CpmPayload> || std::is_same_v<D, s::PerceivedObjectContainer> ||
+           std::is_same_v<D, s::SensorInformationContainer> || std::is_same_v<D, s::TrailerDataSet> ||
+           std::is_same_v<T, v2::MapPosition> || std::is_same_v<T, v2::VruClusterInformation> ||
+           std::is_same_v<D, s::ObjectClass> || std::is_same_v<T, v2::MessageSegmentationInfo>;
+  }
   template <class D>
   void node(const typename D::value_type& v, const uper::Path& p) {
     namespace s = v2::schema;
@@ -96,17 +151,17 @@ struct V2Rules {
                        std::string(D::name) + " in CDD 4.x)");
     }
     if constexpr (std::is_same_v<D, s::CpmPayload>) {
-      std::map<std::int64_t, std::size_t> seen;
       bool vehicle = false, rsu = false;
-      for (std::size_t i = 0; i < v.cpmContainers.size(); ++i) {
-        auto id = v.cpmContainers[i].containerId;
+      const auto& c = v.cpmContainers;
+      for (std::size_t i = 0; i < c.size(); ++i) {
+        auto id = c[i].containerId;
         vehicle |= id == 1;
         rsu |= id == 2;
-        auto [it, fresh] = seen.emplace(id, i);
-        if (!fresh)
-          sink.warn(
-              p, path_member(path_element("cpmContainers", i), "containerId"),
-              "containerId " + std::to_string(id) + " repeats that of " + path_element("cpmContainers", it->second));
+        std::size_t first = 0;  // (a handful of containers: compared pairwise)
+        while (c[first].containerId != id) ++first;
+        if (first != i)
+          sink.warn(p, path_member(path_element("cpmContainers", i), "containerId"),
+                    "containerId " + std::to_string(id) + " repeats that of " + path_element("cpmContainers", first));
       }
       if (vehicle && rsu)
         sink.warn(

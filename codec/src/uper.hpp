@@ -26,30 +26,54 @@ using schema::Presence;
 using schema::Range;
 
 // ------------------------------------------------------------------ paths
+// The field path of the value being read or written, kept as a fixed-depth inline
+// stack: a push is a store or two and an increment, and the text is only made when a
+// diagnostic needs it (str()). The schema's nesting is far below kDepth; deeper levels
+// are counted, not stored, and show as "..." (no schema here reaches them).
 class Path {
  public:
+  Path() = default;
+  Path(const Path& o) : cdd4(o.cdd4), n_(o.n_) { std::copy_n(o.segs_, std::min(n_, kDepth), segs_); }
+  Path& operator=(const Path& o) {
+    cdd4 = o.cdd4;
+    n_ = o.n_;
+    std::copy_n(o.segs_, std::min(n_, kDepth), segs_);
+    return *this;
+  }
   /// Member names in the CDD 4.x dialect's identifiers (schema::name_in).
   bool cdd4 = false;
   template <class M>
   const char* name() const {
     return schema::name_in<M>(cdd4);
   }
-  void push(const char* name) { segs_.push_back({name, -1}); }
-  void push(std::size_t index) { segs_.push_back({nullptr, static_cast<long long>(index)}); }
-  void pop() { segs_.pop_back(); }
+  void push(const char* name) {
+    if (n_ < kDepth) [[likely]]
+      segs_[n_].name = name;
+    ++n_;
+  }
+  void push(std::size_t index) {
+    if (n_ < kDepth) [[likely]]
+      segs_[n_] = {nullptr, index};
+    ++n_;
+  }
+  void pop() { --n_; }
+  std::size_t depth() const { return n_; }
   std::string str() const {
     std::string s;
-    for (auto& seg : segs_)
-      s = seg.name ? path_member(s, seg.name) : path_element(s, static_cast<std::size_t>(seg.index));
+    for (std::size_t i = 0; i < std::min(n_, kDepth); ++i)
+      s = segs_[i].name ? path_member(s, segs_[i].name) : path_element(s, segs_[i].index);
+    if (n_ > kDepth) s = path_member(s, "...");
     return s;
   }
 
  private:
+  static constexpr std::size_t kDepth = 48;
   struct Seg {
     const char* name;
-    long long index;
+    std::size_t index;
   };
-  std::vector<Seg> segs_;
+  std::size_t n_ = 0;
+  Seg segs_[kDepth];
 };
 
 struct PathGuard {
@@ -121,9 +145,13 @@ struct CddTrace {
     std::size_t count = 0;
   };
   struct Open {
-    Bytes bytes;                                  // the open type's octets
+    // The open type's contents: bits [begin, end) of data (the input, read in place; or
+    // `owned`, a copy of a fragmented one), all of whose `octets` exist.
+    const std::uint8_t* data;
+    std::size_t octets, begin, end;
     bool (*probe)(const CddTrace&, const Open&);  // skims them in CDD 4.x: true if they decode
     std::size_t first, last;                      // its lists: lists[first, last)
+    Bytes owned;
   };
   std::uint64_t sensitive_reads = 0;  // DecodeState::sensitive() calls, anywhere
   std::uint64_t reads_in_opens = 0;   // those inside the open types in `opens`
@@ -132,15 +160,31 @@ struct CddTrace {
   std::vector<Open> opens;
   bool cpm_containers_ext_bit = false;  // the reading's settings, for the probe
   std::size_t max_elements = 4096;
+  void clear() {  // (keeps the capacity: one trace serves many readings)
+    sensitive_reads = reads_in_opens = 0;
+    lists.clear();
+    ends.clear();
+    opens.clear();
+  }
 };
 template <class T>
 inline constexpr char type_tag = 0;
 
 struct DecodeState {
+  // Open types are read in place: the state of one reads bits [origin, nbits) of the
+  // same `data`, all of whose `end_bytes` octets may be loaded (the fast path of bits()).
   const std::uint8_t* data = nullptr;
   std::size_t nbits = 0;
   std::size_t pos = 0;
-  std::size_t base = 0;  // bit offset of `data` within the whole input (for messages)
+  std::size_t origin = 0;     // bit where this state's value starts (its length, for messages)
+  std::size_t end_bytes = 0;  // octets of `data` that exist
+  std::size_t base = 0;       // bit offset of `data` within the whole input (for messages)
+  void input(const std::uint8_t* d, std::size_t octets) {
+    data = d;
+    end_bytes = octets;
+    nbits = octets * 8;
+    pos = origin = 0;
+  }
   Path* path = nullptr;
   Diagnostics* warnings = nullptr;
   bool cpm_containers_ext_bit = false;
@@ -205,7 +249,7 @@ struct DecodeState {
       return;
     }
     fail(Code::Truncated,
-         "input ends after " + std::to_string(nbits) + " bits; " + std::to_string(n) + " more needed here");
+         "input ends after " + std::to_string(nbits - origin) + " bits; " + std::to_string(n) + " more needed here");
   }
   [[gnu::always_inline]] std::uint64_t bits(unsigned n) {
     if (!need(n)) return 0;
@@ -213,7 +257,7 @@ struct DecodeState {
       // Fast path: one 8-octet load when the value lies inside it and the input has those octets.
       std::size_t at = pos >> 3;
       unsigned skip = pos & 7;
-      if (n != 0 && skip + n <= 64 && at + 8 <= (nbits >> 3)) [[likely]] {
+      if (n != 0 && skip + n <= 64 && at + 8 <= end_bytes) [[likely]] {
         std::uint64_t w;
         std::memcpy(&w, data + at, 8);
         w = __builtin_bswap64(w);
@@ -387,24 +431,69 @@ inline void skip_open(DecodeState& s) {
 template <class D>
 void decode(DecodeState& s, typename D::value_type& v);
 
-// Decodes a complete inner encoding (open type contents) as type D.
-// trace_elements: see CddTrace (only the open types at the PDU's level).
+// Decodes `in` (an open type's contents) as type D; `outer` is past them.
 template <class D>
-void decode_contained(DecodeState& outer, const Bytes& bytes, typename D::value_type& v, bool trace_elements = false) {
-  DecodeState in = outer;
-  in.data = bytes.data();
-  in.nbits = bytes.size() * 8;
-  in.pos = 0;
-  in.base = outer.base + outer.pos - bytes.size() * 8;
-  in.trace_opens = false;
-  in.trace_elements = trace_elements;
-  if (bytes.empty()) outer.fail(Code::InvalidEncoding, "open type of zero octets (at least one is required)");
+void decode_inner(DecodeState& outer, DecodeState& in, typename D::value_type& v) {
   decode<D>(in, v);
   std::size_t rest = in.nbits - in.pos;
   if (rest >= 8)
     in.fail(Code::TrailingData, std::to_string(rest / 8) + " octet(s) after the value inside its open type");
   else if (rest > 0 && in.bits(static_cast<unsigned>(rest)) != 0)
     outer.warn(Code::NonCanonical, "non-zero padding bits at the end of an open type");
+}
+
+// Reads an open type's length (a length, then the complete encoding of a value) and
+// checks that its octets are there: `in` then reads its contents in place, without a
+// copy (or from `owned`, a copy of a fragmented one: 64K octets or more are not
+// contiguous), and `s` is past them. False when it failed (probe mode).
+inline bool open_contents(DecodeState& s, DecodeState& in, Bytes& owned) {
+  const std::size_t at = s.pos;
+  Length len = read_length(s);
+  if (len.more) [[unlikely]] {
+    s.pos = at;
+    owned = read_open(s);
+    if (s.failed) return false;
+    in = s;
+    in.input(owned.data(), owned.size());
+    in.base = s.base + s.pos - owned.size() * 8;
+    return true;
+  }
+  if (!s.need(len.n * 8)) return false;  // (probe mode)
+  if (len.n == 0) {
+    s.fail(Code::InvalidEncoding, "open type of zero octets (at least one is required)");
+    return false;
+  }
+  in = s;
+  in.origin = in.pos;
+  in.nbits = in.pos + len.n * 8;
+  s.pos = in.nbits;
+  return true;
+}
+
+// Where an open type's contents are: bits [begin, end) of the input, or of `owned`.
+struct OpenSpan {
+  std::size_t begin = 0, end = 0;
+  Bytes owned;
+};
+// Reads an open type as type D. trace_elements: see CddTrace (only the open types at the PDU's level).
+template <class D>
+OpenSpan decode_open(DecodeState& s, typename D::value_type& v, bool trace_elements = false) {
+  OpenSpan span;
+  DecodeState in;
+  if (!open_contents(s, in, span.owned)) return span;
+  in.trace_opens = false;
+  in.trace_elements = trace_elements;
+  span.begin = in.origin;
+  span.end = in.nbits;
+  decode_inner<D>(s, in, v);
+  return span;
+}
+
+// v = the alternative I of a variant, reusing the one it holds if that is I.
+template <std::size_t I, class V>
+auto& alternative(V& v) {
+  if (v.index() == I) return std::get<I>(v);
+  return v.template emplace<I>();
 }
 
 template <class D>
@@ -421,12 +510,13 @@ bool probe_open(const CddTrace& t, const CddTrace::Open& o) {
   s.probe = true;
   s.cpm_containers_ext_bit = t.cpm_containers_ext_bit;
   s.max_elements = t.max_elements;
-  s.data = o.bytes.data();
-  s.nbits = o.bytes.size() * 8;
+  s.input(o.data, o.octets);
+  s.pos = s.origin = o.begin;
+  s.nbits = o.end;
   s.skip_begin = t.lists.data() + o.first;
   s.skip_end = t.lists.data() + o.last;
   s.skip_ends = t.ends.data();
-  if (o.bytes.empty()) return false;
+  if (o.begin == o.end) return false;
   skim<T>(s);
   return !s.failed && s.nbits - s.pos < 8;  // (8 or more bits left: trailing octets)
 }
@@ -438,6 +528,14 @@ inline bool probe_cdd4(const CddTrace& t) {
   for (const auto& o : t.opens)
     if (!o.probe(t, o)) return false;
   return true;
+}
+
+// Element i of a SEQUENCE OF being read (i <= v.size()): the one already there, whose
+// storage is reused (decode<> overwrites every part of a value), or a new one.
+template <class V>
+auto& element(V& v, std::size_t i) {
+  if (i < v.size()) return v[i];
+  return v.emplace_back();
 }
 
 // The elements of one SEQUENCE OF (fragment) when the state records its lists
@@ -459,10 +557,9 @@ void decode_traced_elements(DecodeState& s, V& v, std::size_t start, std::size_t
   }
   s.trace_elements = false;
   for (std::size_t i = 0; i < n; ++i) {
-    v.emplace_back();
     PathGuard g(*s.path, start + i);
     std::uint64_t reads = t.sensitive_reads;
-    decode<E>(s, v.back());
+    decode<E>(s, element(v, start + i));
     if (list != static_cast<std::size_t>(-1)) {
       if (t.sensitive_reads == reads) {
         t.ends.push_back(s.pos);
@@ -477,33 +574,35 @@ void decode_traced_elements(DecodeState& s, V& v, std::size_t start, std::size_t
 
 template <class D, class Parent>
 void decode_open_member(DecodeState& s, typename D::value_type& v, std::int64_t key) {
-  Bytes bytes = read_open(s);
   std::size_t index = D::alternatives::size;
   [&]<class... A>(schema::List<A...>) {
     std::size_t i = 0;
     ((index = (index == D::alternatives::size && A::id == key) ? i : index, ++i), ...);
   }(typename D::alternatives{});
   if (index == D::alternatives::size) {
-    v = OpaqueValue{std::move(bytes)};
+    v = OpaqueValue{read_open(s)};
     return;
   }
   with_index<D::alternatives::size>(index, [&](auto I) {
     using A = typename At<I(), typename D::alternatives>::type;
     if (!s.trace_opens) {
-      decode_contained<typename A::type>(s, bytes, v.template emplace<I()>());
+      decode_open<typename A::type>(s, alternative<I()>(v));
       return;
     }
-    // CddTrace: keep the octets of an open type that read a sensitive value, and its elements.
+    // CddTrace: keep where an open type that read a sensitive value is, and its elements.
     CddTrace& t = *s.trace;
     std::uint64_t reads = t.sensitive_reads;
     std::size_t first = t.lists.size(), first_end = t.ends.size();
-    decode_contained<typename A::type>(s, bytes, v.template emplace<I()>(), true);
+    OpenSpan span = decode_open<typename A::type>(s, alternative<I()>(v), true);
     if (t.sensitive_reads == reads) {
       t.lists.resize(first);
       t.ends.resize(first_end);
     } else {
       t.reads_in_opens += t.sensitive_reads - reads;
-      t.opens.push_back({std::move(bytes), &probe_open<typename A::type>, first, t.lists.size()});
+      const bool owned = !span.owned.empty();
+      t.opens.push_back({owned ? nullptr : s.data, owned ? span.owned.size() : s.end_bytes, span.begin, span.end,
+                         &probe_open<typename A::type>, first, t.lists.size(), std::move(span.owned)});
+      if (owned) t.opens.back().data = t.opens.back().owned.data();
     }
   });
 }
@@ -533,8 +632,8 @@ void decode_sequence(DecodeState& s, typename D::value_type& v) {
           if constexpr (!M::extension) {
             using T = typename M::type;
             auto& field = M::get(v);
-            PathGuard g(*s.path, s.path->name<M>());
             if constexpr (M::presence == Presence::Required) {
+              PathGuard g(*s.path, s.path->name<M>());
               if constexpr (T::kind == Kind::OpenType)
                 decode_open_member<T, typename D::value_type>(s, field, M::key(v));
               else
@@ -542,11 +641,14 @@ void decode_sequence(DecodeState& s, typename D::value_type& v) {
             } else {
               --bit_index;
               if ((preamble >> bit_index) & 1) {
-                field.emplace();
+                PathGuard g(*s.path, s.path->name<M>());
+                if (!field) field.emplace();
                 decode<T>(s, *field);
                 if constexpr (M::presence == Presence::Default) {
                   if (*field == M::default_value()) s.warn(Code::NonCanonical, "encodes its DEFAULT value explicitly");
                 }
+              } else {
+                field.reset();
               }
             }
           }
@@ -554,7 +656,19 @@ void decode_sequence(DecodeState& s, typename D::value_type& v) {
         ...);
   }(typename D::members{});
   if constexpr (D::extensible) {
-    if (ext) decode_extensions<D>(s, v);
+    // (a reused value may hold additions of the message read before)
+    if (!v.unknown_extensions.empty()) v.unknown_extensions = {};
+    if (ext) {
+      decode_extensions<D>(s, v);
+    } else {
+      [&]<class... M>(schema::List<M...>) {
+        (
+            [&] {
+              if constexpr (M::extension) M::get(v).reset();
+            }(),
+            ...);
+      }(typename D::members{});
+    }
   }
 }
 
@@ -573,9 +687,12 @@ void decode_extensions(DecodeState& s, typename D::value_type& v) {
     n = len.n;
   }
   if (!s.need(n)) return;
-  std::vector<bool> present(n);
+  // The bitmap is read where it is (no copy).
+  const std::size_t map = s.pos;
+  s.pos += n;
+  auto present = [&](std::size_t i) { return ((s.data[(map + i) >> 3] >> (7 - ((map + i) & 7))) & 1) != 0; };
   bool any = false;
-  for (std::size_t i = 0; i < n; ++i) any |= (present[i] = s.bit());
+  for (std::size_t i = 0; i < n && !any; ++i) any = present(i);
   if (!any) s.warn(Code::NonCanonical, "extension bit set but no extension addition present");
   std::size_t known = 0;
   [&]<class... M>(schema::List<M...>) { ((known += M::extension ? 1 : 0), ...); }(typename D::members{});
@@ -584,12 +701,13 @@ void decode_extensions(DecodeState& s, typename D::value_type& v) {
     (
         [&] {
           if constexpr (M::extension) {
-            if (idx < n && present[idx]) {
+            auto& field = M::get(v);
+            if (idx < n && present(idx)) {
               PathGuard g(*s.path, s.path->name<M>());
-              Bytes bytes = read_open(s);
-              auto& field = M::get(v);
-              field.emplace();
-              decode_contained<typename M::type>(s, bytes, *field);
+              if (!field) field.emplace();
+              decode_open<typename M::type>(s, *field);
+            } else {
+              field.reset();
             }
             ++idx;
           }
@@ -599,7 +717,7 @@ void decode_extensions(DecodeState& s, typename D::value_type& v) {
   if (n > known) {
     v.unknown_extensions.count = n - known;
     for (std::size_t i = known; i < n; ++i)
-      if (present[i]) v.unknown_extensions.present.emplace_back(i - known, read_open(s));
+      if (present(i)) v.unknown_extensions.present.emplace_back(i - known, read_open(s));
   }
 }
 
@@ -611,13 +729,12 @@ void decode_choice(DecodeState& s, typename D::value_type& v) {
   bool ext = false;
   if constexpr (D::extensible) ext = s.bit();
   std::size_t index;
-  Bytes bytes;
   if (!ext) {
     index = static_cast<std::size_t>(read_constrained(s, 0, static_cast<long long>(nroot) - 1));
   } else {
     std::size_t e = read_nsnnwn(s);
-    bytes = read_open(s);
     if (nroot + e >= total) {
+      Bytes bytes = read_open(s);
       if constexpr (D::extensible) v = UnknownAlternative{e, std::move(bytes)};
       return;
     }
@@ -625,12 +742,20 @@ void decode_choice(DecodeState& s, typename D::value_type& v) {
   }
   with_index<total>(index, [&](auto I) {
     using A = typename At<I(), typename D::alternatives>::type;
-    PathGuard g(*s.path, s.path->name<A>());
-    auto& alt = v.template emplace<I()>();
-    if (ext)
-      decode_contained<typename A::type>(s, bytes, alt);
-    else
+    auto& alt = alternative<I()>(v);
+    if (ext) {
+      // (the open type's own faults are the CHOICE's; those of its contents, the alternative's)
+      DecodeState in;
+      Bytes owned;
+      if (!open_contents(s, in, owned)) return;
+      in.trace_opens = false;
+      in.trace_elements = false;
+      PathGuard g(*s.path, s.path->name<A>());
+      decode_inner<typename A::type>(s, in, alt);
+    } else {
+      PathGuard g(*s.path, s.path->name<A>());
       decode<typename A::type>(s, alt);
+    }
   });
 }
 
@@ -715,7 +840,8 @@ void decode(DecodeState& s, typename D::value_type& v) {
   } else if constexpr (D::kind == Kind::Null) {
     (void)v;
   } else if constexpr (D::kind == Kind::BitString) {
-    v = BitString{};
+    v.size = 0;
+    v.bytes.clear();
     for (;;) {
       Length len = read_size(s, D::size, D::size.extensible);
       if (!s.need(len.n)) return;
@@ -746,30 +872,36 @@ void decode(DecodeState& s, typename D::value_type& v) {
     }
     bool extensible = size.extensible;
     if constexpr (D::interop_size_split) extensible = s.cpm_containers_ext_bit;
-    v.clear();
+    // The elements a reused value already has are decoded into (their storage kept);
+    // those beyond the count read are dropped at the end.
+    std::size_t count = 0;
     for (;;) {
       Length len = read_size(s, size, extensible);
-      if (v.size() + len.n > s.max_elements) {
+      if (count + len.n > s.max_elements) {
         s.fail(Code::LimitExceeded,
-               std::to_string(v.size() + len.n) + " elements (the cap is " + std::to_string(s.max_elements) + ")");
+               std::to_string(count + len.n) + " elements (the cap is " + std::to_string(s.max_elements) + ")");
         return;
       }
-      std::size_t start = v.size();
+      std::size_t start = count;
       // Reserve no more than a few elements on the length alone: a hostile length
       // would otherwise cost its full allocation before the input runs out.
-      v.reserve(start + std::min<std::size_t>({len.n, s.nbits - s.pos + 1, kReserveElements}));
+      if (v.capacity() < start + len.n)
+        v.reserve(start + std::min<std::size_t>({len.n, s.nbits - s.pos + 1, kReserveElements}));
+      if (v.size() > start + len.n && !len.more) v.resize(start + len.n);
       if (s.trace_elements) [[unlikely]] {
         decode_traced_elements<typename D::element>(s, v, start, len.n);
+        count += len.n;
         if (!len.more) break;
         continue;
       }
       for (std::size_t i = 0; i < len.n; ++i) {
         PathGuard g(*s.path, start + i);
-        v.emplace_back();
-        decode<typename D::element>(s, v.back());
+        decode<typename D::element>(s, element(v, start + i));
       }
+      count += len.n;
       if (!len.more) break;
     }
+    if (v.size() > count) v.resize(count);
   } else if constexpr (D::kind == Kind::Sequence) {
     decode_sequence<D>(s, v);
   } else if constexpr (D::kind == Kind::Choice) {
@@ -799,9 +931,7 @@ void skim_open(DecodeState& s) {
     Bytes bytes = read_open(s);
     if (s.failed) return;
     DecodeState in = s;
-    in.data = bytes.data();
-    in.pos = 0;
-    in.nbits = bytes.size() * 8;
+    in.input(bytes.data(), bytes.size());
     in.skip_begin = nullptr;
     skim<D>(in);
     if (in.failed || in.nbits - in.pos >= 8) s.stop();
@@ -995,6 +1125,10 @@ void skim(DecodeState& s) {
 }
 
 // ------------------------------------------------------------------ encoder
+// The bits are written straight into `out`, whose size is the room in use, not the
+// encoding's: every bit from `nbits` on is zero, so a write of up to 57 bits is one
+// 64-bit big-endian load, OR and store (put), and the room grows geometrically with
+// 8 spare octets. Open types are written in place (write_open_in_place).
 struct EncodeState {
   Bytes out;
   std::size_t nbits = 0;
@@ -1009,31 +1143,81 @@ struct EncodeState {
   [[noreturn]] void fail(Code code, std::string msg) const {
     throw CodecFailure{Diagnostic{Severity::Error, code, path->str(), std::move(msg), Diagnostic::npos}};
   }
-  void put(std::uint64_t v, unsigned n) {
-    while (n > 0) {
-      unsigned off = nbits & 7;
-      if (off == 0) out.push_back(0);
-      unsigned take = std::min(8u - off, n);
-      unsigned chunk = static_cast<unsigned>((v >> (n - take)) & ((1u << take) - 1));
-      out.back() |= static_cast<std::uint8_t>(chunk << (8 - off - take));
-      nbits += take;
-      n -= take;
+  // Starts an encoding in `out`, reusing its capacity (room for a little more than it held).
+  void begin() {
+    std::size_t room = std::max<std::size_t>(256, out.size() + out.size() / 2 + 16);
+    out.clear();
+    out.resize(room);
+    nbits = 0;
+  }
+  // Room for `octets` more octets from the current one, plus the 8 a word access needs.
+  [[gnu::always_inline]] void room(std::size_t octets) {
+    if ((nbits >> 3) + octets + 8 > out.size()) [[unlikely]]
+      grow((nbits >> 3) + octets + 8);
+  }
+  [[gnu::noinline, gnu::cold]] void grow(std::size_t need) { out.resize(std::max(need, out.size() * 2)); }
+  static std::uint64_t load(const std::uint8_t* p) {
+    std::uint64_t w;
+    std::memcpy(&w, p, 8);
+    if constexpr (std::endian::native == std::endian::little) w = __builtin_bswap64(w);
+    return w;
+  }
+  static void store(std::uint8_t* p, std::uint64_t w) {
+    if constexpr (std::endian::native == std::endian::little) w = __builtin_bswap64(w);
+    std::memcpy(p, &w, 8);
+  }
+  // The low n bits of v (n <= 64).
+  [[gnu::always_inline]] void put(std::uint64_t v, unsigned n) {
+    if (n > 57) [[unlikely]] {
+      put_short(v >> 32, n - 32);
+      n = 32;
     }
+    put_short(v, n);
+  }
+  // n <= 57: the bits fit in one 64-bit window whatever the bit offset.
+  [[gnu::always_inline]] void put_short(std::uint64_t v, unsigned n) {
+    if (n == 0) return;
+    v &= ~std::uint64_t{0} >> (64 - n);
+    room(0);
+    std::uint8_t* p = out.data() + (nbits >> 3);
+    store(p, load(p) | (v << (64 - (nbits & 7) - n)));
+    nbits += n;
   }
   void put_bit(bool b) { put(b ? 1 : 0, 1); }
+  // Overwrites the n <= 57 bits at bit `at` (< nbits) with v.
+  void overwrite(std::size_t at, std::uint64_t v, unsigned n) {
+    const unsigned shift = 64 - (at & 7) - n;
+    const std::uint64_t mask = (~std::uint64_t{0} >> (64 - n)) << shift;
+    std::uint8_t* p = out.data() + (at >> 3);
+    store(p, (load(p) & ~mask) | ((v << shift) & mask));
+  }
   void put_bytes(const std::uint8_t* p, std::size_t n) {
+    room(n);
     if ((nbits & 7) == 0) {
-      out.insert(out.end(), p, p + n);
+      if (n) std::memcpy(out.data() + (nbits >> 3), p, n);
       nbits += n * 8;
-    } else {
-      for (std::size_t i = 0; i < n; ++i) put(p[i], 8);
+      return;
     }
+    std::size_t i = 0;
+    for (; i + 4 <= n; i += 4)
+      put(std::uint64_t{p[i]} << 24 | std::uint64_t{p[i + 1]} << 16 | std::uint64_t{p[i + 2]} << 8 | p[i + 3], 32);
+    for (; i < n; ++i) put(p[i], 8);
+  }
+  // The octets of bits [from, nbits) (from octet-aligned relative to the bits' start).
+  Bytes octets_from(std::size_t from) const {
+    Bytes b((nbits - from + 7) / 8);
+    for (std::size_t i = 0; i < b.size(); ++i) {
+      std::size_t at = from + 8 * i;
+      b[i] = static_cast<std::uint8_t>(load(out.data() + (at >> 3)) >> (56 - (at & 7)));
+    }
+    return b;
   }
   // The complete encoding of a value: octet-padded, at least one octet.
   Bytes complete() {
-    if (out.empty()) out.push_back(0);
+    finish();
     return std::move(out);
   }
+  void finish() { out.resize(std::max<std::size_t>(1, (nbits + 7) / 8)); }
 };
 
 // Writes a length; returns how many items to write now (< n when fragmenting).
@@ -1124,6 +1308,7 @@ inline void write_open(EncodeState& s, const Bytes& b) {
 template <class D>
 void encode(EncodeState& s, const typename D::value_type& v);
 
+// The complete encoding of v alone (tests: codec/src/uper_v2.cpp encode_v2_containers).
 template <class D>
 Bytes encode_contained(EncodeState& outer, const typename D::value_type& v) {
   EncodeState in;
@@ -1133,6 +1318,37 @@ Bytes encode_contained(EncodeState& outer, const typename D::value_type& v) {
   in.unchecked = outer.unchecked;
   encode<D>(in, v);
   return in.complete();
+}
+
+// An open type whose contents body() writes, in place: a one-octet length is left for
+// them, and if they come to 128 octets or more they move up one octet (a whole octet,
+// so their bits keep their alignment) for the two-octet form. Contents of 16K octets
+// or more are fragmented, so they are taken out and written with write_open.
+template <class Body>
+void write_open_in_place(EncodeState& s, Body&& body) {
+  const std::size_t at = s.nbits;
+  s.put(0, 8);
+  const std::size_t start = s.nbits;
+  body();
+  // The complete encoding of a value: octet-padded (the bits after nbits are zero), at least one octet.
+  const std::size_t n = std::max<std::size_t>(1, (s.nbits - start + 7) / 8);
+  s.nbits = start;
+  s.room(n + 1);
+  s.nbits = start + 8 * n;
+  if (n < 128) {
+    s.overwrite(at, n, 8);
+  } else if (n < 16384) {
+    const std::size_t first = start >> 3, last = (s.nbits + 7) >> 3;
+    std::memmove(s.out.data() + first + 1, s.out.data() + first, last - first);
+    s.nbits += 8;
+    s.overwrite(at, 0x8000 | n, 16);  // (covers the octet left behind)
+  } else {
+    Bytes contents = s.octets_from(start);
+    std::memset(s.out.data() + (at >> 3) + 1, 0, ((s.nbits + 7) >> 3) - (at >> 3) - 1);
+    s.nbits = at;
+    s.overwrite(at, 0, 8);
+    write_open(s, contents);
+  }
 }
 
 template <class D>
@@ -1152,7 +1368,7 @@ void encode_open_member(EncodeState& s, const typename D::value_type& v, std::in
     if (A::id != key)
       s.fail(Code::MismatchedOpenType, std::string(key_name) + " is " + std::to_string(key) + " but the value is " +
                                            A::name + " (" + key_name + " " + std::to_string(A::id) + ")");
-    write_open(s, encode_contained<typename A::type>(s, std::get<I()>(v)));
+    write_open_in_place(s, [&] { encode<typename A::type>(s, std::get<I()>(v)); });
   });
 }
 
@@ -1182,13 +1398,14 @@ void encode_sequence(EncodeState& s, const typename D::value_type& v) {
         [&] {
           if constexpr (!M::extension) {
             using T = typename M::type;
-            PathGuard g(*s.path, s.path->name<M>());
             if constexpr (M::presence == Presence::Required) {
+              PathGuard g(*s.path, s.path->name<M>());
               if constexpr (T::kind == Kind::OpenType)
                 encode_open_member<T>(s, M::get(v), M::key(v), M::key_name);
               else
                 encode<T>(s, M::get(v));
             } else if (M::get(v)) {
+              PathGuard g(*s.path, s.path->name<M>());
               encode<T>(s, *M::get(v));
             }
           }
@@ -1226,15 +1443,21 @@ void encode_sequence(EncodeState& s, const typename D::value_type& v) {
             if constexpr (M::extension) {
               if (M::get(v)) {
                 PathGuard g(*s.path, s.path->name<M>());
-                write_open(s, encode_contained<typename M::type>(s, *M::get(v)));
+                write_open_in_place(s, [&] { encode<typename M::type>(s, *M::get(v)); });
               }
             }
           }(),
           ...);
     }(typename D::members{});
-    auto present = v.unknown_extensions.present;
-    std::sort(present.begin(), present.end(), [](auto& a, auto& b) { return a.first < b.first; });
-    for (auto& [k, b] : present) write_open(s, b);
+    const auto& present = v.unknown_extensions.present;
+    auto by_index = [](auto& a, auto& b) { return a.first < b.first; };
+    if (std::is_sorted(present.begin(), present.end(), by_index)) {
+      for (auto& [k, b] : present) write_open(s, b);
+    } else {
+      auto sorted = present;
+      std::sort(sorted.begin(), sorted.end(), by_index);
+      for (auto& [k, b] : sorted) write_open(s, b);
+    }
   }
 }
 
@@ -1262,7 +1485,7 @@ void encode_choice(EncodeState& s, const typename D::value_type& v) {
     if constexpr (A::extension) {
       s.put_bit(true);
       write_nsnnwn(s, I() - nroot);
-      write_open(s, encode_contained<typename A::type>(s, alt));
+      write_open_in_place(s, [&] { encode<typename A::type>(s, alt); });
     } else {
       if constexpr (D::extensible) s.put_bit(false);
       s.put(I(), bits_for_range(nroot - 1));

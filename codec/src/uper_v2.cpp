@@ -43,8 +43,7 @@ std::optional<std::size_t> read_v2_container(std::int64_t id, const Bytes& bytes
           uper::DecodeState s;
           s.path = &path;
           s.cdd4 = cdd4;
-          s.data = bytes.data();
-          s.nbits = bytes.size() * 8;
+          s.input(bytes.data(), bytes.size());
           Diagnostics warnings;
           s.warnings = &warnings;
           if (skim) {

@@ -147,3 +147,33 @@ RC_GTEST_PROP(Properties, V1XerMatchesAsn1c, ()) {
   };
   RC_ASSERT(strip(to_xer(m)) == strip(*theirs));
 }
+
+// The reusing API: a message and a buffer that held another message (of either version,
+// any shape) give exactly what fresh ones give; nothing of the earlier message survives.
+RC_GTEST_PROP(Properties, ReusedMessageAndBufferGiveWhatFreshOnesGive, ()) {
+  const int va = *rc::gen::inRange(1, 3), vb = *rc::gen::inRange(1, 3);
+  testkit::GenConfig cfg;
+  cfg.cdd4 = false;
+  Message a = gen_message(va, cfg), b = gen_message(vb, cfg);
+  const auto form = *rc::gen::element(CpmContainersLength::WithoutExtensionBit, CpmContainersLength::WithExtensionBit);
+  const EncodeOptions eo{.cpm_containers_length = form};
+  const DecodeOptions dopt{.cpm_containers_length = form, .cdd = Cdd::V2_1_1};
+  auto ea = encode(a, eo), eb = encode(b, eo);
+  RC_ASSERT(ea.bytes.has_value() && eb.bytes.has_value());
+  Bytes buf;
+  RC_ASSERT(static_cast<bool>(encode(a, buf, eo)));
+  RC_ASSERT(buf == *ea.bytes);
+  auto st = encode(b, buf, eo);
+  RC_ASSERT(static_cast<bool>(st));
+  RC_ASSERT(testkit::hex(buf) == testkit::hex(*eb.bytes));
+  Message into;
+  auto da = decode(*ea.bytes, into, dopt);
+  if (!da) RC_FAIL(da.error->to_string());
+  RC_ASSERT(into == a);
+  auto db = decode(*eb.bytes, into, dopt);
+  if (!db) RC_FAIL(db.error->to_string());
+  RC_ASSERT(into == b);
+  auto fresh = decode(*eb.bytes, dopt);
+  RC_ASSERT(fresh.warnings.size() == db.warnings.size());
+  RC_ASSERT(fresh.cdd == db.cdd && fresh.cpm_containers_length == db.cpm_containers_length);
+}
