@@ -280,7 +280,7 @@ struct DecodeState {
     }
     return v;
   }
-  bool bit() { return bits(1) != 0; }
+  [[gnu::always_inline]] bool bit() { return bits(1) != 0; }
 };
 
 struct Length {
@@ -326,11 +326,26 @@ inline std::size_t read_nsnnwn(DecodeState& s) {
 // beyond its alternatives (a CHOICE) loses the structure.
 enum class Whole { Index, Value, Size };
 
-inline long long read_constrained(DecodeState& s, long long lb, long long ub, Whole what = Whole::Index) {
+template <class = void>
+long long read_constrained_outside(DecodeState& s, long long lb, long long ub, Whole what, std::uint64_t v, unsigned n);
+
+// (inlined: the bounds are constants at nearly every call, so the range check folds away
+// where the bits cannot exceed it)
+[[gnu::always_inline]] inline long long read_constrained(DecodeState& s, long long lb, long long ub,
+                                                         Whole what = Whole::Index) {
   auto span = static_cast<unsigned long long>(ub) - static_cast<unsigned long long>(lb);
   unsigned n = bits_for_range(span);
   std::uint64_t v = s.bits(n);
-  if (v > span) {
+  if (v > span) [[unlikely]]
+    return read_constrained_outside(s, lb, ub, what, v, n);
+  return static_cast<long long>(static_cast<unsigned long long>(lb) + v);
+}
+
+// (a template: out of line and cold without an inline function's warning)
+template <class>
+[[gnu::noinline, gnu::cold]] long long read_constrained_outside(DecodeState& s, long long lb, long long ub, Whole what,
+                                                                std::uint64_t v, unsigned n) {
+  {
     std::string bounds = "(" + std::to_string(lb) + ".." + std::to_string(ub) + ")";
     std::string text = std::string(what == Whole::Size ? "size " : "value ") +
                        std::to_string(static_cast<long long>(lb + v)) + " outside " + bounds;
@@ -1183,7 +1198,7 @@ struct EncodeState {
     store(p, load(p) | (v << (64 - (nbits & 7) - n)));
     nbits += n;
   }
-  void put_bit(bool b) { put(b ? 1 : 0, 1); }
+  [[gnu::always_inline]] void put_bit(bool b) { put_short(b ? 1 : 0, 1); }
   // Overwrites the n <= 57 bits at bit `at` (< nbits) with v.
   void overwrite(std::size_t at, std::uint64_t v, unsigned n) {
     const unsigned shift = 64 - (at & 7) - n;
@@ -1266,7 +1281,18 @@ inline void write_octets_integer(EncodeState& s, long long v, bool is_signed, lo
 }
 
 // Size of a string / SEQUENCE OF (not fragmenting: CPM sizes are far below 16K).
-inline void write_size(EncodeState& s, std::size_t n, const Range& r, bool extensible, const char* what) {
+inline void write_size_slow(EncodeState& s, std::size_t n, const Range& r, bool extensible, const char* what);
+[[gnu::always_inline]] inline void write_size(EncodeState& s, std::size_t n, const Range& r, bool extensible,
+                                              const char* what) {
+  // The common case: a constrained size in its root, as one field (after the extension bit).
+  if (r.constrained && r.upper < 65536 && r.lower != r.upper && r.contains(static_cast<long long>(n))) [[likely]] {
+    const unsigned width = bits_for_range(span_of(r));
+    s.put(static_cast<std::uint64_t>(static_cast<long long>(n) - r.lower), width + (extensible ? 1 : 0));
+    return;
+  }
+  write_size_slow(s, n, r, extensible, what);
+}
+inline void write_size_slow(EncodeState& s, std::size_t n, const Range& r, bool extensible, const char* what) {
   bool in_root = r.contains(static_cast<long long>(n));
   if (extensible) s.put_bit(!in_root);
   if (!in_root && !extensible && s.unchecked && r.constrained && r.upper < 65536 &&
@@ -1384,15 +1410,26 @@ void encode_sequence(EncodeState& s, const typename D::value_type& v) {
           ...);
     }(typename D::members{});
     ext |= !v.unknown_extensions.empty();
-    s.put_bit(ext);
   }
+  // The extension bit and the preamble (one bit per OPTIONAL/DEFAULT root member), as one field.
+  std::uint64_t preamble = ext ? 1 : 0;
+  unsigned preamble_bits = D::extensible ? 1 : 0;
   [&]<class... M>(schema::List<M...>) {
     (
         [&] {
-          if constexpr (!M::extension && M::presence != Presence::Required) s.put_bit(M::get(v).has_value());
+          if constexpr (!M::extension && M::presence != Presence::Required) {
+            if (preamble_bits == 64) {
+              s.put(preamble, 64);
+              preamble = 0;
+              preamble_bits = 0;
+            }
+            preamble = preamble << 1 | (M::get(v).has_value() ? 1 : 0);
+            ++preamble_bits;
+          }
         }(),
         ...);
   }(typename D::members{});
+  s.put(preamble, preamble_bits);
   [&]<class... M>(schema::List<M...>) {
     (
         [&] {
@@ -1495,7 +1532,21 @@ void encode_choice(EncodeState& s, const typename D::value_type& v) {
 }
 
 template <Range r>
-void write_integer(EncodeState& s, long long v) {
+void write_integer_slow(EncodeState& s, long long v);
+template <Range r>
+[[gnu::always_inline]] inline void write_integer(EncodeState& s, long long v) {
+  if constexpr (r.constrained) {
+    // In the root: (the extension bit, 0, and) the offset from the lower bound, as one field.
+    if (r.contains(v)) [[likely]] {
+      s.put(static_cast<std::uint64_t>(v) - static_cast<std::uint64_t>(r.lower),
+            bits_for_range(span_of(r)) + (r.extensible ? 1 : 0));
+      return;
+    }
+  }
+  write_integer_slow<r>(s, v);
+}
+template <Range r>
+[[gnu::noinline]] void write_integer_slow(EncodeState& s, long long v) {
   bool in_root = r.contains(v);
   if constexpr (r.extensible) {
     s.put_bit(!in_root);
