@@ -256,13 +256,21 @@ DecodeStatus decode(std::span<const std::uint8_t> bytes, Message& into, const De
     r.error = message_error(Code::Truncated, "header.protocolVersion", "empty input");
     return r;
   }
-  Attempt a;
   int version = bytes[0];  // protocolVersion is the first 8 bits in both versions
-  if (version == 1) {
-    auto& m = into.index() == 0 ? std::get<0>(into) : into.emplace<0>();
-    a = decode_pdu(
-        bytes, options, false, false, [](auto& s, v1::CPM& m) { detail::decode_v1(s, m); }, m);
-  } else if (version == 2) {
+  if (version != 1 && version != 2) {
+    r.error = message_error(
+        Code::UnsupportedVersion, "header.protocolVersion",
+        "protocolVersion " + std::to_string(version) + " is neither 1 (ETSI TR 103 562) nor 2 (ETSI TS 103 324)");
+    r.error->bit_offset = 0;
+    return r;
+  }
+  // (one Attempt, made where it is returned: no default one moved over)
+  Attempt a = [&] {
+    if (version == 1) {
+      auto& m = into.index() == 0 ? std::get<0>(into) : into.emplace<0>();
+      return decode_pdu(
+          bytes, options, false, false, [](auto& s, v1::CPM& m) { detail::decode_v1(s, m); }, m);
+    }
     auto& m = into.index() == 1 ? std::get<1>(into) : into.emplace<1>();
     auto run = [&](CpmContainersLength f) {
       return decode_v2_dialects(
@@ -273,29 +281,22 @@ DecodeStatus decode(std::span<const std::uint8_t> bytes, Message& into, const De
           });
     };
     if (options.cpm_containers_length) {
-      a = run(*options.cpm_containers_length);
-      if (a.complete) r.cpm_containers_length = options.cpm_containers_length;
-    } else {
-      a = run(CpmContainersLength::WithoutExtensionBit);
-      if (a.complete) {
-        r.cpm_containers_length = CpmContainersLength::WithoutExtensionBit;
-      } else {
-        Attempt b = run(CpmContainersLength::WithExtensionBit);
-        if (b.complete) {
-          a = std::move(b);
-          r.cpm_containers_length = CpmContainersLength::WithExtensionBit;
-        } else if (got_further(b, a)) {
-          a = std::move(b);  // report the reading that got further
-        }
-      }
+      Attempt one = run(*options.cpm_containers_length);
+      if (one.complete) r.cpm_containers_length = options.cpm_containers_length;
+      return one;
     }
-  } else {
-    r.error = message_error(
-        Code::UnsupportedVersion, "header.protocolVersion",
-        "protocolVersion " + std::to_string(version) + " is neither 1 (ETSI TR 103 562) nor 2 (ETSI TS 103 324)");
-    r.error->bit_offset = 0;
-    return r;
-  }
+    Attempt first = run(CpmContainersLength::WithoutExtensionBit);
+    if (first.complete) {
+      r.cpm_containers_length = CpmContainersLength::WithoutExtensionBit;
+      return first;
+    }
+    Attempt second = run(CpmContainersLength::WithExtensionBit);
+    if (second.complete) {
+      r.cpm_containers_length = CpmContainersLength::WithExtensionBit;
+      return second;
+    }
+    return got_further(second, first) ? second : first;  // report the reading that got further
+  }();
   if (!a.complete) {
     r.error = std::move(a.error);
     r.cpm_containers_length.reset();

@@ -252,12 +252,13 @@ struct DecodeState {
          "input ends after " + std::to_string(nbits - origin) + " bits; " + std::to_string(n) + " more needed here");
   }
   [[gnu::always_inline]] std::uint64_t bits(unsigned n) {
+    if (n == 0) return 0;  // (e.g. the preamble of a SEQUENCE without OPTIONALs)
     if (!need(n)) return 0;
     if constexpr (std::endian::native == std::endian::little) {
       // Fast path: one 8-octet load when the value lies inside it and the input has those octets.
       std::size_t at = pos >> 3;
       unsigned skip = pos & 7;
-      if (n != 0 && skip + n <= 64 && at + 8 <= end_bytes) [[likely]] {
+      if (skip + n <= 64 && at + 8 <= end_bytes) [[likely]] {
         std::uint64_t w;
         std::memcpy(&w, data + at, 8);
         w = __builtin_bswap64(w);
@@ -268,6 +269,18 @@ struct DecodeState {
     return bits_slow(n);
   }
   [[gnu::noinline]] std::uint64_t bits_slow(unsigned n) {
+    if constexpr (std::endian::native == std::endian::little) {
+      // Within the last 8 octets: the word that ends with the input, moved up to `at`.
+      std::size_t at = pos >> 3;
+      unsigned skip = pos & 7;
+      if (end_bytes >= 8 && at + 8 > end_bytes && skip + n <= 64) {
+        std::uint64_t w;
+        std::memcpy(&w, data + end_bytes - 8, 8);
+        w = __builtin_bswap64(w) << (8 * (at + 8 - end_bytes));
+        pos += n;
+        return (w << skip) >> (64 - n);
+      }
+    }
     std::uint64_t v = 0;
     while (n > 0) {
       std::size_t byte = pos >> 3;
