@@ -358,6 +358,11 @@ long long read_constrained_outside(DecodeState& s, long long lb, long long ub, W
 template <class>
 [[gnu::noinline, gnu::cold]] long long read_constrained_outside(DecodeState& s, long long lb, long long ub, Whole what,
                                                                 std::uint64_t v, unsigned n) {
+  if (s.probe) {  // (the CDD 4.x probe: no text made, see DecodeState::fail)
+    s.pos -= n;
+    s.stop();
+    return lb;
+  }
   {
     std::string bounds = "(" + std::to_string(lb) + ".." + std::to_string(ub) + ")";
     std::string text = std::string(what == Whole::Size ? "size " : "value ") +
@@ -409,6 +414,10 @@ inline Length read_size(DecodeState& s, const Range& r, bool extensible) {
   std::size_t at = s.pos;
   Length len = read_length(s);
   if (!len.more && !r.contains(static_cast<long long>(len.n))) {
+    if (s.probe) {
+      s.stop();
+      return {0, false};
+    }
     std::string text = "size " + std::to_string(len.n) + " outside " + range_text(r);
     if (!s.violations) {
       s.fail(Code::ConstraintViolation, std::move(text));
