@@ -5,7 +5,7 @@
 #  - Ordinary build with tests: fuzz_<name>_replay (the same target with
 #    replay_main.cpp instead of libFuzzer) replays fuzz/corpus/<name> and
 #    fuzz/regressions/<name> as ctest tests, so a fixed bug stays fixed.
-set(CPM_FUZZ_TARGETS decode decode_v1 decode_v2 jer capture physical roundtrip)
+set(CPM_FUZZ_TARGETS decode decode_v1 decode_v2 jer capture physical roundtrip differential)
 # fuzzer/FuzzedDataProvider.h (header only) is among clang's resource headers: ask clang where
 # they are, else look where Debian's clang packages put them.
 set(_fdp_hints "")
@@ -47,6 +47,10 @@ endfunction()
 
 function(cpm_fuzz_link target)
   target_link_libraries(${target} PRIVATE cpm_codec cpm_capture cpm_physical cpm::testkit)
+  if(target MATCHES "^fuzz_differential")
+    # the asn1c oracle (codec/testkit: built with the tests and with CPM_FUZZ)
+    target_link_libraries(${target} PRIVATE cpm::testkit_oracle)
+  endif()
   target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   # FuzzedDataProvider.h is header-only; GCC cannot take clang's whole include
   # folder, so the replay builds see just that header through a link.
@@ -64,7 +68,10 @@ if(CPM_FUZZ)
   set(CPM_FUZZ_ENGINE "-fsanitize=fuzzer" CACHE STRING "Link flags of the fuzzing engine")
   set(CPM_FUZZ_FLAGS "-fsanitize=fuzzer-no-link;-fsanitize=address,undefined;-fno-sanitize-recover=undefined;-fno-omit-frame-pointer"
       CACHE STRING "Coverage and sanitizer flags of the fuzzed code (empty when CXXFLAGS carry them)")
-  foreach(lib cpm_codec cpm_capture cpm_physical)
+  # cpm_testkit_oracle: the C++ side of the asn1c oracle (fuzz_differential). The asn1c
+  # C code under it is built without sanitizers and coverage (cmake/EtsiAsn1.cmake:
+  # -fno-sanitize=all; with CPM_ASN1_REUSE_BUILD it is the reused build's GCC objects).
+  foreach(lib cpm_codec cpm_capture cpm_physical cpm_testkit_oracle)
     target_compile_options(${lib} PRIVATE ${CPM_FUZZ_FLAGS})
     # whatever links an instrumented library (the tools too) needs the sanitizer runtimes
     target_link_options(${lib} INTERFACE ${CPM_FUZZ_FLAGS})
@@ -78,6 +85,11 @@ if(CPM_FUZZ)
     target_link_options(fuzz_${name} PRIVATE ${_engine} ${CPM_FUZZ_FLAGS})
     cpm_fuzz_link(fuzz_${name})
   endforeach()
+  if(TARGET fuzz_roundtrip)
+    # Coverage of the codec, not of the generator that feeds it (roundtrip.ignorelist).
+    target_compile_options(fuzz_roundtrip PRIVATE
+                           -fsanitize-coverage-ignorelist=${CMAKE_CURRENT_SOURCE_DIR}/roundtrip.ignorelist)
+  endif()
 endif()
 
 if(CPM_BUILD_TESTS AND NOT CPM_FUZZ)

@@ -4,6 +4,11 @@
 // changes of a valid message, of either CDD dialect for v2. Checks encode ->
 // decode identity in both cpmContainers forms, that the encoder never emits
 // what its decoder rejects, and that auto detection is never silently wrong.
+//
+// Speed (docs/fuzzing.md, "Executions"): the generator is not coverage-instrumented
+// (roundtrip.ignorelist), and a SIZE upper bound above 16 (the 255 perceived objects
+// of a v2 container, 128 sensors) is generated only when the input's first octet
+// is 0, so a message is usually a few hundred octets, not tens of kilobytes.
 #include <fuzzer/FuzzedDataProvider.h>
 
 #include <cstdint>
@@ -34,11 +39,13 @@ struct InputBits {
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   FuzzedDataProvider p(data, size);
+  const bool large = p.ConsumeIntegral<std::uint8_t>() == 0;
   int version = p.ConsumeBool() ? 2 : 1;
   cpm::testkit::GenConfig cfg;
   cfg.unknown_extensions = p.ConsumeBool();
   cfg.extension_values = p.ConsumeBool();
-  cfg.max_list = p.ConsumeIntegralInRange<std::size_t>(1, 8);
+  cfg.max_list = p.ConsumeIntegralInRange<std::size_t>(1, 4);
+  cfg.max_bound = large ? 300 : 16;
   cfg.cdd4 = version == 2 && p.ConsumeBool();
   const cpm::Cdd cdd = cfg.cdd4 ? cpm::Cdd::V2_4_1 : cpm::Cdd::V2_1_1;
   InputBits bits{&p};

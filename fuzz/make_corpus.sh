@@ -33,7 +33,7 @@ SIGN="$REPO/tools/test/sign_frames.py"
 
 # The corpus folders: fuzz/corpus/<name> for the target fuzz_<name> (fuzz/CMakeLists.txt replays
 # them; .clusterfuzzlite/build.sh zips them as fuzz_<name>_seed_corpus.zip).
-TARGETS=(decode_v1 decode_v2 decode jer physical capture roundtrip)
+TARGETS=(decode_v1 decode_v2 decode jer physical capture roundtrip differential)
 MAX_LEN=2048   # the fuzzers run with -max_len=2048: seeds are picked to fit where there is a choice
 
 for tool in "$DUMP" "$CRAFT" "$BENCH" "$RANDOM_CORPUS"; do
@@ -345,6 +345,24 @@ cp "$CORPUS/decode_v2/opaque-containerId-9-interop-tshark-checked-v2-vehicle.upe
 for p in "$CORPUS"/capture/interop-3frames*.pcap* "$TMP"/rawcheck/*.pcap; do
   run "$DUMP" --format jer "$p" >/dev/null
 done
+# fuzz_differential: the decode_v1 / decode_v2 seeds, each v2 one under the four selectors of
+# its first octet (02 / 06 / 0a / 0e: without / with the cpmContainers extension bit, CDD 3.1 /
+# 4.x; fuzz/fuzz_differential.cpp).
+python3 - "$CORPUS" <<'PY'
+import os, sys
+corpus = sys.argv[1]
+dst = os.path.join(corpus, "differential")
+os.makedirs(dst, exist_ok=True)
+for version, sels in (("1", (0x01,)), ("2", (0x02, 0x06, 0x0A, 0x0E))):
+    src = os.path.join(corpus, "decode_v" + version)
+    for name in sorted(os.listdir(src)):
+        data = open(os.path.join(src, name), "rb").read()
+        if not data:
+            continue
+        for s in sels:
+            with open(os.path.join(dst, "%02x-%s" % (s, name)), "wb") as f:
+                f.write(bytes([s]) + data[1:])
+PY
 
 # ---------------------------------------------------------------------------------------------
 # Stage 4: dictionaries.

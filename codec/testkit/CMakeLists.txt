@@ -8,8 +8,9 @@ target_include_directories(cpm_testkit INTERFACE ${PROJECT_SOURCE_DIR}/codec/src
 target_link_libraries(cpm_testkit INTERFACE cpm_codec)
 
 # The asn1c oracle (an independent UPER implementation from the same modules) is built
-# only with the tests: the asn1c libraries are test-only.
-if(CPM_BUILD_TESTS)
+# only with the tests and for the fuzz targets (fuzz_differential): the asn1c libraries
+# are test-only.
+if(CPM_BUILD_TESTS OR CPM_FUZZ)
   get_filename_component(CPM_INTEROP_DIR "${PROJECT_SOURCE_DIR}/../shared/interop" ABSOLUTE)
   set(CPM_INTEROP_DIR "${CPM_INTEROP_DIR}" CACHE PATH "Folder with the CPMs of other encoders (SOURCES.md)")
   cpm_add_library(testkit_oracle SOURCES src/asn1c_oracle.cpp)

@@ -60,4 +60,52 @@ std::optional<std::string> Asn1cOracle::constraint_error(const Bytes& in) const 
   return std::string(buf);
 }
 
+const void* Asn1cOracle::type(const char* name) const { return name ? api_.type(name) : td_; }
+
+std::unique_ptr<Asn1cOracle::Value> Asn1cOracle::decode_whole(std::span<const std::uint8_t> in, const void* td,
+                                                              std::string* why) const {
+  auto fail = [&](const char* what) {
+    if (why) *why = what;
+    return nullptr;
+  };
+  if (!td) td = td_;
+  void* p = nullptr;
+  std::size_t consumed = 0;
+  if (api_.decode(td, in.data(), in.size(), &p, &consumed) != 0) return fail("asn1c cannot decode it");
+  auto v = std::unique_ptr<Value>(new Value{&api_, td, p});
+  if (consumed != in.size()) return fail("asn1c leaves octets after the value");
+  char buf[512] = {0};
+  if (api_.check(td, v->p, buf, sizeof buf) != 0) {
+    if (why) *why = std::string("asn_check_constraints: ") + buf;
+    return nullptr;
+  }
+  return v;
+}
+
+std::optional<Bytes> Asn1cOracle::reencode_whole(std::span<const std::uint8_t> in, const void* td,
+                                                 std::string* why) const {
+  auto v = decode_whole(in, td, why);
+  if (!v) return std::nullopt;
+  std::uint8_t* out = nullptr;
+  long n = api_.encode(v->td, v->p, &out);
+  if (n < 0) {
+    if (why) *why = "asn1c cannot re-encode it";
+    return std::nullopt;
+  }
+  Bytes b(out, out + n);
+  std::free(out);
+  return b;
+}
+
+std::optional<std::string> Asn1cOracle::xer_whole(std::span<const std::uint8_t> in) const {
+  auto v = decode_whole(in, td_, nullptr);
+  if (!v) return std::nullopt;
+  char* out = nullptr;
+  long n = api_.xer(td_, v->p, &out);
+  if (n < 0) return std::nullopt;
+  std::string s(out, static_cast<std::size_t>(n));
+  std::free(out);
+  return s;
+}
+
 }  // namespace cpm::testkit

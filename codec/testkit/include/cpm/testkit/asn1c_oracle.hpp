@@ -1,8 +1,9 @@
 // The asn1c-generated codec as an independent second implementation, behind
-// RAII (asn1c types stay inside the shim). Tests only.
+// RAII (asn1c types stay inside the shim). Tests and fuzz targets only.
 #pragma once
 #include <memory>
 #include <optional>
+#include <span>
 #include <string>
 
 #include "asn1c_shim.h"
@@ -25,6 +26,18 @@ class Asn1cOracle {
   /// asn_check_constraints message, empty when the value satisfies them.
   std::optional<std::string> constraint_error(const Bytes& in) const;
 
+  /// A top-level type of this set by its ASN.1 name (e.g. "PerceivedObjectContainer"
+  /// for a v2 containerData), or null; the root when name is null.
+  const void* type(const char* name = nullptr) const;
+  /// What asn1c accepts as a complete encoding of `type` (default: the root): it
+  /// decodes, uses every octet (uper_decode_complete itself ignores octets after the
+  /// value), meets asn_check_constraints and re-encodes. Then the re-encoding; else
+  /// nullopt, with the step that failed in *why.
+  std::optional<Bytes> reencode_whole(std::span<const std::uint8_t> in, const void* type = nullptr,
+                                      std::string* why = nullptr) const;
+  /// asn1c's XER of a value that reencode_whole() accepts (nullopt otherwise).
+  std::optional<std::string> xer_whole(std::span<const std::uint8_t> in) const;
+
  private:
   struct Api {
     const void* (*type)(const char*);
@@ -44,6 +57,7 @@ class Asn1cOracle {
   };
   Asn1cOracle(Api api, const char* root);
   std::unique_ptr<Value> decode(const Bytes& in) const;
+  std::unique_ptr<Value> decode_whole(std::span<const std::uint8_t> in, const void* td, std::string* why) const;
   Api api_;
   const void* td_;
 };

@@ -25,6 +25,11 @@ struct GenConfig {
   double optional_probability = 0.5;
   /// Upper bound used for large SIZE constraints (keeps messages small).
   std::size_t max_list = 6;
+  /// A SIZE's upper bound (or the size just beyond an extensible root) is generated
+  /// only when it is at most this; a larger one is reached only through max_list.
+  /// (300: e.g. the 255 perceived objects of a v2 container; the fuzz target keeps
+  /// most of its messages smaller, since one such list costs a hundred small ones.)
+  std::size_t max_bound = 300;
   /// v2: values of the CDD 4.x dialect (any 0..15 VRU sub-profile, its column
   /// counts) and its WITH COMPONENTS rules; else CDD 3.1's.
   bool cdd4 = false;
@@ -172,12 +177,12 @@ class Generator {
   }
 
   std::size_t size(const schema::Range& r, std::size_t cap) {
-    if (const auto room = room_above(r);
-        room > 0 && r.upper < 300 && list_depth_ <= 1 && cfg_.violations > 0 && chance(cfg_.violations))
+    if (const auto room = room_above(r); room > 0 && static_cast<std::size_t>(r.upper) < cfg_.max_bound &&
+                                         list_depth_ <= 1 && cfg_.violations > 0 && chance(cfg_.violations))
       return static_cast<std::size_t>(r.upper) + 1 +
              pick(0, static_cast<std::size_t>(std::min<unsigned long long>(room - 1, 2)));
     if (r.extensible && cfg_.extension_values && r.constrained && chance(0.05) &&
-        static_cast<std::size_t>(r.upper) + 1 <= 300 && list_depth_ <= 1)
+        static_cast<std::size_t>(r.upper) + 1 <= cfg_.max_bound && list_depth_ <= 1)
       return static_cast<std::size_t>(r.upper) + 1;  // just beyond the root
     if (r.constrained) {
       auto lo = static_cast<std::size_t>(r.lower);
@@ -186,7 +191,7 @@ class Generator {
       switch (pick(0, 4)) {
         case 0: return lo;
         case 1:
-          if (hi <= 300 && list_depth_ <= 1) return hi;
+          if (hi <= cfg_.max_bound && list_depth_ <= 1) return hi;
           [[fallthrough]];
         default: return pick(lo, capped);
       }
