@@ -85,6 +85,9 @@ if(CPM_FUZZ)
     target_link_options(fuzz_${name} PRIVATE ${_engine} ${CPM_FUZZ_FLAGS})
     cpm_fuzz_link(fuzz_${name})
   endforeach()
+  # Every target at once (.clusterfuzzlite/build.sh builds this).
+  list(TRANSFORM CPM_FUZZ_TARGETS PREPEND fuzz_ OUTPUT_VARIABLE _all)
+  add_custom_target(cpm_fuzz_targets DEPENDS ${_all})
   if(TARGET fuzz_roundtrip)
     # Coverage of the codec, not of the generator that feeds it (roundtrip.ignorelist).
     target_compile_options(fuzz_roundtrip PRIVATE

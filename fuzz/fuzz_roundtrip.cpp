@@ -6,9 +6,11 @@
 // what its decoder rejects, and that auto detection is never silently wrong.
 //
 // Speed (docs/fuzzing.md, "Executions"): the generator is not coverage-instrumented
-// (roundtrip.ignorelist), and a SIZE upper bound above 16 (the 255 perceived objects
-// of a v2 container, 128 sensors) is generated only when the input's first octet
-// is 0, so a message is usually a few hundred octets, not tens of kilobytes.
+// (roundtrip.ignorelist), lists have at most 4 elements beyond their lower bound,
+// and a SIZE upper bound is generated only up to 16 (cpmContainers' 8, a 16), not
+// the 255 perceived objects of a v2 container or 128 sensors: one such list cost
+// a hundred ordinary messages, and libFuzzer's corpus, rewarding the new hit
+// counts, filled up with them. Those bounds are the property tests' (codec/test).
 #include <fuzzer/FuzzedDataProvider.h>
 
 #include <cstdint>
@@ -39,13 +41,12 @@ struct InputBits {
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   FuzzedDataProvider p(data, size);
-  const bool large = p.ConsumeIntegral<std::uint8_t>() == 0;
   int version = p.ConsumeBool() ? 2 : 1;
   cpm::testkit::GenConfig cfg;
   cfg.unknown_extensions = p.ConsumeBool();
   cfg.extension_values = p.ConsumeBool();
   cfg.max_list = p.ConsumeIntegralInRange<std::size_t>(1, 4);
-  cfg.max_bound = large ? 300 : 16;
+  cfg.max_bound = 16;
   cfg.cdd4 = version == 2 && p.ConsumeBool();
   const cpm::Cdd cdd = cfg.cdd4 ? cpm::Cdd::V2_4_1 : cpm::Cdd::V2_1_1;
   InputBits bits{&p};

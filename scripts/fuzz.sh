@@ -7,20 +7,30 @@
 # Usage: scripts/fuzz.sh [SECONDS] [TARGET...]   (BUILD: $CPM_FUZZ_BUILD or build-fuzz)
 # CPM_ASN1_REUSE_BUILD=DIR: take the generated model from that build tree of these
 # sources (built first) instead of generating it again (scripts/test.sh does).
+# CPM_FUZZ_BIN=DIR: run the fuzz_<target> binaries already built there instead of
+# building them (scripts/test.sh: the $OUT of .clusterfuzzlite/build.sh, built with
+# the same flags); BUILD then only holds the working corpora, logs and artifacts.
+# CPM_FUZZ_JOBS: parallel build jobs (default: nproc).
+# fuzz/fuzz_<target>.options ([libfuzzer] key = value, as ClusterFuzzLite reads them
+# from $OUT) are passed as -key=value.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 seconds=${1:-60}
 shift || true
 build=${CPM_FUZZ_BUILD:-$root/build-fuzz}
 targets=("$@")
-if [ ${#targets[@]} -eq 0 ]; then targets=(decode decode_v1 decode_v2 jer capture physical roundtrip); fi
+if [ ${#targets[@]} -eq 0 ]; then targets=(decode decode_v1 decode_v2 jer capture physical roundtrip differential); fi
 # -O1 -gline-tables-only: OSS-Fuzz's flags (stack traces keep their lines), quicker to build
 # than -O2 -g; -DNDEBUG as in the release build the targets stand for.
-CC=clang-14 CXX=clang++-14 cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=None \
-  -DCMAKE_C_FLAGS="-O1 -gline-tables-only -DNDEBUG" -DCMAKE_CXX_FLAGS="-O1 -gline-tables-only -DNDEBUG" \
-  -DCPM_FUZZ=ON -DCPM_BUILD_TESTS=OFF -DCPM_BUILD_BENCHMARKS=OFF \
-  -DCPM_ASN1_REUSE_BUILD="${CPM_ASN1_REUSE_BUILD:-}" >/dev/null
-cmake --build "$build" -j"$(nproc)" --target "${targets[@]/#/fuzz_}"
+bin=${CPM_FUZZ_BIN:-}
+if [ -z "$bin" ]; then
+  CC=clang-14 CXX=clang++-14 cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=None \
+    -DCMAKE_C_FLAGS="-O1 -gline-tables-only -DNDEBUG" -DCMAKE_CXX_FLAGS="-O1 -gline-tables-only -DNDEBUG" \
+    -DCPM_FUZZ=ON -DCPM_BUILD_TESTS=OFF -DCPM_BUILD_BENCHMARKS=OFF \
+    -DCPM_ASN1_REUSE_BUILD="${CPM_ASN1_REUSE_BUILD:-}" >/dev/null
+  cmake --build "$build" -j"${CPM_FUZZ_JOBS:-$(nproc)}" --target "${targets[@]/#/fuzz_}"
+  bin=$build/fuzz
+fi
 mkdir -p "$build/fuzz-artifacts"
 printf '%-12s %12s %10s %8s %s\n' target executions exec/s "rss MiB" result
 status=0
@@ -32,14 +42,21 @@ for t in "${targets[@]}"; do
     jer) dict=(-dict="$root/fuzz/dict/jer.dict") ;;
   esac
   [ ${#dict[@]} -gt 0 ] && [ ! -f "${dict[0]#-dict=}" ] && dict=()
+  opts=()
+  if [ -f "$root/fuzz/fuzz_$t.options" ]; then
+    while IFS= read -r line; do
+      [[ $line =~ ^[[:space:]]*([a-z_]+)[[:space:]]*=[[:space:]]*([^[:space:]#]+) ]] &&
+        opts+=("-${BASH_REMATCH[1]}=${BASH_REMATCH[2]}")
+    done < <(sed -n '/^\[libfuzzer\]/,/^\[/p' "$root/fuzz/fuzz_$t.options")
+  fi
   log=$build/fuzz-$t.log
   set +e
   # Leaks are findings too (detect_leaks); -timeout: one input may take at most 5 s,
   # -rss_limit_mb / -malloc_limit_mb: the memory bounds of docs/fuzzing.md.
   ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
-    "$build/fuzz/fuzz_$t" -max_total_time="$seconds" -max_len=2048 -timeout=5 -rss_limit_mb=1024 \
+    "$bin/fuzz_$t" -max_total_time="$seconds" -max_len=2048 -timeout=5 -rss_limit_mb=1024 \
     -malloc_limit_mb=64 -print_final_stats=1 -artifact_prefix="$build/fuzz-artifacts/$t-" "${dict[@]}" \
-    "$work" "$root/fuzz/corpus/$t" >"$log" 2>&1
+    "${opts[@]}" "$work" "$root/fuzz/corpus/$t" >"$log" 2>&1
   rc=$?
   set -e
   execs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -1)

@@ -26,5 +26,12 @@ cmake --build "$here/build-asan" -j"$(nproc)"
   ASAN_OPTIONS=exitcode=86:detect_leaks=1:abort_on_error=0 \
   UBSAN_OPTIONS=exitcode=86:halt_on_error=1:print_stacktrace=1 \
   ctest --output-on-failure -j"$(nproc)" -LE 'erlang|tshark|scenario|package')
-# Fuzzing (docs/fuzzing.md): every libFuzzer target for 60 s with ASan + UBSan.
-CPM_ASN1_REUSE_BUILD="$here/build" "$here/scripts/fuzz.sh" "${CPM_FUZZ_SECONDS:-60}"
+# Fuzzing (docs/fuzzing.md): the ClusterFuzzLite build (.clusterfuzzlite/build.sh, as its
+# comment shows, with the local clang-14 and fuzz.sh's flags: -O1 -gline-tables-only -DNDEBUG,
+# ASan + UBSan, libFuzzer), so a broken ClusterFuzzLite build fails CI here; then every target
+# it put into $OUT for 60 s (fuzz.sh runs those binaries instead of building its own).
+cfl_flags="-O1 -gline-tables-only -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer -fsanitize=fuzzer-no-link"
+CC=clang-14 CXX=clang++-14 CFLAGS="$cfl_flags" CXXFLAGS="$cfl_flags" LIB_FUZZING_ENGINE=-fsanitize=fuzzer \
+  SRC="$here" WORK="$here/build-cfl" OUT="$here/build-cfl/out" CPM_ASN1_REUSE_BUILD="$here/build" \
+  "$here/.clusterfuzzlite/build.sh"
+CPM_FUZZ_BIN="$here/build-cfl/out" CPM_FUZZ_BUILD="$here/build-fuzz" "$here/scripts/fuzz.sh" "${CPM_FUZZ_SECONDS:-60}"
