@@ -44,6 +44,8 @@
 //     it reads no more of them (refused_after_unknown_extension below).
 //  F. An open type of zero octets: we refuse it (X.691), asn1c accepts it
 //     (refused_for_empty_open_type below).
+//  G. An extension bitmap of length 0 in the long form: we refuse it, asn1c
+//     reads no bitmap (refused_for_bitmap_length below).
 //  D. (v2 without the bit only) a PDU ending on an octet boundary and followed by
 //     one octet: see below; a limit of the conversion, not of either codec.
 // Anything else is a finding (check.hpp).
@@ -261,6 +263,14 @@ bool refused_for_empty_open_type(const cpm::DecodeResult& d) {
          d.error->message.find("open type of zero octets") != std::string::npos;
 }
 
+// Allowed difference G: an extension bitmap whose length, in the long form of a
+// normally small length, is 0 (or fragmented). A bitmap has at least one bit and
+// we refuse it ("extension bitmap length", LimitExceeded); asn1c's
+// uper_get_nslength returns the 0 and reads a bitmap of no bits.
+bool refused_for_bitmap_length(const cpm::DecodeResult& d) {
+  return d.error->code == cpm::Code::LimitExceeded && d.error->message == "extension bitmap length";
+}
+
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
@@ -311,6 +321,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       if (refused_only_for_invisible_rules(in, dopt)) return 0;  // A
       if (refused_after_unknown_extension(in, dopt)) return 0;   // E
       if (refused_for_empty_open_type(d)) return 0;              // F
+      if (refused_for_bitmap_length(d)) return 0;                // G
       finding(what + ": we refuse what asn1c accepts: " + d.error->to_string() + " in " + cpm::to_hex(in));
     }
     if (d && !theirs) {
@@ -339,6 +350,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     if (refused_only_for_invisible_rules(in, dopt)) return 0;  // A
     if (refused_after_unknown_extension(in, dopt)) return 0;   // E
     if (refused_for_empty_open_type(d)) return 0;              // F
+    if (refused_for_bitmap_length(d)) return 0;                // G
     // D: a PDU that ends on an octet boundary and one octet after it. With the bit
     // inserted the value reaches into that octet, so the conversion cannot tell it
     // from a PDU one bit longer (octet-padded encodings do not carry their bit
