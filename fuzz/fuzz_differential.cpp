@@ -48,7 +48,8 @@
 //     reads no bitmap (refused_for_bitmap_length below).
 //  D. (v2 without the bit only) a PDU ending on an octet boundary and followed by
 //     one octet: see below; a limit of the conversion, not of either codec.
-// Anything else is a finding (check.hpp).
+// Anything else is a finding (check.hpp). CPM_DIFFERENTIAL_DEBUG=1 in the environment
+// prints the count's position and asn1c's XER of what it compares.
 #include <algorithm>
 #include <cstdint>
 #include <cstdio>
