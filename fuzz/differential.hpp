@@ -7,7 +7,8 @@
 //   keeps the octets as we do.
 // - drop_explicit_defaults(): a DEFAULT member present with its default value
 //   (an input that sends it; we warn NonCanonical and keep it, asn1c drops it)
-//   made absent, for the comparison only (difference C).
+//   made absent, for the comparison only (difference C); but not a BOOLEAN
+//   DEFAULT, whose default asn1c 0.9.28 does not know, so it keeps it too.
 #pragma once
 #include <cstddef>
 #include <cstdint>
@@ -105,7 +106,10 @@ void drop_defaults(typename D::value_type& v) {
             } else if constexpr (M::presence == schema::Presence::Required && !M::extension) {
               drop_defaults<T>(field);
             } else {
-              if constexpr (M::presence == schema::Presence::Default) {
+              // asn1c 0.9.28 has no default value for a BOOLEAN DEFAULT (v1
+              // FreeSpaceAddendum.shadowingApplies DEFAULT TRUE; property_test.cpp's
+              // V1XerMatchesAsn1c): it keeps an explicit TRUE, as we do.
+              if constexpr (M::presence == schema::Presence::Default && T::kind != Kind::Boolean) {
                 if (field && *field == M::default_value()) field.reset();
               }
               if (field) drop_defaults<T>(*field);
