@@ -4,6 +4,13 @@
 // changes of a valid message, of either CDD dialect for v2. Checks encode ->
 // decode identity in both cpmContainers forms, that the encoder never emits
 // what its decoder rejects, and that auto detection is never silently wrong.
+//
+// Speed (docs/fuzzing.md, "Executions"): the generator is not coverage-instrumented
+// (roundtrip.ignorelist), lists have at most 4 elements beyond their lower bound,
+// and a SIZE upper bound is generated only up to 16 (cpmContainers' 8, a 16), not
+// the 255 perceived objects of a v2 container or 128 sensors: one such list cost
+// a hundred ordinary messages, and libFuzzer's corpus, rewarding the new hit
+// counts, filled up with them. Those bounds are the property tests' (codec/test).
 #include <fuzzer/FuzzedDataProvider.h>
 
 #include <cstdint>
@@ -38,7 +45,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   cpm::testkit::GenConfig cfg;
   cfg.unknown_extensions = p.ConsumeBool();
   cfg.extension_values = p.ConsumeBool();
-  cfg.max_list = p.ConsumeIntegralInRange<std::size_t>(1, 8);
+  cfg.max_list = p.ConsumeIntegralInRange<std::size_t>(1, 4);
+  cfg.max_bound = 16;
   cfg.cdd4 = version == 2 && p.ConsumeBool();
   const cpm::Cdd cdd = cfg.cdd4 ? cpm::Cdd::V2_4_1 : cpm::Cdd::V2_1_1;
   InputBits bits{&p};
