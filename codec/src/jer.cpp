@@ -5,7 +5,9 @@
 #include "cpm/jer.hpp"
 
 #include <algorithm>
+#include <array>
 #include <charconv>
+#include <cstring>
 #include <nlohmann/json.hpp>
 
 #include "cpm/v1/schema.hpp"
@@ -39,6 +41,170 @@ void append_json_string(std::string& out, std::string_view s) {
   out += '"';
 }
 
+// The output of the writer: the caller's string, written through a raw pointer. Every write
+// first makes room for what it can take at most (reserve), so the string is grown a few KiB at a
+// time rather than character by character; done() cuts it to what was written.
+class Sink {
+ public:
+  explicit Sink(std::string& s) : s_(s) { grow(0); }
+  Sink(const Sink&) = delete;
+  Sink& operator=(const Sink&) = delete;
+  ~Sink() { done(); }
+
+  [[gnu::always_inline]] void reserve(std::size_t n) {
+    if (static_cast<std::size_t>(end_ - p_) < n) [[unlikely]]
+      grow(n);
+  }
+  // Each writes `n` characters at most; the caller has reserved them.
+  template <std::size_t N>
+  [[gnu::always_inline]] void put(const std::array<char, N>& a, bool skip_first) {
+    if (skip_first) {
+      std::memcpy(p_, a.data() + 1, N - 1);
+      p_ += N - 1;
+    } else {
+      std::memcpy(p_, a.data(), N);
+      p_ += N;
+    }
+  }
+  [[gnu::always_inline]] void put(std::string_view v) {
+    std::memcpy(p_, v.data(), v.size());
+    p_ += v.size();
+  }
+  [[gnu::always_inline]] void literal(std::string_view v) {  // reserves, then writes
+    reserve(v.size());
+    put(v);
+  }
+  void number(long long x) {
+    reserve(24);
+    // Most values of a CPM are small: one or two digits without the general conversion.
+    unsigned long long u = static_cast<unsigned long long>(x);
+    if (x < 0) {
+      *p_++ = '-';
+      u = 0 - u;
+    }
+    if (u < 10) {
+      *p_++ = static_cast<char>('0' + u);
+    } else if (u < 100) {
+      p_[0] = static_cast<char>('0' + u / 10);
+      p_[1] = static_cast<char>('0' + u % 10);
+      p_ += 2;
+    } else {
+      p_ = std::to_chars(p_, p_ + 24, u).ptr;
+    }
+  }
+  void hex(const std::uint8_t* b, std::size_t n) {
+    reserve(2 * n + 2);
+    *p_++ = '"';
+    for (std::size_t i = 0; i < n; ++i) {
+      p_[0] = kHex[b[i] >> 4];
+      p_[1] = kHex[b[i] & 15];
+      p_ += 2;
+    }
+    *p_++ = '"';
+  }
+  void json_string(std::string_view v) {
+    reserve(6 * v.size() + 2);
+    *p_++ = '"';
+    for (unsigned char c : v) {
+      if (c == '"' || c == '\\') {
+        *p_++ = '\\';
+        *p_++ = static_cast<char>(c);
+      } else if (c < 0x20 || c == 0x7f) {
+        std::memcpy(p_, "\\u00", 4);
+        p_[4] = kHex[c >> 4];
+        p_[5] = kHex[c & 15];
+        p_ += 6;
+      } else {
+        *p_++ = static_cast<char>(c);
+      }
+    }
+    *p_++ = '"';
+  }
+  // Cuts the string to what was written (the Sink may not be used afterwards).
+  void done() {
+    if (p_) s_.resize(static_cast<std::size_t>(p_ - s_.data()));
+    p_ = end_ = nullptr;
+  }
+
+ private:
+  std::string& s_;
+  char* p_ = nullptr;
+  char* end_ = nullptr;
+
+  [[gnu::noinline]] void grow(std::size_t n) {
+    const std::size_t used = p_ ? static_cast<std::size_t>(p_ - s_.data()) : s_.size();
+    // resize, not reserve: the characters up to size() are the string's to write (resize fills
+    // them first). What is not written is cut again by done(). By 1 KiB at least: rarely, and
+    // below the size from which glibc's memset fills byte by byte (rep stosb).
+    s_.resize(used + std::max<std::size_t>(n, 1024));
+    p_ = s_.data() + used;
+    end_ = s_.data() + s_.size();
+  }
+};
+
+// `,"name":` for a member or alternative name known at compile time (without the comma: from 1).
+template <std::size_t N>
+constexpr auto key_text(const char* name) {
+  std::array<char, N + 4> a{};
+  a[0] = ',';
+  a[1] = '"';
+  for (std::size_t i = 0; i < N; ++i) a[2 + i] = name[i];
+  a[N + 2] = '"';
+  a[N + 3] = ':';
+  return a;
+}
+template <class M, bool Cdd4>
+struct Key {
+  static constexpr const char* name = schema::name_in<M>(Cdd4);
+  static constexpr auto text = key_text<std::char_traits<char>::length(name)>(name);
+};
+
+// The enumerators of an ENUMERATED type as `"name"` (quoted), with their values.
+struct EnumName {
+  long long value;
+  std::string_view quoted;
+};
+template <class D>
+struct EnumNames {
+  static constexpr std::size_t count = D::root.size() + D::additions.size();
+  static constexpr std::size_t chars = [] {
+    std::size_t n = 0;
+    for (auto& e : D::root) n += std::char_traits<char>::length(e.name) + 2;
+    for (auto& e : D::additions) n += std::char_traits<char>::length(e.name) + 2;
+    return n;
+  }();
+  static constexpr std::array<char, chars + 1> text = [] {
+    std::array<char, chars + 1> a{};
+    std::size_t at = 0;
+    auto add = [&](const char* s) {
+      a[at++] = '"';
+      for (; *s; ++s) a[at++] = *s;
+      a[at++] = '"';
+    };
+    for (auto& e : D::root) add(e.name);
+    for (auto& e : D::additions) add(e.name);
+    return a;
+  }();
+  static constexpr std::array<EnumName, count> names = [] {
+    std::array<EnumName, count> a{};
+    std::size_t at = 0, i = 0;
+    auto add = [&](const schema::Enumerator& e) {
+      const std::size_t n = std::char_traits<char>::length(e.name) + 2;
+      a[i++] = {e.value, std::string_view(text.data() + at, n)};
+      at += n;
+    };
+    for (auto& e : D::root) add(e);
+    for (auto& e : D::additions) add(e);
+    return a;
+  }();
+  // The same lookup as schema::enumerator_name (root first, then the additions).
+  static const EnumName* find(long long x) {
+    for (auto& e : names)
+      if (e.value == x) return &e;
+    return nullptr;
+  }
+};
+
 // ------------------------------------------------------------------ writer
 class Writer {
  public:
@@ -47,46 +213,48 @@ class Writer {
   template <class D>
   void value(const typename D::value_type& v) {
     if constexpr (D::kind == Kind::Integer) {
-      number(static_cast<long long>(v));
+      out_.number(static_cast<long long>(v));
     } else if constexpr (D::kind == Kind::Enumerated) {
       auto x = static_cast<long long>(v);
       if constexpr (schema::HasCdd4<D>) {
-        if (cdd4_) return number(x);  // an INTEGER in CDD 4.x
+        if (cdd4_) return out_.number(x);  // an INTEGER in CDD 4.x
       }
-      const char* name = schema::enumerator_name<D>(x);
-      out_ += '"';
-      if (name) {
-        out_ += name;
+      if (const EnumName* e = EnumNames<D>::find(x)) {
+        out_.literal(e->quoted);
       } else if (is_outside_root_enumerator(x)) {  // lenient reading only
-        out_ += "_outsideRoot";
-        number(x - outside_root_enumerator(0));
+        out_.literal("\"_outsideRoot");
+        out_.number(x - outside_root_enumerator(0));
+        out_.literal("\"");
       } else {
-        out_ += "_unknownEnumerator";
-        number(x - unknown_enumerator(0));
+        out_.literal("\"_unknownEnumerator");
+        out_.number(x - unknown_enumerator(0));
+        out_.literal("\"");
       }
-      out_ += '"';
     } else if constexpr (D::kind == Kind::Boolean) {
-      out_ += v ? "true" : "false";
+      if (v)
+        out_.literal("true");
+      else
+        out_.literal("false");
     } else if constexpr (D::kind == Kind::Null) {
       (void)v;
-      out_ += "null";
+      out_.literal("null");
     } else if constexpr (D::kind == Kind::BitString) {
       constexpr bool fixed = D::size.constrained && D::size.lower == D::size.upper && !D::size.extensible;
       if constexpr (fixed) {
-        hex_string(v.bytes.data(), (v.size + 7) / 8);
+        out_.hex(v.bytes.data(), (v.size + 7) / 8);
       } else {
-        out_ += "{\"value\":";
-        hex_string(v.bytes.data(), (v.size + 7) / 8);
-        out_ += ",\"length\":";
-        number(static_cast<long long>(v.size));
-        out_ += '}';
+        out_.literal("{\"value\":");
+        out_.hex(v.bytes.data(), (v.size + 7) / 8);
+        out_.literal(",\"length\":");
+        out_.number(static_cast<long long>(v.size));
+        out_.literal("}");
       }
     } else if constexpr (D::kind == Kind::OctetString) {
-      hex_string(v.data(), v.size());
+      out_.hex(v.data(), v.size());
     } else if constexpr (D::kind == Kind::Ia5String || D::kind == Kind::Utf8String) {
-      string(v);
+      out_.json_string(std::string_view(v.data(), v.size()));
     } else if constexpr (D::kind == Kind::SequenceOf) {
-      out_ += '[';
+      out_.literal("[");
       bool first = true;
       for (std::size_t i = 0; i < v.size(); ++i) {
         std::optional<uper::PathGuard> g;
@@ -94,13 +262,13 @@ class Writer {
           g.emplace(marks_->path, i);
           if (marks_->enter() != detail::Marks::At::Print) continue;
         }
-        if (!first) out_ += ',';
+        if (!first) out_.literal(",");
         first = false;
         value<typename D::element>(v[i]);
       }
-      out_ += ']';
+      out_.literal("]");
     } else if constexpr (D::kind == Kind::Sequence) {
-      out_ += '{';
+      out_.literal("{");
       bool first = true;
       [&]<class... M>(schema::List<M...>) {
         (
@@ -108,63 +276,63 @@ class Writer {
               using T = typename M::type;
               const auto& field = M::get(v);
               if constexpr (M::presence == Presence::Required && !M::extension)
-                member<T>(schema::name_in<M>(cdd4_), field, first);
+                member<M, T>(field, first);
               else if (field)
-                member<T>(schema::name_in<M>(cdd4_), *field, first);
+                member<M, T>(*field, first);
             }(),
             ...);
       }(typename D::members{});
       if constexpr (D::extensible) {
         if (!v.unknown_extensions.empty()) {
-          key("_unknownExtensions", first);
-          out_ += "{\"count\":";
-          number(static_cast<long long>(v.unknown_extensions.count));
-          out_ += ",\"present\":[";
+          out_.literal(first ? "\"_unknownExtensions\":" : ",\"_unknownExtensions\":");
+          first = false;
+          out_.literal("{\"count\":");
+          out_.number(static_cast<long long>(v.unknown_extensions.count));
+          out_.literal(",\"present\":[");
           bool f2 = true;
           for (auto& [i, b] : v.unknown_extensions.present) {
-            if (!f2) out_ += ',';
+            if (!f2) out_.literal(",");
             f2 = false;
-            out_ += "{\"index\":";
-            number(static_cast<long long>(i));
-            out_ += ",\"uper\":";
-            hex_string(b.data(), b.size());
-            out_ += '}';
+            out_.literal("{\"index\":");
+            out_.number(static_cast<long long>(i));
+            out_.literal(",\"uper\":");
+            out_.hex(b.data(), b.size());
+            out_.literal("}");
           }
-          out_ += "]}";
+          out_.literal("]}");
         }
       }
-      out_ += '}';
+      out_.literal("}");
     } else if constexpr (D::kind == Kind::Choice) {
       constexpr std::size_t total = D::alternatives::size;
       if constexpr (D::extensible) {
         if (v.index() == total) {
           auto& u = std::get<UnknownAlternative>(v);
-          out_ += "{\"_unknownAlternative\":{\"index\":";
-          number(static_cast<long long>(u.index));
-          out_ += ",\"uper\":";
-          hex_string(u.bytes.data(), u.bytes.size());
-          out_ += "}}";
+          out_.literal("{\"_unknownAlternative\":{\"index\":");
+          out_.number(static_cast<long long>(u.index));
+          out_.literal(",\"uper\":");
+          out_.hex(u.bytes.data(), u.bytes.size());
+          out_.literal("}}");
           return;
         }
       }
       uper::with_index<total>(v.index(), [&](auto I) {
         using A = typename uper::At<I(), typename D::alternatives>::type;
-        out_ += "{\"";
-        out_ += schema::name_in<A>(cdd4_);
-        out_ += "\":";
+        out_.literal("{");
+        key<A>(true);
         std::optional<uper::PathGuard> g;
         if (marks_) g.emplace(marks_->path, schema::name_in<A>(cdd4_));
         if (marks_ && marks_->enter() != detail::Marks::At::Print)
-          out_ += "null";  // reading stopped in it
+          out_.literal("null");  // reading stopped in it
         else
           value<typename A::type>(std::get<I()>(v));
-        out_ += '}';
+        out_.literal("}");
       });
     } else if constexpr (D::kind == Kind::OpenType) {
       if (auto* opaque = std::get_if<OpaqueValue>(&v)) {
-        out_ += "{\"_opaque\":";
-        hex_string(opaque->bytes.data(), opaque->bytes.size());
-        out_ += '}';
+        out_.literal("{\"_opaque\":");
+        out_.hex(opaque->bytes.data(), opaque->bytes.size());
+        out_.literal("}");
         return;
       }
       uper::with_index<D::alternatives::size>(v.index(), [&](auto I) {
@@ -176,43 +344,38 @@ class Writer {
     }
   }
 
+  void done() { out_.done(); }
+
  private:
-  std::string& out_;
+  Sink out_;
   bool cdd4_;
   detail::Marks* marks_;  // lenient reading: leave out what was not read
 
-  template <class T>
-  void member(const char* name, const typename T::value_type& v, bool& first) {
+  template <class M, class T>
+  void member(const typename T::value_type& v, bool& first) {
     std::optional<uper::PathGuard> g;
     if (marks_) {
-      g.emplace(marks_->path, name);
+      g.emplace(marks_->path, schema::name_in<M>(cdd4_));
       if (marks_->enter() != detail::Marks::At::Print) return;
     }
-    key(name, first);
+    key<M>(first);
+    first = false;
     value<T>(v);
   }
 
-  void key(const char* name, bool& first) {
-    if (!first) out_ += ',';
-    first = false;
-    out_ += '"';
-    out_ += name;
-    out_ += "\":";
-  }
-  void number(long long x) {
-    char buf[24];
-    auto r = std::to_chars(buf, buf + sizeof buf, x);
-    out_.append(buf, r.ptr);
-  }
-  void hex_string(const std::uint8_t* p, std::size_t n) {
-    out_ += '"';
-    for (std::size_t i = 0; i < n; ++i) {
-      out_ += kHex[p[i] >> 4];
-      out_ += kHex[p[i] & 15];
+  // `"name":` (`,"name":` unless first) in the dialect's name.
+  template <class M>
+  void key(bool first) {
+    if constexpr (requires { M::cdd4_name; }) {
+      if (cdd4_) return key_of<Key<M, true>>(first);
     }
-    out_ += '"';
+    key_of<Key<M, false>>(first);
   }
-  void string(const std::string& s) { append_json_string(out_, s); }
+  template <class K>
+  void key_of(bool first) {
+    out_.reserve(K::text.size());
+    out_.put(K::text, first);
+  }
 };
 
 // ------------------------------------------------------------------ reader
@@ -579,6 +742,7 @@ void append_jer(std::string& out, const Message& message, Cdd names) {
     w.value<v1::schema::CPM>(*m1);
   else
     w.value<v2::schema::CollectivePerceptionMessage>(std::get<v2::CollectivePerceptionMessage>(message));
+  w.done();
 }
 
 void append_jer(std::string& out, const LenientResult& r) {
@@ -590,6 +754,7 @@ void append_jer(std::string& out, const LenientResult& r) {
       w.value<v1::schema::CPM>(*m1);
     else
       w.value<v2::schema::CollectivePerceptionMessage>(std::get<v2::CollectivePerceptionMessage>(*r.message));
+    w.done();
   } else {
     out += "{}";
   }

@@ -6,7 +6,9 @@
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
+#include <array>
 #include <cerrno>
+#include <charconv>
 #include <chrono>
 #include <cstdio>
 #include <cstring>
@@ -110,12 +112,32 @@ class Dumper {
   }
 
  private:
+  // What a finding names: the input, and in a capture the frame. Made into text only for a
+  // finding: the frames of a long capture go by without it.
+  struct Where {
+    const std::string& label;
+    std::uint64_t frame = 0;  // 0: a bare message
+    std::string text() const { return frame ? label + ": frame " + std::to_string(frame) : label; }
+  };
+
+  // A message that decoded, with what the decoder says of it.
+  struct Reading {
+    const cpm::Message& message;
+    std::optional<cpm::CpmContainersLength> cpm_containers_length;
+    std::optional<cpm::CddReading> cdd;
+    bool cdd_ambiguous = false;
+  };
+
   const Options& opt_;
   Out& out_;
   cpm::DecodeOptions dopt_;
   cpm::EncodeOptions eopt_;
   cpm::capture::Filter filter_;
   bool progress_ = false;
+  // One message for the whole run: decode() reuses its storage, so the frames of a capture,
+  // which are of similar shape, are decoded without allocating. The same for re-encoding.
+  cpm::Message message_;
+  cpm::Bytes encoded_;
 
   void problem(int code, const std::string& text) {
     if (out_.failed) return;  // stopped: standard output is gone
@@ -140,7 +162,7 @@ class Dumper {
     } else {
       bytes.assign(data.begin(), data.end());
     }
-    decoded(bytes, label, label, nullptr);
+    decoded(bytes, label, Where{label}, nullptr);
   }
 
   struct FrameInfo {
@@ -149,31 +171,33 @@ class Dumper {
   };
 
   // One CPM of an input or frame: printed, or its error reported.
-  void decoded(std::span<const std::uint8_t> bytes, const std::string& label, const std::string& where,
-               const FrameInfo* f) {
-    auto r = cpm::decode(bytes, dopt_);
+  void decoded(std::span<const std::uint8_t> bytes, const std::string& label, const Where& where, const FrameInfo* f) {
+    auto r = cpm::decode(bytes, message_, dopt_);
     for (auto& w : r.warnings) problem_warning(where, w);
-    if (r) return print(&r, nullptr, label, f);
-    if (!opt_.lenient) return problem(kInvalid, where + ": " + r.error->to_string());
+    if (r) {
+      const Reading reading{message_, r.cpm_containers_length, r.cdd, r.cdd_ambiguous};
+      return print(&reading, nullptr, label, f);
+    }
+    if (!opt_.lenient) return problem(kInvalid, where.text() + ": " + r.error->to_string());
     // --lenient: the whole message as far as its bits go, with every violation.
     auto l = cpm::decode_lenient(bytes, dopt_);
     if (l.valid()) {  // it failed only through --strict
-      problem(kInvalid, where + ": " + r.error->to_string());
+      problem(kInvalid, where.text() + ": " + r.error->to_string());
     } else {
-      for (auto& v : l.violations) problem(kInvalid, where + ": " + v.to_string());
-      if (l.stopped) problem(kInvalid, where + ": reading stopped: " + l.stopped->to_string());
+      for (auto& v : l.violations) problem(kInvalid, where.text() + ": " + v.to_string());
+      if (l.stopped) problem(kInvalid, where.text() + ": reading stopped: " + l.stopped->to_string());
     }
     if (l.message || l.stopped) print(nullptr, &l, label, f);
   }
 
-  void problem_warning(const std::string& where, const cpm::Diagnostic& w) {
+  void problem_warning(const Where& where, const cpm::Diagnostic& w) {
     if (out_.failed) return;
     out_.flush();
-    std::fprintf(stderr, "cpm-dump: %s: %s\n", where.c_str(), w.to_string().c_str());
+    std::fprintf(stderr, "cpm-dump: %s: %s\n", where.text().c_str(), w.to_string().c_str());
   }
 
   // A decoded message (`r`), or a lenient reading with violations (`l`).
-  void print(const cpm::DecodeResult* r, const cpm::LenientResult* l, const std::string& label, const FrameInfo* f) {
+  void print(const Reading* r, const cpm::LenientResult* l, const std::string& label, const FrameInfo* f) {
     std::string& o = out_.buf;
     const auto form = r ? r->cpm_containers_length : l->cpm_containers_length;
     const auto cdd = r ? r->cdd : l->cdd;
@@ -181,42 +205,13 @@ class Dumper {
     const cpm::Cdd names = cpm::names_of(cdd.value_or(cpm::CddReading::Either));
     auto jer = [&] {
       if (r)
-        cpm::append_jer(o, *r->message, names);
+        cpm::append_jer(o, r->message, names);
       else
         cpm::append_jer(o, *l);
     };
     if (opt_.format == "jer") {
       if (f) {
-        o += "{\"frame\":";
-        o += std::to_string(f->frame->number);
-        // A string, as tshark's frame.time_epoch: a JSON number read as a double loses the nanoseconds.
-        o += ",\"time\":\"";
-        o += time_text(f->frame->time);
-        o += '"';
-        if (f->packet->gn) {
-          o += ",\"gnSource\":\"";
-          o += f->packet->gn->source.address.to_string();
-          o += "\",\"gnHeader\":\"";
-          o += f->packet->gn->header_name();
-          o += '"';
-        }
-        if (f->packet->btp) {
-          o += ",\"btpPort\":";
-          o += std::to_string(f->packet->btp->destination_port);
-        }
-        o += ",\"signed\":";
-        o += f->packet->is_signed ? "true" : "false";
-        if (form) {
-          o += ",\"cpmContainersLength\":\"";
-          o += cpm::to_string(*form);
-          o += '"';
-        }
-        if (cdd) {
-          o += ",\"cdd\":\"";
-          o += cpm::to_string(*cdd);
-          o += '"';
-        }
-        o += ",\"cpm\":";
+        append_frame_head(o, *f, form, cdd);
         jer();
         o += "}\n";
       } else {
@@ -226,7 +221,7 @@ class Dumper {
     } else if (opt_.format == "xer" || opt_.format == "text") {
       std::string about = label;
       if (f) about += ": " + frame_summary(*f);
-      const int v = r ? cpm::version_of(*r->message) : (l->message ? cpm::version_of(*l->message) : 0);
+      const int v = r ? cpm::version_of(r->message) : (l->message ? cpm::version_of(*l->message) : 0);
       if (v) about += std::string(": CPM v") + (v == 1 ? "1 (ETSI TR 103 562)" : "2 (ETSI TS 103 324)");
       if (form) about += std::string(", cpmContainers length ") + cpm::to_string(*form);
       if (cdd) about += std::string(", CDD ") + cpm::to_string(*cdd) + (r && r->cdd_ambiguous ? " (ambiguous)" : "");
@@ -237,11 +232,11 @@ class Dumper {
       }
       if (opt_.format == "xer") {
         o += "<!-- " + about + " -->\n";
-        o += cpm::to_xer(*r->message, names);
+        o += cpm::to_xer(r->message, names);
       } else {
         o += "# " + about + "\n";
         if (r)
-          cpm::append_text(o, *r->message, 0, names);
+          cpm::append_text(o, r->message, 0, names);
         else
           cpm::append_text(o, *l, 0);
       }
@@ -251,19 +246,87 @@ class Dumper {
                                      (l->stopped ? "reading stopped before its end"
                                                  : "it breaks its constraints (" +
                                                        std::to_string(l->violations.size()) + " violations)"));
-      const cpm::Message& m = *r->message;
       cpm::EncodeOptions eopt = eopt_;
       eopt.cdd = names;
-      auto e = cpm::encode(m, eopt);
+      auto e = cpm::encode(r->message, encoded_, eopt);
       if (!e) return problem(kInvalid, label + ": re-encoding failed: " + e.error->to_string());
       if (opt_.format == "hex") {
-        cpm::append_hex(o, *e.bytes);
+        cpm::append_hex(o, encoded_);
         o += '\n';
       } else {
-        o.append(reinterpret_cast<const char*>(e.bytes->data()), e.bytes->size());
+        o.append(reinterpret_cast<const char*>(encoded_.data()), encoded_.size());
       }
     }
     out_.flush_if_full();
+  }
+
+  // The frame's members of a JER line, up to "cpm": written into a local buffer (every part has a
+  // bound), then appended at once.
+  static void append_frame_head(std::string& o, const FrameInfo& f, std::optional<cpm::CpmContainersLength> form,
+                                std::optional<cpm::CddReading> cdd) {
+    std::array<char, 384> buf;
+    char* p = buf.data();
+    auto put = [&](std::string_view s) {
+      std::memcpy(p, s.data(), s.size());
+      p += s.size();
+    };
+    auto number = [&](auto x) { p = std::to_chars(p, p + 24, x).ptr; };
+    put("{\"frame\":");
+    number(f.frame->number);
+    // A string, as tshark's frame.time_epoch: a JSON number read as a double loses the nanoseconds.
+    put(",\"time\":\"");
+    p = put_time(p, f.frame->time);
+    put("\"");
+    if (f.packet->gn) {
+      put(",\"gnSource\":\"");
+      p = put_gn_address(p, f.packet->gn->source.address);
+      put("\",\"gnHeader\":\"");
+      put(f.packet->gn->header_name());  // "SHB", ..., "HT<n>": a few characters
+      put("\"");
+    }
+    if (f.packet->btp) {
+      put(",\"btpPort\":");
+      number(f.packet->btp->destination_port);
+    }
+    put(f.packet->is_signed ? ",\"signed\":true" : ",\"signed\":false");
+    if (form) {
+      put(",\"cpmContainersLength\":\"");
+      put(cpm::to_string(*form));
+      put("\"");
+    }
+    if (cdd) {
+      put(",\"cdd\":\"");
+      put(cpm::to_string(*cdd));
+      put("\"");
+    }
+    put(",\"cpm\":");
+    o.append(buf.data(), p);
+  }
+
+  // "<seconds>.<nanoseconds, 9 digits>" (as time_text()), at most 31 characters.
+  static char* put_time(char* p, const cpm::capture::Timestamp& t) {
+    p = std::to_chars(p, p + 21, static_cast<long long>(t.seconds)).ptr;
+    *p++ = '.';
+    std::uint32_t ns = t.nanoseconds;
+    if (ns > 999'999'999u) return std::to_chars(p, p + 10, ns).ptr;  // (never: the reader's nanoseconds)
+    for (int i = 8; i >= 0; --i, ns /= 10) p[i] = static_cast<char>('0' + ns % 10);
+    return p + 9;
+  }
+
+  // GnAddress::to_string() ("<M>.<ST>.<reserved>.<MID as aa:bb:...>"), at most 29 characters.
+  static char* put_gn_address(char* p, const cpm::capture::GnAddress& a) {
+    constexpr const char* hex = "0123456789abcdef";
+    *p++ = a.manual ? '1' : '0';
+    *p++ = '.';
+    p = std::to_chars(p, p + 3, unsigned{a.station_type}).ptr;
+    *p++ = '.';
+    p = std::to_chars(p, p + 5, unsigned{a.reserved}).ptr;
+    for (std::size_t i = 0; i < a.mid.size(); ++i) {
+      *p++ = i ? ':' : '.';
+      *p++ = hex[a.mid[i] >> 4];
+      *p++ = hex[a.mid[i] & 15];
+    }
+    return p;
   }
 
   static std::string time_text(const cpm::capture::Timestamp& t) {
@@ -297,10 +360,10 @@ class Dumper {
     while (auto frame = reader.next()) {
       if (out_.failed) break;  // standard output is gone: stop reading
       auto p = cpm::capture::parse_its_packet(frame->linktype, frame->bytes, filter_);
-      const std::string where = label + ": frame " + std::to_string(frame->number);
+      const Where where{label, frame->number};
       using S = cpm::capture::ItsPacketResult::Status;
       if (p.status == S::Error) {
-        problem(kInvalid, where + ": " + p.message);
+        problem(kInvalid, where.text() + ": " + p.message);
       } else if (p.status == S::Packet) {
         ++cpms;
         FrameInfo info{&*frame, &*p.packet};

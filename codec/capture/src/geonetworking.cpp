@@ -95,13 +95,14 @@ Step<GnParsed> parse_geonetworking(Slice packet) {
   const unsigned nh = packet.u8(0) & 0x0f;
   p.gn.lifetime = packet.u8(2);
   p.gn.remaining_hop_limit = packet.u8(3);
-  const std::string at = " at byte " + std::to_string(packet.offset);
+  // (the messages are made only when needed: the packets of a capture go by without them)
+  auto at = [&] { return " at byte " + std::to_string(packet.offset); };
   if (p.gn.version > 1)
-    return not_decodable("GeoNetworking basic header: version " + std::to_string(p.gn.version) + at +
+    return not_decodable("GeoNetworking basic header: version " + std::to_string(p.gn.version) + at() +
                          " not supported (0 and 1 are)");
   Slice rest = packet.sub(basic_header_length);
   switch (nh) {
-    case 0: return not_decodable("GeoNetworking basic header: next header Any" + at);
+    case 0: return not_decodable("GeoNetworking basic header: next header Any" + at());
     case 1: return parse_gn_common(rest, std::move(p));
     case 2: {
       Step<Unsecured> u = parse_secured(rest);
@@ -112,7 +113,7 @@ Step<GnParsed> parse_geonetworking(Slice packet) {
     }
     default: break;
   }
-  return error("GeoNetworking basic header: undefined next header " + std::to_string(nh) + at);
+  return error("GeoNetworking basic header: undefined next header " + std::to_string(nh) + at());
 }
 
 // Common header (9.7): NH 4 bits (0 any, 1 BTP-A, 2 BTP-B, 3 IPv6) | reserved
@@ -130,12 +131,13 @@ Step<GnParsed> parse_gn_common(Slice c, GnParsed p) {
   p.gn.payload_length = c.be16(4);
   p.gn.max_hop_limit = c.u8(6);
 
-  const std::string ht_at = " at byte " + std::to_string(c.offset + 1);
+  auto ht_at = [&] { return " at byte " + std::to_string(c.offset + 1); };
   ExtendedLayout x;
   unsigned max_hst = 0;
   switch (p.gn.header_type) {
     case HeaderType::Any:
-      return not_decodable("GeoNetworking common header: header type Any" + ht_at + " has no defined extended header");
+      return not_decodable("GeoNetworking common header: header type Any" + ht_at() +
+                           " has no defined extended header");
     case HeaderType::Beacon: x = {long_pv_length, false}; break;                  // 9.8.6
     case HeaderType::GeoUnicast: x = {2 + 2 + long_pv_length + 20, true}; break;  // 9.8.2
     case HeaderType::GeoAnycast:    // 9.8.5: SN, reserved, SO PV, lat 4, long 4,
@@ -157,15 +159,15 @@ Step<GnParsed> parse_gn_common(Slice c, GnParsed p) {
       else
         x = {2 + 2 + long_pv_length + 20, true};  // reply 9.8.8: + DE short PV
       break;
-    default: return not_decodable("GeoNetworking common header: undefined header type " + std::to_string(ht) + ht_at);
+    default: return not_decodable("GeoNetworking common header: undefined header type " + std::to_string(ht) + ht_at());
   }
   if (hst > max_hst)
     return error("GeoNetworking common header: header subtype " + std::to_string(hst) + " undefined for header type " +
-                 std::to_string(ht) + ht_at);
+                 std::to_string(ht) + ht_at());
 
-  const std::string name = "GeoNetworking " + p.gn.header_name() + " extended header";
   Slice ext = c.sub(common_header_length);
-  if (ext.size() < x.length) return truncated(name, ext, x.length);
+  if (ext.size() < x.length)
+    return truncated("GeoNetworking " + p.gn.header_name() + " extended header", ext, x.length);
   std::size_t pv_at = 0;
   if (x.sequence) {
     p.gn.sequence_number = ext.be16(0);
