@@ -79,18 +79,18 @@ void Judge::Impl::add(const capture::Frame& frame) {
   // Which version to judge it as: forced, else protocolVersion; a message that only decodes as
   // the other version is judged as that one (and its header is a finding).
   auto decode_as = [&](int v) {
-    Bytes b(p.begin(), p.end());
-    b[0] = static_cast<std::uint8_t>(v);
-    return cpm::decode(b, decode_options(std::nullopt, opt.cdd));
+    relabelled.assign(p.begin(), p.end());
+    relabelled[0] = static_cast<std::uint8_t>(v);
+    return decode(relabelled, decode_options(std::nullopt, opt.cdd));
   };
   int version = opt.version != 0 ? opt.version : (p[0] == 1 || p[0] == 2 ? p[0] : 0);
   bool mislabelled = false;
-  DecodeResult d;
+  Decoded d;
   if (version != 0 && opt.version != 0) {
     d = decode_as(version);
     mislabelled = p[0] != version && d;
   } else if (version != 0) {
-    d = cpm::decode(p, decode_options(std::nullopt, opt.cdd));
+    d = decode(p, decode_options(std::nullopt, opt.cdd));
     if (!d) {
       auto other = decode_as(3 - version);
       if (other) d = std::move(other), version = 3 - version, mislabelled = true;
@@ -104,7 +104,7 @@ void Judge::Impl::add(const capture::Frame& frame) {
       }
     }
     if (!d) {
-      d = cpm::decode(p, decode_options(std::nullopt, opt.cdd));
+      d = decode(p, decode_options(std::nullopt, opt.cdd));
       auto known = std::find_if(stations.begin(), stations.end(), [&](auto& kv) { return kv.first.first == id; });
       version = known != stations.end() ? known->first.second : 2;
     }
@@ -115,16 +115,23 @@ void Judge::Impl::add(const capture::Frame& frame) {
     if (decides && !s.dialect) s.dialect = d.cdd;
     if (!s.held.empty() || (d && d.cdd_ambiguous && !s.dialect)) {
       // Hold it (and, to keep the order, whatever the station sends after it) until the dialect is known.
-      Held h{pkt, Bytes(p.begin(), p.end()), std::move(d), frame.number, ms_of(frame.time), mislabelled};
+      Held h{pkt,
+             Bytes(p.begin(), p.end()),
+             std::move(static_cast<DecodeStatus&>(d)),
+             std::nullopt,
+             frame.number,
+             ms_of(frame.time),
+             mislabelled};
+      if (d.message) h.message = *d.message;
       h.pkt.payload = std::span<const std::uint8_t>(h.payload);
       s.held.push_back(std::move(h));
       if (decides || s.held.size() >= kMaxHeldPerStation) release(s);
       return;
     }
     if (d && d.cdd_ambiguous) {
-      Bytes b(p.begin(), p.end());
-      if (mislabelled) b[0] = 2;
-      d = cpm::decode(b, decode_options(d.cpm_containers_length, names_of(*s.dialect)));
+      relabelled.assign(p.begin(), p.end());
+      if (mislabelled) relabelled[0] = 2;
+      d = decode(relabelled, decode_options(d.cpm_containers_length, names_of(*s.dialect)));
       d.cdd_ambiguous = true;  // for the station's count: it was ambiguous, and is read in the station's dialect
     }
   }
@@ -139,11 +146,13 @@ void Judge::Impl::release(Station& s) {
   std::deque<Held> held = std::move(s.held);
   s.held.clear();
   for (auto& h : held) {
-    DecodeResult d = std::move(h.d);
+    Decoded d;
+    static_cast<DecodeStatus&>(d) = std::move(h.status);
+    if (h.message) d.message = &*h.message;
     if (d && d.cdd_ambiguous && s.dialect) {
-      Bytes b = h.payload;
-      if (h.mislabelled) b[0] = 2;
-      d = cpm::decode(b, decode_options(d.cpm_containers_length, names_of(*s.dialect)));
+      relabelled = h.payload;
+      if (h.mislabelled) relabelled[0] = 2;
+      d = decode(relabelled, decode_options(d.cpm_containers_length, names_of(*s.dialect)));
       d.cdd_ambiguous = true;
     }
     MessageFacts f;
@@ -152,7 +161,7 @@ void Judge::Impl::release(Station& s) {
   }
 }
 
-void Judge::Impl::judge(Station& s, const MessageFacts& f, const DecodeResult& d, const capture::ItsPacket& pkt,
+void Judge::Impl::judge(Station& s, const MessageFacts& f, const Decoded& d, const capture::ItsPacket& pkt,
                         std::uint64_t frame, double t_ms, std::size_t size, bool mislabelled) {
   auto& sum = s.summary;
   if (sum.messages++ == 0) {

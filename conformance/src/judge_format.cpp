@@ -11,8 +11,29 @@ namespace cpm::conform {
 using namespace judging;
 using namespace limits;
 
-void Judge::Impl::format(Station& s, const MessageFacts& f, const DecodeResult& d, std::uint64_t frame,
-                         bool mislabelled) {
+namespace {
+
+// Up to this many values, the uniqueness checks compare pairs instead of filling a node-based
+// container (a CPM lists a few containers, sensors and objects; no allocation per frame).
+constexpr std::size_t kPairwise = 64;
+
+// The first value, in order, that repeats an earlier one.
+std::optional<std::int64_t> first_repeat(const std::vector<std::int64_t>& ids) {
+  if (ids.size() <= kPairwise) {
+    for (std::size_t i = 1; i < ids.size(); ++i)
+      for (std::size_t j = 0; j < i; ++j)
+        if (ids[j] == ids[i]) return ids[i];
+    return std::nullopt;
+  }
+  std::set<std::int64_t> seen;
+  for (auto id : ids)
+    if (!seen.insert(id).second) return id;
+  return std::nullopt;
+}
+
+}  // namespace
+
+void Judge::Impl::format(Station& s, const MessageFacts& f, const Decoded& d, std::uint64_t frame, bool mislabelled) {
   auto pass = [&](Tp tp) { s.tally[tp].see(Verdict::Pass, frame, [] { return std::string(); }); };
   auto at = [&](Tp tp, Verdict v, const std::string& what) {
     s.tally[tp].see(v, frame, [&] { return fmt("frame %llu: %s", (unsigned long long)frame, what.c_str()); });
@@ -50,10 +71,7 @@ void Judge::Impl::format(Station& s, const MessageFacts& f, const DecodeResult& 
     else
       pass(FMT004);
     // FMT-005: container ids once each
-    std::set<std::int64_t> seen;
-    std::optional<std::int64_t> twice;
-    for (auto id : f.container_ids)
-      if (!seen.insert(id).second && !twice) twice = id;
+    const std::optional<std::int64_t> twice = first_repeat(f.container_ids);
     if (twice)
       at(FMT005, Verdict::Warn, fmt("containerId %lld appears twice", (long long)*twice));
     else
@@ -79,25 +97,35 @@ void Judge::Impl::format(Station& s, const MessageFacts& f, const DecodeResult& 
   }
   // FMT-007: object ids unique
   if (f.objects.size() >= 2) {
-    std::unordered_map<std::int64_t, std::size_t> seen;
-    bool dup = false;
-    for (std::size_t i = 0; i < f.objects.size() && !dup; ++i) {
-      if (!f.objects[i].id) continue;
-      auto [it, fresh] = seen.emplace(*f.objects[i].id, i);
-      if (!fresh) {
-        dup = true;
-        at(FMT007, Verdict::Fail,
-           fmt("objects %zu and %zu share the identifier %lld", it->second, i, (long long)*f.objects[i].id));
+    // the first object whose identifier an earlier one has, and that earlier one
+    std::optional<std::pair<std::size_t, std::size_t>> dup;
+    if (f.objects.size() <= kPairwise) {
+      for (std::size_t i = 1; i < f.objects.size() && !dup; ++i) {
+        if (!f.objects[i].id) continue;
+        for (std::size_t j = 0; j < i; ++j)
+          if (f.objects[j].id == f.objects[i].id) {
+            dup.emplace(j, i);
+            break;
+          }
+      }
+    } else {
+      std::unordered_map<std::int64_t, std::size_t> seen;
+      for (std::size_t i = 0; i < f.objects.size() && !dup; ++i) {
+        if (!f.objects[i].id) continue;
+        auto [it, fresh] = seen.emplace(*f.objects[i].id, i);
+        if (!fresh) dup.emplace(it->second, i);
       }
     }
-    if (!dup) pass(FMT007);
+    if (dup)
+      at(FMT007, Verdict::Fail,
+         fmt("objects %zu and %zu share the identifier %lld", dup->first, dup->second,
+             (long long)*f.objects[dup->second].id));
+    else
+      pass(FMT007);
   }
   // FMT-008: sensor ids unique
   if (f.has_sensor_information) {
-    std::set<std::int64_t> seen;
-    std::optional<std::int64_t> twice;
-    for (auto id : f.sensor_ids)
-      if (!seen.insert(id).second && !twice) twice = id;
+    const std::optional<std::int64_t> twice = first_repeat(f.sensor_ids);
     if (twice)
       at(FMT008, Verdict::Fail,
          fmt("sensor identifier %lld appears twice in the sensor information container", (long long)*twice));
@@ -106,7 +134,7 @@ void Judge::Impl::format(Station& s, const MessageFacts& f, const DecodeResult& 
   }
 }
 
-void Judge::Impl::dialect(Station& s, const DecodeResult& d, std::uint64_t frame, bool undetermined) {
+void Judge::Impl::dialect(Station& s, const Decoded& d, std::uint64_t frame, bool undetermined) {
   auto& sum = s.summary;
   s.any_v2 = true;
   auto at = [&](Verdict v, auto&& what) {
@@ -200,15 +228,21 @@ void Judge::Impl::sensor_references(Station& s, const MessageFacts& f, std::uint
 void Judge::Impl::perception_regions(Station& s, const MessageFacts& f, std::uint64_t frame) {
   // FMT-010: perception regions (v2)
   if (f.has_regions) {
-    std::set<std::int64_t> ids;
-    for (auto& o : f.objects)
-      if (o.id) ids.insert(*o.id);
+    std::set<std::int64_t> ids;  // (many objects only; else f.objects is searched)
+    const bool pairwise = f.objects.size() <= kPairwise;
+    if (!pairwise)
+      for (auto& o : f.objects)
+        if (o.id) ids.insert(*o.id);
+    auto carried = [&](std::int64_t id) {
+      if (!pairwise) return ids.count(id) > 0;
+      return std::any_of(f.objects.begin(), f.objects.end(), [&](const ObjectFacts& o) { return o.id == id; });
+    };
     bool segmented = f.segment.has_value() && f.segments.value_or(1) > 1;
     bool clean = true;
     for (std::size_t i = 0; i < f.regions.size(); ++i) {
       auto& r = f.regions[i];
       for (auto id : r.object_ids)
-        if (!ids.count(id)) {
+        if (!carried(id)) {
           clean = false;
           s.tally[FMT010].see(segmented ? Verdict::Warn : Verdict::Fail, frame, [&] {
             return fmt("frame %llu: perception region %zu lists object %lld, which the message does not carry%s",

@@ -123,11 +123,18 @@ struct Event {
   std::uint64_t sensor_frame = 0;
 };
 
+// What the judge knows of one decoded CPM: what the decoder said, and the message when it
+// decoded (the judge's one reused Message, or a held frame's own).
+struct Decoded : DecodeStatus {
+  const Message* message = nullptr;  // set exactly when `error` is not
+};
+
 // A frame held until its station's CDD dialect is known (kMaxHeldPerStation).
 struct Held {
   capture::ItsPacket pkt;  // its payload points into `payload`
   Bytes payload;
-  DecodeResult d;
+  DecodeStatus status;
+  std::optional<Message> message;  // a copy of what it decoded to
   std::uint64_t frame = 0;
   double t_ms = 0;
   bool mislabelled = false;
@@ -207,6 +214,17 @@ struct Judge::Impl {
   CaptureSummary capture;
   std::optional<double> capture_start_ms;  // the first frame's time, whatever it carries
   std::map<std::pair<std::uint32_t, int>, Station> stations;
+  // The frames' CPMs are decoded into this one message (decode() reuses its storage), and a
+  // payload decoded as another version than it says is copied into `relabelled`.
+  Message message;
+  Bytes relabelled;
+  // Decodes `bytes` into `message`.
+  Decoded decode(std::span<const std::uint8_t> bytes, const DecodeOptions& options) {
+    Decoded d;
+    static_cast<DecodeStatus&>(d) = cpm::decode(bytes, message, options);
+    if (d) d.message = &message;
+    return d;
+  }
 
   Station& station(std::uint32_t id, int version) {
     auto [it, fresh] = stations.try_emplace({id, version});
@@ -221,9 +239,9 @@ struct Judge::Impl {
 
   void add(const capture::Frame& frame);
   void release(Station& s);
-  void dialect(Station& s, const DecodeResult& d, std::uint64_t frame, bool undetermined);
-  void judge(Station& s, const MessageFacts& f, const DecodeResult& d, const capture::ItsPacket& pkt,
-             std::uint64_t frame, double t_ms, std::size_t size, bool mislabelled);
+  void dialect(Station& s, const Decoded& d, std::uint64_t frame, bool undetermined);
+  void judge(Station& s, const MessageFacts& f, const Decoded& d, const capture::ItsPacket& pkt, std::uint64_t frame,
+             double t_ms, std::size_t size, bool mislabelled);
   void begin_event(Station& s, const MessageFacts& f, std::uint64_t frame, double t_ms,
                    std::span<const std::uint8_t> payload);
   void close_event(Station& s);
@@ -231,7 +249,7 @@ struct Judge::Impl {
 
   // The checks, by catalogue group (judge_<group>.cpp), in the order judge() calls them.
   void transport(Station& s, const capture::ItsPacket& pkt, std::uint64_t frame);
-  void format(Station& s, const MessageFacts& f, const DecodeResult& d, std::uint64_t frame, bool mislabelled);
+  void format(Station& s, const MessageFacts& f, const Decoded& d, std::uint64_t frame, bool mislabelled);
   void sensor_references(Station& s, const MessageFacts& f, std::uint64_t frame);                   // FMT-009, FMT-011
   void perception_regions(Station& s, const MessageFacts& f, std::uint64_t frame);                  // FMT-010
   void message_size(Station& s, std::uint64_t frame, std::size_t size);                             // SEG-003
