@@ -33,8 +33,17 @@ void add_view(MessageFacts& f, const PerceptionView& v, bool rotate_by_heading, 
   const bool can_move = can_place && (!relative_velocity || own_speed_mps);
   const double own_e = relative_velocity && own_speed_mps ? *own_speed_mps * c : 0.0;
   const double own_n = relative_velocity && own_speed_mps ? *own_speed_mps * s : 0.0;
-  for (auto& o : v.objects) {
-    ObjectFacts of;
+  // (resize, then each element emptied: the objects kept keep their sensor_ids' storage)
+  f.objects.resize(v.objects.size());
+  for (std::size_t i = 0; i < v.objects.size(); ++i) {
+    auto& o = v.objects[i];
+    ObjectFacts& of = f.objects[i];
+    {
+      auto ids = std::move(of.sensor_ids);
+      ids.clear();
+      of = ObjectFacts{};
+      of.sensor_ids = std::move(ids);
+    }
     if (o.id) of.id = *o.id;
     if (o.x_m && o.y_m && !o.x_m->value_out_of_range && !o.y_m->value_out_of_range)
       of.x_m = o.x_m->value, of.y_m = o.y_m->value;
@@ -50,8 +59,7 @@ void add_view(MessageFacts& f, const PerceptionView& v, bool rotate_by_heading, 
     }
     of.type_a = rules::type_a(o);
     if (o.age_s) of.age_ms = *o.age_s * 1000;
-    for (int id : o.sensor_ids) of.sensor_ids.push_back(id);
-    f.objects.push_back(std::move(of));
+    of.sensor_ids.assign(o.sensor_ids.begin(), o.sensor_ids.end());
   }
 }
 
@@ -69,8 +77,33 @@ std::uint64_t fingerprint(const PerceptionView& v) {
   return h;
 }
 
-MessageFacts facts_v1(const v1::CPM& m) {
-  MessageFacts f;
+// Empties `f` but keeps the storage of its vectors.
+void reset(MessageFacts& f) {
+  auto sensor_ids = std::move(f.sensor_ids);
+  auto regions = std::move(f.regions);
+  auto container_ids = std::move(f.container_ids);
+  auto object_counts = std::move(f.object_counts);
+  auto objects = std::move(f.objects);  // (add_view sizes it, keeping each object's storage)
+  auto free_space_sensor_ids = std::move(f.free_space_sensor_ids);
+  auto free_space = std::move(f.free_space);
+  sensor_ids.clear();
+  regions.clear();
+  container_ids.clear();
+  object_counts.clear();
+  free_space_sensor_ids.clear();
+  free_space.clear();
+  f = MessageFacts{};
+  f.sensor_ids = std::move(sensor_ids);
+  f.regions = std::move(regions);
+  f.container_ids = std::move(container_ids);
+  f.object_counts = std::move(object_counts);
+  f.objects = std::move(objects);
+  f.free_space_sensor_ids = std::move(free_space_sensor_ids);
+  f.free_space = std::move(free_space);
+}
+
+void facts_v1(const v1::CPM& m, MessageFacts& f) {
+  reset(f);
   f.version = 1;
   f.station = static_cast<std::uint32_t>(m.header.stationID);
   f.protocol_version = m.header.protocolVersion;
@@ -121,11 +154,10 @@ MessageFacts facts_v1(const v1::CPM& m) {
       f.objects[i].age_at_cap = o.objectAge && *o.objectAge >= rules::kObjectAgeMax_ms;
     }
   }
-  return f;
 }
 
-MessageFacts facts_v2(const v2::CollectivePerceptionMessage& m) {
-  MessageFacts f;
+void facts_v2(const v2::CollectivePerceptionMessage& m, MessageFacts& f) {
+  reset(f);
   f.version = 2;
   f.station = static_cast<std::uint32_t>(m.header.stationId);
   f.protocol_version = m.header.protocolVersion;
@@ -136,7 +168,6 @@ MessageFacts facts_v2(const v2::CollectivePerceptionMessage& m) {
     f.segment = mc.segmentationInfo->thisMsgNo;
     f.segments = mc.segmentationInfo->totalMsgNo;
   }
-  std::vector<const v2::PerceivedObject*> raw;
   for (auto& c : m.payload.cpmContainers) {
     f.container_ids.push_back(c.containerId);
     if (auto* sic = std::get_if<v2::SensorInformationContainer>(&c.containerData)) {
@@ -156,7 +187,6 @@ MessageFacts facts_v2(const v2::CollectivePerceptionMessage& m) {
       }
     } else if (auto* poc = std::get_if<v2::PerceivedObjectContainer>(&c.containerData)) {
       f.object_counts.emplace_back(poc->numberOfPerceivedObjects, poc->perceivedObjects.size());
-      for (auto& o : poc->perceivedObjects) raw.push_back(&o);
     }
   }
   if (mc.messageRateRange) {
@@ -171,20 +201,33 @@ MessageFacts facts_v2(const v2::CollectivePerceptionMessage& m) {
   auto v = view(m);
   add_view(f, v, false, false, std::nullopt);
   f.sensor_fingerprint = fingerprint(v);
-  for (std::size_t i = 0; i < f.objects.size() && i < raw.size(); ++i) {
-    f.objects[i].measurement_raw = raw[i]->measurementDeltaTime;
-    f.objects[i].age_raw = raw[i]->objectAge;
-    f.objects[i].age_at_cap = raw[i]->objectAge && *raw[i]->objectAge >= rules::kObjectAgeMax_ms;
-    f.objects[i].quality_raw = raw[i]->objectPerceptionQuality;
-  }
-  return f;
+  // the perceived objects of every container, in order (as the view lists them)
+  std::size_t i = 0;
+  for (auto& c : m.payload.cpmContainers)
+    if (auto* poc = std::get_if<v2::PerceivedObjectContainer>(&c.containerData))
+      for (auto& o : poc->perceivedObjects) {
+        if (i >= f.objects.size()) break;
+        auto& of = f.objects[i++];
+        of.measurement_raw = o.measurementDeltaTime;
+        of.age_raw = o.objectAge;
+        of.age_at_cap = o.objectAge && *o.objectAge >= rules::kObjectAgeMax_ms;
+        of.quality_raw = o.objectPerceptionQuality;
+      }
 }
 
 }  // namespace
 
+void facts_of(const Message& m, MessageFacts& into) {
+  if (auto* a = std::get_if<v1::CPM>(&m))
+    facts_v1(*a, into);
+  else
+    facts_v2(std::get<v2::CollectivePerceptionMessage>(m), into);
+}
+
 MessageFacts facts_of(const Message& m) {
-  if (auto* a = std::get_if<v1::CPM>(&m)) return facts_v1(*a);
-  return facts_v2(std::get<v2::CollectivePerceptionMessage>(m));
+  MessageFacts f;
+  facts_of(m, f);
+  return f;
 }
 
 }  // namespace cpm::conform

@@ -75,5 +75,8 @@ struct MessageFacts {
 };
 
 MessageFacts facts_of(const Message& m);
+/// The same into `into`, whatever it held, reusing its vectors' storage (the judge keeps one for
+/// every frame: no allocation per frame once it has seen the largest message).
+void facts_of(const Message& m, MessageFacts& into);
 
 }  // namespace cpm::conform

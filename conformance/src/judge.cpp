@@ -135,9 +135,11 @@ void Judge::Impl::add(const capture::Frame& frame) {
       d.cdd_ambiguous = true;  // for the station's count: it was ambiguous, and is read in the station's dialect
     }
   }
-  MessageFacts f;
-  if (d) f = facts_of(*d.message);
-  judge(s, f, d, pkt, frame.number, ms_of(frame.time), p.size(), mislabelled);
+  if (d)
+    facts_of(*d.message, facts);
+  else
+    facts = MessageFacts{};
+  judge(s, facts, d, pkt, frame.number, ms_of(frame.time), p.size(), mislabelled);
 }
 
 // Judges the station's held frames in order: the ambiguous ones in its dialect if that is known
@@ -155,9 +157,11 @@ void Judge::Impl::release(Station& s) {
       d = decode(relabelled, decode_options(d.cpm_containers_length, names_of(*s.dialect)));
       d.cdd_ambiguous = true;
     }
-    MessageFacts f;
-    if (d) f = facts_of(*d.message);
-    judge(s, f, d, h.pkt, h.frame, h.t_ms, h.payload.size(), h.mislabelled);
+    if (d)
+      facts_of(*d.message, facts);
+    else
+      facts = MessageFacts{};
+    judge(s, facts, d, h.pkt, h.frame, h.t_ms, h.payload.size(), h.mislabelled);
   }
 }
 

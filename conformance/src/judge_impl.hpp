@@ -218,6 +218,7 @@ struct Judge::Impl {
   // payload decoded as another version than it says is copied into `relabelled`.
   Message message;
   Bytes relabelled;
+  MessageFacts facts;  // of the frame being judged (facts_of reuses its storage)
   // Decodes `bytes` into `message`.
   Decoded decode(std::span<const std::uint8_t> bytes, const DecodeOptions& options) {
     Decoded d;
