@@ -3,13 +3,17 @@
 # Wall time: best of RUNS runs on one core (cpm-conform is single-threaded); memory: the peak RSS
 # (/usr/bin/time -v), also on a capture a tenth as long, to show it does not grow with the frames;
 # the instruction count (callgrind, stable on a loaded machine) on 6 minutes.
+# Also the heap allocations per frame of the judge (cpm-bench-capture-allocs; the decode's own are
+# counted beside it).
 # Usage: scripts/bench-conform.sh [BUILD_DIR] (a Release build; default build-release)
+# JOBS: parallel build jobs (default: the number of cores).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 build=${1:-$root/build-release}
 runs=${RUNS:-3}
-cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release -DCPM_BUILD_TESTS=OFF -DCPM_BUILD_BENCHMARKS=OFF >/dev/null
-cmake --build "$build" -j"$(nproc)" --target cpm-conform cpm-bench-conform-capture >/dev/null
+[ -f "$build/CMakeCache.txt" ] ||
+  cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release -DCPM_BUILD_TESTS=OFF -DCPM_BUILD_BENCHMARKS=OFF >/dev/null
+cmake --build "$build" -j"${JOBS:-$(nproc)}" --target cpm-conform cpm-bench-conform-capture cpm-bench-capture-allocs >/dev/null
 conform=$build/tools/cpm-conform/cpm-conform
 make=$build/tools/bench/cpm-bench-conform-capture
 tmp=$(mktemp -d)
@@ -35,4 +39,5 @@ for v in 2 1; do
   echo "CPM v$v, 10 stations x 10 Hz x 1 h: $frames CPM frames, $(($(stat -c %s "$tmp/hour.pcap") / 1048576)) MiB, $fails FAIL lines"
   echo "  cpm-conform, 1 h:     ${s} s, $((k / 1024)) MiB peak RSS ($(awk "BEGIN{printf \"%.0f\", $frames / $s}") frames/s)"
   echo "  cpm-conform, 6 min:   ${s6} s, $((k6 / 1024)) MiB peak RSS; $ir instructions ($((ir / (frames / 10))) per frame)"
+  "$build/tools/bench/cpm-bench-capture-allocs" "$tmp/six.pcap" | grep -E 'decode|judge' | sed 's/^/  allocations per frame, /'
 done
