@@ -41,6 +41,27 @@ void append_json_string(std::string& out, std::string_view s) {
   out += '"';
 }
 
+// At most 20 characters (INT64_MIN); most values of a CPM are small: one or two digits are
+// written without the general conversion.
+constexpr std::size_t kNumberChars = 20;
+[[gnu::always_inline]] inline char* put_number(char* p, long long x) {
+  unsigned long long u = static_cast<unsigned long long>(x);
+  if (x < 0) {
+    *p++ = '-';
+    u = 0 - u;
+  }
+  if (u < 10) {
+    *p++ = static_cast<char>('0' + u);
+  } else if (u < 100) {
+    p[0] = static_cast<char>('0' + u / 10);
+    p[1] = static_cast<char>('0' + u % 10);
+    p += 2;
+  } else {
+    p = std::to_chars(p, p + kNumberChars, u).ptr;
+  }
+  return p;
+}
+
 // The output of the writer: the caller's string, written through a raw pointer. Every write
 // first makes room for what it can take at most (reserve), so the string is grown a few KiB at a
 // time rather than character by character; done() cuts it to what was written.
@@ -75,22 +96,8 @@ class Sink {
     put(v);
   }
   void number(long long x) {
-    reserve(24);
-    // Most values of a CPM are small: one or two digits without the general conversion.
-    unsigned long long u = static_cast<unsigned long long>(x);
-    if (x < 0) {
-      *p_++ = '-';
-      u = 0 - u;
-    }
-    if (u < 10) {
-      *p_++ = static_cast<char>('0' + u);
-    } else if (u < 100) {
-      p_[0] = static_cast<char>('0' + u / 10);
-      p_[1] = static_cast<char>('0' + u % 10);
-      p_ += 2;
-    } else {
-      p_ = std::to_chars(p_, p_ + 24, u).ptr;
-    }
+    reserve(kNumberChars);
+    p_ = put_number(p_, x);
   }
   void hex(const std::uint8_t* b, std::size_t n) {
     reserve(2 * n + 2);
@@ -120,6 +127,9 @@ class Sink {
     }
     *p_++ = '"';
   }
+  // For writing a bounded value with a local pointer: where it goes, and where it ended.
+  char* position() const { return p_; }
+  void advance_to(char* p) { p_ = p; }
   // Cuts the string to what was written (the Sink may not be used afterwards).
   void done() {
     if (p_) s_.resize(static_cast<std::size_t>(p_ - s_.data()));
@@ -158,6 +168,11 @@ struct Key {
   static constexpr const char* name = schema::name_in<M>(Cdd4);
   static constexpr auto text = key_text<std::char_traits<char>::length(name)>(name);
 };
+// The longest `,"name":` of a member in either dialect.
+template <class M>
+constexpr std::size_t key_chars() {
+  return std::max(Key<M, false>::text.size(), Key<M, true>::text.size());
+}
 
 // The enumerators of an ENUMERATED type as `"name"` (quoted), with their values.
 struct EnumName {
@@ -167,6 +182,12 @@ struct EnumName {
 template <class D>
 struct EnumNames {
   static constexpr std::size_t count = D::root.size() + D::additions.size();
+  static constexpr std::size_t longest = [] {
+    std::size_t n = 0;
+    for (auto& e : D::root) n = std::max(n, std::char_traits<char>::length(e.name));
+    for (auto& e : D::additions) n = std::max(n, std::char_traits<char>::length(e.name));
+    return n;
+  }();
   static constexpr std::size_t chars = [] {
     std::size_t n = 0;
     for (auto& e : D::root) n += std::char_traits<char>::length(e.name) + 2;
@@ -212,6 +233,16 @@ class Writer {
 
   template <class D>
   void value(const typename D::value_type& v) {
+    if constexpr (D::kind != Kind::Integer && bound<D>() > 0) {
+      // A value whose JER the schema bounds: room for all of it once, then written through a
+      // local pointer (stores through the Sink's own would make the compiler reload it after
+      // every character). Not for a lenient reading (marks_), nor when the value holds what
+      // the schema does not bound (unknown extensions or alternatives): then the general path.
+      if (!marks_) {
+        out_.reserve(bound<D>());
+        if (char* end = fast<D>(out_.position(), v)) return out_.advance_to(end);
+      }
+    }
     if constexpr (D::kind == Kind::Integer) {
       out_.number(static_cast<long long>(v));
     } else if constexpr (D::kind == Kind::Enumerated) {
@@ -347,6 +378,134 @@ class Writer {
   void done() { out_.done(); }
 
  private:
+  // The most characters the JER of a D can take whatever its value, when the schema bounds it
+  // (INTEGERs, ENUMERATEDs, BOOLEANs, NULLs, and SEQUENCEs and CHOICEs of those); 0 when not.
+  template <class D>
+  static constexpr std::size_t bound() {
+    if constexpr (D::kind == Kind::Integer) {
+      return kNumberChars;
+    } else if constexpr (D::kind == Kind::Enumerated) {
+      // a name, a number (CDD 4.x), or "_unknownEnumerator<k>" / "_outsideRoot<k>"
+      return std::max<std::size_t>(EnumNames<D>::longest + 2, 2 + 18 + kNumberChars);
+    } else if constexpr (D::kind == Kind::Boolean) {
+      return 5;
+    } else if constexpr (D::kind == Kind::Null) {
+      return 4;
+    } else if constexpr (D::kind == Kind::Sequence) {
+      return []<class... M>(schema::List<M...>) -> std::size_t {
+        if constexpr (((bound<typename M::type>() > 0) && ...))
+          return 2 + (std::size_t{0} + ... + (key_chars<M>() + bound<typename M::type>()));
+        else
+          return 0;
+      }(typename D::members{});
+    } else if constexpr (D::kind == Kind::Choice) {
+      return []<class... A>(schema::List<A...>) -> std::size_t {
+        if constexpr (((bound<typename A::type>() > 0) && ...))
+          return 2 + std::max({std::size_t{0}, (key_chars<A>() + bound<typename A::type>())...});
+        else
+          return 0;
+      }(typename D::alternatives{});
+    } else {
+      return 0;
+    }
+  }
+
+  // The JER of a bounded D (bound<D>() characters reserved at p); the end, or nullptr when the
+  // value holds what the schema does not bound (the caller then writes it the general way).
+  template <class D>
+  char* fast(char* p, const typename D::value_type& v) {
+    if constexpr (D::kind == Kind::Integer) {
+      return put_number(p, static_cast<long long>(v));
+    } else if constexpr (D::kind == Kind::Enumerated) {
+      auto x = static_cast<long long>(v);
+      if constexpr (schema::HasCdd4<D>) {
+        if (cdd4_) return put_number(p, x);
+      }
+      if (const EnumName* e = EnumNames<D>::find(x)) {
+        std::memcpy(p, e->quoted.data(), e->quoted.size());
+        return p + e->quoted.size();
+      }
+      if (is_outside_root_enumerator(x)) {
+        std::memcpy(p, "\"_outsideRoot", 13);
+        p = put_number(p + 13, x - outside_root_enumerator(0));
+      } else {
+        std::memcpy(p, "\"_unknownEnumerator", 19);
+        p = put_number(p + 19, x - unknown_enumerator(0));
+      }
+      *p++ = '"';
+      return p;
+    } else if constexpr (D::kind == Kind::Boolean) {
+      if (v) {
+        std::memcpy(p, "true", 4);
+        return p + 4;
+      }
+      std::memcpy(p, "false", 5);
+      return p + 5;
+    } else if constexpr (D::kind == Kind::Null) {
+      (void)v;
+      std::memcpy(p, "null", 4);
+      return p + 4;
+    } else if constexpr (D::kind == Kind::Sequence) {
+      if constexpr (D::extensible) {
+        if (!v.unknown_extensions.empty()) return nullptr;
+      }
+      *p++ = '{';
+      bool first = true;
+      bool ok = [&]<class... M>(schema::List<M...>) {
+        return ([&] {
+          using T = typename M::type;
+          const auto& field = M::get(v);
+          if constexpr (M::presence == Presence::Required && !M::extension) {
+            p = put_key<M>(p, first);
+            first = false;
+            return (p = fast<T>(p, field)) != nullptr;
+          } else {
+            if (!field) return true;
+            p = put_key<M>(p, first);
+            first = false;
+            return (p = fast<T>(p, *field)) != nullptr;
+          }
+        }() && ...);
+      }(typename D::members{});
+      if (!ok) return nullptr;
+      *p++ = '}';
+      return p;
+    } else if constexpr (D::kind == Kind::Choice) {
+      constexpr std::size_t total = D::alternatives::size;
+      if constexpr (D::extensible) {
+        if (v.index() == total) return nullptr;
+      }
+      uper::with_index<total>(v.index(), [&](auto I) {
+        using A = typename uper::At<I(), typename D::alternatives>::type;
+        *p++ = '{';
+        p = put_key<A>(p, true);
+        p = fast<typename A::type>(p, std::get<I()>(v));
+        if (p) *p++ = '}';
+      });
+      return p;
+    } else {
+      static_assert(D::kind != D::kind, "not a bounded kind");
+    }
+  }
+
+  template <class M>
+  char* put_key(char* p, bool first) {
+    if constexpr (requires { M::cdd4_name; }) {
+      if (cdd4_) return put_key_text<Key<M, true>>(p, first);
+    }
+    return put_key_text<Key<M, false>>(p, first);
+  }
+  template <class K>
+  static char* put_key_text(char* p, bool first) {
+    constexpr std::size_t n = K::text.size();
+    if (first) {
+      std::memcpy(p, K::text.data() + 1, n - 1);
+      return p + n - 1;
+    }
+    std::memcpy(p, K::text.data(), n);
+    return p + n;
+  }
+
   Sink out_;
   bool cdd4_;
   detail::Marks* marks_;  // lenient reading: leave out what was not read
