@@ -244,7 +244,10 @@ void Judge::Impl::begin_event(Station& s, const MessageFacts& f, std::uint64_t f
   ++s.gen_events;
   s.open = true;
   s.cur = std::move(now);
-  if (!f.segment) s.cur.first_payload.assign(payload.begin(), payload.end());
+  if (!f.segment) {
+    s.cur.first_payload = std::move(s.spare_payload);  // (its storage, without an allocation per event)
+    s.cur.first_payload.assign(payload.begin(), payload.end());
+  }
   s.cur.frame = frame;
   s.cur.reference = f.reference;
   s.cur.segmented = f.segment.has_value();
@@ -267,6 +270,7 @@ void Judge::Impl::close_event(Station& s) {
     std::erase_if(s.objects,
                   [&](auto& kv) { return kv.second.last_ms < ev.gen_ms - static_cast<double>(kObjectMemory); });
   }
+  if (s.prev) s.spare_payload = std::move(s.prev->first_payload);
   s.prev = std::move(s.cur);
   s.prev->object_ids.clear();
   s.open = false;

@@ -178,6 +178,7 @@ struct Station {
   std::uint64_t first_cdd3 = 0, first_cdd4 = 0;  // first message that reads only in 3.1 / 4.x
   bool any_v2 = false;
   std::deque<Held> held;
+  Bytes spare_payload;  // the storage of a forgotten event's first_payload, for the next event's
 };
 
 inline DecodeOptions decode_options(std::optional<CpmContainersLength> form, std::optional<Cdd> cdd) {
