@@ -39,5 +39,5 @@ for v in 2 1; do
   echo "CPM v$v, 10 stations x 10 Hz x 1 h: $frames CPM frames, $(($(stat -c %s "$tmp/hour.pcap") / 1048576)) MiB, $fails FAIL lines"
   echo "  cpm-conform, 1 h:     ${s} s, $((k / 1024)) MiB peak RSS ($(awk "BEGIN{printf \"%.0f\", $frames / $s}") frames/s)"
   echo "  cpm-conform, 6 min:   ${s6} s, $((k6 / 1024)) MiB peak RSS; $ir instructions ($((ir / (frames / 10))) per frame)"
-  "$build/tools/bench/cpm-bench-capture-allocs" "$tmp/six.pcap" | grep -E 'decode|judge' | sed 's/^/  allocations per frame, /'
+  "$build/tools/bench/cpm-bench-capture-allocs" "$tmp/six.pcap" | grep -E '^ +(decode|judge)' | sed 's/^ */  allocations per frame, /'
 done
