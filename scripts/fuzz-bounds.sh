@@ -10,15 +10,17 @@ set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 build=${1:-$root/build}
 fuzz=${2:-$root/build-fuzz}
-for t in decode decode_v1 decode_v2 jer capture physical roundtrip; do
+for t in decode decode_v1 decode_v2 jer capture physical roundtrip differential; do
   dirs=()
   for d in "$root/fuzz/corpus/$t" "$root/fuzz/regressions/$t" "$fuzz/fuzz-corpus/$t"; do
     [ -d "$d" ] && dirs+=("$d")
   done
   echo "== $t: $(cat <(for d in "${dirs[@]}"; do ls "$d"; done) | wc -l) inputs"
   "$build/fuzz/fuzz_${t}_replay" --measure "${dirs[@]}" | sed 's/^/  /'
-  if [ -x "$fuzz/fuzz/fuzz_$t" ]; then
-    if ASAN_OPTIONS=detect_leaks=1 "$fuzz/fuzz/fuzz_$t" -runs=0 -malloc_limit_mb=1 -rss_limit_mb=2048 -timeout=5 \
+  bin=$fuzz/fuzz/fuzz_$t
+  [ -x "$bin" ] || bin=$root/build-cfl/out/fuzz_$t  # (scripts/test.sh's ClusterFuzzLite build)
+  if [ -x "$bin" ]; then
+    if ASAN_OPTIONS=detect_leaks=1 "$bin" -runs=0 -malloc_limit_mb=1 -rss_limit_mb=2048 -timeout=5 \
         "${dirs[@]}" >"$fuzz/bounds-$t.log" 2>&1; then
       echo "  libFuzzer -runs=0 -malloc_limit_mb=1: no allocation above 1 MiB, peak RSS $(sed -n 's/.*rss: \([0-9]*Mb\).*/\1/p' "$fuzz/bounds-$t.log" | tail -1) (ASan)"
     else
