@@ -537,7 +537,7 @@ template <class D>
 void skim(DecodeState& s);
 
 // The CDD 4.x probe of one recorded open type (CddTrace::Open::probe): skims it
-// (skim<T>, below) as decode_contained<T> would decode it.
+// (skim<T>, below) as decode_open<T> would decode it.
 template <class T>
 bool probe_open(const CddTrace& t, const CddTrace::Open& o) {
   Path path;
@@ -924,7 +924,6 @@ void decode(DecodeState& s, typename D::value_type& v) {
       // would otherwise cost its full allocation before the input runs out.
       if (v.capacity() < start + len.n)
         v.reserve(start + std::min<std::size_t>({len.n, s.nbits - s.pos + 1, kReserveElements}));
-      if (v.size() > start + len.n && !len.more) v.resize(start + len.n);
       if (s.trace_elements) [[unlikely]] {
         decode_traced_elements<typename D::element>(s, v, start, len.n);
         count += len.n;
@@ -956,7 +955,7 @@ void decode(DecodeState& s, typename D::value_type& v) {
 // probe mode only: a failure stops the state (DecodeState::fail). Held to decode<D>
 // by codec/test/skim_test.cpp; the auto-dialect properties (dialect_test) cover its use.
 
-// An open type's contents, skimmed as type D in place (decode_contained's checks).
+// An open type's contents, skimmed as type D in place (decode_open's checks).
 template <class D>
 void skim_open(DecodeState& s) {
   const std::size_t at = s.pos;

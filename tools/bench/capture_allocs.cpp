@@ -8,7 +8,6 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
-#include <new>
 #include <string>
 
 #include "cpm/capture/capture_reader.hpp"
@@ -16,30 +15,11 @@
 #include "cpm/codec.hpp"
 #include "cpm/conform/judge.hpp"
 #include "cpm/jer.hpp"
+#include "cpm/testkit/counting_new.hpp"
 
 namespace {
-std::uint64_t g_allocs = 0;  // single-threaded
-void* counted(std::size_t n) {
-  ++g_allocs;
-  return std::malloc(n ? n : 1);
-}
-[[gnu::noinline]] void release(void* p) noexcept { std::free(p); }
+const auto& g_allocs = cpm::testkit::counting::allocations;  // (cpm/testkit/counting_new.hpp)
 }  // namespace
-
-void* operator new(std::size_t n) {
-  if (void* p = counted(n)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t n) {
-  if (void* p = counted(n)) return p;
-  throw std::bad_alloc();
-}
-void* operator new(std::size_t n, const std::nothrow_t&) noexcept { return counted(n); }
-void* operator new[](std::size_t n, const std::nothrow_t&) noexcept { return counted(n); }
-void operator delete(void* p) noexcept { release(p); }
-void operator delete[](void* p) noexcept { release(p); }
-void operator delete(void* p, std::size_t) noexcept { release(p); }
-void operator delete[](void* p, std::size_t) noexcept { release(p); }
 
 int main(int argc, char** argv) {
   if (argc < 2 || argc > 3) {

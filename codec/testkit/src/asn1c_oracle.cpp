@@ -41,8 +41,7 @@ std::optional<Bytes> Asn1cOracle::reencode(const Bytes& in) const {
   return b;
 }
 
-std::optional<std::string> Asn1cOracle::xer(const Bytes& in) const {
-  auto v = decode(in);
+std::optional<std::string> Asn1cOracle::to_xer(const std::unique_ptr<Value>& v) const {
   if (!v) return std::nullopt;
   char* out = nullptr;
   long n = api_.xer(td_, v->p, &out);
@@ -51,6 +50,8 @@ std::optional<std::string> Asn1cOracle::xer(const Bytes& in) const {
   std::free(out);
   return s;
 }
+
+std::optional<std::string> Asn1cOracle::xer(const Bytes& in) const { return to_xer(decode(in)); }
 
 std::optional<std::string> Asn1cOracle::constraint_error(const Bytes& in) const {
   auto v = decode(in);
@@ -98,14 +99,7 @@ std::optional<Bytes> Asn1cOracle::reencode_whole(std::span<const std::uint8_t> i
 }
 
 std::optional<std::string> Asn1cOracle::xer_whole(std::span<const std::uint8_t> in) const {
-  auto v = decode_whole(in, td_, nullptr);
-  if (!v) return std::nullopt;
-  char* out = nullptr;
-  long n = api_.xer(td_, v->p, &out);
-  if (n < 0) return std::nullopt;
-  std::string s(out, static_cast<std::size_t>(n));
-  std::free(out);
-  return s;
+  return to_xer(decode_whole(in, td_, nullptr));
 }
 
 }  // namespace cpm::testkit

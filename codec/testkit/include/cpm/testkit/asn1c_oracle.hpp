@@ -58,6 +58,7 @@ class Asn1cOracle {
   Asn1cOracle(Api api, const char* root);
   std::unique_ptr<Value> decode(const Bytes& in) const;
   std::unique_ptr<Value> decode_whole(std::span<const std::uint8_t> in, const void* td, std::string* why) const;
+  std::optional<std::string> to_xer(const std::unique_ptr<Value>& v) const;  // (of the root type)
   Api api_;
   const void* td_;
 };
