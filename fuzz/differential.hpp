@@ -12,24 +12,34 @@
 #pragma once
 #include <cstddef>
 #include <cstdint>
+#include <tuple>
 #include <utility>
 #include <variant>
 
 #include "cpm/codec.hpp"
 #include "cpm/v1/schema.hpp"
 #include "cpm/v2/schema.hpp"
-#include "uper.hpp"  // (codec/src, through cpm::testkit: the schema walk helpers)
 
 namespace cpm::fuzz {
 
 namespace detail {
 
-// f(I) for the alternative I = index that a variant holds (uper::with_index), its result.
+template <std::size_t I, class L>
+struct Nth;
+template <std::size_t I, class... A>
+struct Nth<I, schema::List<A...>> {
+  using type = std::tuple_element_t<I, std::tuple<A...>>;
+};
+
+// Calls f(std::integral_constant<size_t, I>) for I = index when index < N.
 template <std::size_t N, class F>
 bool with_alternative(std::size_t index, F&& f) {
-  bool r = false;
-  uper::with_index<N>(index, [&](auto I) { r = f(I); });
-  return r;
+  return [&]<std::size_t... I>(std::index_sequence<I...>) {
+    bool r = false;
+    ((index == I ? (r = f(std::integral_constant<std::size_t, I>{}), true) : false) || ...);
+    return r;
+  }
+  (std::make_index_sequence<N>{});
 }
 
 template <class D>
@@ -66,14 +76,14 @@ bool unknowns(const typename D::value_type& v) {
     constexpr std::size_t n = D::alternatives::size;
     if (v.index() >= n) return true;  // cpm::UnknownAlternative
     return with_alternative<n>(v.index(), [&](auto I) {
-      using A = typename uper::At<I(), typename D::alternatives>::type;
+      using A = typename Nth<I(), typename D::alternatives>::type;
       return unknowns<typename A::type>(std::get<I()>(v));
     });
   } else if constexpr (D::kind == Kind::OpenType) {
     constexpr std::size_t n = D::alternatives::size;
     if (v.index() >= n) return false;  // cpm::OpaqueValue: octets on both sides
     return with_alternative<n>(v.index(), [&](auto I) {
-      using A = typename uper::At<I(), typename D::alternatives>::type;
+      using A = typename Nth<I(), typename D::alternatives>::type;
       return unknowns<typename A::type>(std::get<I()>(v));
     });
   } else {
@@ -113,7 +123,7 @@ void drop_defaults(typename D::value_type& v) {
     constexpr std::size_t n = D::alternatives::size;
     if (v.index() >= n) return;
     with_alternative<n>(v.index(), [&](auto I) {
-      using A = typename uper::At<I(), typename D::alternatives>::type;
+      using A = typename Nth<I(), typename D::alternatives>::type;
       drop_defaults<typename A::type>(std::get<I()>(v));
       return false;
     });
