@@ -107,6 +107,18 @@ Attempt decode_pdu(std::span<const std::uint8_t> bytes, const DecodeOptions& opt
     trace->cpm_containers_ext_bit = ext_bit;
     trace->max_elements = opt.max_elements;
   }
+  // The semantic rules, checked on each value as it is read (validate()'s findings, in
+  // its order), into a.findings. A reading that breaks a rule only CDD 4.x has sets
+  // breaks_cdd4_rules (not in lenient reading, which never chooses a dialect).
+  std::vector<std::uint32_t> keys;
+  detail::rules::Sink sink{a.findings, &keys};
+  auto rules = [&] {
+    if constexpr (std::is_same_v<T, v2::CollectivePerceptionMessage>)
+      return detail::rules::V2Rules{sink, cdd4, lenient ? nullptr : &a.breaks_cdd4_rules};
+    else
+      return detail::rules::V1Rules{sink};
+  }();
+  s.rules = &rules;
   try {
     decode_fn(s, msg);
     std::size_t rest = s.nbits - s.pos;
@@ -126,15 +138,16 @@ Attempt decode_pdu(std::span<const std::uint8_t> bytes, const DecodeOptions& opt
     a.reach = a.error->bit_offset;
     if (!lenient) a.warnings.clear();
   }
-  auto validate_read = [&](bool* breaks_cdd4_rules) {
-    if constexpr (std::is_same_v<T, v2::CollectivePerceptionMessage>)
-      detail::validate_v2(msg, a.findings, cdd4, breaks_cdd4_rules);
-    else
-      (void)breaks_cdd4_rules, detail::validate_v1(msg, a.findings);
-  };
+  if (a.complete) {
+    rules.sink.key = 0;
+    detail::rules::check_message(msg, rules.sink);
+    rules.sink.sort();
+  } else {
+    a.findings.clear();  // (the rules of a part read: not the message's)
+    a.breaks_cdd4_rules = false;
+  }
   if (a.complete && lenient) {
     // The WITH COMPONENTS rules broken are violations too; the rest are warnings.
-    validate_read(nullptr);
     for (auto& d : a.findings) {
       if (d.severity == Severity::Error) {
         d.rule = "WITH COMPONENTS";
@@ -147,7 +160,6 @@ Attempt decode_pdu(std::span<const std::uint8_t> bytes, const DecodeOptions& opt
   } else if (a.complete) {
     // A reading that breaks a rule PER cannot see (WITH COMPONENTS) is no complete reading:
     // that matters when choosing between dialects.
-    validate_read(&a.breaks_cdd4_rules);
     auto bad =
         std::find_if(a.findings.begin(), a.findings.end(), [](auto& d) { return d.severity == Severity::Error; });
     if (bad != a.findings.end()) {

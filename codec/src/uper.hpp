@@ -134,14 +134,19 @@ inline constexpr std::size_t kReserveElements = 16;  // SEQUENCE OF elements res
 // from the same bits gives the same result in both until a sensitive value is
 // read. So the 3.1 reading records here which open types at the PDU's level read
 // a sensitive value (keeping their octets), and for each SEQUENCE OF at the top
-// of them (not one inside an element of another) where its first elements ended,
-// as long as they read none. The 4.x probe (probe_cdd4) decodes only those open
-// types (skim<T>: in probe mode, no value kept), and jumps over those elements.
+// of them (not one inside an element of another) where each of its elements ended
+// and whether it read one. The 4.x probe (probe_cdd4) decodes only those open types
+// (skim<T>: in probe mode, no value kept), and jumps over each run of elements that
+// read none, as long as it reached the run where the 3.1 reading did.
 struct CddTrace {
+  struct End {
+    std::size_t at;  // bit where the element ends
+    bool sensitive;  // it read a sensitive value
+  };
   struct List {
     const void* type;       // type_tag<element type>
     std::size_t start;      // bit position of its first element in the open type's octets
-    std::size_t first = 0;  // ends[first, first + count): where its first `count` elements end
+    std::size_t first = 0;  // ends[first, first + count): its first `count` elements (of its first fragment)
     std::size_t count = 0;
   };
   struct Open {
@@ -156,7 +161,7 @@ struct CddTrace {
   std::uint64_t sensitive_reads = 0;  // DecodeState::sensitive() calls, anywhere
   std::uint64_t reads_in_opens = 0;   // those inside the open types in `opens`
   std::vector<List> lists;
-  std::vector<std::size_t> ends;
+  std::vector<End> ends;
   std::vector<Open> opens;
   bool cpm_containers_ext_bit = false;  // the reading's settings, for the probe
   std::size_t max_elements = 4096;
@@ -200,6 +205,9 @@ struct DecodeState {
   // Lenient reading (decode_lenient): a value outside its constraint whose bits
   // still fix it is recorded here and kept, instead of failing.
   Diagnostics* violations = nullptr;
+  // The semantic rules of the message's version, checked on each value they look at
+  // as it is read (DecodeRules; rules_impl.hpp). None: no rules checked.
+  void* rules = nullptr;
 
   // Records a violation of `rule` by the value that starts at bit `at` (of `data`).
   void violation(std::string msg, std::string rule, std::size_t at) const {
@@ -214,7 +222,7 @@ struct DecodeState {
   bool trace_elements = false;
   const CddTrace::List* skip_begin = nullptr;
   const CddTrace::List* skip_end = nullptr;
-  const std::size_t* skip_ends = nullptr;
+  const CddTrace::End* skip_ends = nullptr;
   // Probe mode (skim<D>): a failure does not throw and builds no text. It marks
   // the state failed and ends its input there (nbits = pos), so that every later
   // read fails at once and reads 0; loops stop on `failed`, and skim_open passes
@@ -398,15 +406,18 @@ inline long long read_octets_integer(DecodeState& s, bool is_signed, long long l
   return static_cast<long long>(static_cast<unsigned long long>(lb) + raw);
 }
 
+// A size outside its root (after the extension bit): a length determinant.
+[[gnu::noinline]] inline Length read_size_extension(DecodeState& s, const Range& r) {
+  Length len = read_length(s);
+  if (!len.more && r.contains(static_cast<long long>(len.n)))
+    s.warn(Code::NonCanonical,
+           "size " + std::to_string(len.n) + " inside the root " + range_text(r) + " encoded as an extension");
+  return len;
+}
+
 // Size of a string / SEQUENCE OF: returns the count, or reads fragments through `more`.
 inline Length read_size(DecodeState& s, const Range& r, bool extensible) {
-  if (extensible && s.bit()) {
-    Length len = read_length(s);
-    if (!len.more && r.contains(static_cast<long long>(len.n)))
-      s.warn(Code::NonCanonical,
-             "size " + std::to_string(len.n) + " inside the root " + range_text(r) + " encoded as an extension");
-    return len;
-  }
+  if (extensible && s.bit()) return read_size_extension(s, r);
   if (r.constrained && r.upper < 65536) {
     if (r.lower == r.upper) return {static_cast<std::size_t>(r.lower), false};
     return {static_cast<std::size_t>(read_constrained(s, r.lower, r.upper, Whole::Size)), false};
@@ -426,6 +437,31 @@ inline Length read_size(DecodeState& s, const Range& r, bool extensible) {
     s.violation(std::move(text), "SIZE" + range_text(r), at);
   }
   return len;
+}
+
+// read_size with the constraint known at compile time: a size in a constrained root is
+// inlined (one read of the bits the range needs).
+template <Range r>
+[[gnu::always_inline]] inline Length read_size(DecodeState& s, bool extensible) {
+  if constexpr (r.constrained && r.upper < 65536) {
+    if (extensible && s.bit()) [[unlikely]]
+      return read_size_extension(s, r);
+    if constexpr (r.lower == r.upper) return {static_cast<std::size_t>(r.lower), false};
+    return {static_cast<std::size_t>(read_constrained(s, r.lower, r.upper, Whole::Size)), false};
+  } else {
+    return read_size(s, r, extensible);
+  }
+}
+// The size of a SEQUENCE OF D in this reading: its constraint may be the CDD 4.x one,
+// its extensibility that of the cpmContainers form (interop_size_split).
+template <class D>
+[[gnu::always_inline]] inline Length read_list_size(DecodeState& s) {
+  if constexpr (schema::HasCdd4<D>) {
+    if (s.cdd4) return read_size<D::cdd4::size>(s, D::cdd4::size.extensible);
+  }
+  bool extensible = D::size.extensible;
+  if constexpr (D::interop_size_split) extensible = s.cpm_containers_ext_bit;
+  return read_size<D::size>(s, extensible);
 }
 
 // Open type / extension addition: a length-prefixed octet string.
@@ -465,8 +501,27 @@ inline void skip_open(DecodeState& s) {
   if (total == 0) s.fail(Code::InvalidEncoding, "open type of zero octets (at least one is required)");
 }
 
+// The semantic rules that look at values of type D (specialized in rules_impl.hpp,
+// which the end of this file includes, so that every decode<D> sees them).
+template <class D>
+struct DecodeRules {
+  static constexpr bool active = false;
+};
+
 template <class D>
 void decode(DecodeState& s, typename D::value_type& v);
+template <class D>
+[[gnu::always_inline]] inline void decode_value(DecodeState& s, typename D::value_type& v);
+// A member, alternative or element: a value of a leaf type (no rules on it) is read
+// inline, a constructed one by decode<D>.
+template <class D>
+[[gnu::always_inline]] inline void decode_part(DecodeState& s, typename D::value_type& v) {
+  if constexpr ((D::kind == Kind::Integer || D::kind == Kind::Boolean || D::kind == Kind::Null) &&
+                !DecodeRules<D>::active)
+    decode_value<D>(s, v);
+  else
+    decode<D>(s, v);
+}
 
 // Decodes `in` (an open type's contents) as type D; `outer` is past them.
 template <class D>
@@ -581,8 +636,7 @@ auto& element(V& v, std::size_t i) {
 template <class E, class V>
 void decode_traced_elements(DecodeState& s, V& v, std::size_t start, std::size_t n) {
   constexpr bool constructed = E::kind == Kind::Sequence || E::kind == Kind::SequenceOf || E::kind == Kind::Choice;
-  std::size_t list =
-      static_cast<std::size_t>(-1);  // index in s.trace->lists while its elements read no sensitive value
+  std::size_t list = static_cast<std::size_t>(-1);  // index in s.trace->lists (its first fragment)
   auto& t = *s.trace;
   if constexpr (constructed) {
     if (start == 0) {
@@ -596,14 +650,10 @@ void decode_traced_elements(DecodeState& s, V& v, std::size_t start, std::size_t
   for (std::size_t i = 0; i < n; ++i) {
     PathGuard g(*s.path, start + i);
     std::uint64_t reads = t.sensitive_reads;
-    decode<E>(s, element(v, start + i));
+    decode_part<E>(s, element(v, start + i));
     if (list != static_cast<std::size_t>(-1)) {
-      if (t.sensitive_reads == reads) {
-        t.ends.push_back(s.pos);
-        ++t.lists[list].count;
-      } else {
-        list = static_cast<std::size_t>(-1);
-      }
+      t.ends.push_back({s.pos, t.sensitive_reads != reads});
+      ++t.lists[list].count;
     }
   }
   s.trace_elements = true;
@@ -674,13 +724,13 @@ void decode_sequence(DecodeState& s, typename D::value_type& v) {
               if constexpr (T::kind == Kind::OpenType)
                 decode_open_member<T, typename D::value_type>(s, field, M::key(v));
               else
-                decode<T>(s, field);
+                decode_part<T>(s, field);
             } else {
               --bit_index;
               if ((preamble >> bit_index) & 1) {
                 PathGuard g(*s.path, s.path->name<M>());
                 if (!field) field.emplace();
-                decode<T>(s, *field);
+                decode_part<T>(s, *field);
                 if constexpr (M::presence == Presence::Default) {
                   if (*field == M::default_value()) s.warn(Code::NonCanonical, "encodes its DEFAULT value explicitly");
                 }
@@ -791,7 +841,7 @@ void decode_choice(DecodeState& s, typename D::value_type& v) {
       decode_inner<typename A::type>(s, in, alt);
     } else {
       PathGuard g(*s.path, s.path->name<A>());
-      decode<typename A::type>(s, alt);
+      decode_part<typename A::type>(s, alt);
     }
   });
 }
@@ -815,7 +865,7 @@ long long read_integer(DecodeState& s) {
 }
 
 template <class D>
-void decode(DecodeState& s, typename D::value_type& v) {
+[[gnu::always_inline]] inline void decode_value(DecodeState& s, typename D::value_type& v) {
   if constexpr (D::kind == Kind::Integer) {
     v = read_integer<D::value>(s);
   } else if constexpr (D::kind == Kind::Enumerated) {
@@ -880,7 +930,7 @@ void decode(DecodeState& s, typename D::value_type& v) {
     v.size = 0;
     v.bytes.clear();
     for (;;) {
-      Length len = read_size(s, D::size, D::size.extensible);
+      Length len = read_size<D::size>(s, D::size.extensible);
       if (!s.need(len.n)) return;
       for (std::size_t i = 0; i < len.n; ++i) v.set(v.size, s.bit());
       if (!len.more) break;
@@ -888,7 +938,7 @@ void decode(DecodeState& s, typename D::value_type& v) {
   } else if constexpr (D::kind == Kind::OctetString || D::kind == Kind::Utf8String) {
     v.clear();
     for (;;) {
-      Length len = read_size(s, D::size, D::size.extensible);
+      Length len = read_size<D::size>(s, D::size.extensible);
       if (!s.need(len.n * 8)) return;
       for (std::size_t i = 0; i < len.n; ++i) v.push_back(static_cast<typename D::value_type::value_type>(s.bits(8)));
       if (!len.more) break;
@@ -896,24 +946,18 @@ void decode(DecodeState& s, typename D::value_type& v) {
   } else if constexpr (D::kind == Kind::Ia5String) {
     v.clear();
     for (;;) {
-      Length len = read_size(s, D::size, D::size.extensible);
+      Length len = read_size<D::size>(s, D::size.extensible);
       if (!s.need(len.n * 7)) return;
       for (std::size_t i = 0; i < len.n; ++i) v.push_back(static_cast<char>(s.bits(7)));
       if (!len.more) break;
     }
   } else if constexpr (D::kind == Kind::SequenceOf) {
-    Range size = D::size;
-    if constexpr (schema::HasCdd4<D>) {
-      s.sensitive();
-      if (s.cdd4) size = D::cdd4::size;
-    }
-    bool extensible = size.extensible;
-    if constexpr (D::interop_size_split) extensible = s.cpm_containers_ext_bit;
+    if constexpr (schema::HasCdd4<D>) s.sensitive();
     // The elements a reused value already has are decoded into (their storage kept);
     // those beyond the count read are dropped at the end.
     std::size_t count = 0;
     for (;;) {
-      Length len = read_size(s, size, extensible);
+      Length len = read_list_size<D>(s);
       if (count + len.n > s.max_elements) {
         s.fail(Code::LimitExceeded,
                std::to_string(count + len.n) + " elements (the cap is " + std::to_string(s.max_elements) + ")");
@@ -932,7 +976,7 @@ void decode(DecodeState& s, typename D::value_type& v) {
       }
       for (std::size_t i = 0; i < len.n; ++i) {
         PathGuard g(*s.path, start + i);
-        decode<typename D::element>(s, element(v, start + i));
+        decode_part<typename D::element>(s, element(v, start + i));
       }
       count += len.n;
       if (!len.more) break;
@@ -945,6 +989,20 @@ void decode(DecodeState& s, typename D::value_type& v) {
   } else {
     static_assert(D::kind != D::kind, "unsupported kind");
   }
+}
+
+template <class D>
+void decode(DecodeState& s, typename D::value_type& v) {
+  if constexpr (DecodeRules<D>::active) {
+    if (s.rules) {
+      // Keyed in the order the rules' walk would meet it; checked once read.
+      const auto key = DecodeRules<D>::enter(s.rules);
+      decode_value<D>(s, v);
+      DecodeRules<D>::leave(s.rules, key, v, *s.path);
+      return;
+    }
+  }
+  decode_value<D>(s, v);
 }
 
 // ------------------------------------------------------------------ skimmer
@@ -1108,44 +1166,49 @@ void skim(DecodeState& s) {
                        D::kind == Kind::Ia5String) {
     constexpr std::size_t unit = D::kind == Kind::BitString ? 1 : D::kind == Kind::Ia5String ? 7 : 8;
     for (;;) {
-      Length len = read_size(s, D::size, D::size.extensible);
+      Length len = read_size<D::size>(s, D::size.extensible);
       if (!s.need(len.n * unit)) return;
       s.pos += len.n * unit;
       if (!len.more) break;
     }
   } else if constexpr (D::kind == Kind::SequenceOf) {
     using E = typename D::element;
-    Range size = D::size;
-    if constexpr (schema::HasCdd4<D>) {
-      if (s.cdd4) size = D::cdd4::size;
-    }
-    bool extensible = size.extensible;
-    if constexpr (D::interop_size_split) extensible = s.cpm_containers_ext_bit;
     constexpr bool constructed = E::kind == Kind::Sequence || E::kind == Kind::SequenceOf || E::kind == Kind::Choice;
     std::size_t count = 0;
     for (;;) {
-      Length len = read_size(s, size, extensible);
+      Length len = read_list_size<D>(s);
       if (s.failed) return;
       if (count + len.n > s.max_elements) {
         s.stop();
         return;
       }
-      std::size_t i = 0;
+      // The CDD 3.1 reading's ends of these elements, when it decoded them from this bit.
+      const CddTrace::End* ends = nullptr;
+      std::size_t known = 0;
       if constexpr (constructed) {
         if (count == 0 && s.skip_begin) {
-          // The CDD 3.1 reading decoded elements of this type from this bit, the first
-          // `count` without a sensitive value: the 4.x reading of those is the same.
           for (auto* l = s.skip_begin; l != s.skip_end; ++l)
-            if (l->start == s.pos && l->type == &type_tag<E> && l->count > 0) {
-              i = std::min(l->count, len.n);
-              s.pos = s.skip_ends[l->first + i - 1];
+            if (l->start == s.pos && l->type == &type_tag<E>) {
+              ends = s.skip_ends + l->first;
+              known = std::min(l->count, len.n);
               break;
             }
         }
       }
       const CddTrace::List* skip_begin = s.skip_begin;
       s.skip_begin = nullptr;  // (only the lists at the top of the open type)
-      for (; i < len.n && !s.failed; ++i) skim<E>(s);
+      for (std::size_t i = 0; i < len.n && !s.failed;) {
+        if (i < known && !ends[i].sensitive) {
+          // An element that read no sensitive value, from the bit where the 3.1 reading
+          // read it: the 4.x reading of it, and of the run of such elements, is the same.
+          while (i < known && !ends[i].sensitive) ++i;
+          s.pos = ends[i - 1].at;
+          continue;
+        }
+        skim<E>(s);
+        if (i < known && s.pos != ends[i].at) known = 0;  // out of step: skim the rest
+        ++i;
+      }
       s.skip_begin = skip_begin;
       if (s.failed) return;
       count += len.n;
@@ -1682,3 +1745,6 @@ void encode(EncodeState& s, const typename D::value_type& v) {
 }
 
 }  // namespace cpm::uper
+
+// (after the codec: the rules are written against its Path)
+#include "rules_impl.hpp"

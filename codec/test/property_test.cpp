@@ -4,12 +4,14 @@
 #include <rapidcheck.h>
 #include <rapidcheck/gtest.h>
 
+#include <algorithm>
 #include <random>
 
 #include "cpm/codec.hpp"
 #include "cpm/testkit/asn1c_oracle.hpp"
 #include "cpm/testkit/files.hpp"
 #include "cpm/testkit/random_message.hpp"
+#include "cpm/testkit/unchecked.hpp"
 #include "cpm/xer.hpp"
 
 using namespace cpm;
@@ -176,4 +178,33 @@ RC_GTEST_PROP(Properties, ReusedMessageAndBufferGiveWhatFreshOnesGive, ()) {
   auto fresh = decode(*eb.bytes, dopt);
   RC_ASSERT(fresh.warnings.size() == db.warnings.size());
   RC_ASSERT(fresh.cdd == db.cdd && fresh.cpm_containers_length == db.cpm_containers_length);
+}
+
+// The semantic rules run while decoding (each value checked as it is read) and in
+// validate() (a walk over the message): the same findings, in the same order. The
+// messages break rules often (GenConfig::rule_breaks), several in one message.
+RC_GTEST_PROP(Properties, DecodingChecksTheRulesValidateChecks, ()) {
+  const int version = *rc::gen::inRange(1, 3);
+  testkit::GenConfig cfg;
+  cfg.cdd4 = *rc::gen::arbitrary<bool>();
+  cfg.rule_breaks = 0.3;
+  Message m = gen_message(version, cfg);
+  const Cdd cdd = cfg.cdd4 ? Cdd::V2_4_1 : Cdd::V2_1_1;
+  auto e = testkit::encode_unchecked(m, EncodeOptions{.cdd = cdd});
+  RC_ASSERT(e.bytes.has_value());
+  const Diagnostics findings = validate(m, cdd);
+  auto d =
+      decode(*e.bytes, DecodeOptions{.cpm_containers_length = CpmContainersLength::WithoutExtensionBit, .cdd = cdd});
+  auto error = std::find_if(findings.begin(), findings.end(), [](auto& f) { return f.severity == Severity::Error; });
+  RC_TAG(error != findings.end() ? "error" : findings.empty() ? "clean" : "warnings");
+  if (error != findings.end()) {
+    RC_ASSERT(!d);
+    RC_ASSERT(d.error->to_string() == error->to_string());
+    return;
+  }
+  if (!d) RC_FAIL(d.error->to_string());
+  std::vector<std::string> got, want;
+  for (auto& w : d.warnings) got.push_back(w.to_string());
+  for (auto& f : findings) want.push_back(f.to_string());
+  RC_ASSERT(got == want);
 }

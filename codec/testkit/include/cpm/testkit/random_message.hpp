@@ -38,6 +38,10 @@ struct GenConfig {
   /// CPMs of a faulty sender, for lenient reading. Encode them with
   /// encode_unchecked (cpm/testkit/unchecked.hpp); encode() refuses them.
   double violations = 0;
+  /// Probability that a value is left breaking the rules PER cannot see (a WITH
+  /// COMPONENTS constraint, repeated ids, a count below the objects listed), to
+  /// hold the rules checked while decoding to validate()'s. Encode with encode_unchecked.
+  double rule_breaks = 0;
 };
 
 /// Source of randomness: RapidCheck's (inside a property) or a seeded engine.
@@ -256,6 +260,19 @@ class Generator {
   template <class D>
   void fixup(typename D::value_type& v) {
     using T = typename D::value_type;
+    constexpr bool header = std::is_same_v<T, v1::ItsPduHeader> || std::is_same_v<T, v2::ItsPduHeader>;
+    if (!header && cfg_.rule_breaks > 0 && chance(cfg_.rule_breaks)) {
+      if constexpr (std::is_same_v<T, v2::PerceivedObjectContainer>) {
+        if (v.perceivedObjects.size() >= 2 && chance(0.5))
+          v.perceivedObjects.back().objectId = v.perceivedObjects[0].objectId;
+        if (chance(0.5)) v.numberOfPerceivedObjects = 0;
+      } else if constexpr (std::is_same_v<T, v1::CpmParameters>) {
+        if (v.perceivedObjectContainer && v.perceivedObjectContainer->size() >= 2 && chance(0.5))
+          v.perceivedObjectContainer->back().objectID = (*v.perceivedObjectContainer)[0].objectID;
+        if (chance(0.5)) v.numberOfPerceivedObjects = 0;
+      }
+      return;  // (the rest of the value's rules unfixed)
+    }
     if constexpr (std::is_same_v<T, v1::ItsPduHeader>) {
       v.protocolVersion = 1;
     } else if constexpr (std::is_same_v<T, v2::ItsPduHeader>) {
