@@ -37,11 +37,7 @@ Conf binned_conf(std::int64_t i, const cf::Scale& s) {
   return std::nullopt;
 }
 
-/// A percentage 1..100 (0 "unknown" and 101 "unavailable" -> nullopt).
-std::optional<double> percent(std::int64_t c) {
-  if (c < 1 || c > 100) return std::nullopt;
-  return static_cast<double>(c) / 100.0;
-}
+using de::percent;
 
 /// A value DE with its confidence; nullopt for the DE's unavailable code.
 std::optional<Measured> measured(std::int64_t v, const de::Value& d, Conf conf) {
@@ -49,30 +45,13 @@ std::optional<Measured> measured(std::int64_t v, const de::Value& d, Conf conf) 
   return Measured{d.si_of(v), conf, d.out_of_range(v)};
 }
 
-/// Angle DEs (HeadingValue, Wgs84AngleValue, CartesianAngleValue: 0.1 deg in
-/// both versions): 3601 unavailable; 3600 is "doNotUse"/"valueNotUsed" in v2
-/// and unnamed in v1: not an angle either.
-std::optional<double> angle_deg(std::int64_t v) {
-  if (!de::v2::kAngle.regular(v)) return std::nullopt;
-  return de::v2::kAngle.si_of(v);
-}
+using de::angle_deg;
 
 /// An angle and its HeadingConfidence / AngleConfidence / Wgs84AngleConfidence.
 std::optional<Measured> angle(std::int64_t v, std::int64_t c, const cf::Scale& s) {
   auto a = angle_deg(v);
   if (!a) return std::nullopt;
   return Measured{*a, linear_conf(c, s), false};
-}
-
-/// Latitude/Longitude (the same DEs in both): 1e-7 deg; 900000001 / 1800000001 unavailable.
-std::optional<double> latitude(std::int64_t v) {
-  if (!de::v2::kLatitude.regular(v)) return std::nullopt;
-  return de::v2::kLatitude.si_of(v);
-}
-std::optional<double> longitude(std::int64_t v) {
-  const auto& d = de::v2::kLongitude;
-  if (!d.regular(v) || v == d.min) return std::nullopt;  // v2: -1800000000 "valueNotUsed"
-  return d.si_of(v);
 }
 
 /// AltitudeValue: 0.01 m, 800001 unavailable; v2 adds -100000 / 800000 as
@@ -88,8 +67,8 @@ template <class RP>
 PerceptionView::ReferencePosition reference_position(const RP& rp, int version) {
   PerceptionView::ReferencePosition out;
   const auto& axis = version == 1 ? cf::v1::kSemiAxisLength : cf::v2::kSemiAxisLength;
-  out.latitude_deg = latitude(rp.latitude);
-  out.longitude_deg = longitude(rp.longitude);
+  out.latitude_deg = de::latitude_deg(rp.latitude);
+  out.longitude_deg = de::longitude_deg(rp.longitude);
   out.altitude_m = altitude(rp.altitude, version);
   out.semi_major_m = linear_conf(rp.positionConfidenceEllipse.semiMajorConfidence, axis);
   out.semi_minor_m = linear_conf(rp.positionConfidenceEllipse.semiMinorConfidence, axis);

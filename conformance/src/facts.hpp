@@ -43,6 +43,7 @@ struct FreeSpaceFacts {
   std::int64_t confidence = 0;  ///< freeSpaceConfidence: 0 unknown, 1..100 %, 101 unavailable
 };
 
+// (facts.cpp's clear_but_objects resets every member: a new one is reset there too)
 struct MessageFacts {
   int version = 0;
   std::uint32_t station = 0;
@@ -72,9 +73,19 @@ struct MessageFacts {
   bool has_free_space = false;
   std::vector<std::vector<std::int64_t>> free_space_sensor_ids;
   std::vector<FreeSpaceFacts> free_space;
+
+  /// facts_of's: the elements an earlier message had beyond this one's counts, kept with their
+  /// vectors' storage for the next message that has more.
+  struct Storage {
+    std::vector<ObjectFacts> objects;
+    std::vector<RegionFacts> regions;
+    std::vector<std::vector<std::int64_t>> free_space_sensor_ids;
+  } storage;
 };
 
 MessageFacts facts_of(const Message& m);
+/// Empties `f` (the facts of no message) but keeps its storage.
+void clear_facts(MessageFacts& f);
 /// The same into `into`, whatever it held, reusing its vectors' storage (the judge keeps one for
 /// every frame: no allocation per frame once it has seen the largest message).
 void facts_of(const Message& m, MessageFacts& into);

@@ -138,7 +138,7 @@ void Judge::Impl::add(const capture::Frame& frame) {
   if (d)
     facts_of(*d.message, facts);
   else
-    facts = MessageFacts{};
+    clear_facts(facts);
   judge(s, facts, d, pkt, frame.number, ms_of(frame.time), p.size(), mislabelled);
 }
 
@@ -160,7 +160,7 @@ void Judge::Impl::release(Station& s) {
     if (d)
       facts_of(*d.message, facts);
     else
-      facts = MessageFacts{};
+      clear_facts(facts);
     judge(s, facts, d, h.pkt, h.frame, h.t_ms, h.payload.size(), h.mislabelled);
   }
 }
@@ -223,8 +223,11 @@ void Judge::Impl::judge(Station& s, const MessageFacts& f, const Decoded& d, con
 }
 
 bool Judge::Impl::event_between(const Station& s, double from_ms, double before_ms) const {
-  auto it = std::lower_bound(s.event_times.begin(), s.event_times.end(), from_ms);
-  return it != s.event_times.end() && *it < before_ms;
+  // From the newest back: the times asked about are recent, so this looks at a few of the
+  // 11 s of events (a binary search of the deque cost more).
+  for (auto it = s.event_times.rbegin(); it != s.event_times.rend() && *it >= from_ms; ++it)
+    if (*it < before_ms) return true;
+  return false;
 }
 
 void Judge::Impl::begin_event(Station& s, const MessageFacts& f, std::uint64_t frame, double t_ms,
@@ -261,7 +264,10 @@ void Judge::Impl::close_event(Station& s) {
   event_cadence(s);
   event_segments(s);
   // (sorted: a reference time that goes back is a finding, TIM-003, not a reason to lose events)
-  s.event_times.insert(std::upper_bound(s.event_times.begin(), s.event_times.end(), ev.gen_ms), ev.gen_ms);
+  if (s.event_times.empty() || s.event_times.back() <= ev.gen_ms)
+    s.event_times.push_back(ev.gen_ms);  // (the usual case, without a search)
+  else
+    s.event_times.insert(std::upper_bound(s.event_times.begin(), s.event_times.end(), ev.gen_ms), ev.gen_ms);
   while (!s.event_times.empty() &&
          s.event_times.front() < ev.gen_ms - static_cast<double>(kObjectMemory + rules::kGenCpmMax_ms))
     s.event_times.pop_front();

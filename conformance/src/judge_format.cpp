@@ -343,17 +343,21 @@ void Judge::Impl::message_rate_at_end(Station& s) {
 
 void Judge::Impl::areas(Station& s, const MessageFacts& f, std::uint64_t frame) {
   // FMT-015: the areas a message describes against its objects
-  auto at = [&](Verdict v, const std::string& what) {
-    s.tally[FMT015].see(v, frame, [&] { return fmt("frame %llu: %s", (unsigned long long)frame, what.c_str()); });
+  // (`what` is called for a verdict's first observation only: no string per frame)
+  auto at = [&](Verdict v, auto&& what) {
+    s.tally[FMT015].see(v, frame, [&] { return fmt("frame %llu: %s", (unsigned long long)frame, what().c_str()); });
   };
+  auto none = [] { return std::string(); };
   auto where = [&](const ObjectFacts& o) { return o.x_m && o.y_m; };
   for (std::size_t k = 0; k < f.free_space.size(); ++k) {
     // v1: a free space addendum's area is free: none of the message's objects lies in it
     const auto& fs = f.free_space[k];
     if (!fs.area || fs.confidence < kFreeSpaceConfidence || fs.confidence > 100) {
-      at(Verdict::Inconc, fmt("free space addendum %zu: %s", k,
-                              !fs.area ? "an area given in latitude / longitude or an unknown alternative"
-                                       : "a freeSpaceConfidence too low or unknown to contradict an object"));
+      at(Verdict::Inconc, [&] {
+        return fmt("free space addendum %zu: %s", k,
+                   !fs.area ? "an area given in latitude / longitude or an unknown alternative"
+                            : "a freeSpaceConfidence too low or unknown to contradict an object");
+      });
       continue;
     }
     const ObjectFacts* in = nullptr;
@@ -363,21 +367,26 @@ void Judge::Impl::areas(Station& s, const MessageFacts& f, std::uint64_t frame) 
         break;
       }
     if (in)
-      at(Verdict::Warn, fmt("object %lld lies %.0f m or more inside free space addendum %zu (freeSpaceConfidence "
-                            "%lld %%)",
-                            (long long)in->id.value_or(-1), kAreaMargin_m, k, (long long)fs.confidence));
+      at(Verdict::Warn, [&] {
+        return fmt(
+            "object %lld lies %.0f m or more inside free space addendum %zu (freeSpaceConfidence "
+            "%lld %%)",
+            (long long)in->id.value_or(-1), kAreaMargin_m, k, (long long)fs.confidence);
+      });
     else
-      at(Verdict::Pass, "");
+      at(Verdict::Pass, none);
   }
   for (std::size_t k = 0; k < f.regions.size(); ++k) {
     // v2: a region's perceivedObjectIds and numberOfPerceivedObjects are the message's objects in its shape
     const auto& r = f.regions[k];
     if (!r.area) {
-      at(Verdict::Inconc, fmt("perception region %zu: a radial shape (relative to a sensor) or an unknown one", k));
+      at(Verdict::Inconc,
+         [&] { return fmt("perception region %zu: a radial shape (relative to a sensor) or an unknown one", k); });
       continue;
     }
     if (f.segment) {
-      at(Verdict::Inconc, fmt("perception region %zu: a segmented event (its objects may be in another segment)", k));
+      at(Verdict::Inconc,
+         [&] { return fmt("perception region %zu: a segmented event (its objects may be in another segment)", k); });
       continue;
     }
     std::size_t inside = 0;
@@ -398,9 +407,9 @@ void Judge::Impl::areas(Station& s, const MessageFacts& f, std::uint64_t frame) 
       finding = fmt("perception region %zu: numberOfPerceivedObjects %lld, but %zu of the message's objects lie in it",
                     k, (long long)*r.number_of_objects, inside);
     if (!finding.empty())
-      at(Verdict::Warn, finding);
+      at(Verdict::Warn, [&] { return finding; });
     else
-      at(Verdict::Pass, "");
+      at(Verdict::Pass, none);
   }
 }
 

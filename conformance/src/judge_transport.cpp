@@ -26,7 +26,7 @@ void Judge::Impl::transport(Station& s, const capture::ItsPacket& pkt, std::uint
     s.tally[TRN002].see(Verdict::Inconc, frame, [&] {
       return fmt("frame %llu: no GeoNetworking header in the capture", (unsigned long long)frame);
     });
-  else if (pkt.gn->header_name() != "SHB")
+  else if (pkt.gn->header_type != capture::HeaderType::TopologicallyScopedBroadcast || pkt.gn->header_subtype != 0)
     s.tally[TRN002].see(Verdict::Fail, frame, [&] {
       return fmt("frame %llu: GeoNetworking %s, not SHB", (unsigned long long)frame, pkt.gn->header_name().c_str());
     });

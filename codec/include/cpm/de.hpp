@@ -101,4 +101,29 @@ inline constexpr Value kLanePosition{
     "LongitudinalLanePositionValue", "m", 0.1, Round::ceil, 0, 32765, {}, 32766, 32767};
 }  // namespace v2
 
+// The position and angle DEs of both versions in degrees, nullopt for every code that is no
+// value (the SI view and the conformance judge read them alike). Latitude / Longitude: the same
+// DEs in both; -1800000000 is v2's valueNotUsed.
+constexpr std::optional<double> latitude_deg(std::int64_t code) {
+  if (!v2::kLatitude.regular(code)) return std::nullopt;
+  return v2::kLatitude.si_of(code);
+}
+constexpr std::optional<double> longitude_deg(std::int64_t code) {
+  if (!v2::kLongitude.regular(code) || code == v2::kLongitude.min) return std::nullopt;
+  return v2::kLongitude.si_of(code);
+}
+/// HeadingValue, Wgs84AngleValue, CartesianAngleValue (0.1 deg in both): 3601 unavailable; 3600
+/// is "doNotUse"/"valueNotUsed" in v2 and unnamed in v1: not an angle either.
+constexpr std::optional<double> angle_deg(std::int64_t code) {
+  if (!v2::kAngle.regular(code)) return std::nullopt;
+  return v2::kAngle.si_of(code);
+}
+
+/// A percentage DE (ConfidenceLevel, FreeSpaceConfidence, ObjectConfidence, ClassConfidence) as
+/// 0..1: 1..100; 0 "unknown" and 101 "unavailable" give nullopt.
+constexpr std::optional<double> percent(std::int64_t code) {
+  if (code < 1 || code > 100) return std::nullopt;
+  return static_cast<double>(code) / 100.0;
+}
+
 }  // namespace cpm::de
