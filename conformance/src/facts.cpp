@@ -3,6 +3,7 @@
 // fact is the value view() would give; no PerceptionView, its strings and vectors, is built.
 #include "facts.hpp"
 
+#include <array>
 #include <cmath>
 #include <functional>
 #include <numbers>
@@ -64,48 +65,77 @@ void place(ObjectFacts& of, const Frame& fr, std::optional<Xy> pos, std::optiona
   }
 }
 
-// Type-A by the most confident class (rules::most_confident_class: the first of equals, an
-// unavailable confidence as 0). `stem(c)` is the class's cpm::view name up to what
-// rules::type_a reads ("vru/motorcyclist", "vehicle", ...), nullopt for a class view() leaves out.
-template <class Classes, class Stem>
-bool type_a_of(const std::optional<Classes>& classes, Stem&& stem) {
-  if (!classes) return false;
-  std::optional<std::string_view> best;
-  double best_confidence = 0;
-  for (const auto& c : *classes) {
-    const std::optional<std::string_view> name = stem(c);
-    if (!name) continue;
-    const double confidence = de::percent(c.confidence).value_or(0);
-    if (!best || confidence > best_confidence) best = name, best_confidence = confidence;
-  }
-  return best && rules::type_a(*best);
+// The class stems, as far as rules::type_a reads a cpm::view class name ("vru/motorcyclist",
+// "vehicle", ...): what it says of each is asked once, not per object.
+enum Stem {
+  kVehicle,
+  kPerson,
+  kAnimal,
+  kOther,
+  kVruPedestrian,
+  kVruBicyclist,
+  kVruMotorcyclist,
+  kVruAnimal,
+  kVruUnknown,
+  kGroup,
+  kUnknownClass,
+  kStems
+};
+
+bool stem_type_a(Stem stem) {
+  static const auto table = [] {
+    const std::string_view names[kStems] = {rules::kVehicle,         rules::kPerson,        rules::kAnimal,
+                                            rules::kOther,           rules::kVruPedestrian, rules::kVruBicyclist,
+                                            rules::kVruMotorcyclist, rules::kVruAnimal,     "vru/unknown",
+                                            rules::kGroup,           rules::kUnknown};
+    std::array<bool, kStems> t{};
+    for (int i = 0; i < kStems; ++i) t[i] = rules::type_a(names[i]);
+    return t;
+  }();
+  return table[stem];
 }
 
-std::optional<std::string_view> stem_v1(const v1::ObjectClass& c) {
+// Type-A by the most confident class (rules::most_confident_class: the first of equals, an
+// unavailable confidence as 0). `stem_of(c)`: nullopt for a class view() leaves out.
+template <class Classes, class StemOf>
+bool type_a_of(const std::optional<Classes>& classes, StemOf&& stem_of) {
+  if (!classes) return false;
+  std::optional<Stem> best;
+  double best_confidence = 0;
+  for (const auto& c : *classes) {
+    const std::optional<Stem> stem = stem_of(c);
+    if (!stem) continue;
+    const double confidence = de::percent(c.confidence).value_or(0);
+    if (!best || confidence > best_confidence) best = stem, best_confidence = confidence;
+  }
+  return best && stem_type_a(*best);
+}
+
+std::optional<Stem> stem_v1(const v1::ObjectClass& c) {
   switch (c.class_.index()) {
-    case 0: return rules::kVehicle;
-    case 1: return rules::kPerson;
-    case 2: return rules::kAnimal;
-    case 3: return rules::kOther;
+    case 0: return kVehicle;
+    case 1: return kPerson;
+    case 2: return kAnimal;
+    case 3: return kOther;
     default: return std::nullopt;
   }
 }
 
-std::optional<std::string_view> stem_v2(const v2::ObjectClassWithConfidence& c) {
+std::optional<Stem> stem_v2(const v2::ObjectClassWithConfidence& c) {
   const auto& k = c.objectClass;
   switch (k.index()) {
-    case 0: return rules::kVehicle;
+    case 0: return kVehicle;
     case 1:
       switch (std::get<1>(k).index()) {
-        case 0: return rules::kVruPedestrian;
-        case 1: return rules::kVruBicyclist;
-        case 2: return rules::kVruMotorcyclist;
-        case 3: return rules::kVruAnimal;
-        default: return std::string_view("vru/unknown");
+        case 0: return kVruPedestrian;
+        case 1: return kVruBicyclist;
+        case 2: return kVruMotorcyclist;
+        case 3: return kVruAnimal;
+        default: return kVruUnknown;
       }
-    case 2: return rules::kGroup;
-    case 3: return rules::kOther;
-    default: return rules::kUnknown;
+    case 2: return kGroup;
+    case 3: return kOther;
+    default: return kUnknownClass;
   }
 }
 

@@ -190,7 +190,9 @@ void Judge::Impl::judge(Station& s, const MessageFacts& f, const Decoded& d, con
   // Does this message continue the open event (another segment of it)?
   bool same_event = s.open && s.cur.segmented && f.segment && f.reference == s.cur.reference &&
                     t_ms - s.cur.t_ms < static_cast<double>(rules::kGenCpmMax_ms);
-  if (!same_event) begin_event(s, f, frame, t_ms, pkt.payload);
+  // The reference time's offset from the capture time (the event's clock and TIM-004).
+  const std::int64_t offset = reference_offset(s.version, f.reference, t_ms);
+  if (!same_event) begin_event(s, f, frame, t_ms, offset, pkt.payload);
   Event& ev = s.cur;
   ++ev.messages;
   station_type(s, f, pkt, frame);
@@ -208,7 +210,7 @@ void Judge::Impl::judge(Station& s, const MessageFacts& f, const Decoded& d, con
     if (!f.segment || *f.segment == 1) ev.regions_in_first = true;
   }
 
-  reference_time(s, f, frame, t_ms);
+  reference_time(s, f, frame, t_ms, offset);
   measurement_times(s, f, frame);
   sensor_references(s, f, frame);
   if (f.has_sensor_information) {
@@ -230,14 +232,13 @@ bool Judge::Impl::event_between(const Station& s, double from_ms, double before_
   return false;
 }
 
-void Judge::Impl::begin_event(Station& s, const MessageFacts& f, std::uint64_t frame, double t_ms,
+void Judge::Impl::begin_event(Station& s, const MessageFacts& f, std::uint64_t frame, double t_ms, std::int64_t offset,
                               std::span<const std::uint8_t> payload) {
   if (s.open) close_event(s);
   auto& sum = s.summary;
   ++sum.events;
   Event now;
   now.t_ms = t_ms;
-  const std::int64_t offset = reference_offset(s.version, f.reference, t_ms);
   now.on_reference = std::llabs(offset) <= kTimeOffset;
   now.gen_ms = now.on_reference ? t_ms + static_cast<double>(offset) : t_ms;
   event_timing(s, f, frame, t_ms, now, payload);

@@ -244,7 +244,8 @@ struct Judge::Impl {
   void dialect(Station& s, const Decoded& d, std::uint64_t frame, bool undetermined);
   void judge(Station& s, const MessageFacts& f, const Decoded& d, const capture::ItsPacket& pkt, std::uint64_t frame,
              double t_ms, std::size_t size, bool mislabelled);
-  void begin_event(Station& s, const MessageFacts& f, std::uint64_t frame, double t_ms,
+  // `offset`: reference_offset() of the message
+  void begin_event(Station& s, const MessageFacts& f, std::uint64_t frame, double t_ms, std::int64_t offset,
                    std::span<const std::uint8_t> payload);
   void close_event(Station& s);
   bool event_between(const Station& s, double from_ms, double before_ms) const;
@@ -258,11 +259,12 @@ struct Judge::Impl {
   void segment_numbering(Station& s, const MessageFacts& f, std::uint64_t frame, bool same_event);  // SEG-001
   void event_segments(Station& s);                                                                  // SEG-002
   void event_timing(Station& s, const MessageFacts& f, std::uint64_t frame, double t_ms, const Event& now,
-                    std::span<const std::uint8_t> payload);                                  // TIM-001..003, SEG-005
-  void reference_time(Station& s, const MessageFacts& f, std::uint64_t frame, double t_ms);  // TIM-004
-  void measurement_times(Station& s, const MessageFacts& f, std::uint64_t frame);            // TIM-005
-  void event_cadence(Station& s);                                                            // CAD-*
-  void objects(Station& s, const MessageFacts& f, std::uint64_t frame);                      // OBJ-*, SEG-004
+                    std::span<const std::uint8_t> payload);  // TIM-001..003, SEG-005
+  void reference_time(Station& s, const MessageFacts& f, std::uint64_t frame, double t_ms,
+                      std::int64_t offset);                                        // TIM-004
+  void measurement_times(Station& s, const MessageFacts& f, std::uint64_t frame);  // TIM-005
+  void event_cadence(Station& s);                                                  // CAD-*
+  void objects(Station& s, const MessageFacts& f, std::uint64_t frame);            // OBJ-*, SEG-004
   void station_type(Station& s, const MessageFacts& f, const capture::ItsPacket& pkt, std::uint64_t frame);  // FMT-014
   void message_rate(Station& s, const MessageFacts& f, std::uint64_t frame);                                 // FMT-013
   void message_rate_at_end(Station& s);                                                                      // FMT-013

@@ -130,11 +130,11 @@ void Judge::Impl::event_timing(Station& s, const MessageFacts& f, std::uint64_t 
   }
 }
 
-void Judge::Impl::reference_time(Station& s, const MessageFacts& f, std::uint64_t frame, double t_ms) {
+void Judge::Impl::reference_time(Station& s, const MessageFacts& f, std::uint64_t frame, double t_ms,
+                                 std::int64_t offset) {
   const auto& sum = s.summary;
   // TIM-004: reference time against capture time
   {
-    const std::int64_t offset = reference_offset(s.version, f.reference, t_ms);
     if (!s.first_offset) s.first_offset = offset;
     if (std::llabs(offset) > kTimeOffset) {
       s.tally[TIM004].see(Verdict::Warn, frame, [&] {
