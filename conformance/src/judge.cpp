@@ -90,7 +90,7 @@ void Judge::Impl::add(const capture::Frame& frame) {
     d = decode_as(version);
     mislabelled = p[0] != version && d;
   } else if (version != 0) {
-    d = decode(p, decode_options(std::nullopt, opt.cdd));
+    decode(d, p, decode_options(std::nullopt, opt.cdd));
     if (!d) {
       auto other = decode_as(3 - version);
       if (other) d = std::move(other), version = 3 - version, mislabelled = true;
@@ -248,6 +248,7 @@ void Judge::Impl::begin_event(Station& s, const MessageFacts& f, std::uint64_t f
   ++s.gen_events;
   s.open = true;
   s.cur = std::move(now);
+  if (!s.event_object_ids.empty()) s.event_object_ids.clear();
   if (!f.segment) {
     s.cur.first_payload = std::move(s.spare_payload);  // (its storage, without an allocation per event)
     s.cur.first_payload.assign(payload.begin(), payload.end());
@@ -279,7 +280,6 @@ void Judge::Impl::close_event(Station& s) {
   }
   if (s.prev) s.spare_payload = std::move(s.prev->first_payload);
   s.prev = std::move(s.cur);
-  s.prev->object_ids.clear();
   s.open = false;
 }
 

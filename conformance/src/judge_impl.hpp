@@ -119,7 +119,6 @@ struct Event {
   bool regions = false, regions_in_first = false;
   std::uint64_t sensor_fingerprint = 0;
   bool type_a_due = false;
-  std::unordered_set<std::int64_t> object_ids;
   std::uint64_t sensor_frame = 0;
 };
 
@@ -163,6 +162,9 @@ struct Station {
   std::vector<std::int64_t> sensor_ids;  // latest sensor information
   bool sensor_seen = false;
   std::unordered_map<std::int64_t, ObjectState> objects;
+  // The objects of the open event so far, when it is segmented (SEG-004). Here, not in Event:
+  // an event is moved twice, and only the open one's are asked.
+  std::unordered_set<std::int64_t> event_object_ids;
   std::uint64_t events_since_prune = 0;
 
   bool origin_set = false;
@@ -223,9 +225,13 @@ struct Judge::Impl {
   // Decodes `bytes` into `message`.
   Decoded decode(std::span<const std::uint8_t> bytes, const DecodeOptions& options) {
     Decoded d;
-    static_cast<DecodeStatus&>(d) = cpm::decode(bytes, message, options);
-    if (d) d.message = &message;
+    decode(d, bytes, options);
     return d;
+  }
+  // The same into `d` (one move of the status fewer).
+  void decode(Decoded& d, std::span<const std::uint8_t> bytes, const DecodeOptions& options) {
+    static_cast<DecodeStatus&>(d) = cpm::decode(bytes, message, options);
+    d.message = d ? &message : nullptr;
   }
 
   Station& station(std::uint32_t id, int version) {

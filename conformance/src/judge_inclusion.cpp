@@ -39,7 +39,7 @@ void Judge::Impl::objects(Station& s, const MessageFacts& f, std::uint64_t frame
     if (!o.id) continue;
     const std::int64_t id = *o.id;
     if (ev.segmented) {
-      if (!ev.object_ids.insert(id).second) {
+      if (!s.event_object_ids.insert(id).second) {
         at(SEG004, Verdict::Warn, [&] {
           return fmt("object %lld in two segments of the event of frame %llu", (long long)id,
                      (unsigned long long)ev.frame);
