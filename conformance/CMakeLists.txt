@@ -16,7 +16,7 @@ target_link_libraries(cpm_conform PUBLIC cpm_codec cpm_capture)
 
 if(CPM_BUILD_TESTS)
   # (the judge on the generation service's captures: reference/integration)
-  add_executable(cpm_conform_tests test/catalogue_test.cpp)
+  add_executable(cpm_conform_tests test/catalogue_test.cpp test/facts_test.cpp)
   target_link_libraries(cpm_conform_tests PRIVATE cpm_conform cpm::testkit GTest::gtest_main)
   target_compile_definitions(cpm_conform_tests PRIVATE CPM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   include(GoogleTest)
