@@ -435,10 +435,11 @@ PerceptionView view_v2(const v2::CollectivePerceptionMessage& m) {
     } else if (const auto* si = std::get_if<v2::SensorInformationContainer>(&d)) {
       for (const auto& s : *si) out.sensors.push_back(v2_sensor(s));
     } else if (const auto* po = std::get_if<v2::PerceivedObjectContainer>(&d)) {
+      // (the container's part of the paths once, not per object)
+      const std::string list = path_member(path_element("payload.cpmContainers", k), "containerData.perceivedObjects");
       for (std::size_t i = 0; i < po->perceivedObjects.size(); ++i) {
         out.objects.push_back(v2_object(po->perceivedObjects[i]));
-        out.objects.back().path =
-            path_element(path_member(path_element("payload.cpmContainers", k), "containerData.perceivedObjects"), i);
+        out.objects.back().path = path_element(list, i);
       }
     }
   }
