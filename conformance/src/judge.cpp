@@ -225,10 +225,17 @@ void Judge::Impl::judge(Station& s, const MessageFacts& f, const Decoded& d, con
 }
 
 bool Judge::Impl::event_between(const Station& s, double from_ms, double before_ms) const {
-  // From the newest back: the times asked about are recent, so this looks at a few of the
-  // 11 s of events (a binary search of the deque cost more).
-  for (auto it = s.event_times.rbegin(); it != s.event_times.rend() && *it >= from_ms; ++it)
-    if (*it < before_ms) return true;
+  // The newest time before `before_ms` decides: found from the newest back, usually the first
+  // (a binary search of the deque cost more); past 16 times at or after `before_ms` (reference
+  // times that went back), a binary search.
+  int steps = 0;
+  for (auto it = s.event_times.rbegin(); it != s.event_times.rend(); ++it) {
+    if (*it < before_ms) return *it >= from_ms;
+    if (++steps == 16) {
+      auto lb = std::lower_bound(s.event_times.begin(), s.event_times.end(), from_ms);
+      return lb != s.event_times.end() && *lb < before_ms;
+    }
+  }
   return false;
 }
 
