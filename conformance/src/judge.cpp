@@ -90,7 +90,7 @@ void Judge::Impl::add(const capture::Frame& frame) {
     d = decode_as(version);
     mislabelled = p[0] != version && d;
   } else if (version != 0) {
-    d = decode(p, decode_options(std::nullopt, opt.cdd));
+    decode(d, p, decode_options(std::nullopt, opt.cdd));
     if (!d) {
       auto other = decode_as(3 - version);
       if (other) d = std::move(other), version = 3 - version, mislabelled = true;
@@ -138,7 +138,7 @@ void Judge::Impl::add(const capture::Frame& frame) {
   if (d)
     facts_of(*d.message, facts);
   else
-    facts = MessageFacts{};
+    clear_facts(facts);
   judge(s, facts, d, pkt, frame.number, ms_of(frame.time), p.size(), mislabelled);
 }
 
@@ -160,7 +160,7 @@ void Judge::Impl::release(Station& s) {
     if (d)
       facts_of(*d.message, facts);
     else
-      facts = MessageFacts{};
+      clear_facts(facts);
     judge(s, facts, d, h.pkt, h.frame, h.t_ms, h.payload.size(), h.mislabelled);
   }
 }
@@ -190,7 +190,9 @@ void Judge::Impl::judge(Station& s, const MessageFacts& f, const Decoded& d, con
   // Does this message continue the open event (another segment of it)?
   bool same_event = s.open && s.cur.segmented && f.segment && f.reference == s.cur.reference &&
                     t_ms - s.cur.t_ms < static_cast<double>(rules::kGenCpmMax_ms);
-  if (!same_event) begin_event(s, f, frame, t_ms, pkt.payload);
+  // The reference time's offset from the capture time (the event's clock and TIM-004).
+  const std::int64_t offset = reference_offset(s.version, f.reference, t_ms);
+  if (!same_event) begin_event(s, f, frame, t_ms, offset, pkt.payload);
   Event& ev = s.cur;
   ++ev.messages;
   station_type(s, f, pkt, frame);
@@ -208,7 +210,7 @@ void Judge::Impl::judge(Station& s, const MessageFacts& f, const Decoded& d, con
     if (!f.segment || *f.segment == 1) ev.regions_in_first = true;
   }
 
-  reference_time(s, f, frame, t_ms);
+  reference_time(s, f, frame, t_ms, offset);
   measurement_times(s, f, frame);
   sensor_references(s, f, frame);
   if (f.has_sensor_information) {
@@ -223,18 +225,27 @@ void Judge::Impl::judge(Station& s, const MessageFacts& f, const Decoded& d, con
 }
 
 bool Judge::Impl::event_between(const Station& s, double from_ms, double before_ms) const {
-  auto it = std::lower_bound(s.event_times.begin(), s.event_times.end(), from_ms);
-  return it != s.event_times.end() && *it < before_ms;
+  // The newest time before `before_ms` decides: found from the newest back, usually the first
+  // (a binary search of the deque cost more); past 16 times at or after `before_ms` (reference
+  // times that went back), a binary search.
+  int steps = 0;
+  for (auto it = s.event_times.rbegin(); it != s.event_times.rend(); ++it) {
+    if (*it < before_ms) return *it >= from_ms;
+    if (++steps == 16) {
+      auto lb = std::lower_bound(s.event_times.begin(), s.event_times.end(), from_ms);
+      return lb != s.event_times.end() && *lb < before_ms;
+    }
+  }
+  return false;
 }
 
-void Judge::Impl::begin_event(Station& s, const MessageFacts& f, std::uint64_t frame, double t_ms,
+void Judge::Impl::begin_event(Station& s, const MessageFacts& f, std::uint64_t frame, double t_ms, std::int64_t offset,
                               std::span<const std::uint8_t> payload) {
   if (s.open) close_event(s);
   auto& sum = s.summary;
   ++sum.events;
   Event now;
   now.t_ms = t_ms;
-  const std::int64_t offset = reference_offset(s.version, f.reference, t_ms);
   now.on_reference = std::llabs(offset) <= kTimeOffset;
   now.gen_ms = now.on_reference ? t_ms + static_cast<double>(offset) : t_ms;
   event_timing(s, f, frame, t_ms, now, payload);
@@ -244,6 +255,7 @@ void Judge::Impl::begin_event(Station& s, const MessageFacts& f, std::uint64_t f
   ++s.gen_events;
   s.open = true;
   s.cur = std::move(now);
+  if (!s.event_object_ids.empty()) s.event_object_ids.clear();
   if (!f.segment) {
     s.cur.first_payload = std::move(s.spare_payload);  // (its storage, without an allocation per event)
     s.cur.first_payload.assign(payload.begin(), payload.end());
@@ -261,7 +273,10 @@ void Judge::Impl::close_event(Station& s) {
   event_cadence(s);
   event_segments(s);
   // (sorted: a reference time that goes back is a finding, TIM-003, not a reason to lose events)
-  s.event_times.insert(std::upper_bound(s.event_times.begin(), s.event_times.end(), ev.gen_ms), ev.gen_ms);
+  if (s.event_times.empty() || s.event_times.back() <= ev.gen_ms)
+    s.event_times.push_back(ev.gen_ms);  // (the usual case, without a search)
+  else
+    s.event_times.insert(std::upper_bound(s.event_times.begin(), s.event_times.end(), ev.gen_ms), ev.gen_ms);
   while (!s.event_times.empty() &&
          s.event_times.front() < ev.gen_ms - static_cast<double>(kObjectMemory + rules::kGenCpmMax_ms))
     s.event_times.pop_front();
@@ -272,7 +287,6 @@ void Judge::Impl::close_event(Station& s) {
   }
   if (s.prev) s.spare_payload = std::move(s.prev->first_payload);
   s.prev = std::move(s.cur);
-  s.prev->object_ids.clear();
   s.open = false;
 }
 

@@ -119,7 +119,6 @@ struct Event {
   bool regions = false, regions_in_first = false;
   std::uint64_t sensor_fingerprint = 0;
   bool type_a_due = false;
-  std::unordered_set<std::int64_t> object_ids;
   std::uint64_t sensor_frame = 0;
 };
 
@@ -163,6 +162,9 @@ struct Station {
   std::vector<std::int64_t> sensor_ids;  // latest sensor information
   bool sensor_seen = false;
   std::unordered_map<std::int64_t, ObjectState> objects;
+  // The objects of the open event so far, when it is segmented (SEG-004). Here, not in Event:
+  // an event is moved twice, and only the open one's are asked.
+  std::unordered_set<std::int64_t> event_object_ids;
   std::uint64_t events_since_prune = 0;
 
   bool origin_set = false;
@@ -223,9 +225,13 @@ struct Judge::Impl {
   // Decodes `bytes` into `message`.
   Decoded decode(std::span<const std::uint8_t> bytes, const DecodeOptions& options) {
     Decoded d;
-    static_cast<DecodeStatus&>(d) = cpm::decode(bytes, message, options);
-    if (d) d.message = &message;
+    decode(d, bytes, options);
     return d;
+  }
+  // The same into `d` (one move of the status fewer).
+  void decode(Decoded& d, std::span<const std::uint8_t> bytes, const DecodeOptions& options) {
+    static_cast<DecodeStatus&>(d) = cpm::decode(bytes, message, options);
+    d.message = d ? &message : nullptr;
   }
 
   Station& station(std::uint32_t id, int version) {
@@ -244,7 +250,8 @@ struct Judge::Impl {
   void dialect(Station& s, const Decoded& d, std::uint64_t frame, bool undetermined);
   void judge(Station& s, const MessageFacts& f, const Decoded& d, const capture::ItsPacket& pkt, std::uint64_t frame,
              double t_ms, std::size_t size, bool mislabelled);
-  void begin_event(Station& s, const MessageFacts& f, std::uint64_t frame, double t_ms,
+  // `offset`: reference_offset() of the message
+  void begin_event(Station& s, const MessageFacts& f, std::uint64_t frame, double t_ms, std::int64_t offset,
                    std::span<const std::uint8_t> payload);
   void close_event(Station& s);
   bool event_between(const Station& s, double from_ms, double before_ms) const;
@@ -258,11 +265,12 @@ struct Judge::Impl {
   void segment_numbering(Station& s, const MessageFacts& f, std::uint64_t frame, bool same_event);  // SEG-001
   void event_segments(Station& s);                                                                  // SEG-002
   void event_timing(Station& s, const MessageFacts& f, std::uint64_t frame, double t_ms, const Event& now,
-                    std::span<const std::uint8_t> payload);                                  // TIM-001..003, SEG-005
-  void reference_time(Station& s, const MessageFacts& f, std::uint64_t frame, double t_ms);  // TIM-004
-  void measurement_times(Station& s, const MessageFacts& f, std::uint64_t frame);            // TIM-005
-  void event_cadence(Station& s);                                                            // CAD-*
-  void objects(Station& s, const MessageFacts& f, std::uint64_t frame);                      // OBJ-*, SEG-004
+                    std::span<const std::uint8_t> payload);  // TIM-001..003, SEG-005
+  void reference_time(Station& s, const MessageFacts& f, std::uint64_t frame, double t_ms,
+                      std::int64_t offset);                                        // TIM-004
+  void measurement_times(Station& s, const MessageFacts& f, std::uint64_t frame);  // TIM-005
+  void event_cadence(Station& s);                                                  // CAD-*
+  void objects(Station& s, const MessageFacts& f, std::uint64_t frame);            // OBJ-*, SEG-004
   void station_type(Station& s, const MessageFacts& f, const capture::ItsPacket& pkt, std::uint64_t frame);  // FMT-014
   void message_rate(Station& s, const MessageFacts& f, std::uint64_t frame);                                 // FMT-013
   void message_rate_at_end(Station& s);                                                                      // FMT-013
