@@ -1,5 +1,5 @@
 // Visits the values of a decoded message together with their schema type and
-// field path; the semantic rules (semantics.cpp) are written against it.
+// field path; validate() runs the semantic rules (rules_impl.hpp) over a message with it.
 // A visitor F may say which types it looks at (F::template visits<D>()): the walk
 // then enters only the values that hold such a type somewhere, decided at compile
 // time, so the rules cost what the few types they check cost, not a second pass

@@ -228,6 +228,19 @@ void reference_position(MessageFacts& f, const RP& rp) {
   f.longitude_deg = de::longitude_deg(rp.longitude);
 }
 
+// What a v1 and a v2 object say alike, under different member names.
+template <class Age, class Ids, class Measurement>
+void add_age_sensors_measurement(ObjectFacts& of, const Age& age, const Ids& sensor_ids,
+                                 const Measurement& measurement) {
+  // ObjectAge: 1 ms (as view() converts it: to s and back)
+  if (age) of.age_ms = static_cast<double>(*age) * 1e-3 * 1000;
+  if (sensor_ids)
+    for (auto id : *sensor_ids) of.sensor_ids.push_back(static_cast<int>(id));
+  of.measurement_raw = measurement;
+  of.age_raw = age;
+  of.age_at_cap = age && *age >= rules::kObjectAgeMax_ms;
+}
+
 // ------------------------------------------------------------------ v1 --
 
 void object_v1(const v1::PerceivedObject& o, const Frame& fr, ObjectFacts& of) {
@@ -240,13 +253,7 @@ void object_v1(const v1::PerceivedObject& o, const Frame& fr, ObjectFacts& of) {
                   Xy{de::v1::kSpeedExtended.si_of(o.xSpeed.value), de::v1::kSpeedExtended.si_of(o.ySpeed.value)})
             : std::nullopt);
   of.type_a = type_a_of(o.classification, stem_v1);
-  // ObjectAge: 1 ms (as view() converts it: to s and back)
-  if (o.objectAge) of.age_ms = static_cast<double>(*o.objectAge) * 1e-3 * 1000;
-  if (o.sensorIDList)
-    for (auto id : *o.sensorIDList) of.sensor_ids.push_back(static_cast<int>(id));
-  of.measurement_raw = o.timeOfMeasurement;
-  of.age_raw = o.objectAge;
-  of.age_at_cap = o.objectAge && *o.objectAge >= rules::kObjectAgeMax_ms;
+  add_age_sensors_measurement(of, o.objectAge, o.sensorIDList, o.timeOfMeasurement);
 }
 
 std::uint64_t fingerprint_v1(const v1::SensorInformationContainer& sensors) {
@@ -347,12 +354,7 @@ void object_v2(const v2::PerceivedObject& o, const Frame& fr, ObjectFacts& of) {
   }
   place(of, fr, pos, vel);
   of.type_a = type_a_of(o.classification, stem_v2);
-  if (o.objectAge) of.age_ms = static_cast<double>(*o.objectAge) * 1e-3 * 1000;
-  if (o.sensorIdList)
-    for (auto id : *o.sensorIdList) of.sensor_ids.push_back(static_cast<int>(id));
-  of.measurement_raw = o.measurementDeltaTime;
-  of.age_raw = o.objectAge;
-  of.age_at_cap = o.objectAge && *o.objectAge >= rules::kObjectAgeMax_ms;
+  add_age_sensors_measurement(of, o.objectAge, o.sensorIdList, o.measurementDeltaTime);
   of.quality_raw = o.objectPerceptionQuality;
 }
 

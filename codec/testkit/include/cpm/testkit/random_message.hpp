@@ -256,7 +256,7 @@ class Generator {
   }
 
   // The WITH COMPONENTS rules and header values a valid message must satisfy
-  // (the codec's semantics.cpp checks the same rules).
+  // (the codec's rules_impl.hpp checks the same rules).
   template <class D>
   void fixup(typename D::value_type& v) {
     using T = typename D::value_type;
