@@ -3,7 +3,7 @@
 // Warnings: the standards' textual rules that the bytes can still carry; a conformance
 // tool must report them rather than refuse the message.
 // Each rule is written once against a value of the type it checks (node<D>), and runs in
-// two ways: validate() walks a message (walk.hpp, semantics.cpp), decoding checks each
+// two ways: validate() walks a message (semantics.cpp, walk.hpp), decoding checks each
 // value as soon as it is read (DecodeRules, at the end of this file), without a second
 // pass over the message.
 #pragma once
@@ -53,9 +53,10 @@ struct Sink {
   static std::string join(const uper::Path& p, const std::string& field) { return path_join(p.str(), field); }
 };
 
-// Up to 16 ids are compared pairwise. More: ids below 65536 (every id these rules
-// check: object ids are 16-bit, sensor and container ids 8-bit) are marked in a bitset, cleared afterwards bit by bit; a repeat
-// (rare) then looks for the first element with its id. Other ids are compared pairwise.
+// unique_ids compares up to 16 ids pairwise. Of more, ids below 65536 (every id these
+// rules check: object ids are 16-bit, sensor and container ids 8-bit) are marked in a
+// bitset, cleared afterwards bit by bit; a repeat (rare) then looks for the first element
+// with its id. Other ids are compared pairwise.
 class IdSet {
  public:
   static constexpr std::int64_t kIds = 65536;
