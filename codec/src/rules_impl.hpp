@@ -53,7 +53,7 @@ struct Sink {
   static std::string join(const uper::Path& p, const std::string& field) { return path_join(p.str(), field); }
 };
 
-// unique_ids compares up to 16 ids pairwise. Of more, ids below 65536 (every id these
+// unique_ids compares up to 16 ids pairwise (those whose low bits repeat). Of more, ids below 65536 (every id these
 // rules check: object ids are 16-bit, sensor and container ids 8-bit) are marked in a
 // bitset, cleared afterwards bit by bit; a repeat (rare) then looks for the first element
 // with its id. Other ids are compared pairwise.
@@ -84,10 +84,17 @@ void unique_ids(Sink& sink, const uper::Path& p, const List& list, const char* f
     sink.warn(p, path_member(path_element("", i), field),
               std::string(field) + " " + std::to_string(id) + " repeats that of element " + std::to_string(first));
   };
-  if (list.size() <= 16) {  // (a few: compared pairwise, cheaper than marking)
-    for (std::size_t i = 1; i < list.size(); ++i) {
+  if (list.size() <= 16) {
+    // A few: compared pairwise, cheaper than marking, and only when an earlier id has
+    // the same low 6 bits (`low`: those seen), which distinct ids in a row never do.
+    std::uint64_t low = 0;
+    for (std::size_t i = 0; i < list.size(); ++i) {
       auto id = id_of(list[i]);
       if (!id) continue;
+      const std::uint64_t bit = std::uint64_t{1} << (*id & 63);
+      const bool maybe = (low & bit) != 0;
+      low |= bit;
+      if (!maybe) continue;
       for (std::size_t k = 0; k < i; ++k)
         if (id_of(list[k]) == id) {
           repeats(i, *id, k);

@@ -508,18 +508,100 @@ struct DecodeRules {
   static constexpr bool active = false;
 };
 
+// A flat SEQUENCE: no preamble, no extension, only required leaf members (constrained
+// integers, enumerations without extension, booleans) that no rule looks at and that
+// both dialects read alike, in at most 57 bits. It is read with one load (read_flat);
+// the width, or 0 for any other type.
+template <class T>
+constexpr unsigned flat_leaf_width() {
+  if constexpr (schema::HasCdd4<T> || DecodeRules<T>::active) {
+    return 0;
+  } else if constexpr (T::kind == Kind::Integer) {
+    return T::value.constrained && !T::value.extensible ? bits_for_range(span_of(T::value)) + 100 : 0;
+  } else if constexpr (T::kind == Kind::Enumerated) {
+    return T::extensible ? 0 : bits_for_range(T::root.size() - 1) + 100;
+  } else if constexpr (T::kind == Kind::Boolean) {
+    return 101;
+  } else {
+    return 0;
+  }
+}
+template <class D>
+constexpr unsigned flat_width() {
+  if constexpr (D::kind != Kind::Sequence) {
+    return 0;
+  } else if constexpr (D::extensible) {
+    return 0;
+  } else {
+    return []<class... M>(schema::List<M...>) {
+      // (a leaf's width + 100, so that a leaf of 0 bits counts)
+      const unsigned w[] = {
+          (M::presence == Presence::Required && !M::extension ? flat_leaf_width<typename M::type>() : 0u)...};
+      unsigned sum = 0;
+      for (unsigned x : w) {
+        if (x == 0) return 0u;
+        sum += x - 100;
+      }
+      return sum <= 57 && sizeof...(M) > 1 ? sum : 0u;
+    }(typename D::members{});
+  }
+}
+// Reads a flat SEQUENCE (flat_width) with one 64-bit load when its bits lie in the
+// input and every member is inside its constraint; false (nothing read) otherwise, and
+// the caller reads it member by member, which makes the diagnostic.
+template <class D>
+[[gnu::always_inline]] inline bool read_flat(DecodeState& s, typename D::value_type& v) {
+  constexpr unsigned width = flat_width<D>();
+  const std::size_t at = s.pos >> 3;
+  if (s.nbits - s.pos < width || at + 8 > s.end_bytes) return false;
+  std::uint64_t w;
+  std::memcpy(&w, s.data + at, 8);
+  w = __builtin_bswap64(w) << (s.pos & 7);
+  bool ok = true;
+  [&]<class... M>(schema::List<M...>) {
+    (
+        [&] {
+          using T = typename M::type;
+          auto& field = M::get(v);
+          constexpr unsigned n = flat_leaf_width<T>() - 100;
+          std::uint64_t x = 0;
+          if constexpr (n > 0) {
+            x = w >> (64 - n);
+            w <<= n;
+          }
+          if constexpr (T::kind == Kind::Integer) {
+            constexpr auto span = span_of(T::value);
+            if constexpr ((span & (span + 1)) != 0) ok &= x <= span;
+            field = static_cast<long long>(static_cast<unsigned long long>(T::value.lower) + x);
+          } else if constexpr (T::kind == Kind::Enumerated) {
+            constexpr std::size_t nroot = T::root.size();
+            if constexpr ((nroot & (nroot - 1)) != 0) ok &= x < nroot;
+            field = static_cast<typename T::value_type>(T::root[x < nroot ? x : 0].value);
+          } else {
+            field = x != 0;
+          }
+        }(),
+        ...);
+  }(typename D::members{});
+  if (ok) s.pos += width;
+  return ok;
+}
+
 template <class D>
 void decode(DecodeState& s, typename D::value_type& v);
 template <class D>
 [[gnu::always_inline]] inline void decode_value(DecodeState& s, typename D::value_type& v);
-// A member, alternative or element: a value of a leaf type (no rules on it) is read
-// inline, a constructed one by decode<D>.
+// A member, alternative or element: a value of a leaf type or a flat SEQUENCE (no rules
+// on it) is read inline, any other by decode<D>.
 template <class D>
 [[gnu::always_inline]] inline void decode_part(DecodeState& s, typename D::value_type& v) {
   if constexpr ((D::kind == Kind::Integer || D::kind == Kind::Boolean || D::kind == Kind::Null) &&
                 !DecodeRules<D>::active)
     decode_value<D>(s, v);
-  else
+  else if constexpr (flat_width<D>() > 0 && !DecodeRules<D>::active) {
+    if (!read_flat<D>(s, v)) [[unlikely]]
+      decode<D>(s, v);
+  } else
     decode<D>(s, v);
 }
 
@@ -699,6 +781,10 @@ void decode_extensions(DecodeState& s, typename D::value_type& v);
 
 template <class D>
 void decode_sequence(DecodeState& s, typename D::value_type& v) {
+  if constexpr (flat_width<D>() > 0) {
+    if (read_flat<D>(s, v)) [[likely]]
+      return;
+  }
   bool ext = false;
   if constexpr (D::extensible) ext = s.bit();
   // Preamble: one bit per OPTIONAL/DEFAULT root member.
@@ -1013,6 +1099,41 @@ void decode(DecodeState& s, typename D::value_type& v) {
 // probe mode only: a failure stops the state (DecodeState::fail). Held to decode<D>
 // by codec/test/skim_test.cpp; the auto-dialect properties (dialect_test) cover its use.
 
+// The width of every value of D when each bit pattern of that width is a valid value
+// (no length, no choice, no extension, only ranges of 2^k values), else -1: the
+// probe jumps over such values instead of reading them. (Not a type that 4.x reads
+// otherwise.)
+template <class D>
+constexpr int fixed_bits() {
+  if constexpr (schema::HasCdd4<D>) {
+    return -1;
+  } else if constexpr (D::kind == Kind::Integer) {
+    constexpr Range r = D::value;
+    if (r.extensible || !r.constrained || (span_of(r) & (span_of(r) + 1)) != 0) return -1;
+    return static_cast<int>(bits_for_range(span_of(r)));
+  } else if constexpr (D::kind == Kind::Enumerated) {
+    constexpr std::size_t n = D::root.size();
+    if (D::extensible || (n & (n - 1)) != 0) return -1;
+    return static_cast<int>(bits_for_range(n - 1));
+  } else if constexpr (D::kind == Kind::Boolean) {
+    return 1;
+  } else if constexpr (D::kind == Kind::Null) {
+    return 0;
+  } else if constexpr (D::kind == Kind::Sequence) {
+    if (D::extensible) return -1;
+    return []<class... M>(schema::List<M...>) {
+      int sum = 0;
+      for (int w : {(M::presence == Presence::Required && !M::extension ? fixed_bits<typename M::type>() : -1)..., 0}) {
+        if (w < 0) return -1;
+        sum += w;
+      }
+      return sum;
+    }(typename D::members{});
+  } else {
+    return -1;
+  }
+}
+
 // An open type's contents, skimmed as type D in place (decode_open's checks).
 template <class D>
 void skim_open(DecodeState& s) {
@@ -1140,7 +1261,9 @@ void skim_choice(DecodeState& s) {
 
 template <class D>
 void skim(DecodeState& s) {
-  if constexpr (D::kind == Kind::Integer) {
+  if constexpr (constexpr int width = fixed_bits<D>(); width >= 0) {
+    if (s.need(width)) s.pos += width;
+  } else if constexpr (D::kind == Kind::Integer) {
     read_integer<D::value>(s);
   } else if constexpr (D::kind == Kind::Enumerated) {
     if constexpr (schema::HasCdd4<D>) {
@@ -1194,6 +1317,13 @@ void skim(DecodeState& s) {
               break;
             }
         }
+      }
+      if constexpr (constexpr int width = fixed_bits<E>(); width >= 0) {
+        if (!s.need(len.n * width)) return;
+        s.pos += len.n * width;
+        count += len.n;
+        if (!len.more) break;
+        continue;
       }
       const CddTrace::List* skip_begin = s.skip_begin;
       s.skip_begin = nullptr;  // (only the lists at the top of the open type)

@@ -42,6 +42,34 @@ const char* kConfidencePath = "payload.cpmContainers[0].containerData.perceivedO
 
 }  // namespace
 
+// A member of a flat SEQUENCE (VelocityComponent: value, confidence; read with one load)
+// outside its constraint: read member by member, the same diagnostic as any other.
+TEST(Lenient, OutOfRangeMemberOfFlatSequenceIsKeptWithPathBitAndRule) {
+  auto m = v2_station();
+  auto o = v2_object(7);
+  o.velocity = v2::VelocityCartesian{{-300, 128}, {16383, 127}, v2::VelocityComponent{-16383, 1}};
+  m.payload.cpmContainers.push_back({5, v2::PerceivedObjectContainer{1, {o}, {}}});
+  auto bytes = unchecked(m);
+  const std::string path = "payload.cpmContainers[0].containerData.perceivedObjects[0].velocity.cartesianVelocity";
+  auto strict = decode(bytes, DecodeOptions{.cdd = Cdd::V2_1_1});
+  ASSERT_FALSE(strict);
+  EXPECT_EQ(strict.error->path, path + ".xVelocity.confidence");
+  EXPECT_EQ(strict.error->message, "value 128 outside (1..127)");
+  auto l = decode_lenient(bytes);
+  ASSERT_TRUE(l.message);
+  ASSERT_EQ(l.violations.size(), 1u);
+  EXPECT_EQ(l.violations[0].path, path + ".xVelocity.confidence");
+  EXPECT_EQ(l.violations[0].bit_offset, strict.error->bit_offset);
+  EXPECT_EQ(*l.message, Message{m});  // the members around it read as well
+  // In range, the same bits one apart: the flat read's edges.
+  o.velocity = v2::VelocityCartesian{{-300, 127}, {16383, 127}, v2::VelocityComponent{-16383, 1}};
+  auto ok = v2_station();
+  ok.payload.cpmContainers.push_back({5, v2::PerceivedObjectContainer{1, {o}, {}}});
+  auto good = decode(encode(Message{ok}).bytes.value(), DecodeOptions{.cdd = Cdd::V2_1_1});
+  ASSERT_TRUE(good) << good.error->to_string();
+  EXPECT_EQ(*good.message, Message{ok});
+}
+
 TEST(Lenient, ValidMessageReadsAsDecodeReadsIt) {
   auto bytes = encode(Message{with_confidence(60)}).bytes.value();
   auto d = decode(bytes);
