@@ -93,7 +93,18 @@ Attempt decode_pdu(std::span<const std::uint8_t> bytes, const DecodeOptions& opt
   uper::Path path;
   path.cdd4 = cdd4;
   uper::DecodeState s;
-  s.input(bytes.data(), bytes.size());
+  // A message of up to 64 KiB is read from a copy with 8 zero octets after it, so that
+  // every read, its last ones too, is one 8-octet load (DecodeState::bits). (One buffer
+  // per thread, reused; it holds the input until the next reading, the 4.x probe's.)
+  static thread_local std::vector<std::uint8_t> padded;
+  if (bytes.size() <= 65536) {
+    padded.assign(bytes.begin(), bytes.end());
+    padded.resize(bytes.size() + 8, 0);
+    s.input(padded.data(), bytes.size());
+    s.end_bytes = padded.size();
+  } else {
+    s.input(bytes.data(), bytes.size());
+  }
   s.path = &path;
   s.warnings = &a.warnings;
   s.cpm_containers_ext_bit = ext_bit;

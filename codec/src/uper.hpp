@@ -546,62 +546,81 @@ constexpr unsigned flat_width() {
     }(typename D::members{});
   }
 }
+// A flat leaf (flat_leaf_width) from the top bits of `w`, which it shifts out; false if
+// outside its constraint (the value is then overwritten by the reading that follows).
+template <class T>
+[[gnu::always_inline]] inline bool take_leaf(std::uint64_t& w, typename T::value_type& field) {
+  constexpr unsigned n = flat_leaf_width<T>() - 100;
+  std::uint64_t x = 0;
+  if constexpr (n > 0) {
+    x = w >> (64 - n);
+    w <<= n;
+  }
+  if constexpr (T::kind == Kind::Integer) {
+    constexpr auto span = span_of(T::value);
+    field = static_cast<long long>(static_cast<unsigned long long>(T::value.lower) + x);
+    if constexpr ((span & (span + 1)) != 0) return x <= span;
+  } else if constexpr (T::kind == Kind::Enumerated) {
+    constexpr std::size_t nroot = T::root.size();
+    field = static_cast<typename T::value_type>(T::root[x < nroot ? x : 0].value);
+    if constexpr ((nroot & (nroot - 1)) != 0) return x < nroot;
+  } else {
+    field = x != 0;
+  }
+  return true;
+}
+// The input's next 64 bits from bit pos on, when `width` of them are left and the
+// octets to load exist.
+[[gnu::always_inline]] inline bool load_word(const DecodeState& s, unsigned width, std::uint64_t& w) {
+  const std::size_t at = s.pos >> 3;
+  if (s.nbits - s.pos < width || at + 8 > s.end_bytes) return false;
+  std::memcpy(&w, s.data + at, 8);
+  w = __builtin_bswap64(w) << (s.pos & 7);
+  return true;
+}
 // Reads a flat SEQUENCE (flat_width) with one 64-bit load when its bits lie in the
 // input and every member is inside its constraint; false (nothing read) otherwise, and
 // the caller reads it member by member, which makes the diagnostic.
 template <class D>
 [[gnu::always_inline]] inline bool read_flat(DecodeState& s, typename D::value_type& v) {
   constexpr unsigned width = flat_width<D>();
-  const std::size_t at = s.pos >> 3;
-  if (s.nbits - s.pos < width || at + 8 > s.end_bytes) return false;
   std::uint64_t w;
-  std::memcpy(&w, s.data + at, 8);
-  w = __builtin_bswap64(w) << (s.pos & 7);
-  bool ok = true;
-  [&]<class... M>(schema::List<M...>) {
-    (
-        [&] {
-          using T = typename M::type;
-          auto& field = M::get(v);
-          constexpr unsigned n = flat_leaf_width<T>() - 100;
-          std::uint64_t x = 0;
-          if constexpr (n > 0) {
-            x = w >> (64 - n);
-            w <<= n;
-          }
-          if constexpr (T::kind == Kind::Integer) {
-            constexpr auto span = span_of(T::value);
-            if constexpr ((span & (span + 1)) != 0) ok &= x <= span;
-            field = static_cast<long long>(static_cast<unsigned long long>(T::value.lower) + x);
-          } else if constexpr (T::kind == Kind::Enumerated) {
-            constexpr std::size_t nroot = T::root.size();
-            if constexpr ((nroot & (nroot - 1)) != 0) ok &= x < nroot;
-            field = static_cast<typename T::value_type>(T::root[x < nroot ? x : 0].value);
-          } else {
-            field = x != 0;
-          }
-        }(),
-        ...);
+  if (!load_word(s, width, w)) return false;
+  const bool ok = [&]<class... M>(schema::List<M...>) {
+    return (take_leaf<typename M::type>(w, M::get(v)) && ...);  // (in order)
   }(typename D::members{});
   if (ok) s.pos += width;
   return ok;
+}
+// A flat leaf or SEQUENCE read without a diagnostic, hence without its path: true, or
+// false (nothing read) for the caller to read it the full way.
+template <class T>
+[[gnu::always_inline]] inline bool read_quietly(DecodeState& s, typename T::value_type& v) {
+  if constexpr (flat_leaf_width<T>() > 0 && flat_leaf_width<T>() <= 157) {
+    constexpr unsigned width = flat_leaf_width<T>() - 100;
+    std::uint64_t w;
+    if (!load_word(s, width, w) || !take_leaf<T>(w, v)) return false;
+    s.pos += width;
+    return true;
+  } else if constexpr (flat_width<T>() > 0 && !DecodeRules<T>::active) {
+    return read_flat<T>(s, v);
+  } else {
+    return false;
+  }
 }
 
 template <class D>
 void decode(DecodeState& s, typename D::value_type& v);
 template <class D>
 [[gnu::always_inline]] inline void decode_value(DecodeState& s, typename D::value_type& v);
-// A member, alternative or element: a value of a leaf type or a flat SEQUENCE (no rules
+// A member, alternative or element (after read_quietly): a value of a leaf type (no rules
 // on it) is read inline, any other by decode<D>.
 template <class D>
 [[gnu::always_inline]] inline void decode_part(DecodeState& s, typename D::value_type& v) {
   if constexpr ((D::kind == Kind::Integer || D::kind == Kind::Boolean || D::kind == Kind::Null) &&
                 !DecodeRules<D>::active)
     decode_value<D>(s, v);
-  else if constexpr (flat_width<D>() > 0 && !DecodeRules<D>::active) {
-    if (!read_flat<D>(s, v)) [[unlikely]]
-      decode<D>(s, v);
-  } else
+  else
     decode<D>(s, v);
 }
 
@@ -806,6 +825,8 @@ void decode_sequence(DecodeState& s, typename D::value_type& v) {
             using T = typename M::type;
             auto& field = M::get(v);
             if constexpr (M::presence == Presence::Required) {
+              if (read_quietly<T>(s, field)) [[likely]]
+                return;
               PathGuard g(*s.path, s.path->name<M>());
               if constexpr (T::kind == Kind::OpenType)
                 decode_open_member<T, typename D::value_type>(s, field, M::key(v));
@@ -814,8 +835,12 @@ void decode_sequence(DecodeState& s, typename D::value_type& v) {
             } else {
               --bit_index;
               if ((preamble >> bit_index) & 1) {
-                PathGuard g(*s.path, s.path->name<M>());
                 if (!field) field.emplace();
+                if constexpr (M::presence == Presence::Optional) {
+                  if (read_quietly<T>(s, *field)) [[likely]]
+                    return;
+                }
+                PathGuard g(*s.path, s.path->name<M>());
                 decode_part<T>(s, *field);
                 if constexpr (M::presence == Presence::Default) {
                   if (*field == M::default_value()) s.warn(Code::NonCanonical, "encodes its DEFAULT value explicitly");
@@ -926,6 +951,8 @@ void decode_choice(DecodeState& s, typename D::value_type& v) {
       PathGuard g(*s.path, s.path->name<A>());
       decode_inner<typename A::type>(s, in, alt);
     } else {
+      if (read_quietly<typename A::type>(s, alt)) [[likely]]
+        return;
       PathGuard g(*s.path, s.path->name<A>());
       decode_part<typename A::type>(s, alt);
     }
@@ -1061,8 +1088,11 @@ template <class D>
         continue;
       }
       for (std::size_t i = 0; i < len.n; ++i) {
+        auto& e = element(v, start + i);
+        if (read_quietly<typename D::element>(s, e)) [[likely]]
+          continue;
         PathGuard g(*s.path, start + i);
-        decode_part<typename D::element>(s, element(v, start + i));
+        decode_part<typename D::element>(s, e);
       }
       count += len.n;
       if (!len.more) break;
