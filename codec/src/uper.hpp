@@ -11,6 +11,7 @@
 #include <optional>
 #include <string>
 #include <tuple>
+#include <type_traits>
 #include <utility>
 #include <variant>
 #include <vector>
@@ -230,20 +231,30 @@ struct DecodeState {
   bool probe = false;
   bool failed = false;
 
-  void fail(Code code, std::string msg) {
+  // `msg`: the text, or a callable that makes it (not made in probe mode, which keeps none).
+  template <class Text>
+  void fail(Code code, Text&& msg) {
     if (probe) {
       stop();
       return;
     }
-    throw CodecFailure{Diagnostic{Severity::Error, code, path->str(), std::move(msg), base + pos}};
+    throw CodecFailure{Diagnostic{Severity::Error, code, path->str(), text_of(std::forward<Text>(msg)), base + pos}};
+  }
+  template <class Text>
+  static std::string text_of(Text&& msg) {
+    if constexpr (std::is_invocable_v<Text>)
+      return msg();
+    else
+      return std::string(std::forward<Text>(msg));
   }
   void stop() {
     failed = true;
     nbits = pos;
   }
-  void warn(Code code, std::string msg) const {
+  template <class Text>
+  void warn(Code code, Text&& msg) const {
     if (probe) return;
-    warnings->push_back(Diagnostic{Severity::Warning, code, path->str(), std::move(msg), base + pos});
+    warnings->push_back(Diagnostic{Severity::Warning, code, path->str(), text_of(std::forward<Text>(msg)), base + pos});
   }
   [[gnu::always_inline]] bool need(std::size_t n) {
     if (nbits - pos >= n) [[likely]]
@@ -314,12 +325,12 @@ inline Length read_length(DecodeState& s) {
   if (!s.bit()) return {static_cast<std::size_t>(s.bits(7)), false};
   if (!s.bit()) {
     auto n = static_cast<std::size_t>(s.bits(14));
-    if (n < 128) s.warn(Code::NonCanonical, "length " + std::to_string(n) + " in the two-octet form");
+    if (n < 128) s.warn(Code::NonCanonical, [&] { return "length " + std::to_string(n) + " in the two-octet form"; });
     return {n, false};
   }
   auto m = s.bits(6);
   if (m < 1 || m > 4) {
-    s.fail(Code::InvalidEncoding, "fragment length multiplier " + std::to_string(m) + " (1..4)");
+    s.fail(Code::InvalidEncoding, [&] { return "fragment length multiplier " + std::to_string(m) + " (1..4)"; });
     return {0, false};  // (probe mode)
   }
   return {static_cast<std::size_t>(m) * 16384, true};
@@ -330,13 +341,14 @@ inline std::size_t read_nsnnwn(DecodeState& s) {
   if (!s.bit()) return static_cast<std::size_t>(s.bits(6));
   Length len = read_length(s);
   if (len.more || len.n == 0 || len.n > 8) {
-    s.fail(Code::LimitExceeded, "normally small number of " + std::to_string(len.n) + " octets");
+    s.fail(Code::LimitExceeded, [&] { return "normally small number of " + std::to_string(len.n) + " octets"; });
     return 0;  // (probe mode)
   }
   std::uint64_t v = s.bits(static_cast<unsigned>(8 * len.n));
-  if (v < 64) s.warn(Code::NonCanonical, "small number " + std::to_string(v) + " not in the 6-bit form");
+  if (v < 64)
+    s.warn(Code::NonCanonical, [&] { return "small number " + std::to_string(v) + " not in the 6-bit form"; });
   if (v > (1u << 20)) {
-    s.fail(Code::LimitExceeded, "index " + std::to_string(v) + " too large");
+    s.fail(Code::LimitExceeded, [&] { return "index " + std::to_string(v) + " too large"; });
     return 0;  // (probe mode)
   }
   return static_cast<std::size_t>(v);
@@ -391,7 +403,9 @@ inline long long read_octets_integer(DecodeState& s, bool is_signed, long long l
   Length len = read_length(s);
   if (len.more) s.fail(Code::LimitExceeded, "integer longer than 16K octets");
   if (len.n == 0) s.fail(Code::InvalidEncoding, "integer encoded in zero octets");
-  if (len.n > 8) s.fail(Code::LimitExceeded, "integer of " + std::to_string(len.n) + " octets (at most 8 supported)");
+  if (len.n > 8)
+    s.fail(Code::LimitExceeded,
+           [&] { return "integer of " + std::to_string(len.n) + " octets (at most 8 supported)"; });
   if (s.failed) return lb;  // (probe mode)
   std::uint64_t raw = s.bits(static_cast<unsigned>(8 * len.n));
   if (len.n > 1) {
@@ -410,8 +424,9 @@ inline long long read_octets_integer(DecodeState& s, bool is_signed, long long l
 [[gnu::noinline]] inline Length read_size_extension(DecodeState& s, const Range& r) {
   Length len = read_length(s);
   if (!len.more && r.contains(static_cast<long long>(len.n)))
-    s.warn(Code::NonCanonical,
-           "size " + std::to_string(len.n) + " inside the root " + range_text(r) + " encoded as an extension");
+    s.warn(Code::NonCanonical, [&] {
+      return "size " + std::to_string(len.n) + " inside the root " + range_text(r) + " encoded as an extension";
+    });
   return len;
 }
 
@@ -630,7 +645,8 @@ void decode_inner(DecodeState& outer, DecodeState& in, typename D::value_type& v
   decode<D>(in, v);
   std::size_t rest = in.nbits - in.pos;
   if (rest >= 8)
-    in.fail(Code::TrailingData, std::to_string(rest / 8) + " octet(s) after the value inside its open type");
+    in.fail(Code::TrailingData,
+            [&] { return std::to_string(rest / 8) + " octet(s) after the value inside its open type"; });
   else if (rest > 0 && in.bits(static_cast<unsigned>(rest)) != 0)
     outer.warn(Code::NonCanonical, "non-zero padding bits at the end of an open type");
 }
@@ -682,11 +698,92 @@ OpenSpan decode_open(DecodeState& s, typename D::value_type& v, bool trace_eleme
   return span;
 }
 
+// ------------------------------------------------------------------ spare values
+// The values that decoding into a reused message takes out of it (an OPTIONAL member
+// absent now, the alternative a CHOICE held before, the elements beyond a list's new
+// count) are kept, up to 64 per type and thread (enough for the objects of a few
+// messages decoded in turn), and given back when a value of the type is needed again. So their storage (lists, octets) is not freed and allocated again
+// when members come and go between the messages of a stream. (decode<> overwrites every
+// part of a value it reads into, as it does in a reused message.)
+template <class T>
+class Spares {
+ public:
+  static constexpr bool kept = !std::is_trivially_destructible_v<T>;  // (others own no storage)
+  static void keep(T&& v) {
+    auto& p = pool();
+    if (p.size() < kKeep) p.push_back(std::move(v));
+  }
+  static T take() {
+    auto& p = pool();
+    if (p.empty()) return T{};
+    T v = std::move(p.back());
+    p.pop_back();
+    return v;
+  }
+
+ private:
+  static constexpr std::size_t kKeep = 64;
+  static std::vector<T>& pool() {
+    static thread_local std::vector<T> p;
+    return p;
+  }
+};
+// An OPTIONAL member read present / absent.
+template <class T>
+[[gnu::noinline]] void engage_spare(std::optional<T>& o) {
+  o.emplace(Spares<T>::take());
+}
+template <class T>
+[[gnu::noinline]] void disengage_spare(std::optional<T>& o) {
+  Spares<T>::keep(std::move(*o));
+  o.reset();
+}
+template <class T>
+[[gnu::always_inline]] inline T& engage(std::optional<T>& o) {
+  if (!o) {
+    if constexpr (Spares<T>::kept)
+      engage_spare(o);
+    else
+      o.emplace();
+  }
+  return *o;
+}
+template <class T>
+[[gnu::always_inline]] inline void disengage(std::optional<T>& o) {
+  if constexpr (Spares<T>::kept) {
+    if (o) disengage_spare(o);
+  } else {
+    o.reset();
+  }
+}
+// A list cut to its first n elements.
+template <class V>
+void cut(V& v, std::size_t n) {
+  using E = typename V::value_type;
+  if constexpr (Spares<E>::kept)
+    for (std::size_t i = n; i < v.size(); ++i) Spares<E>::keep(std::move(v[i]));
+  v.resize(n);
+}
+template <std::size_t I, class V>
+[[gnu::noinline]] auto& switch_alternative(V& v) {
+  if (!v.valueless_by_exception())
+    std::visit(
+        [](auto& held) {
+          using H = std::decay_t<decltype(held)>;
+          if constexpr (Spares<H>::kept) Spares<H>::keep(std::move(held));
+        },
+        v);
+  using A = std::variant_alternative_t<I, V>;
+  if constexpr (Spares<A>::kept)
+    return v.template emplace<I>(Spares<A>::take());
+  else
+    return v.template emplace<I>();
+}
 // v = the alternative I of a variant, reusing the one it holds if that is I.
 template <std::size_t I, class V>
 auto& alternative(V& v) {
   if (v.index() == I) return std::get<I>(v);
-  return v.template emplace<I>();
+  return switch_alternative<I>(v);
 }
 
 template <class D>
@@ -726,9 +823,18 @@ inline bool probe_cdd4(const CddTrace& t) {
 // Element i of a SEQUENCE OF being read (i <= v.size()): the one already there, whose
 // storage is reused (decode<> overwrites every part of a value), or a new one.
 template <class V>
-auto& element(V& v, std::size_t i) {
-  if (i < v.size()) return v[i];
-  return v.emplace_back();
+[[gnu::noinline]] auto& new_element(V& v) {
+  using E = typename V::value_type;
+  if constexpr (Spares<E>::kept)
+    return v.emplace_back(Spares<E>::take());
+  else
+    return v.emplace_back();
+}
+template <class V>
+[[gnu::always_inline]] inline auto& element(V& v, std::size_t i) {
+  if (i < v.size()) [[likely]]
+    return v[i];
+  return new_element(v);
 }
 
 // The elements of one SEQUENCE OF (fragment) when the state records its lists
@@ -818,9 +924,9 @@ void decode_sequence(DecodeState& s, typename D::value_type& v) {
   }
   preamble = s.bits(optional_count);
   unsigned bit_index = optional_count;
-  [&]<class... M>(schema::List<M...>) {
+  [&]<class... M>(schema::List<M...>) __attribute__((always_inline)) {
     (
-        [&] {
+        [&]() __attribute__((always_inline)) {
           if constexpr (!M::extension) {
             using T = typename M::type;
             auto& field = M::get(v);
@@ -835,7 +941,7 @@ void decode_sequence(DecodeState& s, typename D::value_type& v) {
             } else {
               --bit_index;
               if ((preamble >> bit_index) & 1) {
-                if (!field) field.emplace();
+                engage(field);
                 if constexpr (M::presence == Presence::Optional) {
                   if (read_quietly<T>(s, *field)) [[likely]]
                     return;
@@ -846,13 +952,14 @@ void decode_sequence(DecodeState& s, typename D::value_type& v) {
                   if (*field == M::default_value()) s.warn(Code::NonCanonical, "encodes its DEFAULT value explicitly");
                 }
               } else {
-                field.reset();
+                disengage(field);
               }
             }
           }
         }(),
         ...);
-  }(typename D::members{});
+  }
+  (typename D::members{});
   if constexpr (D::extensible) {
     // (a reused value may hold additions of the message read before)
     if (!v.unknown_extensions.empty()) v.unknown_extensions = {};
@@ -862,7 +969,7 @@ void decode_sequence(DecodeState& s, typename D::value_type& v) {
       [&]<class... M>(schema::List<M...>) {
         (
             [&] {
-              if constexpr (M::extension) M::get(v).reset();
+              if constexpr (M::extension) disengage(M::get(v));
             }(),
             ...);
       }(typename D::members{});
@@ -902,10 +1009,9 @@ void decode_extensions(DecodeState& s, typename D::value_type& v) {
             auto& field = M::get(v);
             if (idx < n && present(idx)) {
               PathGuard g(*s.path, s.path->name<M>());
-              if (!field) field.emplace();
-              decode_open<typename M::type>(s, *field);
+              decode_open<typename M::type>(s, engage(field));
             } else {
-              field.reset();
+              disengage(field);
             }
             ++idx;
           }
@@ -964,8 +1070,9 @@ long long read_integer(DecodeState& s) {
   if (r.extensible && s.bit()) {
     long long v = read_octets_integer(s, true, 0);
     if (r.contains(v))
-      s.warn(Code::NonCanonical,
-             "value " + std::to_string(v) + " inside the root " + range_text(r) + " encoded as an extension");
+      s.warn(Code::NonCanonical, [&] {
+        return "value " + std::to_string(v) + " inside the root " + range_text(r) + " encoded as an extension";
+      });
     return v;
   }
   if constexpr (r.constrained) {
@@ -1097,7 +1204,7 @@ template <class D>
       count += len.n;
       if (!len.more) break;
     }
-    if (v.size() > count) v.resize(count);
+    if (v.size() > count) cut(v, count);
   } else if constexpr (D::kind == Kind::Sequence) {
     decode_sequence<D>(s, v);
   } else if constexpr (D::kind == Kind::Choice) {

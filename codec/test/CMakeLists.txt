@@ -31,3 +31,9 @@ cpm_add_erlang_random_test(erlang_random_v2_without_extension_bit 2 cpm-random-c
 add_executable(cpm_confidence_tests confidence_test.cpp)
 target_link_libraries(cpm_confidence_tests PRIVATE cpm_codec Eigen3::Eigen GTest::gtest GTest::gtest_main rapidcheck rapidcheck_gtest)
 gtest_discover_tests(cpm_confidence_tests TEST_PREFIX "confidence." DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "RC_PARAMS=max_success=1000")
+
+# Heap allocations of the reusing decode on a varying stream (its own program: it replaces
+# the global operator new with a counting one).
+add_executable(cpm_alloc_tests alloc_test.cpp)
+target_link_libraries(cpm_alloc_tests PRIVATE cpm::testkit_oracle GTest::gtest GTest::gtest_main)
+gtest_discover_tests(cpm_alloc_tests TEST_PREFIX "alloc." DISCOVERY_TIMEOUT 60)
