@@ -203,7 +203,7 @@ Attempt decode_v2_dialects(const DecodeOptions& options, v2::CollectivePerceptio
   // reused: its lists keep their capacity.)
   static thread_local uper::CddTrace trace;
   trace.clear();
-  Attempt a3 = run(false, &trace, into);
+  Attempt a3 = run(false, &trace, into);  // (every path returns a3: no move on return)
   if (!a3.cdd_sensitive) {
     if (a3.complete && a3.breaks_cdd4_rules) a3.cdd = CddReading::Cdd3;  // e.g. one vertical opening angle
     return a3;
@@ -222,13 +222,15 @@ Attempt decode_v2_dialects(const DecodeOptions& options, v2::CollectivePerceptio
       a3.cdd = CddReading::Cdd3;
       return a3;
     }
-    a4.cdd = CddReading::Cdd4;
-    return a4;
+    a3 = std::move(a4);
+    a3.cdd = CddReading::Cdd4;
+    return a3;
   }
   if (!a3.complete) {
     into = std::move(other);
-    a4.cdd = CddReading::Cdd4;
-    return a4;
+    a3 = std::move(a4);
+    a3.cdd = CddReading::Cdd4;
+    return a3;
   }
   // A reading that needs non-canonical bits (non-zero padding, a non-minimal length:
   // what X.691 says an encoder shall not send) loses to one that does not.
@@ -241,8 +243,9 @@ Attempt decode_v2_dialects(const DecodeOptions& options, v2::CollectivePerceptio
       return a3;
     }
     into = std::move(other);
-    a4.cdd = CddReading::Cdd4;
-    return a4;
+    a3 = std::move(a4);
+    a3.cdd = CddReading::Cdd4;
+    return a3;
   }
   auto diff = detail::first_difference_v2(into, other);
   if (!diff) return a3;  // the same values in both: Either
@@ -287,13 +290,12 @@ DecodeStatus decode(std::span<const std::uint8_t> bytes, Message& into, const De
     r.error->bit_offset = 0;
     return r;
   }
-  // (one Attempt, made where it is returned: no default one moved over)
-  Attempt a = [&] {
-    if (version == 1) {
-      auto& m = into.index() == 0 ? std::get<0>(into) : into.emplace<0>();
-      return decode_pdu(
-          bytes, options, false, false, [](auto& s, v1::CPM& m) { detail::decode_v1(s, m); }, m);
-    }
+  auto v1_reading = [&] {
+    auto& m = into.index() == 0 ? std::get<0>(into) : into.emplace<0>();
+    return decode_pdu(
+        bytes, options, false, false, [](auto& s, v1::CPM& m) { detail::decode_v1(s, m); }, m);
+  };
+  auto v2_reading = [&] {
     auto& m = into.index() == 1 ? std::get<1>(into) : into.emplace<1>();
     auto run = [&](CpmContainersLength f) {
       return decode_v2_dialects(
@@ -303,23 +305,25 @@ DecodeStatus decode(std::span<const std::uint8_t> bytes, Message& into, const De
                 [](auto& s, v2::CollectivePerceptionMessage& m) { detail::decode_v2(s, m); }, target, false, trace);
           });
     };
-    if (options.cpm_containers_length) {
-      Attempt one = run(*options.cpm_containers_length);
-      if (one.complete) r.cpm_containers_length = options.cpm_containers_length;
-      return one;
-    }
-    Attempt first = run(CpmContainersLength::WithoutExtensionBit);
+    // (every path returns `first`: no move on return)
+    const auto form = options.cpm_containers_length.value_or(CpmContainersLength::WithoutExtensionBit);
+    Attempt first = run(form);
     if (first.complete) {
-      r.cpm_containers_length = CpmContainersLength::WithoutExtensionBit;
+      r.cpm_containers_length = form;
       return first;
     }
+    if (options.cpm_containers_length) return first;
     Attempt second = run(CpmContainersLength::WithExtensionBit);
     if (second.complete) {
       r.cpm_containers_length = CpmContainersLength::WithExtensionBit;
-      return second;
+      first = std::move(second);
+    } else if (got_further(second, first)) {
+      first = std::move(second);  // report the reading that got further
     }
-    return got_further(second, first) ? second : first;  // report the reading that got further
-  }();
+    return first;
+  };
+  // (one Attempt, made where it is returned: no default one moved over)
+  Attempt a = version == 1 ? v1_reading() : v2_reading();
   if (!a.complete) {
     r.error = std::move(a.error);
     r.cpm_containers_length.reset();

@@ -53,10 +53,10 @@ struct Sink {
   static std::string join(const uper::Path& p, const std::string& field) { return path_join(p.str(), field); }
 };
 
-// unique_ids compares up to 16 ids pairwise (those whose low bits repeat). Of more, ids below 65536 (every id these
-// rules check: object ids are 16-bit, sensor and container ids 8-bit) are marked in a
-// bitset, cleared afterwards bit by bit; a repeat (rare) then looks for the first element
-// with its id. Other ids are compared pairwise.
+// unique_ids compares up to 16 ids pairwise (those whose low bits repeat). Of more, ids
+// below 65536 (every id these rules check: object ids are 16-bit, sensor and container
+// ids 8-bit) are marked in a bitset, cleared afterwards bit by bit; a repeat (rare) then
+// looks for the first element with its id. Other ids are compared pairwise.
 class IdSet {
  public:
   static constexpr std::int64_t kIds = 65536;

@@ -320,9 +320,15 @@ struct Length {
   bool more;  // a fragment of 16K multiples: another length follows
 };
 
-// X.691 11.9: unconstrained length determinant (unaligned).
-inline Length read_length(DecodeState& s) {
-  if (!s.bit()) return {static_cast<std::size_t>(s.bits(7)), false};
+// X.691 11.9: unconstrained length determinant (unaligned). Up to 127 (one octet) inline.
+inline Length read_length_long(DecodeState& s);
+[[gnu::always_inline]] inline Length read_length(DecodeState& s) {
+  if (!s.bit()) [[likely]]
+    return {static_cast<std::size_t>(s.bits(7)), false};
+  return read_length_long(s);
+}
+// (after its first bit, 1: two octets or a fragment)
+[[gnu::noinline]] inline Length read_length_long(DecodeState& s) {
   if (!s.bit()) {
     auto n = static_cast<std::size_t>(s.bits(14));
     if (n < 128) s.warn(Code::NonCanonical, [&] { return "length " + std::to_string(n) + " in the two-octet form"; });
@@ -594,7 +600,7 @@ template <class T>
   return true;
 }
 // Reads a flat SEQUENCE (flat_width) with one 64-bit load when its bits lie in the
-// input and every member is inside its constraint; false (nothing read) otherwise, and
+// input and every member is inside its constraint; false otherwise (the position kept), and
 // the caller reads it member by member, which makes the diagnostic.
 template <class D>
 [[gnu::always_inline]] inline bool read_flat(DecodeState& s, typename D::value_type& v) {
@@ -652,9 +658,10 @@ void decode_inner(DecodeState& outer, DecodeState& in, typename D::value_type& v
 }
 
 // Reads an open type's length (a length, then the complete encoding of a value) and
-// checks that its octets are there: `in` then reads its contents in place, without a
-// copy (or from `owned`, a copy of a fragmented one: 64K octets or more are not
-// contiguous), and `s` is past them. False when it failed (probe mode).
+// checks that its octets are there: `in`, a copy of `s` made before the call, then reads
+// its contents in place, without a copy of them (or from `owned`, a copy of a fragmented
+// one: 64K octets or more are not contiguous), and `s` is past them. False when it
+// failed (probe mode).
 inline bool open_contents(DecodeState& s, DecodeState& in, Bytes& owned) {
   const std::size_t at = s.pos;
   Length len = read_length(s);
@@ -662,7 +669,6 @@ inline bool open_contents(DecodeState& s, DecodeState& in, Bytes& owned) {
     s.pos = at;
     owned = read_open(s);
     if (s.failed) return false;
-    in = s;
     in.input(owned.data(), owned.size());
     in.base = s.base + s.pos - owned.size() * 8;
     return true;
@@ -672,8 +678,7 @@ inline bool open_contents(DecodeState& s, DecodeState& in, Bytes& owned) {
     s.fail(Code::InvalidEncoding, "open type of zero octets (at least one is required)");
     return false;
   }
-  in = s;
-  in.origin = in.pos;
+  in.pos = in.origin = s.pos;
   in.nbits = in.pos + len.n * 8;
   s.pos = in.nbits;
   return true;
@@ -688,7 +693,7 @@ struct OpenSpan {
 template <class D>
 OpenSpan decode_open(DecodeState& s, typename D::value_type& v, bool trace_elements = false) {
   OpenSpan span;
-  DecodeState in;
+  DecodeState in = s;
   if (!open_contents(s, in, span.owned)) return span;
   in.trace_opens = false;
   in.trace_elements = trace_elements;
@@ -702,9 +707,10 @@ OpenSpan decode_open(DecodeState& s, typename D::value_type& v, bool trace_eleme
 // The values that decoding into a reused message takes out of it (an OPTIONAL member
 // absent now, the alternative a CHOICE held before, the elements beyond a list's new
 // count) are kept, up to 64 per type and thread (enough for the objects of a few
-// messages decoded in turn), and given back when a value of the type is needed again. So their storage (lists, octets) is not freed and allocated again
-// when members come and go between the messages of a stream. (decode<> overwrites every
-// part of a value it reads into, as it does in a reused message.)
+// messages decoded in turn), and given back when a value of the type is needed again.
+// So their storage (lists, octets) is not freed and allocated again when members come
+// and go between the messages of a stream. (decode<> overwrites every part of a value it
+// reads into, as it does in a reused message.)
 template <class T>
 class Spares {
  public:
@@ -889,8 +895,8 @@ void decode_open_member(DecodeState& s, typename D::value_type& v, std::int64_t 
     std::size_t first = t.lists.size(), first_end = t.ends.size();
     OpenSpan span = decode_open<typename A::type>(s, alternative<I()>(v), true);
     if (t.sensitive_reads == reads) {
-      t.lists.resize(first);
-      t.ends.resize(first_end);
+      t.lists.erase(t.lists.begin() + static_cast<std::ptrdiff_t>(first), t.lists.end());  // (inline, unlike resize)
+      t.ends.erase(t.ends.begin() + static_cast<std::ptrdiff_t>(first_end), t.ends.end());
     } else {
       t.reads_in_opens += t.sensitive_reads - reads;
       const bool owned = !span.owned.empty();
@@ -1049,7 +1055,7 @@ void decode_choice(DecodeState& s, typename D::value_type& v) {
     auto& alt = alternative<I()>(v);
     if (ext) {
       // (the open type's own faults are the CHOICE's; those of its contents, the alternative's)
-      DecodeState in;
+      DecodeState in = s;
       Bytes owned;
       if (!open_contents(s, in, owned)) return;
       in.trace_opens = false;

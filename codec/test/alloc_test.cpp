@@ -16,8 +16,9 @@ using namespace cpm;
 
 namespace {
 
-// Message k of the stream of `version`: 3 to 8 objects; in v2 the sensor information
-// container every fifth message, and velocity and sensor ids on some objects only; in v1 the sensor information container every fifth message.
+// Message k of the stream of `version`: 3 to 8 objects and the sensor information
+// container every fifth message; a classification (v1), or a velocity and sensor ids (v2),
+// on some objects only.
 Message stream_message(int version, int k) {
   const std::size_t n = 3 + static_cast<std::size_t>(k * 7 % 6);
   if (version == 1) {
