@@ -115,5 +115,5 @@ if diff -r "$work/old" "$work/new" >"$work/diff.txt"; then
   exit 0
 fi
 echo "compare-outputs: DIFFERENT ($work/diff.txt):"
-grep -E '^(diff|Only in|Binary files)' "$work/diff.txt" | head -20
+grep -m20 -E '^(diff|Only in|Binary files)' "$work/diff.txt" || true
 exit 1

@@ -24,7 +24,7 @@ for t in decode decode_v1 decode_v2 jer capture physical roundtrip differential;
         "${dirs[@]}" >"$fuzz/bounds-$t.log" 2>&1; then
       echo "  libFuzzer -runs=0 -malloc_limit_mb=1: no allocation above 1 MiB, peak RSS $(sed -n 's/.*rss: \([0-9]*Mb\).*/\1/p' "$fuzz/bounds-$t.log" | tail -1) (ASan)"
     else
-      echo "  libFuzzer -malloc_limit_mb=1: FAILED, see $fuzz/bounds-$t.log"; grep -E "ERROR|malloc" "$fuzz/bounds-$t.log" | head -3
+      echo "  libFuzzer -malloc_limit_mb=1: FAILED, see $fuzz/bounds-$t.log"; grep -m3 -E "ERROR|malloc" "$fuzz/bounds-$t.log" || true
     fi
   fi
 done

@@ -64,6 +64,6 @@ for t in "${targets[@]}"; do
   rss=$(sed -n 's/^stat::peak_rss_mb: *//p' "$log" | tail -1)
   if [ "$rc" = 0 ]; then result=ok; else result="FAILED (exit $rc, see $log)"; status=1; fi
   printf '%-12s %12s %10s %8s %s\n' "$t" "${execs:-?}" "${rate:-?}" "${rss:-?}" "$result"
-  if [ "$rc" != 0 ]; then grep -E "ERROR|fuzz finding|SUMMARY|Test unit written" "$log" | head -8; fi
+  if [ "$rc" != 0 ]; then grep -m8 -E "ERROR|fuzz finding|SUMMARY|Test unit written" "$log" || true; fi
 done
 exit $status

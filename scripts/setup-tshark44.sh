@@ -37,10 +37,13 @@ suite=trixie
 mirror=${CPM_DEBIAN_MIRROR:-http://deb.debian.org/debian}
 keyring=/usr/share/keyrings/debian-archive-keyring.gpg
 
-is_44() { [ -x "$1" ] && "$1" -v 2>/dev/null | head -n1 | grep -q '^TShark (Wireshark) 4\.4\.'; }
+# The version's first line, read whole: `tshark -v | head -n1` fails under pipefail when tshark
+# writes after head has left (SIGPIPE).
+first_line() { local v; v=$("$1" -v 2>/dev/null) || true; printf '%s\n' "${v%%$'\n'*}"; }
+is_44() { [ -x "$1" ] && [[ $(first_line "$1") == "TShark (Wireshark) 4.4."* ]]; }
 
 if is_44 "$dir/tshark"; then
-  log "already set up, nothing to do: $dir/tshark ($("$dir/tshark" -v 2>/dev/null | head -n1))"
+  log "already set up, nothing to do: $dir/tshark ($(first_line "$dir/tshark"))"
   exit 0
 fi
 
@@ -273,4 +276,4 @@ chmod 755 "$dir/tshark"
 
 is_44 "$dir/tshark" || { "$dir/tshark" -v >&2 || true; die "$dir/tshark does not run as tshark 4.4"; }
 log "done in $((SECONDS - start)) s: $dir/tshark"
-"$dir/tshark" -v 2>/dev/null | head -n1
+first_line "$dir/tshark"

@@ -27,7 +27,9 @@ consumer=$work/consumer/cpm-consumer
 
 for v in 1 2; do
   out=$("$consumer" "$here/examples/rsu_lidar_v${v}_8_objects.uper")
-  echo "$out" | head -2
+  # Not `echo "$out" | head -2`: bash writes each line on its own, and under pipefail a line written
+  # after head has left fails the script (SIGPIPE, no message): CI saw it once.
+  head -2 <<< "$out"
   [[ $(head -1 <<< "$out") == "CPM v$v from station 100042: 8 perceived objects" ]] || fail "v$v: $out"
   [[ $(grep -c '^  object .* at x .* m, y .* m' <<< "$out") == 8 ]] || fail "v$v: not 8 placed objects"
 done
