@@ -320,14 +320,8 @@ struct Length {
   bool more;  // a fragment of 16K multiples: another length follows
 };
 
-// X.691 11.9: unconstrained length determinant (unaligned). Up to 127 (one octet) inline.
-inline Length read_length_long(DecodeState& s);
-[[gnu::always_inline]] inline Length read_length(DecodeState& s) {
-  if (!s.bit()) [[likely]]
-    return {static_cast<std::size_t>(s.bits(7)), false};
-  return read_length_long(s);
-}
-// (after its first bit, 1: two octets or a fragment)
+// X.691 11.9: unconstrained length determinant (unaligned). Up to 127 (one octet) inline
+// (read_length); the longer forms, after the first bit (1), out of line.
 [[gnu::noinline]] inline Length read_length_long(DecodeState& s) {
   if (!s.bit()) {
     auto n = static_cast<std::size_t>(s.bits(14));
@@ -340,6 +334,11 @@ inline Length read_length_long(DecodeState& s);
     return {0, false};  // (probe mode)
   }
   return {static_cast<std::size_t>(m) * 16384, true};
+}
+[[gnu::always_inline]] inline Length read_length(DecodeState& s) {
+  if (!s.bit()) [[likely]]
+    return {static_cast<std::size_t>(s.bits(7)), false};
+  return read_length_long(s);
 }
 
 // X.691 11.6: normally small non-negative whole number.
@@ -529,24 +528,35 @@ struct DecodeRules {
   static constexpr bool active = false;
 };
 
-// A flat SEQUENCE: no preamble, no extension, only required leaf members (constrained
-// integers, enumerations without extension, booleans) that no rule looks at and that
-// both dialects read alike, in at most 57 bits. It is read with one load (read_flat);
-// the width, or 0 for any other type.
+// The width of a leaf: a constrained integer or an enumeration without extension, a
+// boolean, NULL; -1 for any other type.
 template <class T>
-constexpr unsigned flat_leaf_width() {
-  if constexpr (schema::HasCdd4<T> || DecodeRules<T>::active) {
-    return 0;
-  } else if constexpr (T::kind == Kind::Integer) {
-    return T::value.constrained && !T::value.extensible ? bits_for_range(span_of(T::value)) + 100 : 0;
+constexpr int leaf_width() {
+  if constexpr (T::kind == Kind::Integer) {
+    return T::value.constrained && !T::value.extensible ? static_cast<int>(bits_for_range(span_of(T::value))) : -1;
   } else if constexpr (T::kind == Kind::Enumerated) {
-    return T::extensible ? 0 : bits_for_range(T::root.size() - 1) + 100;
+    return T::extensible ? -1 : static_cast<int>(bits_for_range(T::root.size() - 1));
   } else if constexpr (T::kind == Kind::Boolean) {
-    return 101;
-  } else {
+    return 1;
+  } else if constexpr (T::kind == Kind::Null) {
     return 0;
+  } else {
+    return -1;
   }
 }
+// A flat leaf: a leaf with a value (not NULL) that no rule looks at and that both dialects
+// read alike; its width, else -1.
+template <class T>
+constexpr int flat_leaf_width() {
+  if constexpr (schema::HasCdd4<T> || DecodeRules<T>::active || T::kind == Kind::Null) {
+    return -1;
+  } else {
+    return leaf_width<T>();
+  }
+}
+// A flat SEQUENCE: no preamble, no extension, at least two members, only required flat
+// leaves, in at most 57 bits. It is read with one load (read_flat); the width, or 0 for
+// any other type.
 template <class D>
 constexpr unsigned flat_width() {
   if constexpr (D::kind != Kind::Sequence) {
@@ -555,13 +565,11 @@ constexpr unsigned flat_width() {
     return 0;
   } else {
     return []<class... M>(schema::List<M...>) {
-      // (a leaf's width + 100, so that a leaf of 0 bits counts)
-      const unsigned w[] = {
-          (M::presence == Presence::Required && !M::extension ? flat_leaf_width<typename M::type>() : 0u)...};
       unsigned sum = 0;
-      for (unsigned x : w) {
-        if (x == 0) return 0u;
-        sum += x - 100;
+      for (int w :
+           {(M::presence == Presence::Required && !M::extension ? flat_leaf_width<typename M::type>() : -1)...}) {
+        if (w < 0) return 0u;
+        sum += static_cast<unsigned>(w);
       }
       return sum <= 57 && sizeof...(M) > 1 ? sum : 0u;
     }(typename D::members{});
@@ -571,7 +579,7 @@ constexpr unsigned flat_width() {
 // outside its constraint (the value is then overwritten by the reading that follows).
 template <class T>
 [[gnu::always_inline]] inline bool take_leaf(std::uint64_t& w, typename T::value_type& field) {
-  constexpr unsigned n = flat_leaf_width<T>() - 100;
+  constexpr unsigned n = static_cast<unsigned>(flat_leaf_width<T>());
   std::uint64_t x = 0;
   if constexpr (n > 0) {
     x = w >> (64 - n);
@@ -617,8 +625,8 @@ template <class D>
 // false (nothing read) for the caller to read it the full way.
 template <class T>
 [[gnu::always_inline]] inline bool read_quietly(DecodeState& s, typename T::value_type& v) {
-  if constexpr (flat_leaf_width<T>() > 0 && flat_leaf_width<T>() <= 157) {
-    constexpr unsigned width = flat_leaf_width<T>() - 100;
+  if constexpr (flat_leaf_width<T>() >= 0 && flat_leaf_width<T>() <= 57) {
+    constexpr unsigned width = static_cast<unsigned>(flat_leaf_width<T>());
     std::uint64_t w;
     if (!load_word(s, width, w) || !take_leaf<T>(w, v)) return false;
     s.pos += width;
@@ -1251,17 +1259,13 @@ constexpr int fixed_bits() {
   if constexpr (schema::HasCdd4<D>) {
     return -1;
   } else if constexpr (D::kind == Kind::Integer) {
-    constexpr Range r = D::value;
-    if (r.extensible || !r.constrained || (span_of(r) & (span_of(r) + 1)) != 0) return -1;
-    return static_cast<int>(bits_for_range(span_of(r)));
+    constexpr auto span = span_of(D::value);
+    return (span & (span + 1)) == 0 ? leaf_width<D>() : -1;
   } else if constexpr (D::kind == Kind::Enumerated) {
     constexpr std::size_t n = D::root.size();
-    if (D::extensible || (n & (n - 1)) != 0) return -1;
-    return static_cast<int>(bits_for_range(n - 1));
-  } else if constexpr (D::kind == Kind::Boolean) {
-    return 1;
-  } else if constexpr (D::kind == Kind::Null) {
-    return 0;
+    return (n & (n - 1)) == 0 ? leaf_width<D>() : -1;
+  } else if constexpr (D::kind == Kind::Boolean || D::kind == Kind::Null) {
+    return leaf_width<D>();
   } else if constexpr (D::kind == Kind::Sequence) {
     if (D::extensible) return -1;
     return []<class... M>(schema::List<M...>) {
