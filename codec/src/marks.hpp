@@ -30,8 +30,7 @@ class Marks {
   // On entering the member at `path`. Members come in the order they were read.
   At enter() {
     if (!stop_ || passed_) return stop_ ? At::Skip : At::Print;
-    const std::string p = path.str();
-    if (p == *stop_) {
+    if (path.spells(*stop_)) {
       passed_ = true;
       return At::Stop;
     }
@@ -42,6 +41,7 @@ class Marks {
 
   // The violations of the member at `path`; each is returned once.
   std::vector<const Diagnostic*> take_here() {
+    if (by_path_.empty()) return {};  // (no path to make)
     auto it = by_path_.find(path.str());
     if (it == by_path_.end()) return {};
     auto v = std::move(it->second);

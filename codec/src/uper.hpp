@@ -6,10 +6,12 @@
 #pragma once
 #include <algorithm>
 #include <bit>
+#include <charconv>
 #include <cstdint>
 #include <cstring>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <tuple>
 #include <type_traits>
 #include <utility>
@@ -59,12 +61,45 @@ class Path {
   }
   void pop() { --n_; }
   std::size_t depth() const { return n_; }
+  // (as path_member / path_element spell it, appended to one string: the lenient writers ask
+  // for the path of every member they print)
   std::string str() const {
     std::string s;
-    for (std::size_t i = 0; i < std::min(n_, kDepth); ++i)
-      s = segs_[i].name ? path_member(s, segs_[i].name) : path_element(s, segs_[i].index);
-    if (n_ > kDepth) s = path_member(s, "...");
+    s.reserve(64);
+    for (std::size_t i = 0; i < std::min(n_, kDepth); ++i) {
+      if (segs_[i].name) {
+        if (!s.empty()) s += '.';
+        s += segs_[i].name;
+      } else {
+        char digits[24];
+        const auto end = std::to_chars(digits, digits + sizeof digits, segs_[i].index).ptr;
+        s += '[';
+        s.append(digits, end);
+        s += ']';
+      }
+    }
+    if (n_ > kDepth) s += s.empty() ? "..." : "....";
     return s;
+  }
+  /// Whether str() would be `p`, without making it.
+  bool spells(std::string_view p) const {
+    std::size_t at = 0;
+    auto eat = [&](std::string_view t) {
+      if (p.substr(at, t.size()) != t) return false;
+      at += t.size();
+      return true;
+    };
+    for (std::size_t i = 0; i < std::min(n_, kDepth); ++i) {
+      if (segs_[i].name) {
+        if ((at != 0 && !eat(".")) || !eat(segs_[i].name)) return false;
+      } else {
+        char digits[24];
+        const auto end = std::to_chars(digits, digits + sizeof digits, segs_[i].index).ptr;
+        if (!eat("[") || !eat({digits, static_cast<std::size_t>(end - digits)}) || !eat("]")) return false;
+      }
+    }
+    if (n_ > kDepth && !eat(at != 0 ? "...." : "...")) return false;
+    return at == p.size();
   }
 
  private:

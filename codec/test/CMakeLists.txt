@@ -1,5 +1,5 @@
 add_executable(cpm_codec_tests golden_test.cpp container_test.cpp property_test.cpp view_test.cpp jer_test.cpp
-               dialect_test.cpp lenient_test.cpp skim_test.cpp rules_test.cpp)
+               dialect_test.cpp lenient_test.cpp skim_test.cpp rules_test.cpp path_test.cpp)
 target_link_libraries(cpm_codec_tests PRIVATE cpm::testkit_oracle GTest::gtest GTest::gtest_main rapidcheck rapidcheck_gtest)
 include(GoogleTest)
 # RapidCheck runs 100 cases by default; CI runs more.
