@@ -50,6 +50,9 @@ CaptureOpenResult CaptureReader::open(const std::string& path) {
     return result;
   }
   if (is_stdin) return open_stream(file, name, false);
+  // libpcap reads a record with two freads: with stdio's 4 KiB buffer, a read(2) per 4 KiB
+  // of capture. (Only on a stream nothing has read from yet, so not on stdin.)
+  std::setvbuf(file, nullptr, _IOFBF, std::size_t{1} << 18);
   return open_stream(file, name, true);
 }
 
