@@ -238,14 +238,14 @@ struct Judge::Impl {
   // it with one comparison instead of the map's walk (whose branches the stations' interleaving
   // defeats). The map's nodes stay where they are, and no station is erased.
   struct StationSlot {
-    std::uint64_t key = ~std::uint64_t{0};  // (no station's: a key's low octet is the version, never 0xff)
-    Station* station = nullptr;
+    std::uint64_t key = 0;
+    Station* station = nullptr;  // (none: an empty slot)
   };
   std::array<StationSlot, 64> station_slots{};
   Station& station(std::uint32_t id, int version) {
-    const std::uint64_t key = std::uint64_t{id} << 8 | static_cast<std::uint8_t>(version);
+    const std::uint64_t key = std::uint64_t{id} << 32 | static_cast<std::uint32_t>(version);
     StationSlot& slot = station_slots[(key * 0x9e3779b97f4a7c15ull) >> 58];
-    if (slot.key == key) return *slot.station;
+    if (slot.station && slot.key == key) return *slot.station;
     auto [it, fresh] = stations.try_emplace({id, version});
     if (fresh) {
       it->second.id = id;

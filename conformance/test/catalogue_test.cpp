@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <map>
 #include <regex>
 #include <set>
 #include <sstream>
@@ -89,4 +90,43 @@ TEST(Catalogue, Patterns) {
   EXPECT_FALSE(cc::matches("CPM2-TIM-*", "CPM1-TIM-001"));
   EXPECT_FALSE(cc::matches("CPM2-TIM-00?", "CPM2-TIM-0010"));
   EXPECT_TRUE(cc::matches("CPM1-FMT-001", "CPM1-FMT-001"));
+}
+
+// Many stations of both versions (the judge's stations are (id, version) pairs), interleaved
+// frame by frame, more than its 64-slot station cache holds (so slots are shared and
+// replaced): each station keeps its own messages.
+TEST(Judge, KeepsInterleavedStationsApart) {
+  cc::Judge judge;
+  constexpr std::uint32_t kStations = 200;
+  std::vector<cpm::Bytes> frames;
+  std::map<std::pair<std::uint32_t, int>, std::uint64_t> sent;
+  for (int round = 0; round < 3; ++round)
+    for (std::uint32_t s = 0; s < kStations; ++s) {
+      const std::uint32_t id = 1000 + s / 2 * 7;  // each id sends v1 and v2 (two stations)
+      const int version = 1 + static_cast<int>(s % 2);
+      if (round > static_cast<int>(s % 3)) continue;  // 1, 2 or 3 messages
+      cpm::Message m = cpm::testkit::bench::make_message(version, 1);
+      if (version == 1)
+        std::get<cpm::v1::CPM>(m).header.stationID = id;
+      else
+        std::get<cpm::v2::CollectivePerceptionMessage>(m).header.stationId = id;
+      frames.push_back(cpm::testkit::bench::encode_checked(m));
+      ++sent[{id, version}];
+    }
+  for (std::size_t i = 0; i < frames.size(); ++i) {
+    cpm::capture::Frame f;
+    f.number = i + 1;
+    f.time = {1'700'000'000 + static_cast<std::int64_t>(i / 1000), static_cast<std::uint32_t>(i % 1000) * 1'000'000u};
+    f.linktype = cpm::capture::linktype::user0;
+    f.caplen = f.len = static_cast<std::uint32_t>(frames[i].size());
+    f.bytes = frames[i];
+    judge.add(f);
+  }
+  cc::Report r = judge.finish();
+  ASSERT_EQ(r.stations.size(), sent.size());
+  for (auto& st : r.stations) {
+    auto it = sent.find({st.station, st.version});
+    ASSERT_NE(it, sent.end()) << st.station << " v" << st.version;
+    EXPECT_EQ(st.messages, it->second) << st.station << " v" << st.version;
+  }
 }
