@@ -38,6 +38,22 @@ TEST(Catalogue, IdsAreUniqueWellFormedAndComplete) {
           << g << " v" << v;
 }
 
+namespace {
+// Judges bare CPMs (link type user0), `per_second` of them evenly spread over each second.
+void judge_bare(cc::Judge& judge, const std::vector<cpm::Bytes>& frames, std::uint32_t per_second) {
+  for (std::size_t i = 0; i < frames.size(); ++i) {
+    cpm::capture::Frame f;
+    f.number = i + 1;
+    f.time = {1'700'000'000 + static_cast<std::int64_t>(i / per_second),
+              static_cast<std::uint32_t>(i % per_second) * (1'000'000'000u / per_second)};
+    f.linktype = cpm::capture::linktype::user0;
+    f.caplen = f.len = static_cast<std::uint32_t>(frames[i].size());
+    f.bytes = frames[i];
+    judge.add(f);
+  }
+}
+}  // namespace
+
 // The judge keys its observations by catalogue key: an entry it has no tally for would be
 // missing from every report. One station per version, a few bare CPMs 100 ms apart.
 TEST(Catalogue, EveryEntryIsJudged) {
@@ -46,15 +62,7 @@ TEST(Catalogue, EveryEntryIsJudged) {
     std::vector<cpm::Bytes> frames;
     for (int i = 0; i < 3; ++i)
       frames.push_back(cpm::testkit::bench::encode_checked(cpm::testkit::bench::make_message(version, 2)));
-    for (std::size_t i = 0; i < frames.size(); ++i) {
-      cpm::capture::Frame f;
-      f.number = i + 1;
-      f.time = {1'700'000'000 + static_cast<std::int64_t>(i / 10), static_cast<std::uint32_t>(i % 10) * 100'000'000u};
-      f.linktype = cpm::capture::linktype::user0;
-      f.caplen = f.len = static_cast<std::uint32_t>(frames[i].size());
-      f.bytes = frames[i];
-      judge.add(f);
-    }
+    judge_bare(judge, frames, 10);
     cc::Report r = judge.finish();
     ASSERT_EQ(r.stations.size(), 1u) << "v" << version;
     std::set<std::string> judged;
@@ -113,15 +121,7 @@ TEST(Judge, KeepsInterleavedStationsApart) {
       frames.push_back(cpm::testkit::bench::encode_checked(m));
       ++sent[{id, version}];
     }
-  for (std::size_t i = 0; i < frames.size(); ++i) {
-    cpm::capture::Frame f;
-    f.number = i + 1;
-    f.time = {1'700'000'000 + static_cast<std::int64_t>(i / 1000), static_cast<std::uint32_t>(i % 1000) * 1'000'000u};
-    f.linktype = cpm::capture::linktype::user0;
-    f.caplen = f.len = static_cast<std::uint32_t>(frames[i].size());
-    f.bytes = frames[i];
-    judge.add(f);
-  }
+  judge_bare(judge, frames, 1000);
   cc::Report r = judge.finish();
   ASSERT_EQ(r.stations.size(), sent.size());
   for (auto& st : r.stations) {
