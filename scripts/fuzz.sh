@@ -11,6 +11,7 @@
 # building them (scripts/test.sh: the $OUT of .clusterfuzzlite/build.sh, built with
 # the same flags); BUILD then only holds the working corpora, logs and artifacts.
 # CPM_FUZZ_JOBS: parallel build jobs (default: nproc).
+# CPM_FUZZ_PARALLEL: targets run at once, each a process on its own core (default: nproc).
 # fuzz/fuzz_<target>.options ([libfuzzer] key = value, as ClusterFuzzLite reads them
 # from $OUT) are passed as -key=value.
 set -euo pipefail
@@ -32,24 +33,23 @@ if [ -z "$bin" ]; then
   bin=$build/fuzz
 fi
 mkdir -p "$build/fuzz-artifacts"
-printf '%-12s %12s %10s %8s %s\n' target executions exec/s "rss MiB" result
-status=0
-for t in "${targets[@]}"; do
-  work=$build/fuzz-corpus/$t
+# Targets run side by side, CPM_FUZZ_PARALLEL at a time (default: nproc): each is one process
+# on one core for its SECONDS, as alone; the table below comes out in the targets' order.
+parallel=${CPM_FUZZ_PARALLEL:-$(nproc)}
+run_target() {  # target: runs it, writes its table line (and its findings) to its .result file
+  local t=$1 work=$build/fuzz-corpus/$1 log=$build/fuzz-$1.log rc line
+  local dict=() opts=()
   mkdir -p "$work"
-  dict=()
   case $t in
     jer) dict=(-dict="$root/fuzz/dict/jer.dict") ;;
   esac
   [ ${#dict[@]} -gt 0 ] && [ ! -f "${dict[0]#-dict=}" ] && dict=()
-  opts=()
   if [ -f "$root/fuzz/fuzz_$t.options" ]; then
     while IFS= read -r line; do
       [[ $line =~ ^[[:space:]]*([a-z_]+)[[:space:]]*=[[:space:]]*([^[:space:]#]+) ]] &&
         opts+=("-${BASH_REMATCH[1]}=${BASH_REMATCH[2]}")
     done < <(sed -n '/^\[libfuzzer\]/,/^\[/p' "$root/fuzz/fuzz_$t.options")
   fi
-  log=$build/fuzz-$t.log
   set +e
   # Leaks are findings too (detect_leaks); -timeout: one input may take at most 5 s,
   # -rss_limit_mb / -malloc_limit_mb: the memory bounds of docs/fuzzing.md.
@@ -59,11 +59,38 @@ for t in "${targets[@]}"; do
     "${opts[@]}" "$work" "$root/fuzz/corpus/$t" >"$log" 2>&1
   rc=$?
   set -e
+  local execs rate rss result
   execs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -1)
   rate=$(sed -n 's/^stat::average_exec_per_sec: *//p' "$log" | tail -1)
   rss=$(sed -n 's/^stat::peak_rss_mb: *//p' "$log" | tail -1)
-  if [ "$rc" = 0 ]; then result=ok; else result="FAILED (exit $rc, see $log)"; status=1; fi
-  printf '%-12s %12s %10s %8s %s\n' "$t" "${execs:-?}" "${rate:-?}" "${rss:-?}" "$result"
-  if [ "$rc" != 0 ]; then grep -m8 -E "ERROR|fuzz finding|SUMMARY|Test unit written" "$log" || true; fi
+  if [ "$rc" = 0 ]; then result=ok; else result="FAILED (exit $rc, see $log)"; fi
+  {
+    printf '%-12s %12s %10s %8s %s\n' "$t" "${execs:-?}" "${rate:-?}" "${rss:-?}" "$result"
+    if [ "$rc" != 0 ]; then grep -m8 -E "ERROR|fuzz finding|SUMMARY|Test unit written" "$log" || true; fi
+  } >"$build/fuzz-$t.result"
+  return "$rc"
+}
+running=0
+for t in "${targets[@]}"; do
+  rm -f "$build/fuzz-$t.result"
+  if [ "$running" -ge "$parallel" ]; then
+    wait -n || true
+    running=$((running - 1))
+  fi
+  run_target "$t" &
+  running=$((running + 1))
+done
+wait || true
+printf '%-12s %12s %10s %8s %s\n' target executions exec/s "rss MiB" result
+status=0
+for t in "${targets[@]}"; do
+  if [ -f "$build/fuzz-$t.result" ]; then
+    cat "$build/fuzz-$t.result"
+    read -r first <"$build/fuzz-$t.result"
+    [[ $first == *" ok" ]] || status=1
+  else
+    printf '%-12s %12s %10s %8s %s\n' "$t" "?" "?" "?" "FAILED (no result)"
+    status=1
+  fi
 done
 exit $status

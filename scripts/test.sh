@@ -29,7 +29,8 @@ cmake --build "$here/build-asan" -j"$(nproc)"
 # Fuzzing (docs/fuzzing.md): the ClusterFuzzLite build (.clusterfuzzlite/build.sh, as its
 # comment shows, with the local clang-14 and fuzz.sh's flags: -O1 -gline-tables-only -DNDEBUG,
 # ASan + UBSan, libFuzzer), so a broken ClusterFuzzLite build fails CI here; then every target
-# it put into $OUT for 60 s (fuzz.sh runs those binaries instead of building its own).
+# it put into $OUT for 60 s, one per core at a time (fuzz.sh runs those binaries instead of
+# building its own).
 cfl_flags="-O1 -gline-tables-only -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer -fsanitize=fuzzer-no-link"
 CC=clang-14 CXX=clang++-14 CFLAGS="$cfl_flags" CXXFLAGS="$cfl_flags" LIB_FUZZING_ENGINE=-fsanitize=fuzzer \
   SRC="$here" WORK="$here/build-cfl" OUT="$here/build-cfl/out" CPM_ASN1_REUSE_BUILD="$here/build" \
