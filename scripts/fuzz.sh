@@ -53,10 +53,14 @@ run_target() {  # target: runs it, writes its table line (and its findings) to i
   set +e
   # Leaks are findings too (detect_leaks); -timeout: one input may take at most 5 s,
   # -rss_limit_mb / -malloc_limit_mb: the memory bounds of docs/fuzzing.md.
+  # (In the background and waited for, so that a TERM from the script stops the fuzzer too.)
   ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
     "$bin/fuzz_$t" -max_total_time="$seconds" -max_len=2048 -timeout=5 -rss_limit_mb=1024 \
     -malloc_limit_mb=64 -print_final_stats=1 -artifact_prefix="$build/fuzz-artifacts/$t-" "${dict[@]}" \
-    "${opts[@]}" "$work" "$root/fuzz/corpus/$t" >"$log" 2>&1
+    "${opts[@]}" "$work" "$root/fuzz/corpus/$t" >"$log" 2>&1 &
+  local fuzzer=$!
+  trap 'kill "$fuzzer" 2>/dev/null; exit 143' TERM INT
+  wait "$fuzzer"
   rc=$?
   set -e
   local execs rate rss result
@@ -70,6 +74,11 @@ run_target() {  # target: runs it, writes its table line (and its findings) to i
   } >"$build/fuzz-$t.result"
   return "$rc"
 }
+# A script stopped (Ctrl-C, a CI timeout's TERM) stops its fuzzers too.
+trap 'kill $(jobs -p) 2>/dev/null || true' EXIT
+trap 'exit 130' INT
+trap 'exit 143' TERM
+echo "fuzz.sh: ${#targets[@]} target(s), $seconds s each, $parallel at a time"
 running=0
 for t in "${targets[@]}"; do
   rm -f "$build/fuzz-$t.result"
