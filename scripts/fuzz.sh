@@ -5,6 +5,7 @@
 # fails the run; the input is kept under BUILD/fuzz-artifacts/ and belongs in
 # fuzz/regressions/<target>/ once the defect is fixed (ctest replays it).
 # Usage: scripts/fuzz.sh [SECONDS] [TARGET...]   (BUILD: $CPM_FUZZ_BUILD or build-fuzz)
+# Exit status: 0 every target ran clean, 1 a target failed (its line says how), 2 a bad setting.
 # CPM_ASN1_REUSE_BUILD=DIR: take the generated model from that build tree of these
 # sources (built first) instead of generating it again (scripts/test.sh does).
 # CPM_FUZZ_BIN=DIR: run the fuzz_<target> binaries already built there instead of
@@ -21,6 +22,20 @@ shift || true
 build=${CPM_FUZZ_BUILD:-$root/build-fuzz}
 targets=("$@")
 if [ ${#targets[@]} -eq 0 ]; then targets=(decode decode_v1 decode_v2 jer capture physical roundtrip differential); fi
+# Targets run side by side, CPM_FUZZ_PARALLEL at a time (default: nproc): each is one process
+# on one core for its SECONDS, as alone; the table below comes out in the targets' order.
+parallel=${CPM_FUZZ_PARALLEL:-$(nproc)}
+if ! [[ $parallel =~ ^[1-9][0-9]*$ ]]; then
+  echo "fuzz.sh: CPM_FUZZ_PARALLEL must be a whole number of at least 1, not '$parallel'" >&2
+  exit 2
+fi
+declare -A seen=()  # a target named twice runs once (two would share a corpus and a log)
+unique=()
+for t in "${targets[@]}"; do
+  [ -n "${seen[$t]:-}" ] || unique+=("$t")
+  seen[$t]=1
+done
+targets=("${unique[@]}")
 # -O1 -gline-tables-only: OSS-Fuzz's flags (stack traces keep their lines), quicker to build
 # than -O2 -g; -DNDEBUG as in the release build the targets stand for.
 bin=${CPM_FUZZ_BIN:-}
@@ -33,9 +48,6 @@ if [ -z "$bin" ]; then
   bin=$build/fuzz
 fi
 mkdir -p "$build/fuzz-artifacts"
-# Targets run side by side, CPM_FUZZ_PARALLEL at a time (default: nproc): each is one process
-# on one core for its SECONDS, as alone; the table below comes out in the targets' order.
-parallel=${CPM_FUZZ_PARALLEL:-$(nproc)}
 run_target() {  # target: runs it, writes its table line (and its findings) to its .result file
   local t=$1 work=$build/fuzz-corpus/$1 log=$build/fuzz-$1.log rc line
   local dict=() opts=()
