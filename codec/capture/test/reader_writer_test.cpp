@@ -5,9 +5,12 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <sstream>
+#include <tuple>
+#include <vector>
 
 #include "cpm/capture/capture_reader.hpp"
 #include "cpm/capture/its_frame.hpp"
@@ -263,6 +266,114 @@ TEST(DamagedCapture, OpenErrors) {
   CaptureOpenResult e = CaptureReader::open(empty.path());
   EXPECT_FALSE(e);
   EXPECT_NE(e.error.find(empty.path() + ": cannot open capture: "), std::string::npos) << e.error;
+}
+
+// ---- the reader's own pcap records against libpcap's ---------------------------------
+
+// A pcap file in a regular file has its records read by CaptureReader itself (capture_reader.cpp,
+// Records); a stream that is no file (here one over memory, whose position ftello still
+// gives), by libpcap. Everything they give must be the same.
+struct Reading {
+  bool opened = false;
+  std::vector<std::tuple<std::uint64_t, Timestamp, int, std::uint32_t, std::uint32_t, Bytes, std::uint64_t>> frames;
+  std::optional<std::string> error;
+};
+
+Reading read_all(CaptureOpenResult opened) {
+  Reading r;
+  r.opened = bool(opened);
+  if (!opened) return r;
+  CaptureReader& reader = *opened.reader;
+  while (std::optional<Frame> f = reader.next())
+    r.frames.emplace_back(f->number, f->time, f->linktype, f->caplen, f->len, Bytes(f->bytes.begin(), f->bytes.end()),
+                          reader.bytes_read());
+  EXPECT_FALSE(reader.next());
+  r.error = reader.error();
+  return r;
+}
+
+void expect_read_as_libpcap_reads(const Bytes& capture, const std::string& what) {
+  TempFile file(".pcap");
+  file.write(capture);
+  const Reading own = read_all(CaptureReader::open(file.path()));
+  Bytes copy = capture;
+  const Reading lib = read_all(CaptureReader::open(::fmemopen(copy.data(), copy.size(), "rb"), "memory"));
+  ASSERT_EQ(own.opened, lib.opened) << what;
+  // The tools hand over a regular file as a stream: read by CaptureReader too.
+  const Reading tools = read_all(CaptureReader::open(std::fopen(file.path().c_str(), "rb"), "stream"));
+  EXPECT_EQ(tools.frames, own.frames) << what;
+  EXPECT_EQ(tools.error, own.error) << what;
+  EXPECT_EQ(own.frames, lib.frames) << what;
+  EXPECT_EQ(own.error, lib.error) << what;
+}
+
+// The same capture written on a host of the other byte order.
+Bytes other_byte_order(Bytes c) {
+  auto swap = [&](std::size_t at, std::size_t n) { std::reverse(c.begin() + at, c.begin() + at + n); };
+  swap(0, 4);
+  swap(4, 2);
+  swap(6, 2);
+  for (std::size_t at : {8, 12, 16, 20}) swap(at, 4);
+  for (std::size_t at = 24; at + 16 <= c.size();) {
+    const std::uint32_t caplen = c[at + 8] | c[at + 9] << 8 | c[at + 10] << 16 | std::uint32_t{c[at + 11]} << 24;
+    for (std::size_t f = 0; f < 16; f += 4) swap(at + f, 4);
+    at += 16 + caplen;
+  }
+  return c;
+}
+
+void put32(Bytes& c, std::size_t at, std::uint32_t v) {  // little-endian, as PcapWriter writes
+  for (int i = 0; i < 4; ++i) c[at + i] = static_cast<std::uint8_t>(v >> (8 * i));
+}
+
+TEST(OwnRecords, ReadAsLibpcapReadsThemWhereverTheFileEnds) {
+  Bytes micro;
+  PcapWriter w(micro, {PcapWriter::Precision::Microseconds, 1, 262144});
+  for (std::int64_t s = 1; s <= 3; ++s) ASSERT_TRUE(w.write({s, 999999000}, test::kShbFrame));
+  Bytes cut_to_40 = three_frames();  // records of 63 bytes, longer than the snapshot length
+  put32(cut_to_40, 16, 40);
+  Bytes no_snaplen = three_frames();
+  put32(no_snaplen, 16, 0);
+  Bytes huge = three_frames();  // frame 2 claims more than any link type's maximum
+  put32(huge, 103 + 8, 300000);
+  Bytes times = three_frames();  // the time fields' high bits set
+  put32(times, 24, 0xfffffff0);
+  put32(times, 28, 0xffffffff);
+  put32(times, 103 + 4, 0x80000000);
+  Bytes micro_times = micro;
+  put32(micro_times, 24, 0x80000001);
+  put32(micro_times, 28, 0x7fffffff);
+  const std::pair<const char*, Bytes> captures[] = {
+      {"nanoseconds", three_frames()},   {"microseconds", micro},     {"cut to the snapshot length", cut_to_40},
+      {"snapshot length 0", no_snaplen}, {"a record too long", huge}, {"times", times},
+      {"microsecond times", micro_times}};
+  for (const auto& [what, capture] : captures) {
+    for (const Bytes& c : {capture, other_byte_order(capture)}) {
+      for (std::size_t size = 24; size <= c.size(); ++size)
+        expect_read_as_libpcap_reads(
+            Bytes(c.begin(), c.begin() + static_cast<std::ptrdiff_t>(size)),
+            std::string(what) + ", " + std::to_string(size) + " bytes" + (&c == &capture ? "" : ", other byte order"));
+    }
+  }
+}
+
+TEST(OwnRecords, ReadAsLibpcapReadsThemWhateverTheHeadersSay) {
+  // Random octets put into the headers and records of a good capture (the magic kept), and
+  // every link type CaptureReader reads itself or leaves to libpcap.
+  std::uint32_t seed = 17;
+  auto next = [&] { return seed = seed * 1664525u + 1013904223u; };
+  for (int round = 0; round < 600; ++round) {
+    Bytes c = round % 2 ? three_frames() : other_byte_order(three_frames());
+    const int changes = 1 + static_cast<int>(next() % 3);
+    for (int k = 0; k < changes; ++k) c[4 + next() % (c.size() - 4)] = static_cast<std::uint8_t>(next() >> 24);
+    expect_read_as_libpcap_reads(c, "round " + std::to_string(round));
+  }
+  for (std::uint32_t linktype : {1u, 105u, 113u, 127u, 147u, 276u}) {
+    Bytes c = three_frames();
+    put32(c, 20, linktype);
+    expect_read_as_libpcap_reads(c, "link type " + std::to_string(linktype));
+    expect_read_as_libpcap_reads(other_byte_order(c), "link type " + std::to_string(linktype) + ", other byte order");
+  }
 }
 
 // ---- pcapng ------------------------------------------------------------------------
