@@ -40,8 +40,8 @@ namespace {
 struct Records {
   static constexpr std::uint32_t kMaxCaplen = 262144;  // libpcap's MAXIMUM_SNAPLEN
   bool swapped = false;
-  bool micro = false;  // microsecond time stamps, scaled to nanoseconds as libpcap does
-  std::uint32_t snapshot = 0;
+  bool micro = false;          // microsecond time stamps, scaled to nanoseconds as libpcap does
+  std::uint32_t snapshot = 0;  // pcap_snapshot(): the file header's, as libpcap took it
   std::vector<std::uint8_t> buffer = std::vector<std::uint8_t>(std::size_t{1} << 19);  // > 16 + kMaxCaplen
   std::size_t begin = 0, end = 0;  // the bytes read and not yet used
   std::uint64_t position = 0;      // in the file, of buffer[begin]
@@ -98,9 +98,10 @@ std::optional<Frame> CaptureReader::Impl::next_record() {
   if (r.swapped)
     for (auto& v : h) v = __builtin_bswap32(v);
   const std::uint32_t caplen = h[2];
-  if (caplen > Records::kMaxCaplen)  // (the snapshot is at most kMaxCaplen: libpcap's other message cannot come)
-    return fail("invalid packet capture length " + std::to_string(caplen) + ", bigger than snaplen of " +
-                std::to_string(r.snapshot));
+  if (caplen > Records::kMaxCaplen)  // (libpcap prints its snapshot length as an int)
+    return fail("invalid packet capture length " + std::to_string(caplen) +
+                (caplen > r.snapshot ? ", bigger than snaplen of " + std::to_string(static_cast<int>(r.snapshot))
+                                     : ", bigger than maximum of " + std::to_string(Records::kMaxCaplen)));
   have = r.fill(file, 16 + std::size_t{caplen}) - 16;
   if (have < caplen) {
     if (std::ferror(file)) return read_error();

@@ -336,6 +336,8 @@ TEST(OwnRecords, ReadAsLibpcapReadsThemWhereverTheFileEnds) {
   put32(no_snaplen, 16, 0);
   Bytes huge = three_frames();  // frame 2 claims more than any link type's maximum
   put32(huge, 103 + 8, 300000);
+  Bytes big_snaplen = huge;  // and a snapshot length above that maximum (libpcap keeps it)
+  put32(big_snaplen, 16, 17039360);
   Bytes times = three_frames();  // the time fields' high bits set
   put32(times, 24, 0xfffffff0);
   put32(times, 28, 0xffffffff);
@@ -343,10 +345,14 @@ TEST(OwnRecords, ReadAsLibpcapReadsThemWhereverTheFileEnds) {
   Bytes micro_times = micro;
   put32(micro_times, 24, 0x80000001);
   put32(micro_times, 28, 0x7fffffff);
-  const std::pair<const char*, Bytes> captures[] = {
-      {"nanoseconds", three_frames()},   {"microseconds", micro},     {"cut to the snapshot length", cut_to_40},
-      {"snapshot length 0", no_snaplen}, {"a record too long", huge}, {"times", times},
-      {"microsecond times", micro_times}};
+  const std::pair<const char*, Bytes> captures[] = {{"nanoseconds", three_frames()},
+                                                    {"microseconds", micro},
+                                                    {"cut to the snapshot length", cut_to_40},
+                                                    {"snapshot length 0", no_snaplen},
+                                                    {"a record too long", huge},
+                                                    {"a snapshot length too long", big_snaplen},
+                                                    {"times", times},
+                                                    {"microsecond times", micro_times}};
   for (const auto& [what, capture] : captures) {
     for (const Bytes& c : {capture, other_byte_order(capture)}) {
       for (std::size_t size = 24; size <= c.size(); ++size)
