@@ -354,11 +354,12 @@ TEST(OwnRecords, ReadAsLibpcapReadsThemWhereverTheFileEnds) {
                                                     {"times", times},
                                                     {"microsecond times", micro_times}};
   for (const auto& [what, capture] : captures) {
-    for (const Bytes& c : {capture, other_byte_order(capture)}) {
+    for (const bool swapped : {false, true}) {
+      const Bytes c = swapped ? other_byte_order(capture) : capture;
       for (std::size_t size = 24; size <= c.size(); ++size)
         expect_read_as_libpcap_reads(
             Bytes(c.begin(), c.begin() + static_cast<std::ptrdiff_t>(size)),
-            std::string(what) + ", " + std::to_string(size) + " bytes" + (&c == &capture ? "" : ", other byte order"));
+            std::string(what) + ", " + std::to_string(size) + " bytes" + (swapped ? ", other byte order" : ""));
     }
   }
 }
