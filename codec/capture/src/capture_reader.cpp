@@ -73,6 +73,7 @@ struct CaptureReader::Impl {
   std::optional<Records> records;  // set: the records are read here, not by libpcap
 
   std::optional<Frame> next_record();
+  // Ends the reading at damage: "frame N: " and what libpcap (or next_record) found.
   std::nullopt_t fail(const std::string& what) {
     done = true;
     error = "frame " + std::to_string(frames + 1) + ": " + what;
@@ -228,11 +229,11 @@ std::optional<Frame> CaptureReader::next() {
     m.estimate += 16 + header->caplen;
     return f;
   }
-  m.done = true;
-  if (rc != PCAP_ERROR_BREAK)  // -2: end of file; -1 (or anything else): damaged
-    m.error = "frame " + std::to_string(m.frames + 1) + ": " +
-              (rc == PCAP_ERROR ? std::string(pcap_geterr(m.pcap.get())) : "libpcap returned " + std::to_string(rc));
-  return std::nullopt;
+  if (rc == PCAP_ERROR_BREAK) {  // -2: end of file; -1 (or anything else): damaged
+    m.done = true;
+    return std::nullopt;
+  }
+  return m.fail(rc == PCAP_ERROR ? std::string(pcap_geterr(m.pcap.get())) : "libpcap returned " + std::to_string(rc));
 }
 
 const std::optional<std::string>& CaptureReader::error() const { return impl_->error; }
